@@ -1,0 +1,35 @@
+#include "contraction.h"
+
+#include "predicates.h"
+
+namespace rlod {
+
+bool onStraightBoundary(const Triangulation& t, const Star& star) {
+  // The boundary runs link.back() -> center -> link.front() with the domain on its left; in a simple
+  // boundary, collinear means straight (a fold back would overlap the two boundary edges).
+  const uint32_t before = star.link.back(), after = star.link.front(), v = star.center;
+  return orient2d(t.x(before), t.y(before), t.x(v), t.y(v), t.x(after), t.y(after)) == 0;
+}
+
+Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, const double* heights) {
+  plan_.k = 0;
+  if (!t.isAlive(v)) return Immovable::kRemoved;
+  if (t.isLocked(v)) return Immovable::kPinned;
+  t.star(v, star_);
+  if (star_.size() > rules.maxDegree) return Immovable::kTooHighDegree;
+  if (!star_.closed) {
+    if (rules.keepBoundary) return Immovable::kKeptBoundary;
+    if (!onStraightBoundary(t, star_)) return Immovable::kBoundaryCorner;
+  }
+  return planner_.plan(t.coordinates(), star_, rules.maxSteps, plan_, heights) ? Immovable::kMovable
+                                                                               : Immovable::kNoPlan;
+}
+
+uint32_t Contractor::apply(Triangulation& t, StarListener* listener) {
+  const uint32_t target = star_.link[plan_.target];
+  t.replaceStar(star_, plan_.triangles, listener);
+  plan_.k = 0;
+  return target;
+}
+
+}  // namespace rlod

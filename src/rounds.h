@@ -1,0 +1,66 @@
+// Rounds of independent contractions (paper, section 4).
+//
+// A round picks a maximal independent set of candidates -- no two adjacent -- and contracts each.
+// Independent stars do not overlap, so the contractions do not interact and their order does not
+// matter (DESIGN.md, fact 3). Candidate status is cached per vertex and re-examined only where a
+// contraction changed the star: the link vertices of each contracted vertex.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "contraction.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+enum class Priority { kIndex, kError };
+
+struct RoundOptions {
+  int maxDegree = 6;
+  int maxSteps = 2;
+  bool keepBoundary = false;
+  // kIndex: visit candidates by vertex id (deterministic). kError: smallest vertical error first,
+  // ties by id, using the heights given to the runner.
+  Priority priority = Priority::kIndex;
+};
+
+struct Contraction {
+  uint32_t vertex;
+  uint32_t target;
+  int k;
+  int flips;
+};
+
+class RoundRunner {
+ public:
+  // `heights` (one per input vertex, may be null) measure vertical error for Priority::kError.
+  RoundRunner(Triangulation& t, const double* heights = nullptr);
+
+  // Chooses the round's independent set without changing the triangulation.
+  void select(const RoundOptions& options, std::vector<uint32_t>& chosen);
+  // Contracts the chosen vertices (as returned by select) and reports each contraction.
+  void contract(const std::vector<uint32_t>& chosen, const RoundOptions& options, std::vector<Contraction>& done,
+                StarListener* listener);
+
+  uint32_t aliveCount() const { return t_.vertexCount(); }
+
+ private:
+  enum State : uint8_t { kUnknown = 0, kCandidate = 1, kRejected = 2 };
+  bool isCandidate(uint32_t v, const RoundOptions& options);
+  ContractionRules rules(const RoundOptions& options) const { return {options.keepBoundary, options.maxSteps, options.maxDegree}; }
+  void blockNeighbours(uint32_t v);
+
+  Triangulation& t_;
+  const double* heights_;
+  std::vector<uint32_t> alive_;  // alive vertex ids in increasing order, compacted after each round
+  std::vector<uint8_t> state_;
+  std::vector<float> error_;
+  std::vector<uint32_t> blocked_;  // round stamp
+  uint32_t stamp_ = 0;
+  RoundOptions cachedFor_;
+  bool cacheValid_ = false;
+  Contractor contractor_;
+  Star scratch_;
+};
+
+}  // namespace rlod

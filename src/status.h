@@ -1,0 +1,16 @@
+// Errors are values: the wasm build has no C++ exceptions, and a failed build must leave the module usable.
+#pragma once
+#include <string>
+#include <utility>
+
+namespace rlod {
+
+struct Status {
+  bool ok = true;
+  std::string message;
+
+  static Status success() { return {}; }
+  static Status error(std::string text) { return {false, std::move(text)}; }
+};
+
+}  // namespace rlod

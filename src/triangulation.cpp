@@ -1,0 +1,324 @@
+// Construction and local operations of the corner-table triangulation. The checks that decide whether a
+// state is a planar triangulation of a disk live in triangulation_check.cpp.
+#include "triangulation.h"
+
+#include <cmath>
+#include <string>
+
+#include "predicates.h"
+
+namespace rlod {
+
+namespace {
+
+std::string triangleName(uint32_t t) { return "triangle " + std::to_string(t); }
+
+}  // namespace
+
+void Triangulation::clear() {
+  xy_.clear();
+  corner_.clear();
+  twin_.clear();
+  out_.clear();
+  boundary_.clear();
+  freeSlots_.clear();
+  locked_.clear();
+  pinnedEdges_.clear();
+  aliveVertices_ = 0;
+  aliveTriangles_ = 0;
+  flippedInput_ = false;
+}
+
+Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32_t* indices,
+                            uint32_t triangleCount) {
+  clear();
+  Status status = [&]() -> Status {
+    if (triangleCount == 0) return Status::error("the mesh has no triangles");
+    // Indices first: every later check reads coordinates through them.
+    for (uint32_t t = 0; t < triangleCount; ++t) {
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t v = indices[3 * t + i];
+        if (v >= vertexCount)
+          return Status::error("index " + std::to_string(v) + " in " + triangleName(t) +
+                               " is out of range (there are " + std::to_string(vertexCount) +
+                               " vertices)");
+      }
+      const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+      if (a == b || b == c || a == c)
+        return Status::error(triangleName(t) + " repeats vertex " + std::to_string(a == b || a == c ? a : b));
+    }
+    for (uint32_t t = 0; t < 3 * triangleCount; ++t) {
+      const uint32_t v = indices[t];
+      if (!std::isfinite(xy[2 * v]) || !std::isfinite(xy[2 * v + 1]))
+        return Status::error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+    }
+    // Orientation: all counter-clockwise, or all clockwise (then flipped).
+    int firstSign = 0;
+    uint32_t firstTriangle = 0;
+    for (uint32_t t = 0; t < triangleCount; ++t) {
+      const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+      const int s = orientSign(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], xy[2 * c], xy[2 * c + 1]);
+      if (s == 0) return Status::error(triangleName(t) + " has zero area (its vertices are collinear)");
+      if (firstSign == 0) {
+        firstSign = s;
+        firstTriangle = t;
+      } else if (s != firstSign) {
+        return Status::error("mixed orientation: " + triangleName(t) + " is " +
+                             (s > 0 ? "counter-clockwise" : "clockwise") + " but " +
+                             triangleName(firstTriangle) + " is " +
+                             (firstSign > 0 ? "counter-clockwise" : "clockwise"));
+      }
+    }
+    flippedInput_ = firstSign < 0;
+
+    xy_.assign(xy, xy + 2 * static_cast<size_t>(vertexCount));
+    corner_.resize(3 * static_cast<size_t>(triangleCount));
+    for (uint32_t t = 0; t < triangleCount; ++t) {
+      corner_[3 * t] = static_cast<int32_t>(indices[3 * t]);
+      corner_[3 * t + 1] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 2 : 1)]);
+      corner_[3 * t + 2] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 1 : 2)]);
+    }
+
+    // Twins by bucketing half-edges on their origin (a counting sort, O(n)), then looking for b -> a
+    // among b's few outgoing half-edges. A repeated a -> b means overlapping triangles or an edge in
+    // more than two triangles.
+    const uint32_t halfEdges = 3 * triangleCount;
+    std::vector<uint32_t> start(vertexCount + 1, 0);
+    for (uint32_t h = 0; h < halfEdges; ++h) ++start[corner_[h] + 1];
+    for (uint32_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+    std::vector<uint32_t> outgoing(halfEdges);
+    {
+      std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+      for (uint32_t h = 0; h < halfEdges; ++h) outgoing[fill[corner_[h]]++] = h;
+    }
+    twin_.assign(halfEdges, -1);
+    for (uint32_t h = 0; h < halfEdges; ++h) {
+      const uint32_t a = corner_[h], b = corner_[next(h)];
+      int same = 0, reverse = 0;
+      int32_t found = -1;
+      for (uint32_t i = start[a]; i < start[a + 1]; ++i)
+        if (static_cast<uint32_t>(corner_[next(outgoing[i])]) == b) ++same;
+      for (uint32_t i = start[b]; i < start[b + 1]; ++i) {
+        const uint32_t g = outgoing[i];
+        if (static_cast<uint32_t>(corner_[next(g)]) == a) {
+          ++reverse;
+          found = static_cast<int32_t>(g);
+        }
+      }
+      if (same + reverse > 2)
+        return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
+                             std::to_string(same + reverse) + " triangles (at most two allowed)");
+      if (same > 1)
+        return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " +
+                             std::to_string(b) + "): both lie on the same side of it");
+      twin_[h] = found;
+    }
+
+    out_.assign(vertexCount, -1);
+    boundary_.assign(vertexCount, 0);
+    for (uint32_t h = 0; h < halfEdges; ++h) {
+      const uint32_t a = corner_[h];
+      if (twin_[h] < 0) {
+        if (boundary_[a])
+          return Status::error("vertex " + std::to_string(a) +
+                               " is non-manifold: the boundary passes through it more than once");
+        boundary_[a] = 1;
+        out_[a] = static_cast<int32_t>(h);
+      } else if (out_[a] < 0) {
+        out_[a] = static_cast<int32_t>(h);
+      }
+    }
+    for (uint32_t v = 0; v < vertexCount; ++v) {
+      if (out_[v] < 0) continue;
+      ++aliveVertices_;
+      // Every triangle at v must be reached by the sweep around v, else its triangles form several fans.
+      int visited = 0;
+      const uint32_t degreeInTable = start[v + 1] - start[v];
+      uint32_t h = static_cast<uint32_t>(out_[v]);
+      while (true) {
+        ++visited;
+        if (visited > static_cast<int>(degreeInTable)) break;
+        const int32_t t = twin_[prev(h)];
+        if (t < 0 || static_cast<uint32_t>(t) == static_cast<uint32_t>(out_[v])) break;
+        h = static_cast<uint32_t>(t);
+      }
+      if (visited != static_cast<int>(degreeInTable))
+        return Status::error("vertex " + std::to_string(v) +
+                             " is non-manifold: its triangles form more than one fan");
+    }
+    aliveTriangles_ = triangleCount;
+    locked_.assign(vertexCount, 0);
+    return checkTopology();
+  }();
+  if (!status.ok) clear();
+  return status;
+}
+
+int Triangulation::degree(uint32_t v) const {
+  if (!isAlive(v)) return 0;
+  const uint32_t first = static_cast<uint32_t>(out_[v]);
+  int triangles = 0;
+  uint32_t h = first;
+  while (true) {
+    ++triangles;
+    const int32_t t = twin_[prev(h)];
+    if (t < 0) return triangles + 1;  // a boundary vertex has one more neighbour than triangles
+    if (static_cast<uint32_t>(t) == first) return triangles;
+    h = static_cast<uint32_t>(t);
+  }
+}
+
+void Triangulation::star(uint32_t v, Star& star) const {
+  star.center = v;
+  star.link.clear();
+  star.slots.clear();
+  star.outer.clear();
+  const uint32_t first = static_cast<uint32_t>(out_[v]);
+  uint32_t h = first;
+  while (true) {
+    const uint32_t n = next(h);
+    star.link.push_back(static_cast<uint32_t>(corner_[n]));
+    star.slots.push_back(static_cast<int32_t>(h / 3));
+    star.outer.push_back(twin_[n]);
+    const uint32_t p = prev(h);
+    const int32_t t = twin_[p];
+    if (t < 0) {
+      star.link.push_back(static_cast<uint32_t>(corner_[p]));
+      star.outer.push_back(-1);
+      star.closed = false;
+      return;
+    }
+    if (static_cast<uint32_t>(t) == first) {
+      star.closed = true;
+      return;
+    }
+    h = static_cast<uint32_t>(t);
+  }
+}
+
+void Triangulation::indices(std::vector<uint32_t>& out) const {
+  out.clear();
+  out.reserve(3 * static_cast<size_t>(aliveTriangles_));
+  for (size_t h = 0; h < corner_.size(); h += 3)
+    if (corner_[h] >= 0)
+      for (int i = 0; i < 3; ++i) out.push_back(static_cast<uint32_t>(corner_[h + i]));
+}
+
+int32_t Triangulation::allocateSlot() {
+  if (!freeSlots_.empty()) {
+    const int32_t s = freeSlots_.back();
+    freeSlots_.pop_back();
+    return s;
+  }
+  corner_.resize(corner_.size() + 3, -1);
+  twin_.resize(twin_.size() + 3, -1);
+  return static_cast<int32_t>(corner_.size() / 3 - 1);
+}
+
+void Triangulation::repairOutgoing(uint32_t v, uint32_t outgoing) {
+  uint32_t h = outgoing;
+  if (boundary_[v]) {
+    // Sweep clockwise to the boundary half-edge, where every counter-clockwise sweep starts.
+    while (twin_[h] >= 0) h = next(static_cast<uint32_t>(twin_[h]));
+  }
+  out_[v] = static_cast<int32_t>(h);
+}
+
+void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& triangles,
+                                StarListener* listener) {
+  for (int32_t slot : star.slots) {
+    for (int i = 0; i < 3; ++i) {
+      corner_[3 * slot + i] = -1;
+      twin_[3 * slot + i] = -1;
+    }
+    freeSlots_.push_back(slot);
+  }
+  const size_t count = triangles.size() / 3;
+  std::vector<int32_t> newSlots(count);
+  for (size_t t = 0; t < count; ++t) {
+    newSlots[t] = allocateSlot();
+    for (int i = 0; i < 3; ++i) corner_[3 * newSlots[t] + i] = static_cast<int32_t>(star.link[triangles[3 * t + i]]);
+  }
+  // Twins: a polygon edge p -> p+1 meets the outside; any other edge is shared by two new triangles.
+  for (size_t t = 0; t < count; ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t h = 3 * newSlots[t] + i;
+      const int p = triangles[3 * t + i], q = triangles[3 * t + (i + 1) % 3];
+      if (q == star.next(p)) {
+        const int32_t o = star.outer[p];
+        twin_[h] = o;
+        if (o >= 0) twin_[o] = static_cast<int32_t>(h);
+        continue;
+      }
+      if (twin_[h] >= 0) continue;
+      for (size_t u = t + 1; u < count && twin_[h] < 0; ++u)
+        for (int j = 0; j < 3; ++j)
+          if (triangles[3 * u + j] == q && triangles[3 * u + (j + 1) % 3] == p) {
+            const uint32_t g = 3 * newSlots[u] + j;
+            twin_[h] = static_cast<int32_t>(g);
+            twin_[g] = static_cast<int32_t>(h);
+            break;
+          }
+    }
+  }
+  out_[star.center] = -1;
+  boundary_[star.center] = 0;
+  --aliveVertices_;
+  aliveTriangles_ = aliveTriangles_ - static_cast<uint32_t>(star.slots.size()) + static_cast<uint32_t>(count);
+  // Every link vertex gets an outgoing half-edge in a new triangle (its old one may have been freed).
+  for (size_t t = 0; t < count; ++t)
+    for (int i = 0; i < 3; ++i) repairOutgoing(star.link[triangles[3 * t + i]], 3 * newSlots[t] + i);
+  if (listener) listener->onStarReplaced(star, triangles, newSlots);
+}
+
+int32_t Triangulation::findHalfEdge(uint32_t a, uint32_t b) const {
+  if (!isAlive(a) || !isAlive(b)) return -1;
+  const uint32_t first = static_cast<uint32_t>(out_[a]);
+  uint32_t h = first;
+  while (true) {
+    if (static_cast<uint32_t>(corner_[next(h)]) == b) return static_cast<int32_t>(h);
+    const uint32_t p = prev(h);
+    const int32_t t = twin_[p];
+    if (t < 0 || static_cast<uint32_t>(t) == first) return -1;
+    h = static_cast<uint32_t>(t);
+  }
+}
+
+bool Triangulation::flip(uint32_t a, uint32_t b) {
+  int32_t h = findHalfEdge(a, b);
+  if (h < 0) {
+    // On the boundary the only half-edge of (a, b) may run b -> a.
+    h = findHalfEdge(b, a);
+    if (h < 0) return false;
+  }
+  const int32_t g = twin_[h];
+  if (g < 0) return false;  // boundary edge
+  // Triangles (p, q, r) with h = p -> q and (q, p, s) with g = q -> p; the new diagonal is r - s.
+  const uint32_t hn = next(h), hp = prev(h), gn = next(g), gp = prev(g);
+  const uint32_t p = corner_[h], q = corner_[hn], r = corner_[hp], s = corner_[gp];
+  const double* c = xy_.data();
+  if (orientSign(c[2 * s], c[2 * s + 1], c[2 * q], c[2 * q + 1], c[2 * r], c[2 * r + 1]) <= 0) return false;
+  if (orientSign(c[2 * r], c[2 * r + 1], c[2 * p], c[2 * p + 1], c[2 * s], c[2 * s + 1]) <= 0) return false;
+  // New triangles (s, q, r) in h's slot and (r, p, s) in g's slot, corners rotated so that the shared
+  // diagonal is the first half-edge of each.
+  const int32_t tQR = twin_[hn], tRP = twin_[hp], tPS = twin_[gn], tSQ = twin_[gp];
+  const uint32_t H = h - h % 3, G = g - g % 3;
+  corner_[H] = static_cast<int32_t>(r), corner_[H + 1] = static_cast<int32_t>(s), corner_[H + 2] = static_cast<int32_t>(q);
+  corner_[G] = static_cast<int32_t>(s), corner_[G + 1] = static_cast<int32_t>(r), corner_[G + 2] = static_cast<int32_t>(p);
+  auto link = [&](uint32_t e, int32_t o) {
+    twin_[e] = o;
+    if (o >= 0) twin_[o] = static_cast<int32_t>(e);
+  };
+  link(H, static_cast<int32_t>(G));
+  link(H + 1, tSQ);  // s -> q
+  link(H + 2, tQR);  // q -> r
+  link(G + 1, tRP);  // r -> p
+  link(G + 2, tPS);  // p -> s
+  for (uint32_t v : {p, q, r, s}) {
+    const uint32_t anyOut = v == r ? H : v == s ? G : v == q ? H + 2 : G + 2;
+    repairOutgoing(v, anyOut);
+  }
+  return true;
+}
+
+}  // namespace rlod

@@ -1,0 +1,104 @@
+// A planar triangulation of a disk, stored as a corner table (half-edges in int32 arrays).
+//
+// Half-edge h lives in triangle slot h / 3 and runs from corner(h) to corner(next(h)); twin(h) is the
+// opposite half-edge in the neighbouring triangle, or -1 on the domain boundary. Slots freed by a
+// contraction are reused, so the arrays never grow past the input's size.
+//
+// Coordinates are kept as doubles (x, y interleaved); every orientation decision uses the exact
+// predicate in predicates.h.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "star.h"
+#include "status.h"
+
+namespace rlod {
+
+// Told about every star retriangulation, so the hierarchy can record births, deaths and overlaps.
+class StarListener {
+ public:
+  virtual ~StarListener() = default;
+  // Called after the star's triangles were replaced. `triangles` holds the new triangles as link
+  // positions (three per triangle) and `newSlots` the slot each one was stored in.
+  virtual void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                              const std::vector<int32_t>& newSlots) = 0;
+};
+
+class Triangulation {
+ public:
+  // Builds from interleaved x, y coordinates and three indices per triangle, checking that the input is
+  // a planar triangulation of a disk (see validate()). All-clockwise input is accepted and flipped.
+  // On error the triangulation is left empty and the message names the offending item.
+  Status build(const double* xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount);
+
+  uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
+  uint32_t vertexCount() const { return aliveVertices_; }
+  uint32_t triangleCount() const { return aliveTriangles_; }
+  // True when build() flipped an all-clockwise input.
+  bool flippedInput() const { return flippedInput_; }
+
+  bool isAlive(uint32_t v) const { return v < out_.size() && out_[v] >= 0; }
+  bool isBoundary(uint32_t v) const { return isAlive(v) && boundary_[v] != 0; }
+  // Number of neighbours; 0 for a removed or unused vertex.
+  int degree(uint32_t v) const;
+  // Fills `star` (link in counter-clockwise order). Precondition: isAlive(v).
+  void star(uint32_t v, Star& star) const;
+  // The current triangles, three vertex ids each, in slot order.
+  void indices(std::vector<uint32_t>& out) const;
+
+  double x(uint32_t v) const { return xy_[2 * v]; }
+  double y(uint32_t v) const { return xy_[2 * v + 1]; }
+  const double* coordinates() const { return xy_.data(); }
+
+  // Replaces the star's triangles by `triangles` (link positions, three per triangle) and removes the
+  // centre. The caller guarantees the new triangles tile the link polygon with positive orientation.
+  void replaceStar(const Star& star, const std::vector<int32_t>& triangles, StarListener* listener);
+
+  // Flips edge (a, b) when the two triangles beside it form a strictly convex quadrilateral.
+  // Returns false (and changes nothing) when (a, b) is not an interior edge or the quad is not convex.
+  bool flip(uint32_t a, uint32_t b);
+  // The half-edge a -> b, or -1.
+  int32_t findHalfEdge(uint32_t a, uint32_t b) const;
+
+  // Pins: a pinned vertex, or an endpoint of a pinned edge, is never contracted. Pinned edges must be
+  // edges of the current triangulation; they survive because their endpoints do (DESIGN.md, fact 4).
+  Status pin(const uint32_t* ids, size_t count);
+  Status pinEdges(const uint32_t* pairs, size_t pairCount);
+  bool isLocked(uint32_t v) const { return locked_[v] != 0; }
+  const std::vector<uint32_t>& pinnedEdges() const { return pinnedEdges_; }
+
+  // Full exact consistency and planarity check of the current state, O(n log n).
+  Status validate() const;
+
+  // Slots, for code that walks all triangles (the hierarchy recorder, tests).
+  uint32_t slotCount() const { return static_cast<uint32_t>(corner_.size() / 3); }
+  bool slotAlive(uint32_t slot) const { return corner_[3 * slot] >= 0; }
+  uint32_t corner(uint32_t halfEdge) const { return static_cast<uint32_t>(corner_[halfEdge]); }
+  int32_t twin(uint32_t halfEdge) const { return twin_[halfEdge]; }
+
+  static uint32_t next(uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
+  static uint32_t prev(uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
+
+ private:
+  void clear();
+  int32_t allocateSlot();
+  // Re-points out_[v] at an outgoing half-edge, the boundary one for a boundary vertex.
+  void repairOutgoing(uint32_t v, uint32_t outgoing);
+  Status checkTopology() const;
+
+  std::vector<double> xy_;
+  std::vector<int32_t> corner_;   // 3 per slot: vertex id, or -1 for a free slot
+  std::vector<int32_t> twin_;     // 3 per slot
+  std::vector<int32_t> out_;      // per vertex: an outgoing half-edge (the boundary one on the boundary), -1 if absent
+  std::vector<uint8_t> boundary_; // per vertex
+  std::vector<int32_t> freeSlots_;
+  std::vector<uint8_t> locked_;   // per vertex: pinned, or an endpoint of a pinned edge
+  std::vector<uint32_t> pinnedEdges_;  // pairs
+  uint32_t aliveVertices_ = 0;
+  uint32_t aliveTriangles_ = 0;
+  bool flippedInput_ = false;
+};
+
+}  // namespace rlod
