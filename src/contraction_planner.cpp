@@ -96,7 +96,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
   load(xy, star);
 
   // 1-step first: it is the common case and needs no tables.
-  std::vector<int32_t> members;
+  std::vector<int32_t>& members = members_;
   auto allMembers = [&](int target) {
     members.clear();
     if (closed_) {
@@ -105,7 +105,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
       for (int p = 0; p < L_; ++p) members.push_back(p);
     }
   };
-  std::vector<int32_t> candidate;
+  std::vector<int32_t>& candidate = candidate_;
   double bestError = std::numeric_limits<double>::infinity();
   for (int t = 0; t < L_; ++t) {
     if (!closed_ && t != 0 && t != L_ - 1) continue;
@@ -135,7 +135,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
   centerCache_.assign(static_cast<size_t>(L_) * L_, kUnknown);
   solveIntervals();
   int bestCost = kInfinite, bestTarget = -1;
-  std::vector<int32_t> bestMembers;
+  std::vector<int32_t>& bestMembers = bestMembers_;
   for (int t = 0; t < L_; ++t) {
     if (!closed_ && t != 0 && t != L_ - 1) continue;
     const int cost = bestPath(t, members);

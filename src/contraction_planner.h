@@ -75,6 +75,7 @@ class ContractionPlanner {
   std::vector<int> clear_, fold_;
   std::vector<int16_t> clearHow_, clearAt_, foldAt_;
   std::vector<int> oneStep_, pathCost_, pathFrom_;
+  std::vector<int32_t> members_, candidate_, bestMembers_;  // scratch, kept to avoid allocations
   std::vector<uint8_t> pathFromOneStep_;
 };
 

@@ -59,6 +59,7 @@ class Hierarchy : private StarListener {
  private:
   void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
                       const std::vector<int32_t>& newSlots) override;
+  void fanSides(const Star& star, int target);
   bool contains(int64_t id, double x, double y) const;
   void orderByDeath();
 
@@ -76,6 +77,7 @@ class Hierarchy : private StarListener {
   std::vector<RoundStats> rounds_;
   uint16_t currentLevel_ = 0;
   std::vector<int32_t> oldTriangles_;   // scratch
+  std::vector<int> sideOfChord_;        // scratch for fan contractions
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
 };

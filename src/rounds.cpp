@@ -20,6 +20,7 @@ bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
   if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
     const double* heights = options.priority == Priority::kError ? heights_ : nullptr;
     ok = contractor_.plan(t_, v, rules(options), heights) == Immovable::kMovable;
+    lastPlanned_ = v;
     if (ok && heights)
       error_[v] = static_cast<float>(ContractionPlanner::verticalError(
           t_.coordinates(), heights, contractor_.star(), contractor_.plan().triangles));
@@ -29,12 +30,26 @@ bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
 }
 
 void RoundRunner::blockNeighbours(uint32_t v) {
-  t_.star(v, scratch_);
-  for (uint32_t u : scratch_.link) blocked_[u] = stamp_;
+  t_.forEachNeighbour(v, [&](uint32_t u) { blocked_[u] = stamp_; });
+}
+
+void RoundRunner::keepPlan(uint32_t v) {
+  // isCandidate(v) has just planned v unless its state was cached; then plan again.
+  if (lastPlanned_ != v) {
+    const double* heights = cachedFor_.priority == Priority::kError ? heights_ : nullptr;
+    contractor_.plan(t_, v, rules(cachedFor_), heights);
+  }
+  const ContractionPlan& plan = contractor_.plan();
+  kept_.push_back({v, contractor_.star().link[plan.target], plan.k, static_cast<int>(plan.flipped.size()),
+                   static_cast<uint32_t>(keptTriangles_.size()), static_cast<uint32_t>(plan.triangles.size())});
+  keptTriangles_.insert(keptTriangles_.end(), plan.triangles.begin(), plan.triangles.end());
 }
 
 void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& chosen) {
   chosen.clear();
+  kept_.clear();
+  keptTriangles_.clear();
+  lastPlanned_ = UINT32_MAX;
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps &&
                            cachedFor_.keepBoundary == options.keepBoundary && cachedFor_.priority == options.priority;
@@ -46,6 +61,7 @@ void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& cho
     for (uint32_t v : alive_) {
       if (blocked_[v] == stamp_ || !isCandidate(v, options)) continue;
       chosen.push_back(v);
+      keepPlan(v);
       blocked_[v] = stamp_;
       blockNeighbours(v);
     }
@@ -59,25 +75,26 @@ void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& cho
     const uint32_t v = entry.second;
     if (blocked_[v] == stamp_) continue;
     chosen.push_back(v);
+    keepPlan(v);
     blocked_[v] = stamp_;
     blockNeighbours(v);
   }
 }
 
-void RoundRunner::contract(const std::vector<uint32_t>& chosen, const RoundOptions& options,
-                           std::vector<Contraction>& done, StarListener* listener) {
+void RoundRunner::contract(std::vector<Contraction>& done, StarListener* listener) {
   done.clear();
-  const double* heights = options.priority == Priority::kError ? heights_ : nullptr;
-  for (uint32_t v : chosen) {
-    // Re-plan: the plan is cheap and deterministic, so it is the same one the selection saw.
-    if (contractor_.plan(t_, v, rules(options), heights) != Immovable::kMovable) continue;
-    const int k = contractor_.plan().k;
-    const int flips = static_cast<int>(contractor_.plan().flipped.size());
-    for (uint32_t u : contractor_.star().link) state_[u] = kUnknown;
-    const uint32_t target = contractor_.apply(t_, listener);
-    state_[v] = kRejected;
-    done.push_back({v, target, k, flips});
+  for (const KeptPlan& plan : kept_) {
+    // The star is read again for its outer half-edges, which neighbouring contractions may have
+    // renewed; its link order is unchanged.
+    t_.star(plan.vertex, star_);
+    triangles_.assign(keptTriangles_.begin() + plan.firstTriangle,
+                      keptTriangles_.begin() + plan.firstTriangle + plan.triangleCount);
+    for (uint32_t u : star_.link) state_[u] = kUnknown;
+    t_.replaceStar(star_, triangles_, listener);
+    state_[plan.vertex] = kRejected;
+    done.push_back({plan.vertex, plan.target, plan.k, plan.flips});
   }
+  kept_.clear();
   alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }),
                alive_.end());
 }

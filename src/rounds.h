@@ -36,11 +36,11 @@ class RoundRunner {
   // `heights` (one per input vertex, may be null) measure vertical error for Priority::kError.
   RoundRunner(Triangulation& t, const double* heights = nullptr);
 
-  // Chooses the round's independent set without changing the triangulation.
+  // Chooses the round's independent set without changing the triangulation, keeping each chosen
+  // vertex's plan for contract().
   void select(const RoundOptions& options, std::vector<uint32_t>& chosen);
-  // Contracts the chosen vertices (as returned by select) and reports each contraction.
-  void contract(const std::vector<uint32_t>& chosen, const RoundOptions& options, std::vector<Contraction>& done,
-                StarListener* listener);
+  // Contracts the vertices chosen by the last select() and reports each contraction.
+  void contract(std::vector<Contraction>& done, StarListener* listener);
 
   uint32_t aliveCount() const { return t_.vertexCount(); }
 
@@ -59,8 +59,20 @@ class RoundRunner {
   uint32_t stamp_ = 0;
   RoundOptions cachedFor_;
   bool cacheValid_ = false;
+  void keepPlan(uint32_t v);
+
   Contractor contractor_;
-  Star scratch_;
+  // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
+  // change each other, so a plan made at selection is still valid when it is carried out.
+  struct KeptPlan {
+    uint32_t vertex, target;
+    int k, flips;
+    uint32_t firstTriangle, triangleCount;  // into keptTriangles_, in link positions
+  };
+  std::vector<KeptPlan> kept_;
+  uint32_t lastPlanned_ = UINT32_MAX;  // the vertex whose plan contractor_ holds
+  std::vector<int32_t> keptTriangles_, triangles_;
+  Star star_;
 };
 
 }  // namespace rlod

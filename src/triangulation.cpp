@@ -79,9 +79,9 @@ Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32
       corner_[3 * t + 2] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 1 : 2)]);
     }
 
-    // Twins by bucketing half-edges on their origin (a counting sort, O(n)), then looking for b -> a
-    // among b's few outgoing half-edges. A repeated a -> b means overlapping triangles or an edge in
-    // more than two triangles.
+    // Twins by bucketing half-edges on their origin (a counting sort, O(n)). A repeated a -> b
+    // (found with a stamp per origin) means overlapping triangles or an edge in more than two
+    // triangles; b -> a is then looked up among b's few outgoing half-edges.
     const uint32_t halfEdges = 3 * triangleCount;
     std::vector<uint32_t> start(vertexCount + 1, 0);
     for (uint32_t h = 0; h < halfEdges; ++h) ++start[corner_[h] + 1];
@@ -91,27 +91,36 @@ Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32
       std::vector<uint32_t> fill(start.begin(), start.end() - 1);
       for (uint32_t h = 0; h < halfEdges; ++h) outgoing[fill[corner_[h]]++] = h;
     }
+    {
+      std::vector<uint32_t> seenFrom(vertexCount, UINT32_MAX);
+      for (uint32_t a = 0; a < vertexCount; ++a)
+        for (uint32_t i = start[a]; i < start[a + 1]; ++i) {
+          const uint32_t b = corner_[next(outgoing[i])];
+          if (seenFrom[b] == a) {
+            int count = 0;
+            for (uint32_t j = start[a]; j < start[a + 1]; ++j) count += corner_[next(outgoing[j])] == static_cast<int32_t>(b);
+            for (uint32_t j = start[b]; j < start[b + 1]; ++j) count += corner_[next(outgoing[j])] == static_cast<int32_t>(a);
+            if (count > 2)
+              return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
+                                   std::to_string(count) + " triangles (at most two allowed)");
+            return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " +
+                                 std::to_string(b) + "): both lie on the same side of it");
+          }
+          seenFrom[b] = a;
+        }
+    }
     twin_.assign(halfEdges, -1);
     for (uint32_t h = 0; h < halfEdges; ++h) {
-      const uint32_t a = corner_[h], b = corner_[next(h)];
-      int same = 0, reverse = 0;
-      int32_t found = -1;
-      for (uint32_t i = start[a]; i < start[a + 1]; ++i)
-        if (static_cast<uint32_t>(corner_[next(outgoing[i])]) == b) ++same;
+      if (twin_[h] >= 0) continue;
+      const int32_t a = corner_[h], b = corner_[next(h)];
       for (uint32_t i = start[b]; i < start[b + 1]; ++i) {
         const uint32_t g = outgoing[i];
-        if (static_cast<uint32_t>(corner_[next(g)]) == a) {
-          ++reverse;
-          found = static_cast<int32_t>(g);
+        if (corner_[next(g)] == a) {
+          twin_[h] = static_cast<int32_t>(g);
+          twin_[g] = static_cast<int32_t>(h);
+          break;
         }
       }
-      if (same + reverse > 2)
-        return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
-                             std::to_string(same + reverse) + " triangles (at most two allowed)");
-      if (same > 1)
-        return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " +
-                             std::to_string(b) + "): both lie on the same side of it");
-      twin_[h] = found;
     }
 
     out_.assign(vertexCount, -1);
@@ -234,7 +243,8 @@ void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& tr
     freeSlots_.push_back(slot);
   }
   const size_t count = triangles.size() / 3;
-  std::vector<int32_t> newSlots(count);
+  std::vector<int32_t>& newSlots = newSlotsScratch_;
+  newSlots.resize(count);
   for (size_t t = 0; t < count; ++t) {
     newSlots[t] = allocateSlot();
     for (int i = 0; i < 3; ++i) corner_[3 * newSlots[t] + i] = static_cast<int32_t>(star.link[triangles[3 * t + i]]);

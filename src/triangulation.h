@@ -45,6 +45,23 @@ class Triangulation {
   int degree(uint32_t v) const;
   // Fills `star` (link in counter-clockwise order). Precondition: isAlive(v).
   void star(uint32_t v, Star& star) const;
+  // Calls visit(u) for each neighbour u of v, counter-clockwise. Precondition: isAlive(v).
+  template <typename Visit>
+  void forEachNeighbour(uint32_t v, Visit visit) const {
+    const uint32_t first = static_cast<uint32_t>(out_[v]);
+    uint32_t h = first;
+    while (true) {
+      visit(static_cast<uint32_t>(corner_[next(h)]));
+      const uint32_t p = prev(h);
+      const int32_t t = twin_[p];
+      if (t < 0) {
+        visit(static_cast<uint32_t>(corner_[p]));
+        return;
+      }
+      if (static_cast<uint32_t>(t) == first) return;
+      h = static_cast<uint32_t>(t);
+    }
+  }
   // The current triangles, three vertex ids each, in slot order.
   void indices(std::vector<uint32_t>& out) const;
 
@@ -94,6 +111,7 @@ class Triangulation {
   std::vector<int32_t> out_;      // per vertex: an outgoing half-edge (the boundary one on the boundary), -1 if absent
   std::vector<uint8_t> boundary_; // per vertex
   std::vector<int32_t> freeSlots_;
+  std::vector<int32_t> newSlotsScratch_;
   std::vector<uint8_t> locked_;   // per vertex: pinned, or an endpoint of a pinned edge
   std::vector<uint32_t> pinnedEdges_;  // pairs
   uint32_t aliveVertices_ = 0;

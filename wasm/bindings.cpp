@@ -135,7 +135,7 @@ class TriangulationHandle {
     std::vector<uint32_t> chosen;
     std::vector<rlod::Contraction> done;
     runner.select(options, chosen);
-    runner.contract(chosen, options, done, nullptr);
+    runner.contract(done, nullptr);
     std::vector<uint32_t> contracted, targets, steps;
     for (const rlod::Contraction& c : done) {
       contracted.push_back(c.vertex);

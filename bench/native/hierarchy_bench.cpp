@@ -1,0 +1,98 @@
+// Native benchmarks of the core: contractibility and contract per degree, whole hierarchies over
+// n = 10^4 .. 4*10^6 (time per vertex should stay flat: the build is O(n)).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "contraction.h"
+#include "hierarchy.h"
+#include "../../tests/native/test_meshes.h"
+
+using rlod::testing::Mesh;
+
+namespace {
+
+// A size x size terrain grid with a smooth synthetic height field.
+Mesh terrain(int size) {
+  Mesh m = rlod::testing::grid(size, size);
+  for (int r = 0; r < size; ++r)
+    for (int c = 0; c < size; ++c)
+      m.z[r * size + c] = 100 * std::sin(c * 0.05) * std::cos(r * 0.031) + 20 * std::sin((r + c) * 0.21);
+  return m;
+}
+
+void BM_BuildHierarchy(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const Mesh m = terrain(size);
+  for (auto _ : state) {
+    rlod::Triangulation t;
+    t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
+    rlod::Hierarchy h;
+    h.build(t, m.z.data(), rlod::HierarchyOptions{}, nullptr);
+    benchmark::DoNotOptimize(h.levelCount());
+  }
+  // Seconds per vertex, shown in ns: flat across sizes when the build is linear.
+  state.counters["ns_per_vertex"] = benchmark::Counter(static_cast<double>(m.vertexCount()) * state.iterations() / 1e9,
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_BuildHierarchy)->Arg(101)->Arg(317)->Arg(1001)->Arg(2001)->Unit(benchmark::kMillisecond);
+
+// Stars of a given degree: a regular polygon (degree <= 6 has a 1-step target) or a pinwheel
+// (Figure 5 shape) for degree 20, contracted over and over on fresh copies.
+Mesh starOfDegree(int d, bool pinwheel) {
+  Mesh m;
+  m.xy = {0, 0};
+  std::mt19937 rng(d);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < d; ++i) {
+    double a, r;
+    if (pinwheel) {
+      a = 2 * M_PI * (i / 2 + (i % 2 ? 0.05 + 0.3 * u(rng) : 0)) / (d / 2);
+      r = i % 2 ? 0.3 + 0.5 * u(rng) : 1;
+    } else {
+      a = 2 * M_PI * i / d;
+      r = 1;
+    }
+    m.xy.push_back(r * std::cos(a));
+    m.xy.push_back(r * std::sin(a));
+  }
+  for (int i = 0; i < d; ++i) m.indices.insert(m.indices.end(), {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % d)});
+  return m;
+}
+
+void BM_Contractibility(benchmark::State& state) {
+  const int d = static_cast<int>(state.range(0));
+  const Mesh m = starOfDegree(d, state.range(1) != 0);
+  rlod::Triangulation t;
+  t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
+  rlod::Contractor contractor;
+  int k = 0;
+  for (auto _ : state) {
+    contractor.plan(t, 0, {false, 1 << 20});
+    k = contractor.plan().k;
+    benchmark::DoNotOptimize(k);
+  }
+  state.counters["k"] = k;
+}
+BENCHMARK(BM_Contractibility)->Args({4, 0})->Args({5, 0})->Args({6, 0})->Args({6, 1})->Args({20, 1})->Args({40, 1});
+
+void BM_Contract(benchmark::State& state) {
+  const int d = static_cast<int>(state.range(0));
+  const Mesh m = starOfDegree(d, state.range(1) != 0);
+  rlod::Triangulation base;
+  base.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
+  rlod::Contractor contractor;
+  for (auto _ : state) {
+    state.PauseTiming();
+    rlod::Triangulation t = base;
+    state.ResumeTiming();
+    contractor.plan(t, 0, {false, 1 << 20});
+    contractor.apply(t, nullptr);
+    benchmark::DoNotOptimize(t.triangleCount());
+  }
+}
+BENCHMARK(BM_Contract)->Args({6, 0})->Args({6, 1})->Args({20, 1});
+
+}  // namespace

@@ -1,0 +1,181 @@
+// The hierarchy: every level valid (independent validator), depth and size bounds, pins kept,
+// Kirkpatrick point location agreeing with brute force, boundary policies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "hierarchy.h"
+#include "level_validator.h"
+#include "test_meshes.h"
+
+using rlod::Hierarchy;
+using rlod::HierarchyOptions;
+using rlod::Triangulation;
+using rlod::testing::Mesh;
+
+namespace {
+
+struct Built {
+  Hierarchy h;
+  std::vector<uint32_t> pins, pinEdges;
+};
+
+void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 0, int pinEdgeEvery = 0) {
+  Triangulation t;
+  ASSERT_TRUE(t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount()).ok);
+  if (pinEvery) {
+    for (uint32_t v = 0; v < m.vertexCount(); v += pinEvery) out.pins.push_back(v);
+    ASSERT_TRUE(t.pin(out.pins.data(), out.pins.size()).ok);
+  }
+  if (pinEdgeEvery) {
+    for (uint32_t tri = 0; tri < m.triangleCount(); tri += pinEdgeEvery) {
+      out.pinEdges.push_back(m.indices[3 * tri]);
+      out.pinEdges.push_back(m.indices[3 * tri + 1]);
+    }
+    ASSERT_TRUE(t.pinEdges(out.pinEdges.data(), out.pinEdges.size() / 2).ok);
+  }
+  ASSERT_TRUE(out.h.build(t, m.z.empty() ? nullptr : m.z.data(), o, nullptr).ok);
+}
+
+int boundaryCorners(const Mesh& m, bool all) {
+  rlod::testing::LevelCheck c{&m.xy, &m.indices, {}, {}, false};
+  std::string e;
+  auto loop = rlod::testing::detail::boundaryLoop(m.indices, e);
+  return all ? static_cast<int>(loop.size()) : static_cast<int>(rlod::testing::detail::corners(m.xy, loop).size());
+}
+
+// Validates every level; returns the number of levels.
+void validateAll(const Mesh& m, const Built& b, bool keepBoundary) {
+  rlod::testing::LevelCheck check{&m.xy, &m.indices, b.pins, b.pinEdges, keepBoundary};
+  std::vector<uint32_t> previous, current;
+  b.h.level(0, previous);
+  ASSERT_EQ(previous.size(), m.indices.size());
+  for (int i = 1; i < b.h.levelCount(); ++i) {
+    b.h.level(i, current);
+    ASSERT_EQ(current.size(), 3u * b.h.levelTriangleCount(i));
+    const std::string error = rlod::testing::validateLevel(check, current, &previous);
+    ASSERT_EQ(error, "") << "level " << i;
+    previous.swap(current);
+  }
+}
+
+void checkBounds(const Mesh& m, const Built& b, bool keepBoundary, double depthConstant) {
+  const double n = m.vertexCount();
+  const double mb = static_cast<double>(b.pins.size() + b.pinEdges.size()) + boundaryCorners(m, keepBoundary);
+  const int levels = b.h.levelCount();
+  EXPECT_LE(levels - 1, depthConstant * std::log2(n / mb) + 2) << "n " << n << " m+b " << mb;
+  EXPECT_LE(b.h.nodeCount(), 6 * n);
+  EXPECT_LE(b.h.edgeCount(), 24 * n);
+  // The coarsest level is O(m + b): a small constant times it.
+  EXPECT_LE(b.h.levelVertexCount(levels - 1), 8 * mb + 8);
+  std::cout << "[ measured ] n=" << n << " m+b=" << mb << " levels=" << levels << " coarsest="
+            << b.h.levelVertexCount(levels - 1) << " nodes/n=" << b.h.nodeCount() / n
+            << " edges/n=" << b.h.edgeCount() / n << "\n";
+}
+
+}  // namespace
+
+TEST(Hierarchy, GridRunsToAHandfulOfTriangles) {
+  const Mesh m = rlod::testing::grid(65, 65);
+  Built b;
+  build(m, HierarchyOptions{}, b);
+  validateAll(m, b, false);
+  checkBounds(m, b, false, 4);
+  EXPECT_LE(b.h.levelTriangleCount(b.h.levelCount() - 1), 8u);
+}
+
+TEST(Hierarchy, KeepBoundaryKeepsEveryBoundaryVertex) {
+  const Mesh m = rlod::testing::grid(40, 30);
+  HierarchyOptions o;
+  o.round.keepBoundary = true;
+  Built b;
+  build(m, o, b);
+  validateAll(m, b, true);
+  checkBounds(m, b, true, 4);
+}
+
+TEST(Hierarchy, RandomDelaunayWithPinsAndPinnedEdges) {
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    const Mesh m = rlod::testing::randomDelaunay(60, 50, seed);
+    Built b;
+    build(m, HierarchyOptions{}, b, 100, 500);
+    validateAll(m, b, false);
+    checkBounds(m, b, false, 4);
+  }
+}
+
+TEST(Hierarchy, FlippedHighDegreeTriangulationsAndErrorPriority) {
+  const Mesh m = rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(40, 40, 9), 30000, 9);
+  for (auto priority : {rlod::Priority::kIndex, rlod::Priority::kError}) {
+    HierarchyOptions o;
+    o.round.priority = priority;
+    o.stopFraction = 0;
+    Built b;
+    build(m, o, b, 50);
+    validateAll(m, b, false);
+    checkBounds(m, b, false, 6);
+    const auto& errors = b.h.levelMaxErrors();
+    ASSERT_EQ(static_cast<int>(errors.size()), b.h.levelCount());
+    EXPECT_EQ(errors[0], 0.0);
+    EXPECT_GT(errors.back(), 0.0);
+  }
+}
+
+TEST(Hierarchy, LargeRandomDelaunayWithOnePercentPinned) {
+  const Mesh m = rlod::testing::randomDelaunay(317, 317, 4);  // ~10^5 vertices
+  Built b;
+  build(m, HierarchyOptions{}, b, 100);
+  validateAll(m, b, false);
+  checkBounds(m, b, false, 4);
+}
+
+TEST(Hierarchy, LocateAgreesWithBruteForce) {
+  const Mesh m = rlod::testing::randomDelaunay(30, 25, 3);
+  Built b;
+  build(m, HierarchyOptions{}, b);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-1, 30), uy(-1, 25);
+  std::vector<uint32_t> level;
+  for (int i = 0; i < b.h.levelCount(); ++i) {
+    b.h.level(i, level);
+    for (int q = 0; q < 300; ++q) {
+      const double x = ux(rng), y = uy(rng);
+      bool inside = false;
+      for (size_t t = 0; t < level.size() && !inside; t += 3) {
+        bool in = true;
+        for (int e = 0; e < 3 && in; ++e) {
+          const uint32_t a = level[t + e], c = level[t + (e + 1) % 3];
+          in = rlod::orient2d(m.xy[2 * a], m.xy[2 * a + 1], m.xy[2 * c], m.xy[2 * c + 1], x, y) >= 0;
+        }
+        inside = in;
+      }
+      const int64_t found = b.h.locate(x, y, i);
+      ASSERT_EQ(found >= 0, inside) << "level " << i << " point " << x << "," << y;
+      if (found < 0) continue;
+      // The located triangle is alive at level i and contains the point.
+      EXPECT_LE(b.h.born(found), i);
+      EXPECT_TRUE(b.h.died(found) == rlod::kAlive || b.h.died(found) > i);
+      const uint32_t* c = b.h.triangle(found);
+      for (int e = 0; e < 3; ++e)
+        EXPECT_GE(rlod::orient2d(m.xy[2 * c[e]], m.xy[2 * c[e] + 1], m.xy[2 * c[(e + 1) % 3]],
+                                 m.xy[2 * c[(e + 1) % 3] + 1], x, y), 0);
+    }
+  }
+}
+
+TEST(Hierarchy, StopsOnOptions) {
+  const Mesh m = rlod::testing::grid(33, 33);
+  HierarchyOptions o;
+  o.maxLevels = 3;
+  Built b;
+  build(m, o, b);
+  EXPECT_EQ(b.h.levelCount(), 3);
+  HierarchyOptions p;
+  p.minVertices = 200;
+  Built c;
+  build(m, p, c);
+  EXPECT_LE(c.h.levelVertexCount(c.h.levelCount() - 2), 1089u);
+  EXPECT_GT(c.h.levelVertexCount(c.h.levelCount() - 2), 200u);
+}
