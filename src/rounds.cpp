@@ -20,7 +20,6 @@ bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
   if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
     const double* heights = options.priority == Priority::kError ? heights_ : nullptr;
     ok = contractor_.plan(t_, v, rules(options), heights) == Immovable::kMovable;
-    lastPlanned_ = v;
     if (ok && heights)
       error_[v] = static_cast<float>(ContractionPlanner::verticalError(
           t_.coordinates(), heights, contractor_.star(), contractor_.plan().triangles));
@@ -33,9 +32,9 @@ void RoundRunner::blockNeighbours(uint32_t v) {
   t_.forEachNeighbour(v, [&](uint32_t u) { blocked_[u] = stamp_; });
 }
 
-void RoundRunner::keepPlan(uint32_t v) {
-  // isCandidate(v) has just planned v unless its state was cached; then plan again.
-  if (lastPlanned_ != v) {
+void RoundRunner::keepPlan(uint32_t v, bool justPlanned) {
+  // The contractor holds v's plan only when isCandidate(v) has just made it.
+  if (!justPlanned) {
     const double* heights = cachedFor_.priority == Priority::kError ? heights_ : nullptr;
     contractor_.plan(t_, v, rules(cachedFor_), heights);
   }
@@ -49,7 +48,6 @@ void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& cho
   chosen.clear();
   kept_.clear();
   keptTriangles_.clear();
-  lastPlanned_ = UINT32_MAX;
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps &&
                            cachedFor_.keepBoundary == options.keepBoundary && cachedFor_.priority == options.priority;
@@ -59,9 +57,11 @@ void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& cho
   ++stamp_;
   if (options.priority == Priority::kIndex) {
     for (uint32_t v : alive_) {
-      if (blocked_[v] == stamp_ || !isCandidate(v, options)) continue;
+      if (blocked_[v] == stamp_) continue;
+      const bool planning = state_[v] == kUnknown;
+      if (!isCandidate(v, options)) continue;
       chosen.push_back(v);
-      keepPlan(v);
+      keepPlan(v, planning);
       blocked_[v] = stamp_;
       blockNeighbours(v);
     }
@@ -75,7 +75,7 @@ void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& cho
     const uint32_t v = entry.second;
     if (blocked_[v] == stamp_) continue;
     chosen.push_back(v);
-    keepPlan(v);
+    keepPlan(v, false);
     blocked_[v] = stamp_;
     blockNeighbours(v);
   }

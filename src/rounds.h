@@ -59,7 +59,7 @@ class RoundRunner {
   uint32_t stamp_ = 0;
   RoundOptions cachedFor_;
   bool cacheValid_ = false;
-  void keepPlan(uint32_t v);
+  void keepPlan(uint32_t v, bool justPlanned);
 
   Contractor contractor_;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
@@ -70,7 +70,6 @@ class RoundRunner {
     uint32_t firstTriangle, triangleCount;  // into keptTriangles_, in link positions
   };
   std::vector<KeptPlan> kept_;
-  uint32_t lastPlanned_ = UINT32_MAX;  // the vertex whose plan contractor_ holds
   std::vector<int32_t> keptTriangles_, triangles_;
   Star star_;
 };

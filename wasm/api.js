@@ -24,6 +24,9 @@ const ROUND_DEFAULTS = Object.freeze({ maxDegree: 6, maxSteps: 2 });
 // instead of running out of memory half-way (which would abort the module).
 const BYTES_PER_VERTEX = 160;
 const BYTES_PER_TRIANGLE = 120;
+// -sMAXIMUM_MEMORY=2GB. _malloc takes a 32-bit size, so a larger request would wrap round to a small
+// one and succeed: anything at or above the limit is refused before it reaches _malloc.
+const MAX_WASM_BYTES = 2 ** 31;
 
 function describe(value) {
   if (value === null) return 'null';
@@ -83,11 +86,23 @@ function checkIndices(indices, where) {
   return out;
 }
 
+// The native side checks x and y of the used vertices; z (stride 3) only feeds the error measure, so
+// a NaN or infinite height is caught here. Out-of-range indices are left for the native message.
+function checkHeights(positions, stride, idx, where) {
+  if (stride !== 3) return;
+  const vertexCount = positions.length / 3;
+  for (let i = 0; i < idx.length; i++) {
+    const v = idx[i];
+    if (v < vertexCount && !Number.isFinite(positions[3 * v + 2]))
+      throw new Error(`${where}: vertex ${v} has a non-finite coordinate (z = ${positions[3 * v + 2]})`);
+  }
+}
+
 export function createApi(Module) {
   const heap = () => Module.HEAPU8; // re-read after every allocation: growth replaces the buffer
 
   function allocate(bytes) {
-    const pointer = Module._malloc(Math.max(8, bytes)) >>> 0;
+    const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(Math.max(8, bytes)) >>> 0 : 0;
     if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is ${Module.maxMemoryBytes ?? 'about 2 GiB'})`);
     return pointer;
   }
@@ -111,7 +126,7 @@ export function createApi(Module) {
   // Grows memory up front so that the build itself cannot run out half-way.
   function reserve(vertexCount, triangleCount, where) {
     const bytes = vertexCount * BYTES_PER_VERTEX + triangleCount * BYTES_PER_TRIANGLE;
-    const pointer = Module._malloc(bytes) >>> 0;
+    const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(bytes) >>> 0 : 0;
     if (pointer === 0) {
       throw new RangeError(
         `${where}: input too large for wasm memory: ${vertexCount} vertices and ${triangleCount} triangles need about ${Math.ceil(bytes / 2 ** 20)} MiB beyond the input`,
@@ -134,6 +149,7 @@ export function createApi(Module) {
       if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean`);
       checkPositions(positions, o.stride, where);
       const idx = checkIndices(indices, where);
+      checkHeights(positions, o.stride, idx, where);
       const vertexCount = positions.length / o.stride;
       reserve(vertexCount, idx.length / 3, where);
       const handle = new Module.TriangulationHandle();
@@ -247,6 +263,7 @@ export function createApi(Module) {
     checkStride(o.stride, where);
     checkPositions(positions, o.stride, where);
     const idx = checkIndices(indices, where);
+    checkHeights(positions, o.stride, idx, where);
     checkInteger(o.maxDegree, 'maxDegree', where, 3);
     checkInteger(o.maxSteps, 'maxSteps', where, 1);
     if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean, got ${describe(o.keepBoundary)}`);

@@ -179,3 +179,32 @@ TEST(Hierarchy, StopsOnOptions) {
   EXPECT_LE(c.h.levelVertexCount(c.h.levelCount() - 2), 1089u);
   EXPECT_GT(c.h.levelVertexCount(c.h.levelCount() - 2), 200u);
 }
+
+TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
+  // Regression: a plan kept between selection and contraction must be the chosen vertex's own (a
+  // stale plan once cut holes in levels under priority 'error' on large terrains).
+  Mesh m = rlod::testing::grid(400, 400);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> noise(0, 30);
+  for (double& z : m.z) z += noise(rng);
+  for (auto priority : {rlod::Priority::kIndex, rlod::Priority::kError}) {
+    Triangulation t;
+    ASSERT_TRUE(t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount()).ok);
+    rlod::RoundRunner runner(t, m.z.data());
+    rlod::RoundOptions o;
+    o.priority = priority;
+    std::vector<uint32_t> chosen;
+    std::vector<rlod::Contraction> done;
+    for (int round = 0; round < 60; ++round) {
+      runner.select(o, chosen);
+      if (chosen.empty()) break;
+      const uint32_t before = t.vertexCount();
+      runner.contract(done, nullptr);
+      ASSERT_EQ(done.size(), chosen.size());
+      ASSERT_EQ(t.vertexCount(), before - chosen.size());
+      const rlod::Status s = t.validate();
+      ASSERT_TRUE(s.ok) << "round " << round << ": " << s.message;
+    }
+    EXPECT_LE(t.vertexCount(), 8u);
+  }
+}

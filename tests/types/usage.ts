@@ -1,0 +1,98 @@
+// A typed tour of the whole public API. It must type-check under `strict` (tests/js/package.test.js
+// runs tsc on it); each @ts-expect-error line must be an error, so types that were `any` would fail.
+import { init } from 'restricted-lod';
+import type {
+  Contractibility,
+  Hierarchy,
+  HierarchyOptions,
+  HierarchyStats,
+  InitOptions,
+  Level,
+  RestrictedLod,
+  RoundResult,
+  Triangulation,
+} from 'restricted-lod';
+
+const nodeOptions: InitOptions = { wasmPath: '/opt/restricted-lod.node.wasm' };
+const cdnOptions: InitOptions = { wasmUrl: new URL('https://cdn.example.com/restricted-lod.web.wasm') };
+void nodeOptions;
+void cdnOptions;
+
+async function main(): Promise<number> {
+  const lod: RestrictedLod = await init();
+  const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]);
+  const indices = new Uint32Array([0, 1, 2, 0, 2, 3]);
+
+  const options: HierarchyOptions = {
+    stride: 3,
+    pinned: new Uint32Array([0]),
+    pinnedEdges: [0, 1],
+    maxDegree: 6,
+    maxSteps: 2,
+    keepBoundary: false,
+    priority: 'error',
+    minVertices: 0,
+    stopFraction: 1 / 28,
+    maxLevels: Infinity,
+    onProgress: (round: number, vertexCount: number) => void (round + vertexCount),
+  };
+  const h: Hierarchy = lod.buildHierarchy(positions, indices, options);
+  const last: Level = h.level(h.levelCount - 1);
+  const firstIndex: number = last.indices[0] ?? 0;
+  const counts: number = last.vertexCount + last.triangleCount + firstIndex;
+  const hit: Uint32Array | null = h.locate(0.5, 0.25, 0);
+  if (hit !== null) hit.forEach((v) => v + 1);
+  const stats: HierarchyStats = h.stats;
+  const stepsOf1: number | undefined = stats.rounds[0]?.steps[1];
+  const total: number =
+    stats.buildMs + stats.dagNodes + stats.dagEdges + stats.memoryBytes + (stepsOf1 ?? 0) +
+    stats.maxError.reduce((a, b) => Math.max(a, b), 0) + (stats.levelVertexCounts[0] ?? 0) +
+    (stats.levelTriangleCounts[0] ?? 0) + (stats.rounds[0]?.removed ?? 0);
+  h.delete();
+
+  const t: Triangulation = new lod.Triangulation(new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]), indices, {
+    stride: 2,
+    keepBoundary: true,
+  });
+  const isTriangulation: boolean = t instanceof lod.Triangulation;
+  const degree: number = t.degree(0);
+  const boundary: boolean = t.isBoundary(0);
+  const link: Uint32Array = t.link(0);
+  const targets: Uint32Array = t.oneStepTargets(0);
+  const c: Contractibility | null = t.contractibility(0);
+  if (c) {
+    const done: { k: number; target: number; flips: number } = t.contract(0);
+    void (done.k + done.target + done.flips + c.k + c.target + c.flips + c.flipped.length);
+  }
+  const flipped: boolean = t.flip(0, 2);
+  t.pin([1]);
+  t.pin(new Uint32Array([2]));
+  t.pinEdges(new Uint32Array([1, 2]));
+  const r: RoundResult = t.round({ maxDegree: 6, maxSteps: 2 });
+  t.round();
+  const { ok, message }: { ok: boolean; message: string } = t.validate();
+  const all: Uint32Array = t.indices();
+  const alive: number = t.vertexCount + t.triangleCount;
+  t.delete();
+
+  // Wrong uses that the declarations must reject.
+  // @ts-expect-error stride is 2 or 3
+  lod.buildHierarchy(positions, indices, { stride: 4 });
+  // @ts-expect-error unknown option
+  lod.buildHierarchy(positions, indices, { maxDegre: 6 });
+  // @ts-expect-error priority is 'index' or 'error'
+  lod.buildHierarchy(positions, indices, { priority: 'fast' });
+  // @ts-expect-error positions are a Float32Array or Float64Array
+  lod.buildHierarchy([0, 0, 0], indices);
+  // @ts-expect-error locate may return null
+  h.locate(0, 0, 0).length;
+  // @ts-expect-error contractibility may return null
+  t.contractibility(0).k;
+  // @ts-expect-error levelCount is read-only
+  h.levelCount = 3;
+
+  return counts + total + degree + link.length + targets.length + r.contracted.length + all.length + alive +
+    Number(ok) + message.length + Number(boundary) + Number(flipped) + Number(isTriangulation) + lod.memoryBytes();
+}
+
+void main();

@@ -1,0 +1,83 @@
+// Node tests of the demo's pure mesh helpers (web/mesh/*, web/edges.js), with the real library for
+// the up-axis search. Run: node --experimental-vm-modules node_modules/.bin/jest tests/web
+import { readFileSync } from 'node:fs';
+import { gridMesh } from '../../web/mesh/grid.js';
+import { diamondSquare } from '../../web/mesh/fractal.js';
+import { randomPointMesh } from '../../web/mesh/random-points.js';
+import { boundaryCorners, usedVertexCount, pinPresence } from '../../web/mesh/analysis.js';
+import { parseMeshFile } from '../../web/mesh/mesh-files.js';
+import { findUpAxis, projectUp } from '../../web/mesh/up-axis.js';
+import { terrainRgbHeights, isGreyscale } from '../../web/mesh/terrain-image.js';
+import { uniqueEdges } from '../../web/edges.js';
+import { init } from '../../wasm/node.js';
+
+const fixture = (name) => new URL(`../../fixtures/${name}`, import.meta.url);
+const signedArea = (p, i) => (p[3 * i[1]] - p[3 * i[0]]) * (p[3 * i[2] + 1] - p[3 * i[0] + 1]) -
+  (p[3 * i[1] + 1] - p[3 * i[0] + 1]) * (p[3 * i[2]] - p[3 * i[0]]);
+
+test('grid mesh: counter-clockwise triangles, 4 corners, accepted by the library', async () => {
+  const heights = new Float32Array(5 * 4).map((_, k) => k % 3);
+  const { positions, indices } = gridMesh(heights, 5, 4, 2);
+  expect(indices.length).toBe(4 * 3 * 6);
+  for (let t = 0; t < indices.length; t += 3) expect(signedArea(positions, indices.subarray(t, t + 3))).toBeGreaterThan(0);
+  expect(positions[2]).toBe(heights[0]);
+  expect(positions[1]).toBe(3 * 2); // row 0 (the image's top) has the largest y
+  expect(boundaryCorners(positions, indices)).toBe(4);
+  const lod = await init();
+  const t = new lod.Triangulation(positions, indices, { stride: 3 });
+  expect(t.validate().ok).toBe(true);
+  t.delete();
+});
+
+test('fractal terrain is deterministic and rejects sizes that are not 2^k + 1', () => {
+  const a = diamondSquare(65, 3), b = diamondSquare(65, 3), c = diamondSquare(65, 4);
+  expect(a).toEqual(b);
+  expect(a).not.toEqual(c);
+  expect(Math.min(...a)).toBe(0);
+  expect(() => diamondSquare(64)).toThrow(/2\^k \+ 1/);
+});
+
+test('random points: a Delaunay triangulation of a disk that the library accepts', async () => {
+  const { positions, indices } = randomPointMesh(2000, 11);
+  expect(usedVertexCount(indices, 2000)).toBe(2000);
+  const lod = await init();
+  const h = lod.buildHierarchy(positions, indices, { stride: 3 });
+  expect(h.levelCount).toBeGreaterThan(3);
+  h.delete();
+});
+
+test('terrain-RGB decoding and grey-scale detection', () => {
+  const rgba = Uint8Array.from([1, 134, 160, 255, 9, 9, 9, 255]); // 1*65536+134*256+160 = 100000 -> 0 m
+  expect(terrainRgbHeights(rgba, 2, 1)[0]).toBeCloseTo(0, 5);
+  expect(isGreyscale(rgba)).toBe(false);
+  expect(isGreyscale(rgba.subarray(4))).toBe(true);
+});
+
+test('unique edges: each edge of a triangulation once, boundary included', () => {
+  const { indices } = gridMesh(new Float32Array(9), 3, 3); // 8 triangles, 16 edges
+  const edges = uniqueEdges(indices);
+  expect(edges.length).toBe(2 * 16);
+  const keys = new Set();
+  for (let i = 0; i < edges.length; i += 2) keys.add(`${Math.min(edges[i], edges[i + 1])},${Math.max(edges[i], edges[i + 1])}`);
+  expect(keys.size).toBe(16);
+});
+
+test('pin presence counts pinned vertices and edges per level', () => {
+  const levels = [Uint32Array.from([0, 1, 2, 0, 2, 3]), Uint32Array.from([0, 1, 3])];
+  expect(pinPresence(levels, 4, [0, 2], [0, 2])).toEqual([{ vertices: 2, edges: 1 }, { vertices: 1, edges: 0 }]);
+});
+
+test('up-axis search: a y-up OBJ terrain is found along y; a closed cow is not a height field', async () => {
+  const lod = await init();
+  const terrain = await parseMeshFile('obj', readFileSync(fixture('web-terrain.obj')).buffer);
+  expect(usedVertexCount(terrain.indices, terrain.positions.length / 3)).toBe(49 * 49);
+  const found = findUpAxis(lod, terrain.positions, terrain.indices);
+  expect(found.axis).toBe('y');
+  expect(found.positions).toEqual(projectUp(terrain.positions, 'y'));
+
+  const cow = await parseMeshFile('obj', readFileSync(fixture('web-spot.obj')).buffer);
+  let error = null;
+  try { findUpAxis(lod, cow.positions, cow.indices); } catch (e) { error = e; }
+  expect(error?.notHeightField).toBe(true);
+  expect(error.message).toMatch(/not a height field.*along z: .*along y: .*along x: /s);
+});

@@ -1,0 +1,170 @@
+// Types of the public API (shared/API.md) as wasm/api.js implements it. One file serves both
+// entries: Node (wasm/node.js, reads the .wasm from disk) and browsers/bundlers (wasm/browser.js,
+// fetches it relative to the module's URL).
+
+/** x,y (stride 2) or x,y,z (stride 3) per vertex. */
+export type Positions = Float32Array | Float64Array;
+
+/** Vertex ids. A Uint32Array is used as is; other integer arrays are checked and converted. */
+export type VertexIds = Uint32Array | Uint16Array | Uint8Array | Int32Array | readonly number[];
+
+export interface InitOptions {
+  /** Node entry: path of the .wasm file (default: dist/restricted-lod.node.wasm in the package). */
+  wasmPath?: string;
+  /** Browser/bundler entry: where to fetch the .wasm from, e.g. a CDN (default: next to the module). */
+  wasmUrl?: string | URL;
+}
+
+/**
+ * Loads the wasm module once. Every call, concurrent ones included, returns the same instance;
+ * options are only read by the call that starts loading. A failed load is retried by the next call.
+ */
+export function init(options?: InitOptions): Promise<RestrictedLod>;
+
+export interface RestrictedLod {
+  /** Builds the whole hierarchy. Throws an Error naming the offending item on bad input. */
+  buildHierarchy(positions: Positions, indices: VertexIds, options?: HierarchyOptions): Hierarchy;
+  /** One triangulation, operated on step by step. */
+  readonly Triangulation: TriangulationConstructor;
+  /** Current size of the wasm memory in bytes (it only grows, so this is also the peak). */
+  memoryBytes(): number;
+}
+
+export interface HierarchyOptions {
+  /** 2 (x,y) or 3 (x,y,z); default 3. z is a height used only for the error. */
+  stride?: 2 | 3;
+  /** Vertex ids present in every level. */
+  pinned?: VertexIds;
+  /** Pairs [a0,b0,a1,b1,...] of existing edges present in every level. */
+  pinnedEdges?: VertexIds;
+  /** Candidates have at most this degree (integer >= 3); default 6. */
+  maxDegree?: number;
+  /** k of k-step contractions allowed (integer >= 1); default 2. */
+  maxSteps?: number;
+  /** true: no boundary vertex moves; false (default): straight boundary runs may contract. */
+  keepBoundary?: boolean;
+  /** 'index' (deterministic order, default) or 'error' (smallest vertical error first). */
+  priority?: 'index' | 'error';
+  /** Stop when a level has no more than this many vertices; default 0. */
+  minVertices?: number;
+  /** Stop when a round would remove less than this fraction (0..1) of its level; default 1/28. */
+  stopFraction?: number;
+  /** Integer >= 1 or Infinity (default). */
+  maxLevels?: number;
+  /** Called after each round with the round number and the new level's vertex count. */
+  onProgress?: (round: number, vertexCount: number) => void;
+}
+
+export interface Level {
+  /** Triangles of this level, three input vertex ids each (a copy). */
+  indices: Uint32Array;
+  vertexCount: number;
+  triangleCount: number;
+}
+
+export interface RoundStats {
+  removed: number;
+  /** Number of k-step contractions by k (only the k that occurred). */
+  steps: Record<number, number>;
+}
+
+export interface HierarchyStats {
+  buildMs: number;
+  dagNodes: number;
+  dagEdges: number;
+  /** Native memory held by the hierarchy. */
+  memoryBytes: number;
+  rounds: RoundStats[];
+  /** Largest vertical error of each level against the input. */
+  maxError: number[];
+  levelVertexCounts: number[];
+  levelTriangleCounts: number[];
+}
+
+export interface Hierarchy {
+  /** Levels 0 (input) .. levelCount-1 (coarsest). */
+  readonly levelCount: number;
+  /** Throws a RangeError for a level outside 0..levelCount-1. */
+  level(i: number): Level;
+  /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. */
+  locate(x: number, y: number, level: number): Uint32Array | null;
+  readonly stats: HierarchyStats;
+  /** Frees the native memory; the object cannot be used afterwards. */
+  delete(): void;
+}
+
+export interface TriangulationOptions {
+  stride?: 2 | 3;
+  keepBoundary?: boolean;
+}
+
+export interface RoundOptions {
+  maxDegree?: number;
+  maxSteps?: number;
+}
+
+export interface Contractibility {
+  /** Smallest k of a k-step contraction found. */
+  k: number;
+  /** Neighbour that v moves onto. */
+  target: number;
+  /** Number of edge flips the plan needs. */
+  flips: number;
+  /** Link vertices whose edges the plan flips. */
+  flipped: number[];
+}
+
+export interface ContractionResult {
+  k: number;
+  target: number;
+  flips: number;
+}
+
+export interface RoundResult {
+  contracted: Uint32Array;
+  /** targets[i] is the vertex that contracted[i] moved onto. */
+  targets: Uint32Array;
+  /** steps[i] is the k of contracted[i]'s contraction. */
+  steps: Uint32Array;
+}
+
+export interface ValidationResult {
+  ok: boolean;
+  message: string;
+}
+
+export interface TriangulationConstructor {
+  new (positions: Positions, indices: VertexIds, options?: TriangulationOptions): Triangulation;
+  readonly prototype: Triangulation;
+}
+
+export interface Triangulation {
+  /** Alive vertex count. */
+  readonly vertexCount: number;
+  /** Alive triangle count. */
+  readonly triangleCount: number;
+  /** Current triangles (ids of the input vertices). */
+  indices(): Uint32Array;
+  /** 0 for a removed or unused vertex. */
+  degree(v: number): number;
+  isBoundary(v: number): boolean;
+  /** Neighbours of v in counter-clockwise order. */
+  link(v: number): Uint32Array;
+  /** Neighbours onto which v is 1-step contractible (empty for a removed vertex). */
+  oneStepTargets(v: number): Uint32Array;
+  /** null when v cannot be contracted (removed, pinned, a boundary corner, a kept boundary, no plan). */
+  contractibility(v: number): Contractibility | null;
+  /** Performs the contraction; throws when v cannot be contracted. */
+  contract(v: number): ContractionResult;
+  /** Flips edge (a, b); false when (a, b) is not an edge or cannot be flipped. */
+  flip(a: number, b: number): boolean;
+  pin(ids: VertexIds): void;
+  /** Pairs [a0,b0,a1,b1,...] of existing edges. */
+  pinEdges(pairs: VertexIds): void;
+  /** One round of independent contractions. */
+  round(options?: RoundOptions): RoundResult;
+  /** Exact planarity and consistency check. */
+  validate(): ValidationResult;
+  /** Frees the native memory; the object cannot be used afterwards. */
+  delete(): void;
+}

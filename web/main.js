@@ -1,0 +1,292 @@
+// The demo page: wires the controls to the worker (which loads meshes and builds hierarchies) and to
+// the viewer (which shows one level at a time), plus pinning and export.
+import * as THREE from 'three';
+import fujiUrl from '../fixtures/fuji.png?url';
+import { Viewer } from './viewer.js';
+import { Pins } from './pins.js';
+import { exportObj, exportGlb } from './exporters.js';
+import {
+  $, fmt, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
+} from './ui.js';
+
+const viewer = new Viewer($('canvas'));
+const pins = new Pins(viewer);
+const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+
+const state = {
+  requestId: 0,
+  busy: false,
+  built: null, // the last 'built' message: counts, stats, figures, presence, applied pins
+  info: null,
+  baseName: 'mesh',
+  level: 0,
+  appliedKey: '', // pins of the shown build, to tell "pending" pins apart
+  loading: null, // 'sample' or 'file': what the last load request was
+};
+// Read by the browser test (and handy in the console): timings of level switches.
+window.__demo = { switchTimes: [], builds: 0, viewer, pins };
+
+// ---- talking to the worker ----
+
+function send(message, transfer = []) {
+  message.id = ++state.requestId;
+  state.busy = true;
+  $('build-button').disabled = true;
+  worker.postMessage(message, transfer);
+}
+
+function loadSource(source, transfer = []) {
+  state.loading = source.kind;
+  showMessage(null);
+  setStatus(source.kind === 'file' ? `loading ${source.name}...` : 'loading...', 0);
+  send({ type: 'load', source, fujiUrl: new URL(fujiUrl, location.href).href }, transfer);
+}
+
+function build() {
+  if (state.busy || !state.built) return;
+  showMessage(null);
+  setStatus('building...', 0.05);
+  send({ type: 'build', pinned: pins.pinnedArray(), pinnedEdges: pins.edgeArray() });
+}
+
+worker.onmessage = ({ data }) => {
+  if (data.id !== state.requestId) return; // a newer request superseded this one
+  if (data.type === 'progress') {
+    setStatus(data.text, data.fraction);
+  } else if (data.type === 'built') {
+    state.busy = false;
+    $('build-button').disabled = false;
+    showBuilt(data);
+  } else if (data.type === 'stats') {
+    if (!state.built) return;
+    state.built.stats = data.stats;
+    renderTheory(state.built.figures, data.stats);
+    showLevelError(state.level);
+  } else if (data.type === 'error') {
+    state.busy = false;
+    $('build-button').disabled = !state.built;
+    setStatus(data.notHeightField ? 'error: not a height field' : 'error');
+    const [headline, ...rest] = data.message.split(' Details - ');
+    showMessage(`<b>${escapeHtml(headline)}</b>${rest.length ? `<br><small>${escapeHtml(rest.join(' '))}</small>` : ''}` +
+      (state.built ? '<br><small>The previous mesh is still shown.</small>' : ''));
+  }
+};
+
+worker.onerror = (event) => {
+  // A worker that failed to even start (e.g. the wasm build is missing) must not leave "loading...".
+  event.preventDefault();
+  state.busy = false;
+  setStatus('error');
+  showMessage(`<b>The worker failed:</b> ${escapeHtml(event.message || 'could not load the library')}`);
+};
+
+// ---- showing a build ----
+
+function showBuilt(data) {
+  const received = performance.timeOrigin + performance.now();
+  if (data.mesh) {
+    viewer.setMesh(data.mesh.positions);
+    pins.clear();
+    state.info = data.mesh.info;
+    state.baseName = (state.info.name || 'mesh').replace(/\.[^.]+$/, '').replace(/[^\w-]+/g, '-').toLowerCase();
+    $('mesh-info').textContent = `${state.info.name} - ${state.info.kind}, ${fmt(data.figures.n)} vertices`;
+    state.level = 0;
+    if (state.loading === 'file') { // the picker names what is shown
+      $('sample-select').value = 'file';
+      $('size-row').hidden = true;
+    }
+  }
+  state.built = data;
+  data.stats = null; // arrives in a 'stats' message right after
+  state.appliedKey = pinKey(data.pinned, data.pinnedEdges);
+  viewer.setLevels(data.levels);
+  pins.resetPicking();
+  const last = data.levels.vertexCounts.length - 1;
+  const slider = $('level-slider');
+  slider.max = String(last);
+  slider.disabled = false;
+  state.level = Math.min(state.level, last);
+  slider.value = String(state.level);
+  renderTheory(data.figures, {});
+  renderChart(data.levels.vertexCounts, state.level);
+  if ($('wireframe').checked) viewer.setWireframe(true);
+  selectLevel(state.level, false);
+  updatePinText();
+  setStatus('ready');
+  window.__demo.builds++;
+  // Where the time goes after the build, for the curious (and the browser test's log).
+  window.__demo.lastBuild = {
+    buildMs: data.figures.wallMs, extractMs: data.figures.extractMs, presenceMs: data.figures.presenceMs,
+    handOverMs: received - data.postedAt, showMs: performance.timeOrigin + performance.now() - received,
+  };
+}
+
+/** Shows level i. timed: false for the first draw after a build (shader compile, buffer upload). */
+function selectLevel(i, timed = true) {
+  const { built } = state;
+  if (!built) return;
+  const t0 = performance.now();
+  state.level = i;
+  viewer.showLevel(i);
+  pins.update(viewer.levelIndices(i));
+  viewer.render(); // now, not on the next frame: the switch time below includes the draw submission
+  $('level-label').textContent = `${i} / ${built.levels.vertexCounts.length - 1}`;
+  $('triangle-count').textContent = fmt(built.levels.triangleCounts[i]);
+  $('vertex-count').textContent = fmt(built.levels.vertexCounts[i]);
+  showLevelError(i);
+  highlightChart(i);
+  if (!timed) return;
+  // CPU time of the switch (index swap, draw submission, labels, pin markers); the GPU finishes later.
+  const ms = performance.now() - t0;
+  window.__demo.switchTimes.push(ms);
+  $('switch-time').textContent = `${ms.toFixed(1)} ms`;
+}
+
+function showLevelError(i) {
+  const stats = state.built.stats;
+  const err = stats?.maxError?.[i];
+  const unit = state.info?.unit ? ` ${state.info.unit}` : '';
+  $('level-error').textContent = !stats ? '\u2026' : Number.isFinite(err) ? `${err < 10 ? err.toFixed(2) : err.toFixed(1)}${unit}` : '-';
+}
+
+// ---- pins ----
+
+const pinKey = (vertices, edges) => `${[...vertices].sort((a, b) => a - b)}|${[...edges]}`;
+
+function updatePinText() {
+  $('pin-count').textContent = String(pins.count);
+  const el = $('pin-check');
+  const { built } = state;
+  if (!built) return;
+  if (pinKey(pins.pinnedArray(), pins.edgeArray()) !== state.appliedKey) {
+    el.className = 'meta warn';
+    el.textContent = `${pins.count} pinned, not built yet - press Build to apply.`;
+    return;
+  }
+  const p = built.pinned.length, e = built.pinnedEdges.length / 2;
+  if (!p) { el.className = 'meta'; el.textContent = 'No pins in this build.'; return; }
+  const levels = built.presence.length;
+  const bad = built.presence.findIndex((x) => x.vertices !== p || x.edges !== e);
+  if (bad < 0) {
+    el.className = 'meta good';
+    el.textContent = `\u2713 all ${p} pinned vertices${e ? ` and ${e} pinned edge${e > 1 ? 's' : ''}` : ''} present in all ${levels} levels`;
+  } else {
+    el.className = 'meta warn';
+    el.textContent = `level ${bad} has ${built.presence[bad].vertices}/${p} pinned vertices, ${built.presence[bad].edges}/${e} pinned edges`;
+  }
+}
+
+function pointerNdc(event) {
+  const r = viewer.canvas.getBoundingClientRect();
+  return new THREE.Vector2(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
+}
+
+let down = null;
+viewer.canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
+viewer.canvas.addEventListener('click', (event) => {
+  if (!state.built || !down) return;
+  if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > 4) return; // that was an orbit drag
+  const ndc = pointerNdc(event);
+  const edgeMode = event.altKey || $('edge-mode').checked;
+  // Pinned edges must be edges of the input, so edge picking always uses level 0.
+  const hit = pins.hit(ndc, edgeMode && !event.shiftKey ? 0 : state.level);
+  if (!hit) return;
+  if (event.shiftKey) {
+    const v = nearestPinned(hit);
+    if (v >= 0) pins.unpinVertex(v);
+  } else if (edgeMode) {
+    const [a, b] = pins.nearestEdge(hit);
+    pins.pinEdge(a, b);
+  } else {
+    pins.pinVertex(pins.nearestVertex(hit));
+  }
+  pins.update(viewer.levelIndices(state.level));
+  updatePinText();
+});
+
+/** Shift-click: the hit triangle's pinned corner, else the closest pin within a few marker radii. */
+function nearestPinned(hit) {
+  const corner = pins.nearestVertex(hit);
+  if (pins.vertices.has(corner)) return corner;
+  let best = -1, bestD = (viewer.markerRadius * 4) ** 2;
+  const p = new THREE.Vector3();
+  for (const v of pins.vertices) {
+    const d = viewer.vertexWorld(v, p).distanceToSquared(hit.point);
+    if (d < bestD) { bestD = d; best = v; }
+  }
+  return best;
+}
+
+$('clear-pins').addEventListener('click', () => {
+  pins.clear();
+  pins.update(state.built ? viewer.levelIndices(state.level) : null);
+  updatePinText();
+});
+$('build-button').addEventListener('click', build);
+
+// ---- mesh sources ----
+
+function fillSizes(sample) {
+  const sizes = sampleSizes(sample);
+  $('size-row').hidden = sizes.length === 0;
+  $('sample-size').innerHTML = sizes.map(([v, label]) => `<option value="${v}">${label}</option>`).join('');
+  if (sizes.length) $('sample-size').value = String(defaultSize(sample));
+}
+
+function loadSample() {
+  const name = $('sample-select').value;
+  loadSource({ kind: 'sample', name, size: Number($('sample-size').value) || undefined });
+}
+
+$('sample-select').addEventListener('change', () => { fillSizes($('sample-select').value); loadSample(); });
+$('sample-size').addEventListener('change', loadSample);
+
+async function loadFile(file) {
+  if (!file) return;
+  const buffer = await file.arrayBuffer();
+  loadSource({ kind: 'file', name: file.name, buffer }, [buffer]);
+}
+$('file-input').addEventListener('change', (e) => {
+  loadFile(e.target.files[0]);
+  e.target.value = ''; // the same file again should reload
+});
+
+const viewport = $('viewport');
+viewport.addEventListener('dragover', (e) => { e.preventDefault(); $('drop-hint').hidden = false; });
+viewport.addEventListener('dragleave', (e) => { if (e.target === viewport || !viewport.contains(e.relatedTarget)) $('drop-hint').hidden = true; });
+viewport.addEventListener('drop', (e) => {
+  e.preventDefault();
+  $('drop-hint').hidden = true;
+  loadFile(e.dataTransfer.files[0]);
+});
+
+// ---- level scrubbing and view options ----
+
+$('level-slider').addEventListener('input', (e) => selectLevel(Number(e.target.value)));
+
+window.addEventListener('keydown', (e) => {
+  // Controls that use arrows themselves (the slider steps itself) keep them; checkboxes and buttons don't.
+  if (!state.built || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
+  const step = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[e.key];
+  if (!step) return;
+  e.preventDefault();
+  const next = Math.min(Math.max(state.level + step, 0), state.built.levels.vertexCounts.length - 1);
+  if (next === state.level) return;
+  $('level-slider').value = String(next);
+  selectLevel(next);
+});
+
+$('wireframe').addEventListener('change', (e) => viewer.setWireframe(e.target.checked));
+$('colour').addEventListener('change', (e) => viewer.setColourByHeight(e.target.checked));
+$('exaggeration').addEventListener('input', (e) => {
+  const s = Number(e.target.value);
+  $('exaggeration-value').textContent = `${s}\u00d7`;
+  viewer.setExaggeration(s);
+  if (state.built) pins.update(viewer.levelIndices(state.level));
+});
+$('export-obj').addEventListener('click', () => state.built && exportObj(viewer, state.baseName));
+$('export-glb').addEventListener('click', () => state.built && exportGlb(viewer, state.baseName));
+
+// ---- start: the embedded default, fuji, built right away ----
+fillSizes('fuji');
+loadSample();

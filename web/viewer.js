@@ -1,0 +1,215 @@
+// The 3D view: one shared vertex buffer for the whole hierarchy, one prebuilt index BufferAttribute per
+// level, and a level switch that is nothing but geometry.setIndex(). Also lights, camera framing,
+// wireframe overlay, colour by height and the render-on-demand loop.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { heightColours, uniformColours } from './colours.js';
+import { uniqueEdges } from './edges.js';
+
+export class Viewer {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.scene = new THREE.Scene();
+    // No scene background: the canvas is transparent over the page's CSS gradient (see styles.css).
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.1, 1000);
+    this.camera.up.set(0, 0, 1); // the library's convention: z is height
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enableDamping = true;
+    this.controls.dampingFactor = 0.12;
+    this.controls.addEventListener('change', () => this.requestRender());
+
+    // Sky/ground hemisphere for soft fill, a low sun from the south-west for relief.
+    this.scene.add(new THREE.HemisphereLight(0xcfe3ff, 0x2a2118, 1.3));
+    this.sun = new THREE.DirectionalLight(0xfff2e0, 2.2);
+    this.scene.add(this.sun, this.sun.target);
+
+    // z-scale lives on this group so heights can be exaggerated without touching the buffer.
+    this.terrain = new THREE.Group();
+    this.scene.add(this.terrain);
+    this.overlay = new THREE.Group(); // pins and pinned edges, in world space (not z-scaled)
+    this.scene.add(this.overlay);
+
+    this.material = new THREE.MeshStandardMaterial({
+      vertexColors: true, flatShading: true, roughness: 0.92, metalness: 0,
+      side: THREE.DoubleSide,
+      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1, // wireframe on top without z-fighting
+    });
+    this.wireMaterial = new THREE.LineBasicMaterial({ color: 0x0b0d10, transparent: true, opacity: 0.45 });
+
+    this.geometry = null;
+    this.mesh = null;
+    this.wire = null;
+    this.levelAttributes = [];
+    this.wireAttributes = new Map();
+    this.level = 0;
+    this.exaggeration = 1;
+    this.colourByHeight = true;
+    this.wireframe = false;
+    this.needsRender = true;
+    this.onResize = [];
+
+    new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
+    this.resize();
+    const loop = () => {
+      requestAnimationFrame(loop);
+      const moved = this.controls.update();
+      if (moved || this.needsRender) this.render();
+    };
+    requestAnimationFrame(loop);
+  }
+
+  requestRender() { this.needsRender = true; }
+
+  render() {
+    this.needsRender = false;
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  resize() {
+    const { clientWidth: w, clientHeight: h } = this.canvas.parentElement;
+    if (!w || !h) return;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    // The level HUD covers the bottom of the view: shift the image up by half its height so the
+    // orbit centre sits in the middle of the visible part.
+    const hud = this.canvas.parentElement.querySelector('.hud');
+    const lift = hud ? Math.round(hud.offsetHeight / 2 + 8) : 0;
+    this.camera.setViewOffset(w, h, 0, lift, w, h);
+    this.camera.updateProjectionMatrix();
+    for (const f of this.onResize) f(w, h);
+    this.requestRender();
+  }
+
+  /** A new mesh: replaces the vertex buffer. Levels come separately (setLevels). */
+  setMesh(positions) {
+    this.disposeMesh();
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(positions.length), 3));
+    geometry.computeBoundingBox();
+    geometry.computeBoundingSphere();
+    this.geometry = geometry;
+    this.mesh = new THREE.Mesh(geometry, this.material);
+    this.terrain.add(this.mesh);
+    this.updateColours();
+    this.frame();
+  }
+
+  /** Per-level index attributes: views into one buffer sent by the worker, so no copies. */
+  setLevels({ buffer, offsets }) {
+    const all = new Uint32Array(buffer);
+    this.levelAttributes = [];
+    for (let i = 0; i + 1 < offsets.length; i++) {
+      this.levelAttributes.push(new THREE.BufferAttribute(all.subarray(offsets[i], offsets[i + 1]), 1));
+    }
+    for (const a of this.wireAttributes.values()) a.dispose?.();
+    this.wireAttributes.clear();
+    if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
+    this.level = -1;
+  }
+
+  get levelCount() { return this.levelAttributes.length; }
+  levelIndices(i) { return this.levelAttributes[i].array; }
+
+  /**
+   * Switch the shown level: only the index attribute changes (each level's was built once). The
+   * caller renders (viewer.render()) after updating anything else on screen, so one switch costs
+   * one draw.
+   */
+  showLevel(i) {
+    this.level = i;
+    this.geometry.setIndex(this.levelAttributes[i]);
+    if (this.wireframe) this.updateWire();
+  }
+
+  setWireframe(on) {
+    this.wireframe = on;
+    if (on) this.updateWire();
+    if (this.wire) this.wire.visible = on;
+    this.requestRender();
+  }
+
+  updateWire() {
+    if (!this.geometry || this.level < 0) return;
+    if (!this.wire) {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', this.geometry.attributes.position); // shared, not copied
+      this.wire = new THREE.LineSegments(g, this.wireMaterial);
+      this.wire.frustumCulled = false;
+      this.terrain.add(this.wire);
+    }
+    // Edge lists are made on first view of a level and kept, so revisiting stays a pure swap.
+    let attr = this.wireAttributes.get(this.level);
+    if (!attr) {
+      attr = new THREE.BufferAttribute(uniqueEdges(this.levelIndices(this.level)), 1);
+      this.wireAttributes.set(this.level, attr);
+    }
+    this.wire.geometry.setIndex(attr);
+    this.wire.visible = true;
+  }
+
+  setColourByHeight(on) {
+    this.colourByHeight = on;
+    this.updateColours();
+  }
+
+  updateColours() {
+    if (!this.geometry) return;
+    const colour = this.geometry.attributes.color;
+    const positions = this.geometry.attributes.position.array;
+    const { min, max } = this.geometry.boundingBox;
+    if (this.colourByHeight) heightColours(positions, min.z, max.z, colour.array);
+    else uniformColours(colour.array);
+    colour.needsUpdate = true;
+    this.requestRender();
+  }
+
+  setExaggeration(s) {
+    this.exaggeration = s;
+    this.terrain.scale.set(1, 1, s);
+    this.terrain.updateMatrixWorld(true);
+    this.requestRender();
+  }
+
+  /** Local (buffer) coordinates of vertex v, in world space. */
+  vertexWorld(v, target = new THREE.Vector3()) {
+    const p = this.geometry.attributes.position.array;
+    return target.set(p[3 * v], p[3 * v + 1], p[3 * v + 2] * this.exaggeration);
+  }
+
+  /** Camera from the south-east, about 35 degrees up, the whole bounding box in view. */
+  frame() {
+    const box = this.geometry.boundingBox.clone();
+    box.min.z *= this.exaggeration; box.max.z *= this.exaggeration;
+    const centre = box.getCenter(new THREE.Vector3());
+    const size = box.getSize(new THREE.Vector3());
+    const radius = Math.max(size.length() / 2, 1e-6);
+    const fov = THREE.MathUtils.degToRad(this.camera.fov);
+    const distance = radius / Math.sin(fov / 2) * 0.8;
+    const dir = new THREE.Vector3(0.35, -0.8, 0.62).normalize();
+    this.camera.position.copy(centre).addScaledVector(dir, distance);
+    this.camera.near = distance / 200;
+    this.camera.far = distance * 20;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(centre);
+    this.controls.maxDistance = distance * 6;
+    this.controls.update();
+    this.sun.position.copy(centre).add(new THREE.Vector3(-0.6, -0.4, 0.7).multiplyScalar(radius * 3));
+    this.sun.target.position.copy(centre);
+    this.markerRadius = radius * 0.013;
+    this.requestRender();
+  }
+
+  disposeMesh() {
+    if (!this.mesh) return;
+    this.terrain.remove(this.mesh);
+    this.geometry.dispose();
+    if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
+    this.wireAttributes.clear();
+    this.levelAttributes = [];
+    this.mesh = null;
+    this.geometry = null;
+  }
+}

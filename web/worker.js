@@ -1,0 +1,125 @@
+// The module worker: everything slow happens here so the page stays responsive - decoding images,
+// parsing mesh files, finding the up axis, and building the hierarchy with the wasm library.
+//
+// Protocol (main -> worker):
+//   { type: 'load', id, source: { kind: 'sample', name, size } | { kind: 'file', name, buffer }, fujiUrl }
+//   { type: 'build', id, pinned: number[], pinnedEdges: number[] }       rebuild the current mesh
+// (worker -> main):
+//   { type: 'progress', id, text, fraction }
+//   { type: 'built', id, mesh?: { positions, info }, levels: { buffer, offsets, vertexCounts, triangleCounts },
+//     figures, presence, pinned, pinnedEdges }
+//   { type: 'stats', id, stats }                                          right after 'built'
+//   { type: 'error', id, message, notHeightField }
+import { init } from '../wasm/browser.js';
+import { sampleMesh, fileMesh } from './mesh/sources.js';
+import { boundaryCorners, usedVertexCount, pinPresence } from './mesh/analysis.js';
+
+let lodPromise = null;
+let current = null; // { positions, indices, info, n, corners }
+
+function lod() {
+  lodPromise ??= init();
+  return lodPromise;
+}
+
+function progress(id, text, fraction) {
+  postMessage({ type: 'progress', id, text, fraction });
+}
+
+function plain(value) {
+  // Stats may come from embind-backed getters: make sure they survive structured cloning.
+  return value === undefined ? undefined : JSON.parse(JSON.stringify(value));
+}
+
+async function load(id, source, fujiUrl) {
+  progress(id, 'loading library...', 0.02);
+  const library = await lod();
+  progress(id, source.kind === 'file' ? `parsing ${source.name}...` : `making ${source.name}...`, 0.05);
+  const mesh = source.kind === 'file' ? await fileMesh(library, source) : await sampleMesh(source, fujiUrl);
+  const n = usedVertexCount(mesh.indices, mesh.positions.length / 3);
+  const candidate = { ...mesh, n, corners: boundaryCorners(mesh.positions, mesh.indices) };
+  await build(id, [], [], candidate, true);
+  // Only a mesh that built becomes current: a failed file leaves the shown one rebuildable.
+  current = candidate;
+}
+
+async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) {
+  if (!mesh) throw new Error('nothing loaded yet');
+  const library = await lod();
+  const { positions, indices, n } = mesh;
+  const m = Math.max(1, pinned.length || mesh.corners);
+  // Progress is a guess: the level count is about log(n/m), so measure how far the vertex count
+  // has come down on a log scale towards a few times m.
+  const target = Math.max(16, 2 * m);
+  const span = Math.log(Math.max(n / target, 2));
+  progress(id, 'building... round 0', 0.08);
+  let lastPost = 0;
+  const t0 = performance.now();
+  const h = library.buildHierarchy(positions, indices, {
+    stride: 3,
+    pinned: Uint32Array.from(pinned),
+    pinnedEdges: Uint32Array.from(pinnedEdges),
+    onProgress: (round, vertexCount) => {
+      const now = performance.now();
+      if (now - lastPost < 30 && round > 1) return; // don't flood the main thread
+      lastPost = now;
+      const done = Math.log(Math.max(n / Math.max(vertexCount, 1), 1)) / span;
+      progress(id, `building... round ${round}`, 0.08 + 0.84 * Math.min(done, 1));
+    },
+  });
+  const wallMs = performance.now() - t0;
+  const tExtract = performance.now();
+  try {
+    progress(id, 'extracting levels...', 0.94);
+    const levelCount = h.levelCount;
+    const parts = [];
+    const vertexCounts = [], triangleCounts = [];
+    let total = 0;
+    for (let i = 0; i < levelCount; i++) {
+      const level = h.level(i);
+      parts.push(level.indices);
+      vertexCounts.push(level.vertexCount);
+      triangleCounts.push(level.triangleCount);
+      total += level.indices.length;
+    }
+    // One buffer for all levels: one transfer, and the page makes per-level views of it for free.
+    const all = new Uint32Array(total);
+    const offsets = [];
+    let at = 0;
+    for (const p of parts) { offsets.push(at); all.set(p, at); at += p.length; }
+    offsets.push(at);
+    const extractMs = performance.now() - tExtract;
+    const tPresence = performance.now();
+    const presence = pinPresence(parts, positions.length / 3, pinned, pinnedEdges);
+    const presenceMs = performance.now() - tPresence;
+    const figures = { n, m, mSource: pinned.length ? 'pins' : 'boundary corners', corners: mesh.corners, levelCount, wallMs, extractMs, presenceMs };
+    const message = {
+      type: 'built', id, levels: { buffer: all.buffer, offsets, vertexCounts, triangleCounts },
+      figures, presence, pinned, pinnedEdges,
+    };
+    const transfer = [all.buffer];
+    if (withMesh) {
+      // The worker keeps its copy for rebuilds, the page gets its own.
+      const copy = positions.slice();
+      message.mesh = { positions: copy, info: mesh.info };
+      transfer.push(copy.buffer);
+    }
+    message.postedAt = performance.timeOrigin + performance.now(); // for the page's timing of the hand-over
+    postMessage(message, transfer);
+    // Stats come second: the library computes the per-level vertical errors on first access, which
+    // takes about half a build, and the page can show the terrain meanwhile.
+    postMessage({ type: 'stats', id, stats: plain(h.stats) ?? {} });
+  } finally {
+    h.delete();
+  }
+}
+
+onmessage = async ({ data }) => {
+  const { id } = data;
+  try {
+    if (data.type === 'load') await load(id, data.source, data.fujiUrl);
+    else if (data.type === 'build') await build(id, data.pinned, data.pinnedEdges);
+  } catch (err) {
+    postMessage({ type: 'error', id, message: err?.message ?? String(err), notHeightField: Boolean(err?.notHeightField) });
+  }
+};
