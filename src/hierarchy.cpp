@@ -3,17 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "predicates.h"
 
 namespace rlod {
 
-Status Hierarchy::build(Triangulation& t, const double* heights, const HierarchyOptions& options,
+Status Hierarchy::build(Triangulation& t, std::vector<double> heights, const HierarchyOptions& options,
                         const std::function<void(int, uint32_t)>& progress) {
   const uint32_t n = t.inputVertexCount();
-  coordinates_.assign(t.coordinates(), t.coordinates() + 2 * static_cast<size_t>(n));
-  if (heights) heights_.assign(heights, heights + n);
-  else heights_.clear();
+  if (!heights.empty() && heights.size() != n) return Status::error("heights: one per vertex expected");
+  heights_ = std::move(heights);
+  xy_ = t.coordinates();  // until the build ends and the coordinates are taken over
 
   // Level 0: the input triangles, in slot order (build() stores triangle i in slot i).
   inputTriangles_ = t.slotCount();
@@ -65,6 +66,8 @@ Status Hierarchy::build(Triangulation& t, const double* heights, const Hierarchy
   orderByDeath();
   slotTriangle_.clear();
   slotTriangle_.shrink_to_fit();
+  coordinates_ = t.takeCoordinates();
+  xy_ = coordinates_.data();
   return Status::success();
 }
 
@@ -79,9 +82,9 @@ void Hierarchy::onStarReplaced(const Star& star, const std::vector<int32_t>& tri
     died_[oldTriangles_[j]] = currentLevel_;
   }
   removedAt_[star.center] = currentLevel_;
-  const double cx = coordinates_[2 * star.center], cy = coordinates_[2 * star.center + 1];
-  auto px = [&](int p) { return coordinates_[2 * star.link[p]]; };
-  auto py = [&](int p) { return coordinates_[2 * star.link[p] + 1]; };
+  const double cx = xy_[2 * star.center], cy = xy_[2 * star.center + 1];
+  auto px = [&](int p) { return xy_[2 * star.link[p]]; };
+  auto py = [&](int p) { return xy_[2 * star.link[p] + 1]; };
   // A 1-step contraction of an interior vertex is a fan from its target: its sectors follow from
   // L - 3 orientations instead of three per triangle.
   bool fan = star.closed;
@@ -134,7 +137,7 @@ void Hierarchy::fanSides(const Star& star, int target) {
   const int L = star.size();
   sideOfChord_.resize(L);
   const uint32_t c = star.center, t = star.link[target];
-  const double* xy = coordinates_.data();
+  const double* xy = xy_;
   for (int step = 1; step < L; ++step) {
     const int j = (target + step) % L;
     if (step == 1) sideOfChord_[j] = 1;
@@ -160,6 +163,11 @@ void Hierarchy::orderByDeath() {
 
 void Hierarchy::level(int level, std::vector<uint32_t>& indices) const {
   indices.clear();
+  if (level == 0) {
+    // The input triangles, in input order (counter-clockwise if the input was flipped).
+    indices.assign(corners_.begin(), corners_.begin() + 3 * static_cast<size_t>(inputTriangles_));
+    return;
+  }
   indices.reserve(3 * static_cast<size_t>(levelTriangles_[level]));
   for (uint32_t id : byDeath_) {
     if (died_[id] != kAlive && died_[id] <= level) break;
@@ -172,7 +180,7 @@ bool Hierarchy::contains(int64_t id, double x, double y) const {
   const uint32_t* c = &corners_[3 * id];
   for (int i = 0; i < 3; ++i) {
     const uint32_t a = c[i], b = c[(i + 1) % 3];
-    if (orient2d(coordinates_[2 * a], coordinates_[2 * a + 1], coordinates_[2 * b], coordinates_[2 * b + 1], x, y) < 0)
+    if (orient2d(xy_[2 * a], xy_[2 * a + 1], xy_[2 * b], xy_[2 * b + 1], x, y) < 0)
       return false;
   }
   return true;
@@ -223,29 +231,45 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   std::vector<uint32_t> startTriangle(removedAt_.size(), UINT32_MAX);
   for (uint32_t id = 0; id < inputTriangles_; ++id)
     for (int i = 0; i < 3; ++i) startTriangle[corners_[3 * id + i]] = id;
+  // Barycentric weights of (x, y) in triangle id; the smallest says how far inside it lies.
+  auto weights = [&](uint32_t id, double x, double y, double w[3]) {
+    const uint32_t* c = &corners_[3 * id];
+    const double ax = xy_[2 * c[0]], ay = xy_[2 * c[0] + 1];
+    const double bx = xy_[2 * c[1]], by = xy_[2 * c[1] + 1];
+    const double qx = xy_[2 * c[2]], qy = xy_[2 * c[2] + 1];
+    const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
+    w[0] = ((bx - x) * (qy - y) - (by - y) * (qx - x)) / area;
+    w[1] = ((qx - x) * (ay - y) - (qy - y) * (ax - x)) / area;
+    w[2] = 1 - w[0] - w[1];
+    return std::min(w[0], std::min(w[1], w[2]));
+  };
   for (uint32_t v = 0; v < removedAt_.size(); ++v) {
     if (removedAt_[v] == kAlive || startTriangle[v] == UINT32_MAX) continue;
-    const double x = coordinates_[2 * v], y = coordinates_[2 * v + 1];
+    const double x = xy_[2 * v], y = xy_[2 * v + 1];
     uint32_t id = startTriangle[v];
+    double w[3];
+    weights(id, x, y, w);
     while (true) {
       const int end = died_[id] == kAlive ? levels : died_[id];
       const int begin = std::max<int>(born_[id], removedAt_[v]);
       if (begin < end) {
         const uint32_t* c = &corners_[3 * id];
-        const double ax = coordinates_[2 * c[0]], ay = coordinates_[2 * c[0] + 1];
-        const double bx = coordinates_[2 * c[1]], by = coordinates_[2 * c[1] + 1];
-        const double qx = coordinates_[2 * c[2]], qy = coordinates_[2 * c[2] + 1];
-        const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
-        const double wa = ((bx - x) * (qy - y) - (by - y) * (qx - x)) / area;
-        const double wb = ((qx - x) * (ay - y) - (qy - y) * (ax - x)) / area;
-        const double z = wa * heights_[c[0]] + wb * heights_[c[1]] + (1 - wa - wb) * heights_[c[2]];
+        const double z = w[0] * heights_[c[0]] + w[1] * heights_[c[1]] + w[2] * heights_[c[2]];
         const double error = std::fabs(z - heights_[v]);
         for (int level = begin; level < end; ++level) levelErrors_[level] = std::max(levelErrors_[level], error);
       }
       if (died_[id] == kAlive) break;
+      // The child the point lies deepest in (a point on a shared edge interpolates the same there).
       uint32_t next = UINT32_MAX;
-      for (uint32_t e = childStart[id]; e < childStart[id + 1] && next == UINT32_MAX; ++e)
-        if (contains(children[e], x, y)) next = children[e];
+      double best = -std::numeric_limits<double>::infinity(), wc[3];
+      for (uint32_t e = childStart[id]; e < childStart[id + 1]; ++e) {
+        const double inside = weights(children[e], x, y, wc);
+        if (inside > best) {
+          best = inside;
+          next = children[e];
+          std::copy(wc, wc + 3, w);
+        }
+      }
       if (next == UINT32_MAX) break;  // cannot happen for a consistent DAG
       id = next;
     }

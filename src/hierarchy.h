@@ -32,15 +32,17 @@ struct RoundStats {
 
 class Hierarchy : private StarListener {
  public:
-  // Consumes `t` (it ends as the coarsest level). `heights` (one per input vertex, may be null) are
-  // used for Priority::kError and for the per-level vertical error; they are copied.
-  Status build(Triangulation& t, const double* heights, const HierarchyOptions& options,
+  // Consumes `t`: it ends as the coarsest level, and its coordinates are taken over (t is unusable
+  // afterwards). `heights` (one per input vertex, or empty) serve Priority::kError and the
+  // per-level vertical error.
+  Status build(Triangulation& t, std::vector<double> heights, const HierarchyOptions& options,
                const std::function<void(int round, uint32_t vertexCount)>& progress);
 
   int levelCount() const { return static_cast<int>(levelVertices_.size()); }
   uint32_t levelVertexCount(int level) const { return levelVertices_[level]; }
   uint32_t levelTriangleCount(int level) const { return levelTriangles_[level]; }
   // The level's index buffer, in time proportional to the level's size plus the triangles born later.
+  // Level 0 is the input's triangles in input order.
   void level(int level, std::vector<uint32_t>& indices) const;
   // The triangle of `level` containing (x, y) (closed), via the DAG; -1 when outside the domain.
   int64_t locate(double x, double y, int level) const;
@@ -52,7 +54,8 @@ class Hierarchy : private StarListener {
   size_t edgeCount() const { return parents_.size(); }
   const std::vector<RoundStats>& rounds() const { return rounds_; }
   // Largest |z_input - z_level| over the input vertices, per level (0 at level 0). Computed on first
-  // use by walking each removed vertex forward through the DAG; empty without heights.
+  // use by walking each removed vertex forward through the DAG (in floating point: it is a
+  // measurement, not a decision); empty without heights.
   const std::vector<double>& levelMaxErrors() const;
   size_t memoryBytes() const;
 
@@ -63,7 +66,8 @@ class Hierarchy : private StarListener {
   bool contains(int64_t id, double x, double y) const;
   void orderByDeath();
 
-  std::vector<double> coordinates_;   // x, y per input vertex
+  const double* xy_ = nullptr;         // x, y per input vertex: the triangulation's during build()
+  std::vector<double> coordinates_;    // then taken over from it
   std::vector<double> heights_;
   std::vector<uint32_t> corners_;       // 3 per triangle
   std::vector<uint16_t> born_, died_;

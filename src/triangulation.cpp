@@ -31,7 +31,14 @@ void Triangulation::clear() {
 
 Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32_t* indices,
                             uint32_t triangleCount) {
+  return build(std::vector<double>(xy, xy + 2 * static_cast<size_t>(vertexCount)), vertexCount, indices, triangleCount);
+}
+
+Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCount, const uint32_t* indices,
+                            uint32_t triangleCount) {
   clear();
+  xy_ = std::move(coordinates);
+  const double* xy = xy_.data();
   Status status = [&]() -> Status {
     if (triangleCount == 0) return Status::error("the mesh has no triangles");
     // Indices first: every later check reads coordinates through them.
@@ -71,7 +78,6 @@ Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32
     }
     flippedInput_ = firstSign < 0;
 
-    xy_.assign(xy, xy + 2 * static_cast<size_t>(vertexCount));
     corner_.resize(3 * static_cast<size_t>(triangleCount));
     for (uint32_t t = 0; t < triangleCount; ++t) {
       corner_[3 * t] = static_cast<int32_t>(indices[3 * t]);

@@ -32,6 +32,8 @@ class Triangulation {
   // a planar triangulation of a disk (see validate()). All-clockwise input is accepted and flipped.
   // On error the triangulation is left empty and the message names the offending item.
   Status build(const double* xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount);
+  // The same, taking over the coordinate array instead of copying it.
+  Status build(std::vector<double> xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount);
 
   uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
   uint32_t vertexCount() const { return aliveVertices_; }
@@ -68,6 +70,9 @@ class Triangulation {
   double x(uint32_t v) const { return xy_[2 * v]; }
   double y(uint32_t v) const { return xy_[2 * v + 1]; }
   const double* coordinates() const { return xy_.data(); }
+  // Moves the coordinates out; the triangulation is unusable afterwards (the hierarchy takes them
+  // over at the end of its build instead of keeping a second copy).
+  std::vector<double> takeCoordinates() { return std::move(xy_); }
 
   // Replaces the star's triangles by `triangles` (link positions, three per triangle) and removes the
   // centre. The caller guarantees the new triangles tile the link polygon with positive orientation.

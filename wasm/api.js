@@ -247,6 +247,12 @@ export function createApi(Module) {
         const levels = this.#h.levelCount();
         s.levelVertexCounts = Array.from({ length: levels }, (_, i) => this.#h.levelVertexCount(i));
         s.levelTriangleCounts = Array.from({ length: levels }, (_, i) => this.#h.levelTriangleCount(i));
+        // maxError walks every removed vertex through the DAG: computed when first read.
+        let maxError;
+        Object.defineProperty(s, 'maxError', {
+          enumerable: true,
+          get: () => (maxError ??= Array.from(this.#h.maxErrors())),
+        });
         this.#stats = s;
       }
       return this.#stats;

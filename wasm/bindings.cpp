@@ -50,8 +50,7 @@ class TriangulationHandle {
     std::vector<double> xy, z;
     readPositions(positions, vertexCount, stride, isDouble, xy, z);
     rules_.keepBoundary = keepBoundary;
-    const rlod::Status status =
-        t_.build(xy.data(), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
+    const rlod::Status status = t_.build(std::move(xy), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
     return status.ok ? std::string() : status.message;
   }
 
@@ -192,11 +191,10 @@ class HierarchyHandle {
     std::vector<double> xy, z;
     readPositions(positions, vertexCount, stride, isDouble, xy, z);
     rlod::Triangulation t;
-    rlod::Status status = t.build(xy.data(), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
+    rlod::Status status = t.build(std::move(xy), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
     if (status.ok) status = t.pin(reinterpret_cast<const uint32_t*>(pinned), pinnedCount);
     if (status.ok) status = t.pinEdges(reinterpret_cast<const uint32_t*>(pinnedEdges), pinnedEdgeCount);
     if (!status.ok) return status.message;
-    std::vector<double>().swap(xy);
 
     rlod::HierarchyOptions o;
     o.round.maxDegree = options["maxDegree"].as<int>();
@@ -207,7 +205,7 @@ class HierarchyHandle {
     o.stopFraction = options["stopFraction"].as<double>();
     o.maxLevels = options["maxLevels"].as<uint32_t>();
     const bool report = !onProgress.isNull() && !onProgress.isUndefined();
-    status = h_.build(t, z.empty() ? nullptr : z.data(), o, [&](int round, uint32_t vertices) {
+    status = h_.build(t, std::move(z), o, [&](int round, uint32_t vertices) {
       if (report) onProgress(round, vertices);
     });
     if (!status.ok) return status.message;
@@ -249,10 +247,14 @@ class HierarchyHandle {
       rounds.call<void>("push", round);
     }
     result.set("rounds", rounds);
-    val errors = val::array();
-    for (double e : h_.levelMaxErrors()) errors.call<void>("push", e);
-    result.set("maxError", errors);
     return result;
+  }
+
+  // Per-level maximum vertical error: a walk through the DAG, so the wrapper asks for it only when
+  // it is read.
+  val maxErrors() const {
+    std::vector<double> errors = h_.levelMaxErrors();
+    return copyToJs("Float64Array", errors);
   }
 
  private:
@@ -291,5 +293,6 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("levelTriangleCount", &HierarchyHandle::levelTriangleCount)
       .function("levelIndices", &HierarchyHandle::levelIndices)
       .function("locate", &HierarchyHandle::locate)
-      .function("stats", &HierarchyHandle::stats);
+      .function("stats", &HierarchyHandle::stats)
+      .function("maxErrors", &HierarchyHandle::maxErrors);
 }

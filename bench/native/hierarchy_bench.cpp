@@ -30,7 +30,7 @@ void BM_BuildHierarchy(benchmark::State& state) {
     rlod::Triangulation t;
     t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
     rlod::Hierarchy h;
-    h.build(t, m.z.data(), rlod::HierarchyOptions{}, nullptr);
+    h.build(t, m.z, rlod::HierarchyOptions{}, nullptr);
     benchmark::DoNotOptimize(h.levelCount());
   }
   // Seconds per vertex, shown in ns: flat across sizes when the build is linear.

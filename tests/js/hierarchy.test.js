@@ -14,9 +14,14 @@ beforeAll(async () => {
   fuji = { ...gridMesh(g.size, g.heights), size: g.size };
 });
 
+function sameArray(a, b) {
+  return Buffer.from(a.buffer, a.byteOffset, a.byteLength).equals(Buffer.from(b.buffer, b.byteOffset, b.byteLength));
+}
+
 function validateAll(input, h) {
   let previous = h.level(0).indices;
-  expect(Array.from(previous)).toEqual(Array.from(input.indices));
+  // Compare as bytes: Jest's deep equality on a million-element array takes minutes.
+  expect(sameArray(previous, input.indices)).toBe(true);
   for (let i = 1; i < h.levelCount; i++) {
     const level = h.level(i);
     expect(level.indices.length).toBe(3 * level.triangleCount);
@@ -107,7 +112,7 @@ test('the same input and options give the same hierarchy', () => {
   const b = lod.buildHierarchy(fuji.positions, fuji.indices, { priority: 'error', maxLevels: 6 });
   try {
     expect(a.levelCount).toBe(6);
-    for (let i = 0; i < a.levelCount; i++) expect(Buffer.from(a.level(i).indices.buffer).equals(Buffer.from(b.level(i).indices.buffer))).toBe(true);
+    for (let i = 0; i < a.levelCount; i++) expect(sameArray(a.level(i).indices, b.level(i).indices)).toBe(true);
   } finally {
     a.delete();
     b.delete();

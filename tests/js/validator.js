@@ -219,11 +219,13 @@ export function validateLevel(input, level, previous) {
 /** The triangle of `level` containing (x, y), by brute force (closed triangles), or null. */
 export function bruteForceLocate(positions, stride, level, x, y) {
   for (let t = 0; t < level.length; t += 3) {
-    const [a, b, c] = [level[t], level[t + 1], level[t + 2]];
-    const pa = [positions[a * stride], positions[a * stride + 1]];
-    const pb = [positions[b * stride], positions[b * stride + 1]];
-    const pc = [positions[c * stride], positions[c * stride + 1]];
-    if (orient(...pa, ...pb, x, y) >= 0 && orient(...pb, ...pc, x, y) >= 0 && orient(...pc, ...pa, x, y) >= 0) return [a, b, c];
+    const a = level[t] * stride, b = level[t + 1] * stride, c = level[t + 2] * stride;
+    const ax = positions[a], ay = positions[a + 1], bx = positions[b], by = positions[b + 1];
+    const cx = positions[c], cy = positions[c + 1];
+    // Bounding box first: almost every triangle is rejected without a predicate.
+    if (x < Math.min(ax, bx, cx) || x > Math.max(ax, bx, cx) || y < Math.min(ay, by, cy) || y > Math.max(ay, by, cy)) continue;
+    if (orient(ax, ay, bx, by, x, y) >= 0 && orient(bx, by, cx, cy, x, y) >= 0 && orient(cx, cy, ax, ay, x, y) >= 0)
+      return [level[t], level[t + 1], level[t + 2]];
   }
   return null;
 }

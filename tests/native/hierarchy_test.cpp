@@ -36,7 +36,7 @@ void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 
     }
     ASSERT_TRUE(t.pinEdges(out.pinEdges.data(), out.pinEdges.size() / 2).ok);
   }
-  ASSERT_TRUE(out.h.build(t, m.z.empty() ? nullptr : m.z.data(), o, nullptr).ok);
+  ASSERT_TRUE(out.h.build(t, m.z, o, nullptr).ok);
 }
 
 int boundaryCorners(const Mesh& m, bool all) {

@@ -1,0 +1,27 @@
+// `npm run bench`: the native Google Benchmark suites (predicates, contractions, hierarchy time per
+// vertex over n = 10^4 .. 4*10^6), then the Node benchmark against meshoptimizer and Martini.
+// Arguments after `--` go to bench/bench.mjs (e.g. `npm run bench -- --large`).
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const skipNative = process.argv.includes('--no-native');
+const forward = process.argv.slice(2).filter((a) => a !== '--no-native');
+
+function run(command, args) {
+  console.log(`\n> ${command} ${args.join(' ')}`);
+  const r = spawnSync(command, args, { cwd: root, stdio: 'inherit' });
+  if (r.status !== 0) process.exit(r.status ?? 1);
+}
+
+if (!skipNative) {
+  for (const name of ['predicates_bench', 'hierarchy_bench']) {
+    const binary = join(root, 'build/native', name);
+    if (existsSync(binary)) run(binary, ['--benchmark_min_time=0.2']);
+    else console.log(`(${name} not built: Google Benchmark missing)`);
+  }
+}
+run(process.execPath, ['bench/contraction.mjs']);
+run(process.execPath, ['--expose-gc', 'bench/bench.mjs', ...forward]);
