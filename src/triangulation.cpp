@@ -184,30 +184,42 @@ int Triangulation::degree(uint32_t v) const {
 }
 
 void Triangulation::star(uint32_t v, Star& star) const {
-  star.center = v;
-  star.link.clear();
-  star.slots.clear();
-  star.outer.clear();
+  // Two sweeps: count, then fill by index. Growing the vectors element by element was a fifth of
+  // the whole build time in wasm.
   const uint32_t first = static_cast<uint32_t>(out_[v]);
-  uint32_t h = first;
-  while (true) {
-    const uint32_t n = next(h);
-    star.link.push_back(static_cast<uint32_t>(corner_[n]));
-    star.slots.push_back(static_cast<int32_t>(h / 3));
-    star.outer.push_back(twin_[n]);
-    const uint32_t p = prev(h);
-    const int32_t t = twin_[p];
+  int triangles = 0;
+  bool closed = true;
+  for (uint32_t h = first;;) {
+    ++triangles;
+    const int32_t t = twin_[prev(h)];
     if (t < 0) {
-      star.link.push_back(static_cast<uint32_t>(corner_[p]));
-      star.outer.push_back(-1);
-      star.closed = false;
-      return;
+      closed = false;
+      break;
     }
-    if (static_cast<uint32_t>(t) == first) {
-      star.closed = true;
-      return;
-    }
+    if (static_cast<uint32_t>(t) == first) break;
     h = static_cast<uint32_t>(t);
+  }
+  const int L = closed ? triangles : triangles + 1;
+  star.center = v;
+  star.closed = closed;
+  star.link.resize(L);
+  star.slots.resize(triangles);
+  star.outer.resize(L);
+  uint32_t h = first;
+  for (int j = 0; j < triangles; ++j) {
+    const uint32_t n = next(h);
+    star.link[j] = static_cast<uint32_t>(corner_[n]);
+    star.slots[j] = static_cast<int32_t>(h / 3);
+    star.outer[j] = twin_[n];
+    const uint32_t p = prev(h);
+    if (j + 1 == triangles) {
+      if (!closed) {
+        star.link[L - 1] = static_cast<uint32_t>(corner_[p]);
+        star.outer[L - 1] = -1;
+      }
+      break;
+    }
+    h = static_cast<uint32_t>(twin_[p]);
   }
 }
 
