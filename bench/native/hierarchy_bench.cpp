@@ -33,9 +33,10 @@ void BM_BuildHierarchy(benchmark::State& state) {
     h.build(t, m.z, rlod::HierarchyOptions{}, nullptr);
     benchmark::DoNotOptimize(h.levelCount());
   }
-  // Seconds per vertex, shown in ns: flat across sizes when the build is linear.
-  state.counters["ns_per_vertex"] = benchmark::Counter(static_cast<double>(m.vertexCount()) * state.iterations() / 1e9,
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Time per input vertex (printed with an SI prefix, e.g. 900n = 900 ns): flat across sizes when
+  // the build is linear.
+  state.counters["time_per_vertex"] = benchmark::Counter(static_cast<double>(m.vertexCount()) * state.iterations(),
+                                                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BuildHierarchy)->Arg(101)->Arg(317)->Arg(1001)->Arg(2001)->Unit(benchmark::kMillisecond);
 
@@ -78,6 +79,31 @@ void BM_Contractibility(benchmark::State& state) {
 }
 BENCHMARK(BM_Contractibility)->Args({4, 0})->Args({5, 0})->Args({6, 0})->Args({6, 1})->Args({20, 1})->Args({40, 1});
 
+// contract() per vertex: on a fresh 301 x 301 grid, every vertex with row and column = 1 (mod 3)
+// is contracted (they are independent degree-6 stars), so rebuilding the grid, untimed, is
+// amortised over ten thousand contractions.
+void BM_ContractGridVertex(benchmark::State& state) {
+  const Mesh m = rlod::testing::grid(301, 301);
+  rlod::Contractor contractor;
+  size_t contractions = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    rlod::Triangulation t;
+    t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
+    state.ResumeTiming();
+    for (uint32_t r = 1; r < 300; r += 3)
+      for (uint32_t c = 1; c < 300; c += 3) {
+        contractor.plan(t, r * 301 + c, {false, 2});
+        contractor.apply(t, nullptr);
+        ++contractions;
+      }
+  }
+  state.counters["time_per_contract"] = benchmark::Counter(static_cast<double>(contractions),
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ContractGridVertex)->Unit(benchmark::kMillisecond);
+
+// contract() of a degree-20 pinwheel star (a k-step plan), on fresh copies.
 void BM_Contract(benchmark::State& state) {
   const int d = static_cast<int>(state.range(0));
   const Mesh m = starOfDegree(d, state.range(1) != 0);
@@ -93,6 +119,6 @@ void BM_Contract(benchmark::State& state) {
     benchmark::DoNotOptimize(t.triangleCount());
   }
 }
-BENCHMARK(BM_Contract)->Args({6, 0})->Args({6, 1})->Args({20, 1});
+BENCHMARK(BM_Contract)->Args({20, 1});
 
 }  // namespace
