@@ -92,6 +92,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
   out.target = -1;
   out.flipped.clear();
   out.triangles.clear();
+  out.error = 0;
   if (maxSteps < 1 || star.size() < 3) return false;
   load(xy, star);
 
@@ -125,6 +126,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
       out.k = 1;
       out.target = t;
       out.triangles = candidate;
+      out.error = error;
     }
   }
   if (out.k == 1) return true;
@@ -150,6 +152,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
   out.target = bestTarget;
   for (size_t s = 0; s + 1 < bestMembers.size(); ++s) emitInterval(bestMembers[s], bestMembers[s + 1], out);
   fanTriangles(bestTarget, bestMembers, out.triangles);
+  if (heights) out.error = verticalError(xy, heights, star, out.triangles);
   return true;
 }
 

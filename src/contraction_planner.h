@@ -30,6 +30,8 @@ struct ContractionPlan {
   std::vector<int32_t> flipped;
   // The triangles that replace the star, as link positions, three per triangle, counter-clockwise.
   std::vector<int32_t> triangles;
+  // The vertical error of the contraction (see verticalError), when plan() was given heights.
+  double error = 0;
 };
 
 class ContractionPlanner {

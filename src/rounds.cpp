@@ -20,9 +20,7 @@ bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
   if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
     const double* heights = options.priority == Priority::kError ? heights_ : nullptr;
     ok = contractor_.plan(t_, v, rules(options), heights) == Immovable::kMovable;
-    if (ok && heights)
-      error_[v] = static_cast<float>(ContractionPlanner::verticalError(
-          t_.coordinates(), heights, contractor_.star(), contractor_.plan().triangles));
+    if (ok) error_[v] = static_cast<float>(contractor_.plan().error);
   }
   state_[v] = ok ? kCandidate : kRejected;
   return ok;
