@@ -18,8 +18,7 @@ bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
   if (state_[v] != kUnknown) return state_[v] == kCandidate;
   bool ok = false;
   if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
-    const double* heights = options.priority == Priority::kError ? heights_ : nullptr;
-    ok = contractor_.plan(t_, v, rules(options), heights) == Immovable::kMovable;
+    ok = contractor_.plan(t_, v, rules(options), heightsFor(options)) == Immovable::kMovable;
     if (ok) error_[v] = static_cast<float>(contractor_.plan().error);
   }
   state_[v] = ok ? kCandidate : kRejected;
@@ -32,10 +31,7 @@ void RoundRunner::blockNeighbours(uint32_t v) {
 
 void RoundRunner::keepPlan(uint32_t v, bool justPlanned) {
   // The contractor holds v's plan only when isCandidate(v) has just made it.
-  if (!justPlanned) {
-    const double* heights = cachedFor_.priority == Priority::kError ? heights_ : nullptr;
-    contractor_.plan(t_, v, rules(cachedFor_), heights);
-  }
+  if (!justPlanned) contractor_.plan(t_, v, rules(cachedFor_), heightsFor(cachedFor_));
   const ContractionPlan& plan = contractor_.plan();
   kept_.push_back({v, contractor_.star().link[plan.target], plan.k, static_cast<int>(plan.flipped.size()),
                    static_cast<uint32_t>(keptTriangles_.size()), static_cast<uint32_t>(plan.triangles.size())});

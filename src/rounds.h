@@ -48,6 +48,11 @@ class RoundRunner {
   enum State : uint8_t { kUnknown = 0, kCandidate = 1, kRejected = 2 };
   bool isCandidate(uint32_t v, const RoundOptions& options);
   ContractionRules rules(const RoundOptions& options) const { return {options.keepBoundary, options.maxSteps, options.maxDegree}; }
+  // Heights steer the planner's choice of target only under Priority::kError.
+  const double* heightsFor(const RoundOptions& options) const {
+    return options.priority == Priority::kError ? heights_ : nullptr;
+  }
+  void keepPlan(uint32_t v, bool justPlanned);
   void blockNeighbours(uint32_t v);
 
   Triangulation& t_;
@@ -59,8 +64,6 @@ class RoundRunner {
   uint32_t stamp_ = 0;
   RoundOptions cachedFor_;
   bool cacheValid_ = false;
-  void keepPlan(uint32_t v, bool justPlanned);
-
   Contractor contractor_;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
   // change each other, so a plan made at selection is still valid when it is carried out.

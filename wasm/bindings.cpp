@@ -253,8 +253,7 @@ class HierarchyHandle {
   // Per-level maximum vertical error: a walk through the DAG, so the wrapper asks for it only when
   // it is read.
   val maxErrors() const {
-    std::vector<double> errors = h_.levelMaxErrors();
-    return copyToJs("Float64Array", errors);
+    return copyToJs("Float64Array", h_.levelMaxErrors());
   }
 
  private:
