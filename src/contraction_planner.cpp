@@ -86,6 +86,18 @@ double ContractionPlanner::verticalError(const double* xy, const double* heights
   return std::fabs(heights[star.center] - surface);
 }
 
+void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles) {
+  // The fan plan() makes for a 1-step target, in the same order.
+  const int L = star.size();
+  triangles.clear();
+  if (star.closed) {
+    for (int s = 1; s + 1 < L; ++s) triangles.insert(triangles.end(), {target, (target + s) % L, (target + s + 1) % L});
+  } else {
+    for (int p = 0; p + 1 < L; ++p)
+      if (p != target && p + 1 != target) triangles.insert(triangles.end(), {target, p, p + 1});
+  }
+}
+
 bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, ContractionPlan& out,
                               const double* heights) {
   out.k = 0;

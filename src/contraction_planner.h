@@ -46,6 +46,9 @@ class ContractionPlanner {
   // All link positions onto which the centre is 1-step contractible.
   void oneStepTargets(const double* xy, const Star& star, std::vector<int32_t>& positions);
 
+  // The triangles of the 1-step contraction onto link position `target` (a fan from it), exactly as
+  // plan() lists them, so that a caller keeping many plans need not store them.
+  static void oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles);
   // |z(v) - z at v's position on the new triangles|: the vertical error the contraction makes.
   static double verticalError(const double* xy, const double* heights, const Star& star,
                               const std::vector<int32_t>& triangles);

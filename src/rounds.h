@@ -39,8 +39,13 @@ class RoundRunner {
   // Chooses the round's independent set without changing the triangulation, keeping each chosen
   // vertex's plan for contract().
   void select(const RoundOptions& options, std::vector<uint32_t>& chosen);
+  // The same, returning only how many were chosen.
+  uint32_t select(const RoundOptions& options);
   // Contracts the vertices chosen by the last select() and reports each contraction.
   void contract(std::vector<Contraction>& done, StarListener* listener);
+  // The same without the report (it would cost 16 bytes per contraction at the largest round);
+  // `steps[k]` counts the contractions that took k steps.
+  void contract(StarListener* listener, std::vector<uint32_t>& steps);
 
   uint32_t aliveCount() const { return t_.vertexCount(); }
 
@@ -53,24 +58,34 @@ class RoundRunner {
     return options.priority == Priority::kError ? heights_ : nullptr;
   }
   void keepPlan(uint32_t v, bool justPlanned);
+  template <typename Report>
+  void contractKept(StarListener* listener, Report report);
   void blockNeighbours(uint32_t v);
 
   Triangulation& t_;
   const double* heights_;
-  std::vector<uint32_t> alive_;  // alive vertex ids in increasing order, compacted after each round
+  // Alive vertex ids in increasing order, compacted after each round. Listed only when the second
+  // round starts (the first walks all ids): by then a quarter of the vertices are gone and the
+  // triangulation has given memory back, so the list does not add to the peak.
+  std::vector<uint32_t> alive_;
+  bool aliveListed_ = false, contracted_ = false;
+  template <typename Visit>
+  void forEachAlive(Visit visit);
   std::vector<uint8_t> state_;
-  std::vector<float> error_;
-  std::vector<uint32_t> blocked_;  // round stamp
-  uint32_t stamp_ = 0;
+  std::vector<float> error_;       // per vertex, allocated for Priority::kError only
+  std::vector<uint8_t> blocked_;   // == stamp_: chosen or next to a chosen vertex this round
+  uint8_t stamp_ = 0;
   RoundOptions cachedFor_;
   bool cacheValid_ = false;
   Contractor contractor_;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
   // change each other, so a plan made at selection is still valid when it is carried out.
+  // 1-step plans (most of them) keep no triangles: the fan is made again from the target. The others'
+  // triangles follow each other in keptTriangles_, deg - 2 of them per plan, in the order kept.
   struct KeptPlan {
-    uint32_t vertex, target;
-    int k, flips;
-    uint32_t firstTriangle, triangleCount;  // into keptTriangles_, in link positions
+    uint32_t vertex;
+    uint32_t target;     // link position
+    uint16_t k, flips;   // below the degree, which the planner's O(d^3) tables keep far under 2^16
   };
   std::vector<KeptPlan> kept_;
   std::vector<int32_t> keptTriangles_, triangles_;

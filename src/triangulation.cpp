@@ -2,6 +2,7 @@
 // state is a planar triangulation of a disk live in triangulation_check.cpp.
 #include "triangulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -19,9 +20,10 @@ void Triangulation::clear() {
   xy_.clear();
   corner_.clear();
   twin_.clear();
+  tag_.clear();
   out_.clear();
   boundary_.clear();
-  freeSlots_.clear();
+  freeHead_ = -1;
   locked_.clear();
   pinnedEdges_.clear();
   aliveVertices_ = 0;
@@ -85,43 +87,53 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
       corner_[3 * t + 2] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 1 : 2)]);
     }
 
-    // Twins by bucketing half-edges on their origin (a counting sort, O(n)). A repeated a -> b
-    // (found with a stamp per origin) means overlapping triangles or an edge in more than two
-    // triangles; b -> a is then looked up among b's few outgoing half-edges.
+    // Twins. An interior edge {a, b}, a < b, is the half-edges a -> b and b -> a: bucketing only the
+    // "upward" ones (a counting sort on a, O(n)) lets each downward b -> a find its twin among a's few,
+    // with half the memory of bucketing them all. A repeated half-edge means overlapping triangles
+    // or an edge in more than two: upward ones repeat inside a bucket (found with a stamp per
+    // destination), downward ones claim an already taken twin.
     const uint32_t halfEdges = 3 * triangleCount;
-    std::vector<uint32_t> start(vertexCount + 1, 0);
-    for (uint32_t h = 0; h < halfEdges; ++h) ++start[corner_[h] + 1];
-    for (uint32_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
-    std::vector<uint32_t> outgoing(halfEdges);
+    auto edgeError = [&](uint32_t a, uint32_t b) {
+      int count = 0;
+      for (uint32_t t = 0; t < triangleCount; ++t) {
+        int shared = 0;
+        for (int i = 0; i < 3; ++i) shared += corner_[3 * t + i] == static_cast<int32_t>(a) || corner_[3 * t + i] == static_cast<int32_t>(b);
+        count += shared == 2;
+      }
+      if (count > 2)
+        return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
+                             std::to_string(count) + " triangles (at most two allowed)");
+      return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                           "): both lie on the same side of it");
+    };
     {
-      std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-      for (uint32_t h = 0; h < halfEdges; ++h) outgoing[fill[corner_[h]]++] = h;
-    }
-    {
-      std::vector<uint32_t> seenFrom(vertexCount, UINT32_MAX);
-      for (uint32_t a = 0; a < vertexCount; ++a)
-        for (uint32_t i = start[a]; i < start[a + 1]; ++i) {
-          const uint32_t b = corner_[next(outgoing[i])];
-          if (seenFrom[b] == a) {
-            int count = 0;
-            for (uint32_t j = start[a]; j < start[a + 1]; ++j) count += corner_[next(outgoing[j])] == static_cast<int32_t>(b);
-            for (uint32_t j = start[b]; j < start[b + 1]; ++j) count += corner_[next(outgoing[j])] == static_cast<int32_t>(a);
-            if (count > 2)
-              return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
-                                   std::to_string(count) + " triangles (at most two allowed)");
-            return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " +
-                                 std::to_string(b) + "): both lie on the same side of it");
+      // upEnd[a]: end of a's bucket in `up` (its start is upEnd[a - 1]).
+      std::vector<uint32_t> upEnd(vertexCount, 0);
+      for (uint32_t h = 0; h < halfEdges; ++h)
+        if (corner_[h] < corner_[next(h)]) ++upEnd[corner_[h]];
+      for (uint32_t v = 1; v < vertexCount; ++v) upEnd[v] += upEnd[v - 1];
+      std::vector<uint32_t> up(vertexCount ? upEnd[vertexCount - 1] : 0);
+      for (uint32_t h = halfEdges; h-- > 0;)
+        if (corner_[h] < corner_[next(h)]) up[--upEnd[corner_[h]]] = h;
+      // The fill left upEnd[a] at the start of a's bucket; the bucket ends where a + 1's starts.
+      auto bucketEnd = [&](uint32_t a) { return a + 1 < vertexCount ? upEnd[a + 1] : static_cast<uint32_t>(up.size()); };
+      {
+        std::vector<uint32_t> seenFrom(vertexCount, UINT32_MAX);
+        for (uint32_t a = 0; a < vertexCount; ++a)
+          for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
+            const uint32_t b = corner_[next(up[i])];
+            if (seenFrom[b] == a) return edgeError(a, b);
+            seenFrom[b] = a;
           }
-          seenFrom[b] = a;
-        }
-    }
-    twin_.assign(halfEdges, -1);
-    for (uint32_t h = 0; h < halfEdges; ++h) {
-      if (twin_[h] >= 0) continue;
-      const int32_t a = corner_[h], b = corner_[next(h)];
-      for (uint32_t i = start[b]; i < start[b + 1]; ++i) {
-        const uint32_t g = outgoing[i];
-        if (corner_[next(g)] == a) {
+      }
+      twin_.assign(halfEdges, -1);
+      for (uint32_t h = 0; h < halfEdges; ++h) {
+        const uint32_t b = corner_[h], a = corner_[next(h)];
+        if (a > b) continue;  // upward: found by its twin
+        for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
+          const uint32_t g = up[i];
+          if (corner_[next(g)] != static_cast<int32_t>(b)) continue;
+          if (twin_[g] >= 0) return edgeError(a, b);
           twin_[h] = static_cast<int32_t>(g);
           twin_[g] = static_cast<int32_t>(h);
           break;
@@ -134,6 +146,9 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
     for (uint32_t h = 0; h < halfEdges; ++h) {
       const uint32_t a = corner_[h];
       if (twin_[h] < 0) {
+        // Two unmatched a -> b (a downward half-edge repeated without a twin) overlap.
+        if (boundary_[a] && corner_[next(h)] == corner_[next(static_cast<uint32_t>(out_[a]))])
+          return edgeError(std::min<uint32_t>(a, corner_[next(h)]), std::max<uint32_t>(a, corner_[next(h)]));
         if (boundary_[a])
           return Status::error("vertex " + std::to_string(a) +
                                " is non-manifold: the boundary passes through it more than once");
@@ -143,12 +158,14 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
         out_[a] = static_cast<int32_t>(h);
       }
     }
+    std::vector<uint32_t> incident(vertexCount, 0);  // triangles per vertex
+    for (uint32_t h = 0; h < halfEdges; ++h) ++incident[corner_[h]];
     for (uint32_t v = 0; v < vertexCount; ++v) {
       if (out_[v] < 0) continue;
       ++aliveVertices_;
       // Every triangle at v must be reached by the sweep around v, else its triangles form several fans.
       int visited = 0;
-      const uint32_t degreeInTable = start[v + 1] - start[v];
+      const uint32_t degreeInTable = incident[v];
       uint32_t h = static_cast<uint32_t>(out_[v]);
       while (true) {
         ++visited;
@@ -161,6 +178,7 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
         return Status::error("vertex " + std::to_string(v) +
                              " is non-manifold: its triangles form more than one fan");
     }
+    std::vector<uint32_t>().swap(incident);
     aliveTriangles_ = triangleCount;
     locked_.assign(vertexCount, 0);
     return checkTopology();
@@ -232,14 +250,65 @@ void Triangulation::indices(std::vector<uint32_t>& out) const {
 }
 
 int32_t Triangulation::allocateSlot() {
-  if (!freeSlots_.empty()) {
-    const int32_t s = freeSlots_.back();
-    freeSlots_.pop_back();
+  if (freeHead_ >= 0) {
+    const int32_t s = freeHead_;
+    freeHead_ = corner_[3 * s + 1];
+    corner_[3 * s + 1] = -1;
     return s;
   }
-  corner_.resize(corner_.size() + 3, -1);
-  twin_.resize(twin_.size() + 3, -1);
-  return static_cast<int32_t>(corner_.size() / 3 - 1);
+  // Not reached by contractions (a star of d triangles is replaced by at most d - 1, after its slots
+  // were freed); growing one slot at a time would be slow, so grow by half.
+  const size_t slots = slotCount();
+  const size_t grown = slots + slots / 2 + 1;
+  corner_.resize(3 * grown, -1);
+  twin_.resize(3 * grown, -1);
+  if (!tag_.empty()) tag_.resize(grown, 0);
+  for (size_t s = grown - 1; s > slots; --s) releaseSlot(static_cast<int32_t>(s));
+  return static_cast<int32_t>(slots);
+}
+
+void Triangulation::releaseSlot(int32_t slot) {
+  for (int i = 0; i < 3; ++i) {
+    corner_[3 * slot + i] = -1;
+    twin_[3 * slot + i] = -1;
+  }
+  corner_[3 * slot + 1] = freeHead_;
+  freeHead_ = slot;
+}
+
+void Triangulation::compact() {
+  const size_t slots = slotCount();
+  if (aliveTriangles_ == slots) return;
+  // newSlot(s) = number of live slots before s, from a bitmap with a running count per 64 slots, so
+  // that twins pointing forward can be renumbered before their slot has moved.
+  std::vector<uint64_t> live((slots + 63) / 64, 0);
+  std::vector<uint32_t> before(live.size(), 0);
+  for (size_t s = 0; s < slots; ++s)
+    if (corner_[3 * s] >= 0) live[s / 64] |= uint64_t{1} << (s % 64);
+  for (size_t w = 1; w < live.size(); ++w)
+    before[w] = before[w - 1] + static_cast<uint32_t>(__builtin_popcountll(live[w - 1]));
+  auto newHalfEdge = [&](int32_t h) -> int32_t {
+    if (h < 0) return h;
+    const uint32_t s = static_cast<uint32_t>(h) / 3;
+    const uint64_t below = live[s / 64] & ((uint64_t{1} << (s % 64)) - 1);
+    return static_cast<int32_t>(3 * (before[s / 64] + __builtin_popcountll(below)) + h % 3);
+  };
+  // Live slots move down, never up, so walking upwards never overwrites one not yet moved.
+  uint32_t to = 0;
+  for (size_t s = 0; s < slots; ++s) {
+    if (corner_[3 * s] < 0) continue;
+    for (int i = 0; i < 3; ++i) {
+      corner_[3 * to + i] = corner_[3 * s + i];
+      twin_[3 * to + i] = newHalfEdge(twin_[3 * s + i]);
+    }
+    if (!tag_.empty()) tag_[to] = tag_[s];
+    ++to;
+  }
+  for (size_t v = 0; v < out_.size(); ++v) out_[v] = newHalfEdge(out_[v]);
+  corner_.resize(3 * static_cast<size_t>(to));
+  twin_.resize(3 * static_cast<size_t>(to));
+  if (!tag_.empty()) tag_.resize(to);
+  freeHead_ = -1;
 }
 
 void Triangulation::repairOutgoing(uint32_t v, uint32_t outgoing) {
@@ -253,13 +322,7 @@ void Triangulation::repairOutgoing(uint32_t v, uint32_t outgoing) {
 
 void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& triangles,
                                 StarListener* listener) {
-  for (int32_t slot : star.slots) {
-    for (int i = 0; i < 3; ++i) {
-      corner_[3 * slot + i] = -1;
-      twin_[3 * slot + i] = -1;
-    }
-    freeSlots_.push_back(slot);
-  }
+  for (int32_t slot : star.slots) releaseSlot(slot);
   const size_t count = triangles.size() / 3;
   std::vector<int32_t>& newSlots = newSlotsScratch_;
   newSlots.resize(count);

@@ -2,7 +2,8 @@
 //
 // Half-edge h lives in triangle slot h / 3 and runs from corner(h) to corner(next(h)); twin(h) is the
 // opposite half-edge in the neighbouring triangle, or -1 on the domain boundary. Slots freed by a
-// contraction are reused, so the arrays never grow past the input's size.
+// contraction are reused, so the arrays never grow past the input's size, and compact() gives the
+// unused ones back as the triangulation shrinks.
 //
 // Coordinates are kept as doubles (x, y interleaved); every orientation decision uses the exact
 // predicate in predicates.h.
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "realloc_array.h"
 #include "star.h"
 #include "status.h"
 
@@ -94,6 +96,20 @@ class Triangulation {
   // Full exact consistency and planarity check of the current state, O(n log n).
   Status validate() const;
 
+  // Slot tags: one number per triangle slot, carried along by compact(), for the hierarchy to remember
+  // which contraction made each triangle. Off (no memory) until enabled; enabling sets every tag to 0.
+  // replaceStar() leaves the tags of reused slots as they were: the listener reads the old triangles'
+  // tags, then sets the new ones.
+  void enableSlotTags() { tag_.assign(slotCount(), 0); }
+  uint32_t slotTag(uint32_t slot) const { return tag_[slot]; }
+  void setSlotTag(uint32_t slot, uint32_t tag) { tag_[slot] = tag; }
+
+  // Renumbers the live slots 0..triangleCount()-1 (keeping their order) and returns the rest of the
+  // arrays to the allocator. Slot and half-edge numbers held elsewhere are invalid afterwards; vertex
+  // ids and every star are unchanged.
+  void compact();
+  uint32_t freeSlotCount() const { return slotCount() - aliveTriangles_; }
+
   // Slots, for code that walks all triangles (the hierarchy recorder, tests).
   uint32_t slotCount() const { return static_cast<uint32_t>(corner_.size() / 3); }
   bool slotAlive(uint32_t slot) const { return corner_[3 * slot] >= 0; }
@@ -106,16 +122,19 @@ class Triangulation {
  private:
   void clear();
   int32_t allocateSlot();
+  void releaseSlot(int32_t slot);
   // Re-points out_[v] at an outgoing half-edge, the boundary one for a boundary vertex.
   void repairOutgoing(uint32_t v, uint32_t outgoing);
   Status checkTopology() const;
 
   std::vector<double> xy_;
-  std::vector<int32_t> corner_;   // 3 per slot: vertex id, or -1 for a free slot
-  std::vector<int32_t> twin_;     // 3 per slot
+  // 3 per slot: vertex id, or -1 for a free slot (whose second entry links the free list).
+  ReallocArray<int32_t> corner_;
+  ReallocArray<int32_t> twin_;     // 3 per slot
+  ReallocArray<uint32_t> tag_;     // per slot when enabled, else empty
   std::vector<int32_t> out_;      // per vertex: an outgoing half-edge (the boundary one on the boundary), -1 if absent
   std::vector<uint8_t> boundary_; // per vertex
-  std::vector<int32_t> freeSlots_;
+  int32_t freeHead_ = -1;         // first free slot, -1 when none
   std::vector<int32_t> newSlotsScratch_;
   std::vector<uint8_t> locked_;   // per vertex: pinned, or an endpoint of a pinned edge
   std::vector<uint32_t> pinnedEdges_;  // pairs

@@ -58,7 +58,7 @@ Status Triangulation::checkTopology() const {
   uint32_t boundaryHalfEdges = 0;
   uint32_t secondLoopVertex = 0;
   for (uint32_t h = 0; h < corner_.size(); ++h) {
-    if (corner_[h] < 0 || twin_[h] >= 0) continue;
+    if (!slotAlive(h / 3) || twin_[h] >= 0) continue;
     ++boundaryHalfEdges;
     if (onLoop[h]) continue;
     ++loops;

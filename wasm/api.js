@@ -20,10 +20,12 @@ const HIERARCHY_DEFAULTS = Object.freeze({
 const TRIANGULATION_DEFAULTS = Object.freeze({ stride: 3, keepBoundary: false });
 const ROUND_DEFAULTS = Object.freeze({ maxDegree: 6, maxSteps: 2 });
 
-// Rough heap need per vertex / per triangle of a build, used to fail early with a clear message
-// instead of running out of memory half-way (which would abort the module).
-const BYTES_PER_VERTEX = 160;
-const BYTES_PER_TRIANGLE = 120;
+// Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
+// running out of memory half-way (which would abort the module). Measured peak of a whole hierarchy
+// build, input copies included: 133 bytes per vertex of a 1025 x 1025 grid (2 triangles per vertex);
+// the estimate is a little above it, since growing the memory to it is what the reservation costs.
+const BYTES_PER_VERTEX = 40;
+const BYTES_PER_TRIANGLE = 48;
 // -sMAXIMUM_MEMORY=2GB. _malloc takes a 32-bit size, so a larger request would wrap round to a small
 // one and succeed: anything at or above the limit is refused before it reaches _malloc.
 const MAX_WASM_BYTES = 2 ** 31;
@@ -299,9 +301,13 @@ export function createApi(Module) {
     };
     let message;
     try {
-      message = withHeap([positions, idx, pinned, pinnedEdges], (p, i, pin, edges) =>
-        handle.build(p, vertexCount, o.stride, positions instanceof Float64Array, i, idx.length / 3, pin,
-          pinned.length, edges, pinnedEdges.length / 2, native, o.onProgress ?? null),
+      // Positions are read into the handle and their copy freed first, so it never overlaps the build.
+      withHeap([positions], (p) => handle.setPositions(p, vertexCount, o.stride, positions instanceof Float64Array));
+      const indexPointer = allocate(idx.byteLength);
+      handle.adoptIndices(indexPointer); // the handle frees it: level 0 reads it for the hierarchy's life
+      heap().set(new Uint8Array(idx.buffer, idx.byteOffset, idx.byteLength), indexPointer);
+      message = withHeap([pinned, pinnedEdges], (pin, edges) =>
+        handle.build(idx.length / 3, pin, pinned.length, edges, pinnedEdges.length / 2, native, o.onProgress ?? null),
       );
     } catch (error) {
       handle.delete();
@@ -319,5 +325,7 @@ export function createApi(Module) {
     buildHierarchy,
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).
     memoryBytes: () => Module.HEAPU8.length,
+    // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.
+    heapTopBytes: () => Module.heapTop(),
   };
 }

@@ -5,7 +5,10 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -183,15 +186,27 @@ class TriangulationHandle {
 
 class HierarchyHandle {
  public:
+  ~HierarchyHandle() { std::free(indices_); }
+
+  // Takes the coordinates (x, y, and z as heights when stride is 3) from the positions the wrapper
+  // copied into the heap; the wrapper frees that copy before build(), so it never overlaps the build.
+  void setPositions(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble) {
+    readPositions(positions, vertexCount, stride, isDouble, xy_, z_);
+  }
+
+  // Takes ownership of a malloc'd copy of the indices: level 0 reads it for the handle's lifetime.
+  void adoptIndices(uintptr_t indices) {
+    std::free(indices_);
+    indices_ = reinterpret_cast<uint32_t*>(indices);
+  }
+
   // Builds everything; returns "" or an error message. Options arrive already checked by the wrapper.
-  std::string build(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble, uintptr_t indices,
-                    uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
+  std::string build(uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
                     uint32_t pinnedEdgeCount, val options, val onProgress) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<double> xy, z;
-    readPositions(positions, vertexCount, stride, isDouble, xy, z);
+    const uint32_t vertexCount = static_cast<uint32_t>(xy_.size() / 2);
     rlod::Triangulation t;
-    rlod::Status status = t.build(std::move(xy), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
+    rlod::Status status = t.build(std::move(xy_), vertexCount, indices_, triangleCount);
     if (status.ok) status = t.pin(reinterpret_cast<const uint32_t*>(pinned), pinnedCount);
     if (status.ok) status = t.pinEdges(reinterpret_cast<const uint32_t*>(pinnedEdges), pinnedEdgeCount);
     if (!status.ok) return status.message;
@@ -205,7 +220,7 @@ class HierarchyHandle {
     o.stopFraction = options["stopFraction"].as<double>();
     o.maxLevels = options["maxLevels"].as<uint32_t>();
     const bool report = !onProgress.isNull() && !onProgress.isUndefined();
-    status = h_.build(t, std::move(z), o, [&](int round, uint32_t vertices) {
+    status = h_.build(t, indices_, std::move(z_), o, [&](int round, uint32_t vertices) {
       if (report) onProgress(round, vertices);
     });
     if (!status.ok) return status.message;
@@ -224,10 +239,9 @@ class HierarchyHandle {
   }
 
   val locate(double x, double y, int level) const {
-    const int64_t id = h_.locate(x, y, level);
-    if (id < 0) return val::null();
-    const uint32_t* c = h_.triangle(id);
-    return uint32Array(std::vector<uint32_t>(c, c + 3));
+    std::vector<uint32_t> corners(3);
+    if (!h_.locate(x, y, level, corners.data())) return val::null();
+    return uint32Array(corners);
   }
 
   val stats() const {
@@ -257,13 +271,20 @@ class HierarchyHandle {
   }
 
  private:
+  std::vector<double> xy_, z_;   // until build() hands them on
+  uint32_t* indices_ = nullptr;  // owned (malloc'd by the wrapper)
   rlod::Hierarchy h_;
   double buildMs_ = 0;
 };
 
+// The top of the allocator's heap: malloc only grows it, so after a build it is the build's high-water
+// mark (the wasm memory itself may have grown further, in steps).
+double heapTop() { return static_cast<double>(reinterpret_cast<uintptr_t>(sbrk(0))); }
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(restricted_lod) {
+  emscripten::function("heapTop", &heapTop);
   emscripten::class_<TriangulationHandle>("TriangulationHandle")
       .constructor<>()
       .function("build", &TriangulationHandle::build)
@@ -286,6 +307,8 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("validate", &TriangulationHandle::validate);
   emscripten::class_<HierarchyHandle>("HierarchyHandle")
       .constructor<>()
+      .function("setPositions", &HierarchyHandle::setPositions)
+      .function("adoptIndices", &HierarchyHandle::adoptIndices)
       .function("build", &HierarchyHandle::build)
       .function("levelCount", &HierarchyHandle::levelCount)
       .function("levelVertexCount", &HierarchyHandle::levelVertexCount)

@@ -28,6 +28,8 @@ export interface RestrictedLod {
   readonly Triangulation: TriangulationConstructor;
   /** Current size of the wasm memory in bytes (it only grows, so this is also the peak). */
   memoryBytes(): number;
+  /** Top of the allocator's heap in bytes: how much of the wasm memory malloc has used so far. */
+  heapTopBytes(): number;
 }
 
 export interface HierarchyOptions {

@@ -30,7 +30,7 @@ void BM_BuildHierarchy(benchmark::State& state) {
     rlod::Triangulation t;
     t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
     rlod::Hierarchy h;
-    h.build(t, m.z, rlod::HierarchyOptions{}, nullptr);
+    h.build(t, m.indices.data(), m.z, rlod::HierarchyOptions{}, nullptr);
     benchmark::DoNotOptimize(h.levelCount());
   }
   // Time per input vertex (printed with an SI prefix, e.g. 900n = 900 ns): flat across sizes when

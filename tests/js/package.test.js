@@ -149,7 +149,7 @@ t.delete();
 console.log(JSON.stringify(shapes));
 `);
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'memoryBytes'],
+      lod: ['Triangulation', 'buildHierarchy', 'heapTopBytes', 'memoryBytes'],
       level: ['indices', 'triangleCount', 'vertexCount'],
       stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'rounds'],
       round0: ['removed', 'steps'],

@@ -297,3 +297,52 @@ TEST(Contraction, MeasuresCorollary2AndObservation1) {
     std::cout << "\n";
   }
 }
+
+namespace {
+
+// The live triangles as (a, b, c, tag), each rotated to start at its smallest vertex, sorted.
+std::vector<std::array<uint32_t, 4>> taggedTriangles(const Triangulation& t) {
+  std::vector<std::array<uint32_t, 4>> out;
+  for (uint32_t s = 0; s < t.slotCount(); ++s) {
+    if (!t.slotAlive(s)) continue;
+    uint32_t c[3] = {t.corner(3 * s), t.corner(3 * s + 1), t.corner(3 * s + 2)};
+    std::rotate(c, std::min_element(c, c + 3), c + 3);
+    out.push_back({c[0], c[1], c[2], t.slotTag(s)});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(Contraction, CompactionKeepsTrianglesTagsAndStars) {
+  for (uint32_t seed = 1; seed <= 3; ++seed) {
+    const Mesh m = rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(25, 25, seed), 4000, seed + 20);
+    Triangulation t = built(m);
+    t.enableSlotTags();
+    for (uint32_t s = 0; s < t.slotCount(); ++s) t.setSlotTag(s, 1000 + s);
+    std::vector<uint32_t> order(m.vertexCount());
+    std::iota(order.begin(), order.end(), 0u);
+    std::mt19937 rng(seed);
+    std::shuffle(order.begin(), order.end(), rng);
+    Contractor contractor;
+    int contracted = 0, compactions = 0;
+    for (uint32_t v : order) {
+      if (contractor.plan(t, v, {false, kUnlimited}) != Immovable::kMovable) continue;
+      contractor.apply(t, nullptr);
+      if (++contracted % 37 != 0) continue;
+      const auto before = taggedTriangles(t);
+      const uint32_t triangles = t.triangleCount();
+      t.compact();
+      ++compactions;
+      ASSERT_EQ(t.slotCount(), triangles);
+      ASSERT_EQ(t.freeSlotCount(), 0u);
+      ASSERT_EQ(taggedTriangles(t), before);
+      const rlod::Status s = t.validate();
+      ASSERT_TRUE(s.ok) << s.message;
+    }
+    EXPECT_GT(compactions, 5);
+    // Contractions after compactions still work on the renumbered arrays.
+    EXPECT_TRUE(t.validate().ok);
+  }
+}

@@ -36,7 +36,7 @@ void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 
     }
     ASSERT_TRUE(t.pinEdges(out.pinEdges.data(), out.pinEdges.size() / 2).ok);
   }
-  ASSERT_TRUE(out.h.build(t, m.z, o, nullptr).ok);
+  ASSERT_TRUE(out.h.build(t, m.indices.data(), m.z, o, nullptr).ok);
 }
 
 int boundaryCorners(const Mesh& m, bool all) {
@@ -151,13 +151,16 @@ TEST(Hierarchy, LocateAgreesWithBruteForce) {
         }
         inside = in;
       }
-      const int64_t found = b.h.locate(x, y, i);
-      ASSERT_EQ(found >= 0, inside) << "level " << i << " point " << x << "," << y;
-      if (found < 0) continue;
-      // The located triangle is alive at level i and contains the point.
-      EXPECT_LE(b.h.born(found), i);
-      EXPECT_TRUE(b.h.died(found) == rlod::kAlive || b.h.died(found) > i);
-      const uint32_t* c = b.h.triangle(found);
+      uint32_t c[3];
+      const bool found = b.h.locate(x, y, i, c);
+      ASSERT_EQ(found, inside) << "level " << i << " point " << x << "," << y;
+      if (!found) continue;
+      // The located triangle is one of level i's (up to rotation) and contains the point.
+      bool inLevel = false;
+      for (size_t t = 0; t < level.size() && !inLevel; t += 3)
+        for (int r = 0; r < 3 && !inLevel; ++r)
+          inLevel = level[t + r] == c[0] && level[t + (r + 1) % 3] == c[1] && level[t + (r + 2) % 3] == c[2];
+      EXPECT_TRUE(inLevel) << "level " << i;
       for (int e = 0; e < 3; ++e)
         EXPECT_GE(rlod::orient2d(m.xy[2 * c[e]], m.xy[2 * c[e] + 1], m.xy[2 * c[(e + 1) % 3]],
                                  m.xy[2 * c[(e + 1) % 3] + 1], x, y), 0);

@@ -160,3 +160,9 @@ TEST(Triangulation, PinsNameBadItems) {
   EXPECT_TRUE(t.pinEdges(edge, 1).ok);
   EXPECT_TRUE(t.isLocked(0) && t.isLocked(1));
 }
+
+TEST(Triangulation, RepeatedDownwardHalfEdgeIsAnOverlap) {
+  // Both triangles hold 1 -> 0 (the "downward" direction, with no 0 -> 1 to pair with): they lie on
+  // the same side of edge (0, 1).
+  EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 0.5, -1, 0.5, -2}, {1, 0, 2, 1, 0, 3}), "overlap along edge (0, 1)"));
+}

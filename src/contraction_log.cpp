@@ -1,0 +1,93 @@
+#include "contraction_log.h"
+
+#include <algorithm>
+
+namespace rlod {
+
+namespace {
+
+void putVarint(std::vector<uint8_t>& out, uint32_t value) {
+  while (value >= 0x80) {
+    out.push_back(static_cast<uint8_t>(value | 0x80));
+    value >>= 7;
+  }
+  out.push_back(static_cast<uint8_t>(value));
+}
+
+uint32_t getVarint(const uint8_t*& p) {
+  uint32_t value = 0;
+  for (int shift = 0;; shift += 7) {
+    const uint8_t byte = *p++;
+    value |= static_cast<uint32_t>(byte & 0x7F) << shift;
+    if (byte < 0x80) return value;
+  }
+}
+
+// Zigzag: small differences of either sign become small unsigned numbers.
+uint32_t zigzag(int64_t d) { return static_cast<uint32_t>(d >= 0 ? 2 * d : -2 * d - 1); }
+int64_t unzigzag(uint32_t z) { return (z & 1) ? -static_cast<int64_t>(z >> 1) - 1 : static_cast<int64_t>(z >> 1); }
+
+}  // namespace
+
+uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<uint32_t>& link,
+                                const uint32_t* makers) {
+  const uint32_t number = size() + 1;
+  const size_t degree = link.size();
+  const size_t sectors = closed ? degree : degree - 1;
+  scratch_.clear();
+  putVarint(scratch_, center);
+  putVarint(scratch_, static_cast<uint32_t>(degree << 1 | (closed ? 1 : 0)));
+  for (uint32_t u : link) putVarint(scratch_, zigzag(static_cast<int64_t>(u) - center));
+  for (size_t j = 0; j < sectors; ++j) putVarint(scratch_, makers[j] == 0 ? 0 : number - makers[j]);
+
+  // A record never straddles two blocks; one larger than a block (a huge degree) gets a block of its
+  // own that spans several block numbers. Blocks start small and double up to the full size, so that
+  // many small hierarchies (terrain tiles) do not each hold a megabyte.
+  const uint64_t blockSize = uint64_t{1} << kBlockBits;
+  auto blockEnd = [&](uint64_t offset) { return (offset + blockSize - 1) & ~(blockSize - 1); };
+  uint64_t at = end_;
+  if ((at & (blockSize - 1)) + scratch_.size() > blockSize) at = blockEnd(at);
+  const uint64_t spans = (scratch_.size() + blockSize - 1) / blockSize;
+  if (at + scratch_.size() > (uint64_t{1} << 32)) return 0;
+  if ((at >> kBlockBits) >= blocks_.size()) {
+    blocks_.resize((at >> kBlockBits) + spans);
+    blocks_[at >> kBlockBits].reserve(spans > 1 ? scratch_.size() : at == 0 ? 4096 : blockSize);
+  }
+  std::vector<uint8_t>& block = blocks_[at >> kBlockBits];
+  if (block.size() + scratch_.size() > block.capacity())
+    block.reserve(std::min<size_t>(blockSize, std::max(2 * block.capacity(), block.size() + scratch_.size())));
+  block.insert(block.end(), scratch_.begin(), scratch_.end());
+  start_.push_back(static_cast<uint32_t>(at));
+  end_ = spans > 1 ? blockEnd(at + scratch_.size()) : at + scratch_.size();
+  return number;
+}
+
+void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
+  const uint32_t at = start_[contraction - 1];
+  const uint8_t* p = blocks_[at >> kBlockBits].data() + (at & ((1u << kBlockBits) - 1));
+  out.center = getVarint(p);
+  const uint32_t header = getVarint(p);
+  out.closed = (header & 1) != 0;
+  const uint32_t degree = header >> 1;
+  out.link.resize(degree);
+  for (uint32_t j = 0; j < degree; ++j) out.link[j] = static_cast<uint32_t>(out.center + unzigzag(getVarint(p)));
+  out.makers.resize(out.closed ? degree : degree - 1);
+  for (uint32_t& m : out.makers) {
+    const uint32_t d = getVarint(p);
+    m = d == 0 ? 0 : contraction - d;
+  }
+}
+
+size_t ContractionLog::memoryBytes() const {
+  size_t bytes = start_.capacity() * sizeof(uint32_t) + blocks_.capacity() * sizeof(blocks_[0]);
+  for (const auto& b : blocks_) bytes += b.capacity();
+  return bytes;
+}
+
+void ContractionLog::clear() {
+  blocks_.clear();
+  end_ = 0;
+  start_.clear();
+}
+
+}  // namespace rlod

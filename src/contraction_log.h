@@ -1,0 +1,54 @@
+// The hierarchy's storage: one compact record per contraction.
+//
+// Contracting v kills exactly the triangles of v's star, (v, link[j], link[j+1]), and every triangle
+// of every level dies in exactly one contraction or survives to the coarsest level. So the record
+// "centre, link, and for each sector the contraction that made its triangle" holds every triangle of
+// the hierarchy once, and the DAG with it: a triangle made by contraction c is covered by the sectors
+// of c's record. Contractions are numbered 1, 2, ... in the order made (round by round); 0 stands for
+// "an input triangle".
+//
+// Records are byte-coded (LEB128 varints: link vertices relative to the centre, makers relative to the
+// record's own number), about 30 bytes per contraction on terrains instead of 16 bytes per triangle,
+// and stored in blocks of at most 1 MiB so that the log never copies itself whole while it grows.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rlod {
+
+struct ContractionRecord {
+  uint32_t center = 0;
+  bool closed = true;             // an interior vertex; false: a boundary vertex (its link is a path)
+  std::vector<uint32_t> link;     // counter-clockwise
+  std::vector<uint32_t> makers;   // per sector j (link.size() of them, or one fewer when open)
+
+  int sectors() const { return static_cast<int>(makers.size()); }
+  // Corners of sector j's triangle, counter-clockwise.
+  void sector(int j, uint32_t corners[3]) const {
+    corners[0] = center;
+    corners[1] = link[j];
+    corners[2] = link[j + 1 == static_cast<int>(link.size()) ? 0 : j + 1];
+  }
+};
+
+class ContractionLog {
+ public:
+  // Room for this many records' offsets (the bytes come block by block).
+  void reserve(uint32_t contractions) { start_.reserve(contractions + 1); }
+  // Appends the next record; returns its number, or 0 when the log has reached its 4 GiB limit.
+  uint32_t append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers);
+  void read(uint32_t contraction, ContractionRecord& out) const;
+  uint32_t size() const { return static_cast<uint32_t>(start_.size()); }  // records
+  size_t memoryBytes() const;
+  void clear();
+
+ private:
+  static constexpr uint32_t kBlockBits = 20;  // 1 MiB blocks
+  std::vector<std::vector<uint8_t>> blocks_;  // block b holds virtual offsets [b, b + 1) << kBlockBits
+  uint64_t end_ = 0;                // virtual offset where the next record goes
+  std::vector<uint32_t> start_;     // virtual offset of record c at start_[c - 1]
+  std::vector<uint8_t> scratch_;
+};
+
+}  // namespace rlod
