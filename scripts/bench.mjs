@@ -19,7 +19,10 @@ function run(command, args) {
 if (!skipNative) {
   for (const name of ['predicates_bench', 'hierarchy_bench']) {
     const binary = join(root, 'build/native', name);
-    if (existsSync(binary)) run(binary, ['--benchmark_min_time=0.2']);
+    // Medians of 3: at n = 4*10^6 one iteration takes seconds, and the first one also pays the
+    // kernel's first touch of fresh pages (see hierarchy_bench.cpp).
+    if (existsSync(binary))
+      run(binary, ['--benchmark_min_time=0.2', '--benchmark_repetitions=3', '--benchmark_report_aggregates_only=true']);
     else console.log(`(${name} not built: Google Benchmark missing)`);
   }
 }

@@ -133,13 +133,13 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   levelErrors_.assign(levels, 0.0);
   const TriangleGrid coarsest(xy_, finalCorners_);
   ContractionRecord record, removed;
-  uint32_t corners[3], best[3];
+  uint32_t corners[3];
   for (uint32_t c = 1; c <= log_.size(); ++c) {
     log_.read(c, removed);
     const uint32_t u = removed.center;
     const int removedAt = roundOf(c);  // the first level without u
     const double x = xy_[2 * u], y = xy_[2 * u + 1];
-    double w[3], wc[3];
+    double w[3];
     const int64_t start = coarsest.find(x, y, w);
     if (start < 0) continue;  // cannot happen: the coarsest level covers the domain
     std::copy(&finalCorners_[3 * start], &finalCorners_[3 * start] + 3, corners);

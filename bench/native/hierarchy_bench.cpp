@@ -3,8 +3,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "contraction.h"
 #include "hierarchy.h"
@@ -13,6 +17,19 @@
 using rlod::testing::Mesh;
 
 namespace {
+
+#ifdef __GLIBC__
+// glibc serves blocks above 32 MB with fresh mmaps and unmaps them on free, so at n >= 10^6 every
+// iteration would first-touch (page-fault) all its memory again while smaller sizes reuse theirs.
+// Keeping freed memory in the heap measures every size the same way: the build, not the kernel.
+// RLOD_BENCH_COLD=1 keeps glibc's default, for the cold-build figures.
+const bool kReuseMemory = [] {
+  if (std::getenv("RLOD_BENCH_COLD")) return false;
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  return true;
+}();
+#endif
 
 // A size x size terrain grid with a smooth synthetic height field.
 Mesh terrain(int size) {
