@@ -11,11 +11,17 @@ export async function loadOurs() {
   if (!existsSync(fileURLToPath(WRAPPER))) return { error: 'module not built (no wasm/node.js)' };
   try {
     const { init } = await import(WRAPPER.href);
-    return { lod: await init() };
+    const lod = await init();
+    // The allocator's heap top before any build: each build's peak is measured from here (builds
+    // free everything, and the datasets come smallest first, so the top after one is its own peak).
+    heapBaseline = lod.heapTopBytes?.();
+    return { lod };
   } catch (e) {
     return { error: `module not built (${e.message.split('\n')[0]})` };
   }
 }
+
+let heapBaseline;
 
 // Peak / current wasm memory if the module exposes it under one of these names (optional in API.md).
 function memoryBytes(lod, h) {
@@ -52,6 +58,8 @@ export function benchOurs(lod, dataset, options) {
     const levelsMs = nowMs() - t0;
     const { dagNodes, dagEdges, rounds } = h.stats;
     const buildMs = median(coreMs);
+    const heapPeakBytes = heapBaseline === undefined ? undefined : lod.heapTopBytes() - heapBaseline;
+    const vertices = positions.length / 3;
     return {
       buildMs: timing.medianMs,
       buildTimesMs: timing.timesMs,
@@ -60,6 +68,10 @@ export function benchOurs(lod, dataset, options) {
       stats: { buildMs, dagNodes, dagEdges, rounds: rounds?.length },
       levels,
       memoryBytes: memoryBytes(lod, h),
+      heapPeakBytes,
+      // Peak heap beyond the input arrays (positions and indices as passed), per input vertex.
+      peakBytesPerVertex:
+        heapPeakBytes === undefined ? undefined : (heapPeakBytes - positions.byteLength - indices.byteLength) / vertices,
     };
   } finally {
     h.delete();

@@ -43,7 +43,9 @@ export function printDataset(result) {
   for (const o of Object.values(ours)) {
     console.log(`${o.label}: buildHierarchy ${fmtMs(o.buildMs)} ms (stats.buildMs ${fmtMs(o.stats.buildMs)}), ` +
       `${o.levelCount} levels, ${fmtInt(o.stats.dagNodes)} DAG nodes, all level(i) ${fmtMs(o.levelsMs)} ms, ` +
-      `wasm memory ${fmtBytes(o.memoryBytes)}; ours/meshopt ${fmtRatio(o.buildMs, meshopt.chainMs)}, ` +
+      `wasm memory ${fmtBytes(o.memoryBytes)}, heap peak ${fmtBytes(o.heapPeakBytes)}` +
+      (o.peakBytesPerVertex === undefined ? '' : ` (${o.peakBytesPerVertex.toFixed(0)} B/vertex beyond the input)`) +
+      `; ours/meshopt ${fmtRatio(o.buildMs, meshopt.chainMs)}, ` +
       `ours/martini ${fmtRatio(o.buildMs, martini.buildMs)}`);
   }
   for (const [key, r] of Object.entries(rows)) printRows(ours[key]?.label ?? 'meshopt levels (ours not built)', r);

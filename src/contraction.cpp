@@ -11,7 +11,7 @@ bool onStraightBoundary(const Triangulation& t, const Star& star) {
   return orient2d(t.x(before), t.y(before), t.x(v), t.y(v), t.x(after), t.y(after)) == 0;
 }
 
-Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, const double* heights) {
+Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, bool heights) {
   plan_.k = 0;
   if (!t.isAlive(v)) return Immovable::kRemoved;
   if (t.isLocked(v)) return Immovable::kPinned;

@@ -21,9 +21,10 @@ enum class Immovable { kMovable, kRemoved, kPinned, kBoundaryCorner, kKeptBounda
 
 class Contractor {
  public:
-  // Plans the contraction of v into plan() (the star into star()). `heights` (optional) makes the
-  // planner prefer the 1-step target with the smallest vertical error.
-  Immovable plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, const double* heights = nullptr);
+  // Plans the contraction of v into plan() (the star into star()). `heights` (the triangulation's
+  // coordinates must have them) makes the planner prefer the 1-step target with the smallest
+  // vertical error.
+  Immovable plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, bool heights = false);
   // Performs the last successful plan. Returns the vertex v was merged onto.
   uint32_t apply(Triangulation& t, StarListener* listener);
 

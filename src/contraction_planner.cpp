@@ -15,16 +15,16 @@ constexpr int8_t kUnknown = 2;
 enum ClearHow : int16_t { kNone = 0, kAdjacent = 1, kSingle = 2, kPairAroundFirst = 3, kPairAroundLast = 4 };
 }  // namespace
 
-void ContractionPlanner::load(const double* xy, const Star& star) {
+void ContractionPlanner::load(const Coordinates& xy, const Star& star) {
   L_ = star.size();
   closed_ = star.closed;
-  cx_ = xy[2 * star.center];
-  cy_ = xy[2 * star.center + 1];
+  cx_ = xy.x(star.center);
+  cy_ = xy.y(star.center);
   px_.resize(L_);
   py_.resize(L_);
   for (int i = 0; i < L_; ++i) {
-    px_[i] = xy[2 * star.link[i]];
-    py_[i] = xy[2 * star.link[i] + 1];
+    px_[i] = xy.x(star.link[i]);
+    py_[i] = xy.y(star.link[i]);
   }
 }
 
@@ -51,7 +51,7 @@ void ContractionPlanner::fanTriangles(int target, const std::vector<int32_t>& me
   }
 }
 
-void ContractionPlanner::oneStepTargets(const double* xy, const Star& star, std::vector<int32_t>& positions) {
+void ContractionPlanner::oneStepTargets(const Coordinates& xy, const Star& star, std::vector<int32_t>& positions) {
   positions.clear();
   load(xy, star);
   if (closed_) {
@@ -63,15 +63,15 @@ void ContractionPlanner::oneStepTargets(const double* xy, const Star& star, std:
   }
 }
 
-double ContractionPlanner::verticalError(const double* xy, const double* heights, const Star& star,
+double ContractionPlanner::verticalError(const Coordinates& xyz, const Star& star,
                                          const std::vector<int32_t>& triangles) {
-  const double vx = xy[2 * star.center], vy = xy[2 * star.center + 1];
+  const double vx = xyz.x(star.center), vy = xyz.y(star.center);
   double bestWeight = -std::numeric_limits<double>::infinity();
-  double surface = heights[star.center];
+  double surface = xyz.z(star.center);
   for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
     const uint32_t a = star.link[triangles[t]], b = star.link[triangles[t + 1]], c = star.link[triangles[t + 2]];
-    const double ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * b], by = xy[2 * b + 1];
-    const double qx = xy[2 * c], qy = xy[2 * c + 1];
+    const double ax = xyz.x(a), ay = xyz.y(a), bx = xyz.x(b), by = xyz.y(b);
+    const double qx = xyz.x(c), qy = xyz.y(c);
     const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
     if (!(area > 0)) continue;
     const double wa = ((bx - vx) * (qy - vy) - (by - vy) * (qx - vx)) / area;
@@ -80,10 +80,10 @@ double ContractionPlanner::verticalError(const double* xy, const double* heights
     const double weight = std::min(wa, std::min(wb, wc));
     if (weight > bestWeight) {
       bestWeight = weight;
-      surface = wa * heights[a] + wb * heights[b] + wc * heights[c];
+      surface = wa * xyz.z(a) + wb * xyz.z(b) + wc * xyz.z(c);
     }
   }
-  return std::fabs(heights[star.center] - surface);
+  return std::fabs(xyz.z(star.center) - surface);
 }
 
 void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles) {
@@ -98,8 +98,8 @@ void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vec
   }
 }
 
-bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, ContractionPlan& out,
-                              const double* heights) {
+bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out,
+                              bool heights) {
   out.k = 0;
   out.target = -1;
   out.flipped.clear();
@@ -132,7 +132,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
       out.triangles = candidate;
       return true;
     }
-    const double error = verticalError(xy, heights, star, candidate);
+    const double error = verticalError(xy, star, candidate);
     if (error < bestError) {
       bestError = error;
       out.k = 1;
@@ -164,7 +164,7 @@ bool ContractionPlanner::plan(const double* xy, const Star& star, int maxSteps, 
   out.target = bestTarget;
   for (size_t s = 0; s + 1 < bestMembers.size(); ++s) emitInterval(bestMembers[s], bestMembers[s + 1], out);
   fanTriangles(bestTarget, bestMembers, out.triangles);
-  if (heights) out.error = verticalError(xy, heights, star, out.triangles);
+  if (heights) out.error = verticalError(xy, star, out.triangles);
   return true;
 }
 

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "coordinates.h"
 #include "star.h"
 
 namespace rlod {
@@ -40,21 +41,20 @@ class ContractionPlanner {
   // target must be one of the two boundary neighbours; the caller decides whether the centre may move
   // at all (it must lie on the straight segment between them). When `heights` is given and several
   // 1-step targets exist, the one with the smallest vertical error is chosen.
-  bool plan(const double* xy, const Star& star, int maxSteps, ContractionPlan& out,
-            const double* heights = nullptr);
+  bool plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out, bool heights = false);
 
   // All link positions onto which the centre is 1-step contractible.
-  void oneStepTargets(const double* xy, const Star& star, std::vector<int32_t>& positions);
+  void oneStepTargets(const Coordinates& xy, const Star& star, std::vector<int32_t>& positions);
 
   // The triangles of the 1-step contraction onto link position `target` (a fan from it), exactly as
   // plan() lists them, so that a caller keeping many plans need not store them.
   static void oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles);
   // |z(v) - z at v's position on the new triangles|: the vertical error the contraction makes.
-  static double verticalError(const double* xy, const double* heights, const Star& star,
-                              const std::vector<int32_t>& triangles);
+  // The coordinates must have heights.
+  static double verticalError(const Coordinates& xyz, const Star& star, const std::vector<int32_t>& triangles);
 
  private:
-  void load(const double* xy, const Star& star);
+  void load(const Coordinates& xy, const Star& star);
   bool fanValid(int target);
   int orientLink(int a, int b, int c);  // sign of orient(link a, link b, link c), cached
   int orientCenter(int a, int b);       // sign of orient(v, link a, link b), cached

@@ -6,12 +6,9 @@
 
 namespace rlod {
 
-Status Hierarchy::build(Triangulation& t, const uint32_t* inputIndices, std::vector<double> heights,
-                        const HierarchyOptions& options, const std::function<void(int, uint32_t)>& progress) {
-  const uint32_t n = t.inputVertexCount();
-  if (!heights.empty() && heights.size() != n) return Status::error("heights: one per vertex expected");
-  heights_ = std::move(heights);
-  xy_ = t.coordinates();  // until the build ends and the coordinates are taken over
+Status Hierarchy::build(Triangulation& t, const uint32_t* inputIndices, const HierarchyOptions& options,
+                        const std::function<void(int, uint32_t)>& progress) {
+  xy_ = &t.coordinates();  // until the build ends and the coordinates are taken over
   building_ = &t;
   inputIndices_ = inputIndices;
   inputTriangles_ = t.triangleCount();
@@ -27,7 +24,7 @@ Status Hierarchy::build(Triangulation& t, const uint32_t* inputIndices, std::vec
   levelTriangles_.assign(1, t.triangleCount());
   errorsReady_ = false;
 
-  RoundRunner runner(t, heights_.empty() ? nullptr : heights_.data());
+  RoundRunner runner(t);
   while (static_cast<uint32_t>(levelCount()) < options.maxLevels) {
     const uint32_t vertices = t.vertexCount();
     if (vertices <= options.minVertices) break;
@@ -55,7 +52,7 @@ Status Hierarchy::build(Triangulation& t, const uint32_t* inputIndices, std::vec
   }
   building_ = nullptr;
   coordinates_ = t.takeCoordinates();
-  xy_ = coordinates_.data();
+  xy_ = &coordinates_;
   return Status::success();
 }
 
@@ -84,9 +81,9 @@ uint64_t Hierarchy::countParents(const Star& star, const std::vector<int32_t>& t
   const int L = star.size();
   const int sectors = static_cast<int>(star.slots.size());
   const size_t count = triangles.size() / 3;
-  const double cx = xy_[2 * star.center], cy = xy_[2 * star.center + 1];
-  auto px = [&](int p) { return xy_[2 * star.link[p]]; };
-  auto py = [&](int p) { return xy_[2 * star.link[p] + 1]; };
+  const double cx = xy_->x(star.center), cy = xy_->y(star.center);
+  auto px = [&](int p) { return xy_->x(star.link[p]); };
+  auto py = [&](int p) { return xy_->y(star.link[p]); };
   // A 1-step contraction of an interior vertex is a fan from its target: its sectors follow from
   // L - 3 orientations instead of three per triangle.
   bool fan = star.closed;
@@ -128,14 +125,14 @@ void Hierarchy::fanSides(const Star& star, int target) {
   const int L = star.size();
   sideOfChord_.resize(L);
   const uint32_t c = star.center, t = star.link[target];
-  const double* xy = xy_;
+  const Coordinates& xy = *xy_;
   for (int step = 1; step < L; ++step) {
     const int j = (target + step) % L;
     if (step == 1) sideOfChord_[j] = 1;
     else if (step == L - 1) sideOfChord_[j] = -1;
     else {
       const uint32_t u = star.link[j];
-      sideOfChord_[j] = orientSign(xy[2 * c], xy[2 * c + 1], xy[2 * t], xy[2 * t + 1], xy[2 * u], xy[2 * u + 1]);
+      sideOfChord_[j] = orientSign(xy.x(c), xy.y(c), xy.x(t), xy.y(t), xy.x(u), xy.y(u));
     }
   }
 }
@@ -169,7 +166,7 @@ void Hierarchy::level(int level, std::vector<uint32_t>& indices) const {
 bool Hierarchy::contains(const uint32_t c[3], double x, double y) const {
   for (int i = 0; i < 3; ++i) {
     const uint32_t a = c[i], b = c[(i + 1) % 3];
-    if (orient2d(xy_[2 * a], xy_[2 * a + 1], xy_[2 * b], xy_[2 * b + 1], x, y) < 0) return false;
+    if (orient2d(xy_->x(a), xy_->y(a), xy_->x(b), xy_->y(b), x, y) < 0) return false;
   }
   return true;
 }
@@ -202,7 +199,7 @@ bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const
 
 size_t Hierarchy::memoryBytes() const {
   return log_.memoryBytes() + (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity()) * 4 +
-         coordinates_.capacity() * 8 + heights_.capacity() * 8;
+         coordinates_.memoryBytes();
 }
 
 }  // namespace rlod

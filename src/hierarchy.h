@@ -37,10 +37,10 @@ class Hierarchy : private StarListener {
  public:
   // Consumes `t`: it ends as the coarsest level, and its coordinates are taken over (t is unusable
   // afterwards; destroy it to free its arrays). `inputIndices` are the indices t was built from: level 0
-  // reads them, so they must outlive the hierarchy. `heights` (one per input vertex, or empty) serve
+  // reads them, so they must outlive the hierarchy. The coordinates' heights, if any, serve
   // Priority::kError and the per-level vertical error.
-  Status build(Triangulation& t, const uint32_t* inputIndices, std::vector<double> heights,
-               const HierarchyOptions& options, const std::function<void(int round, uint32_t vertexCount)>& progress);
+  Status build(Triangulation& t, const uint32_t* inputIndices, const HierarchyOptions& options,
+               const std::function<void(int round, uint32_t vertexCount)>& progress);
 
   int levelCount() const { return static_cast<int>(levelVertices_.size()); }
   uint32_t levelVertexCount(int level) const { return levelVertices_[level]; }
@@ -71,10 +71,9 @@ class Hierarchy : private StarListener {
   // madeBy_[r] >= c.
   int roundOf(uint32_t contraction) const;
 
-  Triangulation* building_ = nullptr;  // during build() only
-  const double* xy_ = nullptr;         // x, y per input vertex: the triangulation's during build()
-  std::vector<double> coordinates_;    // then taken over from it
-  std::vector<double> heights_;
+  Triangulation* building_ = nullptr;      // during build() only
+  const Coordinates* xy_ = nullptr;        // the triangulation's during build(), then coordinates_
+  Coordinates coordinates_;                // taken over from it at the end
   const uint32_t* inputIndices_ = nullptr;
   uint32_t inputTriangles_ = 0;
   bool flippedInput_ = false;

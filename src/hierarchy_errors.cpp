@@ -1,10 +1,10 @@
 // The per-level maximum vertical error of a hierarchy: for every removed input vertex u, the largest
 // |z_u - z_level(u)| where z_level interpolates the level's triangle containing u.
 //
-// Each removed vertex is followed down the DAG from the coarsest level to the level it was removed
-// at: one record read per triangle on the way. This is a measurement, not a decision, so it uses
-// floating-point barycentric weights and, where u lies on a shared edge, takes the triangle it lies
-// deepest in (both interpolate the same there).
+// The removed vertices are carried down the DAG from the coarsest level, each to the level it was
+// removed at, all of a triangle's together: one record read per triangle. This is a measurement,
+// not a decision, so it uses floating-point barycentric weights and, where u lies on a shared edge,
+// takes either triangle (both interpolate the same there).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,10 +16,10 @@ namespace rlod {
 namespace {
 
 // Barycentric weights of (x, y) in the triangle; returns the smallest (how far inside it lies).
-double weights(const double* xy, const uint32_t c[3], double x, double y, double w[3]) {
-  const double ax = xy[2 * c[0]], ay = xy[2 * c[0] + 1];
-  const double bx = xy[2 * c[1]], by = xy[2 * c[1] + 1];
-  const double qx = xy[2 * c[2]], qy = xy[2 * c[2] + 1];
+double weights(const Coordinates& xy, const uint32_t c[3], double x, double y, double w[3]) {
+  const double ax = xy.x(c[0]), ay = xy.y(c[0]);
+  const double bx = xy.x(c[1]), by = xy.y(c[1]);
+  const double qx = xy.x(c[2]), qy = xy.y(c[2]);
   const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
   w[0] = ((bx - x) * (qy - y) - (by - y) * (qx - x)) / area;
   w[1] = ((qx - x) * (ay - y) - (qy - y) * (ax - x)) / area;
@@ -30,12 +30,12 @@ double weights(const double* xy, const uint32_t c[3], double x, double y, double
 // The sector of the record's star holding (x, y), from the sides of the spokes seen from the centre
 // (the point is in the star's link polygon, and the centre in its kernel); where rounding leaves no
 // clear answer, the sector the point lies deepest in.
-int sectorOf(const double* xy, const ContractionRecord& r, double x, double y) {
-  const double cx = xy[2 * r.center], cy = xy[2 * r.center + 1];
+int sectorOf(const Coordinates& xy, const ContractionRecord& r, double x, double y) {
+  const double cx = xy.x(r.center), cy = xy.y(r.center);
   const int sectors = r.sectors();
   auto side = [&](int j) {  // > 0: (x, y) is counter-clockwise of spoke j
     const uint32_t u = r.link[j == static_cast<int>(r.link.size()) ? 0 : j];
-    return (xy[2 * u] - cx) * (y - cy) - (xy[2 * u + 1] - cy) * (x - cx);
+    return (xy.x(u) - cx) * (y - cy) - (xy.y(u) - cy) * (x - cx);
   };
   double first = side(0), previous = first;
   for (int j = 0; j < sectors; ++j) {
@@ -58,13 +58,13 @@ int sectorOf(const double* xy, const ContractionRecord& r, double x, double y) {
 // costs O(1) even when the coarsest level is large (kept boundaries, early stops).
 class TriangleGrid {
  public:
-  TriangleGrid(const double* xy, const std::vector<uint32_t>& corners) : xy_(xy), corners_(corners) {
+  TriangleGrid(const Coordinates& xy, const std::vector<uint32_t>& corners) : xy_(xy), corners_(corners) {
     const size_t count = corners.size() / 3;
     minX_ = minY_ = std::numeric_limits<double>::infinity();
     double maxX = -minX_, maxY = -minY_;
     for (uint32_t v : corners) {
-      minX_ = std::min(minX_, xy[2 * v]), maxX = std::max(maxX, xy[2 * v]);
-      minY_ = std::min(minY_, xy[2 * v + 1]), maxY = std::max(maxY, xy[2 * v + 1]);
+      minX_ = std::min(minX_, xy.x(v)), maxX = std::max(maxX, xy.x(v));
+      minY_ = std::min(minY_, xy.y(v)), maxY = std::max(maxY, xy.y(v));
     }
     side_ = std::max<int>(1, static_cast<int>(std::sqrt(static_cast<double>(count))));
     cellW_ = (maxX - minX_) / side_;
@@ -104,10 +104,10 @@ class TriangleGrid {
   void forEachCell(size_t count, Visit visit) const {
     for (uint32_t t = 0; t < count; ++t) {
       const uint32_t* c = &corners_[3 * t];
-      double x0 = xy_[2 * c[0]], x1 = x0, y0 = xy_[2 * c[0] + 1], y1 = y0;
+      double x0 = xy_.x(c[0]), x1 = x0, y0 = xy_.y(c[0]), y1 = y0;
       for (int i = 1; i < 3; ++i) {
-        x0 = std::min(x0, xy_[2 * c[i]]), x1 = std::max(x1, xy_[2 * c[i]]);
-        y0 = std::min(y0, xy_[2 * c[i] + 1]), y1 = std::max(y1, xy_[2 * c[i] + 1]);
+        x0 = std::min(x0, xy_.x(c[i])), x1 = std::max(x1, xy_.x(c[i]));
+        y0 = std::min(y0, xy_.y(c[i])), y1 = std::max(y1, xy_.y(c[i]));
       }
       const size_t a = cellOf(x0, y0), b = cellOf(x1, y1);
       for (size_t j = a / side_; j <= b / side_; ++j)
@@ -115,7 +115,7 @@ class TriangleGrid {
     }
   }
 
-  const double* xy_;
+  const Coordinates& xy_;
   const std::vector<uint32_t>& corners_;
   double minX_, minY_, cellW_ = 0, cellH_ = 0;
   int side_ = 1;
@@ -128,38 +128,100 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   if (errorsReady_) return levelErrors_;
   errorsReady_ = true;
   levelErrors_.clear();
-  if (heights_.empty() || finalMakers_.empty()) return levelErrors_;
+  if (!xy_->hasHeights() || finalMakers_.empty()) return levelErrors_;
   const int levels = levelCount();
   levelErrors_.assign(levels, 0.0);
-  const TriangleGrid coarsest(xy_, finalCorners_);
-  ContractionRecord record, removed;
-  uint32_t corners[3];
-  for (uint32_t c = 1; c <= log_.size(); ++c) {
-    log_.read(c, removed);
-    const uint32_t u = removed.center;
-    const int removedAt = roundOf(c);  // the first level without u
-    const double x = xy_[2 * u], y = xy_[2 * u + 1];
+
+  // Every removed vertex, with the first level it is absent from, grouped by the coarsest triangle
+  // it lies in.
+  struct Point {
+    uint32_t vertex;
+    int32_t removedAt;
+  };
+  std::vector<Point> points, scratch;
+  std::vector<uint32_t> count(finalMakers_.size() + 1, 0);
+  {
+    const TriangleGrid coarsest(*xy_, finalCorners_);
+    std::vector<uint32_t> start;
+    ContractionRecord removed;
     double w[3];
-    const int64_t start = coarsest.find(x, y, w);
-    if (start < 0) continue;  // cannot happen: the coarsest level covers the domain
-    std::copy(&finalCorners_[3 * start], &finalCorners_[3 * start] + 3, corners);
-    uint32_t maker = finalMakers_[start];
-    int aliveUntil = levels;  // the triangle is alive on levels [roundOf(maker), aliveUntil)
-    while (true) {
-      const int born = maker == 0 ? 0 : roundOf(maker);
-      const double z = w[0] * heights_[corners[0]] + w[1] * heights_[corners[1]] + w[2] * heights_[corners[2]];
-      const double error = std::fabs(z - heights_[u]);
-      for (int level = std::max(born, removedAt); level < aliveUntil; ++level)
+    for (uint32_t c = 1; c <= log_.size(); ++c) {
+      log_.read(c, removed);
+      const uint32_t u = removed.center;
+      const int64_t t = coarsest.find(xy_->x(u), xy_->y(u), w);
+      if (t < 0) continue;  // cannot happen: the coarsest level covers the domain
+      points.push_back({u, roundOf(c)});
+      start.push_back(static_cast<uint32_t>(t));
+      ++count[t + 1];
+    }
+    for (size_t t = 1; t < count.size(); ++t) count[t] += count[t - 1];
+    scratch.resize(points.size());
+    std::vector<uint32_t> fill(count.begin(), count.end() - 1);
+    for (size_t p = 0; p < points.size(); ++p) scratch[fill[start[p]]++] = points[p];
+    points.swap(scratch);
+  }
+
+  // Down the DAG, a triangle at a time: each triangle's points take its error on the levels it is
+  // alive on, and those removed before it was made go on to the sectors of its maker's record,
+  // which is read once for all of them.
+  struct Node {
+    uint32_t corners[3];
+    uint32_t maker;
+    int aliveUntil;  // the triangle is alive on levels [roundOf(maker), aliveUntil)
+    uint32_t begin, end;  // its points
+  };
+  std::vector<Node> stack;
+  for (size_t t = 0; t < finalMakers_.size(); ++t) {
+    if (count[t] == count[t + 1]) continue;
+    Node node{{finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]}, finalMakers_[t], levels,
+              count[t], count[t + 1]};
+    stack.push_back(node);
+  }
+  ContractionRecord record;
+  std::vector<int> sectorOfPoint;
+  std::vector<uint32_t> perSector;
+  while (!stack.empty()) {
+    const Node node = stack.back();
+    stack.pop_back();
+    const int born = roundOf(node.maker);
+    uint32_t onward = node.begin;  // points removed before `born` are moved to the front
+    for (uint32_t p = node.begin; p < node.end; ++p) {
+      const Point point = points[p];
+      const uint32_t u = point.vertex;
+      double w[3];
+      weights(*xy_, node.corners, xy_->x(u), xy_->y(u), w);
+      const double z = w[0] * xy_->z(node.corners[0]) + w[1] * xy_->z(node.corners[1]) + w[2] * xy_->z(node.corners[2]);
+      const double error = std::fabs(z - xy_->z(u));
+      for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
         levelErrors_[level] = std::max(levelErrors_[level], error);
-      if (born <= removedAt) break;
-      // Down to the maker's star: the sector between the spokes (centre, link[j]) that u lies
-      // counter-clockwise of, and clockwise of the next one.
-      log_.read(maker, record);
-      const int chosen = sectorOf(xy_, record, x, y);
-      record.sector(chosen, corners);
-      weights(xy_, corners, x, y, w);
-      aliveUntil = born;
-      maker = record.makers[chosen];
+      if (point.removedAt < born) std::swap(points[onward++], points[p]);
+    }
+    if (onward == node.begin) continue;
+    log_.read(node.maker, record);
+    const int sectors = record.sectors();
+    perSector.assign(sectors + 1, 0);
+    sectorOfPoint.resize(onward - node.begin);
+    for (uint32_t p = node.begin; p < onward; ++p) {
+      const uint32_t u = points[p].vertex;
+      const int j = sectorOf(*xy_, record, xy_->x(u), xy_->y(u));
+      sectorOfPoint[p - node.begin] = j;
+      ++perSector[j + 1];
+    }
+    for (int j = 0; j < sectors; ++j) perSector[j + 1] += perSector[j];
+    scratch.resize(onward - node.begin);
+    {
+      std::vector<uint32_t>& fill = perSector;  // advanced to each sector's end, then read back below
+      for (uint32_t p = node.begin; p < onward; ++p) scratch[fill[sectorOfPoint[p - node.begin]]++] = points[p];
+    }
+    std::copy(scratch.begin(), scratch.begin() + (onward - node.begin), points.begin() + node.begin);
+    uint32_t from = node.begin;
+    for (int j = 0; j < sectors; ++j) {
+      const uint32_t to = node.begin + perSector[j];  // the end of sector j after the fill
+      if (to == from) continue;
+      Node child{{}, record.makers[j], born, from, to};
+      record.sector(j, child.corners);
+      stack.push_back(child);
+      from = to;
     }
   }
   return levelErrors_;

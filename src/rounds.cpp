@@ -5,7 +5,7 @@
 
 namespace rlod {
 
-RoundRunner::RoundRunner(Triangulation& t, const double* heights) : t_(t), heights_(heights) {
+RoundRunner::RoundRunner(Triangulation& t) : t_(t), heights_(t.coordinates().hasHeights()) {
   const uint32_t n = t.inputVertexCount();
   state_.assign(n, kUnknown);
   blocked_.assign(n, 0);

@@ -20,7 +20,7 @@ struct RoundOptions {
   int maxSteps = 2;
   bool keepBoundary = false;
   // kIndex: visit candidates by vertex id (deterministic). kError: smallest vertical error first,
-  // ties by id, using the heights given to the runner.
+  // ties by id, using the triangulation's heights.
   Priority priority = Priority::kIndex;
 };
 
@@ -33,8 +33,8 @@ struct Contraction {
 
 class RoundRunner {
  public:
-  // `heights` (one per input vertex, may be null) measure vertical error for Priority::kError.
-  RoundRunner(Triangulation& t, const double* heights = nullptr);
+  // The triangulation's heights, if it has them, measure vertical error for Priority::kError.
+  explicit RoundRunner(Triangulation& t);
 
   // Chooses the round's independent set without changing the triangulation, keeping each chosen
   // vertex's plan for contract().
@@ -54,8 +54,8 @@ class RoundRunner {
   bool isCandidate(uint32_t v, const RoundOptions& options);
   ContractionRules rules(const RoundOptions& options) const { return {options.keepBoundary, options.maxSteps, options.maxDegree}; }
   // Heights steer the planner's choice of target only under Priority::kError.
-  const double* heightsFor(const RoundOptions& options) const {
-    return options.priority == Priority::kError ? heights_ : nullptr;
+  bool heightsFor(const RoundOptions& options) const {
+    return options.priority == Priority::kError && heights_;
   }
   void keepPlan(uint32_t v, bool justPlanned);
   template <typename Report>
@@ -63,7 +63,7 @@ class RoundRunner {
   void blockNeighbours(uint32_t v);
 
   Triangulation& t_;
-  const double* heights_;
+  const bool heights_;
   // Alive vertex ids in increasing order, compacted after each round. Listed only when the second
   // round starts (the first walks all ids): by then a quarter of the vertices are gone and the
   // triangulation has given memory back, so the list does not add to the peak.

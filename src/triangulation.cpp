@@ -17,7 +17,7 @@ std::string triangleName(uint32_t t) { return "triangle " + std::to_string(t); }
 }  // namespace
 
 void Triangulation::clear() {
-  xy_.clear();
+  coordinates_ = Coordinates();
   corner_.clear();
   twin_.clear();
   tag_.clear();
@@ -33,14 +33,14 @@ void Triangulation::clear() {
 
 Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32_t* indices,
                             uint32_t triangleCount) {
-  return build(std::vector<double>(xy, xy + 2 * static_cast<size_t>(vertexCount)), vertexCount, indices, triangleCount);
+  return build(Coordinates::fromDoubles(std::vector<double>(xy, xy + 2 * static_cast<size_t>(vertexCount))), indices,
+               triangleCount);
 }
 
-Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCount, const uint32_t* indices,
-                            uint32_t triangleCount) {
+Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount) {
   clear();
-  xy_ = std::move(coordinates);
-  const double* xy = xy_.data();
+  coordinates_ = std::move(coordinates);
+  const uint32_t vertexCount = coordinates_.size();
   Status status = [&]() -> Status {
     if (triangleCount == 0) return Status::error("the mesh has no triangles");
     // Indices first: every later check reads coordinates through them.
@@ -58,7 +58,7 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
     }
     for (uint32_t t = 0; t < 3 * triangleCount; ++t) {
       const uint32_t v = indices[t];
-      if (!std::isfinite(xy[2 * v]) || !std::isfinite(xy[2 * v + 1]))
+      if (!std::isfinite(x(v)) || !std::isfinite(y(v)))
         return Status::error("vertex " + std::to_string(v) + " has a non-finite coordinate");
     }
     // Orientation: all counter-clockwise, or all clockwise (then flipped).
@@ -66,7 +66,7 @@ Status Triangulation::build(std::vector<double> coordinates, uint32_t vertexCoun
     uint32_t firstTriangle = 0;
     for (uint32_t t = 0; t < triangleCount; ++t) {
       const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-      const int s = orientSign(xy[2 * a], xy[2 * a + 1], xy[2 * b], xy[2 * b + 1], xy[2 * c], xy[2 * c + 1]);
+      const int s = orientSign(x(a), y(a), x(b), y(b), x(c), y(c));
       if (s == 0) return Status::error(triangleName(t) + " has zero area (its vertices are collinear)");
       if (firstSign == 0) {
         firstSign = s;
@@ -387,9 +387,8 @@ bool Triangulation::flip(uint32_t a, uint32_t b) {
   // Triangles (p, q, r) with h = p -> q and (q, p, s) with g = q -> p; the new diagonal is r - s.
   const uint32_t hn = next(h), hp = prev(h), gn = next(g), gp = prev(g);
   const uint32_t p = corner_[h], q = corner_[hn], r = corner_[hp], s = corner_[gp];
-  const double* c = xy_.data();
-  if (orientSign(c[2 * s], c[2 * s + 1], c[2 * q], c[2 * q + 1], c[2 * r], c[2 * r + 1]) <= 0) return false;
-  if (orientSign(c[2 * r], c[2 * r + 1], c[2 * p], c[2 * p + 1], c[2 * s], c[2 * s + 1]) <= 0) return false;
+  if (orientSign(x(s), y(s), x(q), y(q), x(r), y(r)) <= 0) return false;
+  if (orientSign(x(r), y(r), x(p), y(p), x(s), y(s)) <= 0) return false;
   // New triangles (s, q, r) in h's slot and (r, p, s) in g's slot, corners rotated so that the shared
   // diagonal is the first half-edge of each.
   const int32_t tQR = twin_[hn], tRP = twin_[hp], tPS = twin_[gn], tSQ = twin_[gp];

@@ -5,13 +5,14 @@
 // contraction are reused, so the arrays never grow past the input's size, and compact() gives the
 // unused ones back as the triangulation shrinks.
 //
-// Coordinates are kept as doubles (x, y interleaved); every orientation decision uses the exact
-// predicate in predicates.h.
+// Coordinates are kept in the caller's precision (coordinates.h); every orientation decision uses the
+// exact predicate in predicates.h.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "coordinates.h"
 #include "realloc_array.h"
 #include "star.h"
 #include "status.h"
@@ -34,8 +35,8 @@ class Triangulation {
   // a planar triangulation of a disk (see validate()). All-clockwise input is accepted and flipped.
   // On error the triangulation is left empty and the message names the offending item.
   Status build(const double* xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount);
-  // The same, taking over the coordinate array instead of copying it.
-  Status build(std::vector<double> xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount);
+  // The same, taking over the coordinates (and their heights, if any) instead of copying them.
+  Status build(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount);
 
   uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
   uint32_t vertexCount() const { return aliveVertices_; }
@@ -69,12 +70,12 @@ class Triangulation {
   // The current triangles, three vertex ids each, in slot order.
   void indices(std::vector<uint32_t>& out) const;
 
-  double x(uint32_t v) const { return xy_[2 * v]; }
-  double y(uint32_t v) const { return xy_[2 * v + 1]; }
-  const double* coordinates() const { return xy_.data(); }
+  double x(uint32_t v) const { return coordinates_.x(v); }
+  double y(uint32_t v) const { return coordinates_.y(v); }
+  const Coordinates& coordinates() const { return coordinates_; }
   // Moves the coordinates out; the triangulation is unusable afterwards (the hierarchy takes them
   // over at the end of its build instead of keeping a second copy).
-  std::vector<double> takeCoordinates() { return std::move(xy_); }
+  Coordinates takeCoordinates() { return std::move(coordinates_); }
 
   // Replaces the star's triangles by `triangles` (link positions, three per triangle) and removes the
   // centre. The caller guarantees the new triangles tile the link polygon with positive orientation.
@@ -127,7 +128,7 @@ class Triangulation {
   void repairOutgoing(uint32_t v, uint32_t outgoing);
   Status checkTopology() const;
 
-  std::vector<double> xy_;
+  Coordinates coordinates_;
   // 3 per slot: vertex id, or -1 for a free slot (whose second entry links the free list).
   ReallocArray<int32_t> corner_;
   ReallocArray<int32_t> twin_;     // 3 per slot

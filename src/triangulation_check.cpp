@@ -81,7 +81,15 @@ Status Triangulation::checkTopology() const {
   if (euler != 1)
     return Status::error("the mesh is not a disk (Euler characteristic " + std::to_string(euler) + ")");
 
-  const PolygonIntersection crossing = findSelfIntersection(xy_.data(), loop.data(), loop.size());
+  // The sweep reads doubles: the loop's own coordinates, renumbered along it (O(boundary) memory).
+  std::vector<double> loopXy(2 * loop.size());
+  std::vector<uint32_t> along(loop.size());
+  for (size_t i = 0; i < loop.size(); ++i) {
+    loopXy[2 * i] = x(loop[i]);
+    loopXy[2 * i + 1] = y(loop[i]);
+    along[i] = static_cast<uint32_t>(i);
+  }
+  const PolygonIntersection crossing = findSelfIntersection(loopXy.data(), along.data(), along.size());
   if (crossing.found) {
     const size_t n = loop.size();
     auto edgeName = [&](size_t i) {

@@ -21,11 +21,12 @@ const TRIANGULATION_DEFAULTS = Object.freeze({ stride: 3, keepBoundary: false })
 const ROUND_DEFAULTS = Object.freeze({ maxDegree: 6, maxSteps: 2 });
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
-// running out of memory half-way (which would abort the module). Measured peak of a whole hierarchy
-// build, input copies included: 133 bytes per vertex of a 1025 x 1025 grid (2 triangles per vertex);
-// the estimate is a little above it, since growing the memory to it is what the reservation costs.
-const BYTES_PER_VERTEX = 40;
-const BYTES_PER_TRIANGLE = 48;
+// running out of memory half-way (which would abort the module). Growing the memory to it is what the
+// reservation costs, so it follows the measured peak: 114 bytes per vertex for a whole hierarchy of a
+// 1025 x 1025 float grid (2 triangles per vertex), input copies included; double inputs need 12 more,
+// which the memory grows for if they come.
+const BYTES_PER_VERTEX = 34;
+const BYTES_PER_TRIANGLE = 42;
 // -sMAXIMUM_MEMORY=2GB. _malloc takes a 32-bit size, so a larger request would wrap round to a small
 // one and succeed: anything at or above the limit is refused before it reaches _malloc.
 const MAX_WASM_BYTES = 2 ** 31;

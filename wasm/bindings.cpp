@@ -22,21 +22,28 @@ using emscripten::val;
 
 namespace {
 
-// Reads stride-2 or stride-3 float32/float64 positions into x, y (and z when stride is 3).
-void readPositions(uintptr_t pointer, uint32_t vertexCount, int stride, bool isDouble, std::vector<double>& xy,
-                   std::vector<double>& z) {
+// Reads stride-2 or stride-3 float32/float64 positions into coordinates of the same precision, with
+// heights when the stride is 3.
+template <typename T>
+void readInto(const T* p, uint32_t vertexCount, int stride, std::vector<T>& xy, std::vector<T>& z) {
   xy.resize(2 * static_cast<size_t>(vertexCount));
-  z.clear();
   if (stride == 3) z.resize(vertexCount);
-  for (uint32_t v = 0; v < vertexCount; ++v) {
-    for (int i = 0; i < stride; ++i) {
-      const size_t at = static_cast<size_t>(v) * stride + i;
-      const double value = isDouble ? reinterpret_cast<const double*>(pointer)[at]
-                                    : static_cast<double>(reinterpret_cast<const float*>(pointer)[at]);
-      if (i < 2) xy[2 * v + i] = value;
-      else z[v] = value;
-    }
+  for (size_t v = 0; v < vertexCount; ++v) {
+    xy[2 * v] = p[v * stride];
+    xy[2 * v + 1] = p[v * stride + 1];
+    if (stride == 3) z[v] = p[v * stride + 2];
   }
+}
+
+rlod::Coordinates readPositions(uintptr_t pointer, uint32_t vertexCount, int stride, bool isDouble) {
+  if (isDouble) {
+    std::vector<double> xy, z;
+    readInto(reinterpret_cast<const double*>(pointer), vertexCount, stride, xy, z);
+    return rlod::Coordinates::fromDoubles(std::move(xy), std::move(z));
+  }
+  std::vector<float> xy, z;
+  readInto(reinterpret_cast<const float*>(pointer), vertexCount, stride, xy, z);
+  return rlod::Coordinates::fromFloats(std::move(xy), std::move(z));
 }
 
 template <typename T>
@@ -50,10 +57,9 @@ class TriangulationHandle {
  public:
   std::string build(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, bool keepBoundary) {
-    std::vector<double> xy, z;
-    readPositions(positions, vertexCount, stride, isDouble, xy, z);
     rules_.keepBoundary = keepBoundary;
-    const rlod::Status status = t_.build(std::move(xy), vertexCount, reinterpret_cast<const uint32_t*>(indices), triangleCount);
+    const rlod::Status status = t_.build(readPositions(positions, vertexCount, stride, isDouble),
+                                         reinterpret_cast<const uint32_t*>(indices), triangleCount);
     return status.ok ? std::string() : status.message;
   }
 
@@ -191,7 +197,7 @@ class HierarchyHandle {
   // Takes the coordinates (x, y, and z as heights when stride is 3) from the positions the wrapper
   // copied into the heap; the wrapper frees that copy before build(), so it never overlaps the build.
   void setPositions(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble) {
-    readPositions(positions, vertexCount, stride, isDouble, xy_, z_);
+    coordinates_ = readPositions(positions, vertexCount, stride, isDouble);
   }
 
   // Takes ownership of a malloc'd copy of the indices: level 0 reads it for the handle's lifetime.
@@ -204,9 +210,8 @@ class HierarchyHandle {
   std::string build(uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
                     uint32_t pinnedEdgeCount, val options, val onProgress) {
     const auto start = std::chrono::steady_clock::now();
-    const uint32_t vertexCount = static_cast<uint32_t>(xy_.size() / 2);
     rlod::Triangulation t;
-    rlod::Status status = t.build(std::move(xy_), vertexCount, indices_, triangleCount);
+    rlod::Status status = t.build(std::move(coordinates_), indices_, triangleCount);
     if (status.ok) status = t.pin(reinterpret_cast<const uint32_t*>(pinned), pinnedCount);
     if (status.ok) status = t.pinEdges(reinterpret_cast<const uint32_t*>(pinnedEdges), pinnedEdgeCount);
     if (!status.ok) return status.message;
@@ -220,7 +225,7 @@ class HierarchyHandle {
     o.stopFraction = options["stopFraction"].as<double>();
     o.maxLevels = options["maxLevels"].as<uint32_t>();
     const bool report = !onProgress.isNull() && !onProgress.isUndefined();
-    status = h_.build(t, indices_, std::move(z_), o, [&](int round, uint32_t vertices) {
+    status = h_.build(t, indices_, o, [&](int round, uint32_t vertices) {
       if (report) onProgress(round, vertices);
     });
     if (!status.ok) return status.message;
@@ -271,7 +276,7 @@ class HierarchyHandle {
   }
 
  private:
-  std::vector<double> xy_, z_;   // until build() hands them on
+  rlod::Coordinates coordinates_;  // until build() hands them on
   uint32_t* indices_ = nullptr;  // owned (malloc'd by the wrapper)
   rlod::Hierarchy h_;
   double buildMs_ = 0;

@@ -45,9 +45,9 @@ void BM_BuildHierarchy(benchmark::State& state) {
   const Mesh m = terrain(size);
   for (auto _ : state) {
     rlod::Triangulation t;
-    t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount());
+    t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount());
     rlod::Hierarchy h;
-    h.build(t, m.indices.data(), m.z, rlod::HierarchyOptions{}, nullptr);
+    h.build(t, m.indices.data(), rlod::HierarchyOptions{}, nullptr);
     benchmark::DoNotOptimize(h.levelCount());
   }
   // Time per input vertex (printed with an SI prefix, e.g. 900n = 900 ns): flat across sizes when

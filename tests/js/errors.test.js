@@ -282,15 +282,15 @@ describe('memory', () => {
     // 2^28 floats claim 134 million stride-2 vertices, far beyond the 2 GiB limit once the build's
     // per-vertex needs are counted. The array is 1 GB of address space but is never written or read
     // (the size is refused from its length, before anything is copied), so its pages stay unbacked
-    // and the test costs almost no real memory. The count also checks that the estimate (5.4 GB) is
+    // and the test costs almost no real memory. The count also checks that the estimate (4.6 GB) is
     // not wrapped round to 32 bits on its way to malloc.
     const before = lod.memoryBytes();
     const huge = new Float32Array(2 ** 28);
     const tri = U(0, 1, 2);
     expect(() => lod.buildHierarchy(huge, tri, { stride: 2 })).toThrow(/input too large for wasm memory: 134217728 vertices/);
     expect(() => new lod.Triangulation(huge, tri, { stride: 2 })).toThrow(/input too large for wasm memory/);
-    // 7 * 2^24 floats: 58.7 million vertices, about 2.2 GiB, just past the limit without wrapping.
-    expect(() => lod.buildHierarchy(huge.subarray(0, 7 * 2 ** 24), tri, { stride: 2 })).toThrow(RangeError);
+    // 2^27 floats: 67.1 million vertices, about 2.1 GiB, just past the limit without wrapping.
+    expect(() => lod.buildHierarchy(huge.subarray(0, 2 ** 27), tri, { stride: 2 })).toThrow(RangeError);
     expect(lod.memoryBytes()).toBe(before);
   });
 
@@ -311,7 +311,7 @@ describe('memory', () => {
     h.delete();
     t.delete();
 
-    // Other builds reuse the freed memory, then a 641 x 641 grid (about 55 MB of estimated need)
+    // Other builds reuse the freed memory, then a 641 x 641 grid (about 48 MB of estimated need)
     // grows the heap, which replaces the wasm memory buffer: views into it would change or detach.
     for (let i = 0; i < 3; i++) {
       const other = gridMesh(9 + i, null);

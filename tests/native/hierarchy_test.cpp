@@ -24,7 +24,7 @@ struct Built {
 
 void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 0, int pinEdgeEvery = 0) {
   Triangulation t;
-  ASSERT_TRUE(t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount()).ok);
+  ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
   if (pinEvery) {
     for (uint32_t v = 0; v < m.vertexCount(); v += pinEvery) out.pins.push_back(v);
     ASSERT_TRUE(t.pin(out.pins.data(), out.pins.size()).ok);
@@ -36,7 +36,7 @@ void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 
     }
     ASSERT_TRUE(t.pinEdges(out.pinEdges.data(), out.pinEdges.size() / 2).ok);
   }
-  ASSERT_TRUE(out.h.build(t, m.indices.data(), m.z, o, nullptr).ok);
+  ASSERT_TRUE(out.h.build(t, m.indices.data(), o, nullptr).ok);
 }
 
 int boundaryCorners(const Mesh& m, bool all) {
@@ -192,8 +192,8 @@ TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
   for (double& z : m.z) z += noise(rng);
   for (auto priority : {rlod::Priority::kIndex, rlod::Priority::kError}) {
     Triangulation t;
-    ASSERT_TRUE(t.build(m.xy.data(), m.vertexCount(), m.indices.data(), m.triangleCount()).ok);
-    rlod::RoundRunner runner(t, m.z.data());
+    ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
+    rlod::RoundRunner runner(t);
     rlod::RoundOptions o;
     o.priority = priority;
     std::vector<uint32_t> chosen;
