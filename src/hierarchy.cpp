@@ -139,28 +139,8 @@ void Hierarchy::fanSides(const Star& star, int target) {
 
 void Hierarchy::level(int level, std::vector<uint32_t>& indices) const {
   indices.clear();
-  if (level == 0) {
-    // The input triangles, in input order (counter-clockwise if the input was flipped).
-    indices.assign(inputIndices_, inputIndices_ + 3 * static_cast<size_t>(inputTriangles_));
-    if (flippedInput_)
-      for (size_t i = 0; i < indices.size(); i += 3) std::swap(indices[i + 1], indices[i + 2]);
-    return;
-  }
   indices.reserve(3 * static_cast<size_t>(levelTriangles_[level]));
-  // Alive at `level`: made by then, and removed by a later contraction or never.
-  const uint32_t made = madeBy_[level];
-  ContractionRecord record;
-  uint32_t corners[3];
-  for (uint32_t c = log_.size(); c > made; --c) {
-    log_.read(c, record);
-    for (int j = 0; j < record.sectors(); ++j) {
-      if (record.makers[j] > made) continue;
-      record.sector(j, corners);
-      indices.insert(indices.end(), corners, corners + 3);
-    }
-  }
-  for (size_t t = 0; t < finalMakers_.size(); ++t)
-    if (finalMakers_[t] <= made) indices.insert(indices.end(), &finalCorners_[3 * t], &finalCorners_[3 * t] + 3);
+  forEachTriangle(level, [&](uint32_t a, uint32_t b, uint32_t c) { indices.insert(indices.end(), {a, b, c}); });
 }
 
 bool Hierarchy::contains(const uint32_t c[3], double x, double y) const {

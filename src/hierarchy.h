@@ -48,6 +48,9 @@ class Hierarchy : private StarListener {
   // The level's index buffer, in time proportional to the level's size plus the triangles born later.
   // Level 0 is the input's triangles in input order (counter-clockwise if the input was flipped).
   void level(int level, std::vector<uint32_t>& indices) const;
+  // The same triangles in the same order, visit(a, b, c) for each, without building the buffer.
+  template <typename Visit>
+  void forEachTriangle(int level, Visit visit) const;
   // The triangle of `level` containing (x, y) (closed), via the DAG, into `corners`; false when outside
   // the domain.
   bool locate(double x, double y, int level, uint32_t corners[3]) const;
@@ -91,5 +94,32 @@ class Hierarchy : private StarListener {
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
 };
+
+template <typename Visit>
+void Hierarchy::forEachTriangle(int level, Visit visit) const {
+  if (level == 0) {
+    // The input triangles, in input order (counter-clockwise if the input was flipped).
+    for (size_t t = 0; t < inputTriangles_; ++t) {
+      const uint32_t* c = &inputIndices_[3 * t];
+      if (flippedInput_) visit(c[0], c[2], c[1]);
+      else visit(c[0], c[1], c[2]);
+    }
+    return;
+  }
+  // Alive at `level`: made by then, and removed by a later contraction or never.
+  const uint32_t made = madeBy_[level];
+  ContractionRecord record;
+  uint32_t corners[3];
+  for (uint32_t c = log_.size(); c > made; --c) {
+    log_.read(c, record);
+    for (int j = 0; j < record.sectors(); ++j) {
+      if (record.makers[j] > made) continue;
+      record.sector(j, corners);
+      visit(corners[0], corners[1], corners[2]);
+    }
+  }
+  for (size_t t = 0; t < finalMakers_.size(); ++t)
+    if (finalMakers_[t] <= made) visit(finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]);
+}
 
 }  // namespace rlod

@@ -54,6 +54,28 @@ int sectorOf(const Coordinates& xy, const ContractionRecord& r, double x, double
   return best;
 }
 
+// Sorts items[begin, end) by their `bucket` (< buckets) in place, swapping each into its bucket's
+// next free place (no second array); `ends[b]` is where bucket b ends afterwards.
+template <typename Item>
+void sortByBucket(std::vector<Item>& items, uint32_t begin, uint32_t end, uint32_t buckets,
+                  std::vector<uint32_t>& ends) {
+  std::vector<uint32_t> next(buckets, 0);
+  for (uint32_t i = begin; i < end; ++i) ++next[items[i].bucket];
+  ends.resize(buckets);
+  for (uint32_t b = 0, at = begin; b < buckets; ++b) {
+    const uint32_t count = next[b];
+    next[b] = at;
+    at += count;
+    ends[b] = at;
+  }
+  for (uint32_t b = 0; b < buckets; ++b)
+    while (next[b] < ends[b]) {
+      const uint32_t k = items[next[b]].bucket;
+      if (k == b) ++next[b];
+      else std::swap(items[next[b]], items[next[k]++]);
+    }
+}
+
 // A uniform grid over the coarsest level's triangles, so that finding where each of n points starts
 // costs O(1) even when the coarsest level is large (kept boundaries, early stops).
 class TriangleGrid {
@@ -132,34 +154,28 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   const int levels = levelCount();
   levelErrors_.assign(levels, 0.0);
 
-  // Every removed vertex, with the first level it is absent from, grouped by the coarsest triangle
-  // it lies in.
+  // Every removed vertex, with the first level it is absent from; `bucket` is where it goes next (a
+  // coarsest triangle, then a sector), for the in-place sorts.
   struct Point {
     uint32_t vertex;
     int32_t removedAt;
+    uint32_t bucket;
   };
-  std::vector<Point> points, scratch;
-  std::vector<uint32_t> count(finalMakers_.size() + 1, 0);
+  std::vector<Point> points;
+  points.reserve(log_.size());
+  std::vector<uint32_t> end;  // bucket ends after a sort
   {
     const TriangleGrid coarsest(*xy_, finalCorners_);
-    std::vector<uint32_t> start;
     ContractionRecord removed;
     double w[3];
     for (uint32_t c = 1; c <= log_.size(); ++c) {
       log_.read(c, removed);
       const uint32_t u = removed.center;
       const int64_t t = coarsest.find(xy_->x(u), xy_->y(u), w);
-      if (t < 0) continue;  // cannot happen: the coarsest level covers the domain
-      points.push_back({u, roundOf(c)});
-      start.push_back(static_cast<uint32_t>(t));
-      ++count[t + 1];
+      if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});  // always: the coarsest level covers the domain
     }
-    for (size_t t = 1; t < count.size(); ++t) count[t] += count[t - 1];
-    scratch.resize(points.size());
-    std::vector<uint32_t> fill(count.begin(), count.end() - 1);
-    for (size_t p = 0; p < points.size(); ++p) scratch[fill[start[p]]++] = points[p];
-    points.swap(scratch);
   }
+  sortByBucket(points, 0, static_cast<uint32_t>(points.size()), static_cast<uint32_t>(finalMakers_.size()), end);
 
   // Down the DAG, a triangle at a time: each triangle's points take its error on the levels it is
   // alive on, and those removed before it was made go on to the sectors of its maker's record,
@@ -171,15 +187,12 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     uint32_t begin, end;  // its points
   };
   std::vector<Node> stack;
-  for (size_t t = 0; t < finalMakers_.size(); ++t) {
-    if (count[t] == count[t + 1]) continue;
-    Node node{{finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]}, finalMakers_[t], levels,
-              count[t], count[t + 1]};
-    stack.push_back(node);
+  for (size_t t = 0, from = 0; t < finalMakers_.size(); from = end[t++]) {
+    if (from == end[t]) continue;
+    stack.push_back({{finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]}, finalMakers_[t], levels,
+                     static_cast<uint32_t>(from), end[t]});
   }
   ContractionRecord record;
-  std::vector<int> sectorOfPoint;
-  std::vector<uint32_t> perSector;
   while (!stack.empty()) {
     const Node node = stack.back();
     stack.pop_back();
@@ -198,30 +211,17 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     }
     if (onward == node.begin) continue;
     log_.read(node.maker, record);
-    const int sectors = record.sectors();
-    perSector.assign(sectors + 1, 0);
-    sectorOfPoint.resize(onward - node.begin);
     for (uint32_t p = node.begin; p < onward; ++p) {
       const uint32_t u = points[p].vertex;
-      const int j = sectorOf(*xy_, record, xy_->x(u), xy_->y(u));
-      sectorOfPoint[p - node.begin] = j;
-      ++perSector[j + 1];
+      points[p].bucket = static_cast<uint32_t>(sectorOf(*xy_, record, xy_->x(u), xy_->y(u)));
     }
-    for (int j = 0; j < sectors; ++j) perSector[j + 1] += perSector[j];
-    scratch.resize(onward - node.begin);
-    {
-      std::vector<uint32_t>& fill = perSector;  // advanced to each sector's end, then read back below
-      for (uint32_t p = node.begin; p < onward; ++p) scratch[fill[sectorOfPoint[p - node.begin]]++] = points[p];
-    }
-    std::copy(scratch.begin(), scratch.begin() + (onward - node.begin), points.begin() + node.begin);
-    uint32_t from = node.begin;
-    for (int j = 0; j < sectors; ++j) {
-      const uint32_t to = node.begin + perSector[j];  // the end of sector j after the fill
-      if (to == from) continue;
-      Node child{{}, record.makers[j], born, from, to};
+    const int sectors = record.sectors();
+    sortByBucket(points, node.begin, onward, static_cast<uint32_t>(sectors), end);
+    for (int j = 0, from = static_cast<int>(node.begin); j < sectors; from = static_cast<int>(end[j++])) {
+      if (static_cast<uint32_t>(from) == end[j]) continue;
+      Node child{{}, record.makers[j], born, static_cast<uint32_t>(from), end[j]};
       record.sector(j, child.corners);
       stack.push_back(child);
-      from = to;
     }
   }
   return levelErrors_;

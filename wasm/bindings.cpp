@@ -237,10 +237,26 @@ class HierarchyHandle {
   uint32_t levelVertexCount(int level) const { return h_.levelVertexCount(level); }
   uint32_t levelTriangleCount(int level) const { return h_.levelTriangleCount(level); }
 
+  // Written into the JS array a chunk at a time, so that reading a large level does not first build
+  // a second copy of it in the wasm heap.
   val levelIndices(int level) const {
-    std::vector<uint32_t> out;
-    h_.level(level, out);
-    return uint32Array(out);
+    const size_t length = 3 * static_cast<size_t>(h_.levelTriangleCount(level));
+    val out = val::global("Uint32Array").new_(length);
+    constexpr size_t kChunk = 3 * 16384;
+    std::vector<uint32_t> chunk;
+    chunk.reserve(kChunk);
+    size_t written = 0;
+    auto flush = [&]() {
+      out.call<void>("set", emscripten::typed_memory_view(chunk.size(), chunk.data()), written);
+      written += chunk.size();
+      chunk.clear();
+    };
+    h_.forEachTriangle(level, [&](uint32_t a, uint32_t b, uint32_t c) {
+      chunk.insert(chunk.end(), {a, b, c});
+      if (chunk.size() >= kChunk) flush();
+    });
+    if (!chunk.empty()) flush();
+    return out;
   }
 
   val locate(double x, double y, int level) const {
