@@ -6,12 +6,13 @@ namespace rlod {
 
 namespace {
 
-void putVarint(std::vector<uint8_t>& out, uint32_t value) {
+uint8_t* putVarint(uint8_t* out, uint32_t value) {
   while (value >= 0x80) {
-    out.push_back(static_cast<uint8_t>(value | 0x80));
+    *out++ = static_cast<uint8_t>(value | 0x80);
     value >>= 7;
   }
-  out.push_back(static_cast<uint8_t>(value));
+  *out++ = static_cast<uint8_t>(value);
+  return out;
 }
 
 uint32_t getVarint(const uint8_t*& p) {
@@ -34,11 +35,14 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
   const uint32_t number = size() + 1;
   const size_t degree = link.size();
   const size_t sectors = closed ? degree : degree - 1;
-  scratch_.clear();
-  putVarint(scratch_, center);
-  putVarint(scratch_, static_cast<uint32_t>(degree << 1 | (closed ? 1 : 0)));
-  for (uint32_t u : link) putVarint(scratch_, zigzag(static_cast<int64_t>(u) - center));
-  for (size_t j = 0; j < sectors; ++j) putVarint(scratch_, makers[j] == 0 ? 0 : number - makers[j]);
+  // At most 5 bytes per value: centre, header, link, makers.
+  if (scratch_.size() < 5 * (2 + degree + sectors)) scratch_.resize(5 * (2 + degree + sectors));
+  uint8_t* out = scratch_.data();
+  out = putVarint(out, center);
+  out = putVarint(out, static_cast<uint32_t>(degree << 1 | (closed ? 1 : 0)));
+  for (uint32_t u : link) out = putVarint(out, zigzag(static_cast<int64_t>(u) - center));
+  for (size_t j = 0; j < sectors; ++j) out = putVarint(out, makers[j] == 0 ? 0 : number - makers[j]);
+  const size_t size = static_cast<size_t>(out - scratch_.data());
 
   // A record never straddles two blocks; one larger than a block (a huge degree) gets a block of its
   // own that spans several block numbers. Blocks start small and double up to the full size, so that
@@ -46,19 +50,19 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
   const uint64_t blockSize = uint64_t{1} << kBlockBits;
   auto blockEnd = [&](uint64_t offset) { return (offset + blockSize - 1) & ~(blockSize - 1); };
   uint64_t at = end_;
-  if ((at & (blockSize - 1)) + scratch_.size() > blockSize) at = blockEnd(at);
-  const uint64_t spans = (scratch_.size() + blockSize - 1) / blockSize;
-  if (at + scratch_.size() > (uint64_t{1} << 32)) return 0;
+  if ((at & (blockSize - 1)) + size > blockSize) at = blockEnd(at);
+  const uint64_t spans = (size + blockSize - 1) / blockSize;
+  if (at + size > (uint64_t{1} << 32)) return 0;
   if ((at >> kBlockBits) >= blocks_.size()) {
     blocks_.resize((at >> kBlockBits) + spans);
-    blocks_[at >> kBlockBits].reserve(spans > 1 ? scratch_.size() : at == 0 ? 4096 : blockSize);
+    blocks_[at >> kBlockBits].reserve(spans > 1 ? size : at == 0 ? 4096 : blockSize);
   }
   std::vector<uint8_t>& block = blocks_[at >> kBlockBits];
-  if (block.size() + scratch_.size() > block.capacity())
-    block.reserve(std::min<size_t>(blockSize, std::max(2 * block.capacity(), block.size() + scratch_.size())));
-  block.insert(block.end(), scratch_.begin(), scratch_.end());
+  if (block.size() + size > block.capacity())
+    block.reserve(std::min<size_t>(blockSize, std::max(2 * block.capacity(), block.size() + size)));
+  block.insert(block.end(), scratch_.data(), scratch_.data() + size);
   start_.push_back(static_cast<uint32_t>(at));
-  end_ = spans > 1 ? blockEnd(at + scratch_.size()) : at + scratch_.size();
+  end_ = spans > 1 ? blockEnd(at + size) : at + size;
   return number;
 }
 

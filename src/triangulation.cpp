@@ -279,32 +279,25 @@ void Triangulation::releaseSlot(int32_t slot) {
 void Triangulation::compact() {
   const size_t slots = slotCount();
   if (aliveTriangles_ == slots) return;
-  // newSlot(s) = number of live slots before s, from a bitmap with a running count per 64 slots, so
-  // that twins pointing forward can be renumbered before their slot has moved.
-  std::vector<uint64_t> live((slots + 63) / 64, 0);
-  std::vector<uint32_t> before(live.size(), 0);
-  for (size_t s = 0; s < slots; ++s)
-    if (corner_[3 * s] >= 0) live[s / 64] |= uint64_t{1} << (s % 64);
-  for (size_t w = 1; w < live.size(); ++w)
-    before[w] = before[w - 1] + static_cast<uint32_t>(__builtin_popcountll(live[w - 1]));
-  auto newHalfEdge = [&](int32_t h) -> int32_t {
-    if (h < 0) return h;
-    const uint32_t s = static_cast<uint32_t>(h) / 3;
-    const uint64_t below = live[s / 64] & ((uint64_t{1} << (s % 64)) - 1);
-    return static_cast<int32_t>(3 * (before[s / 64] + __builtin_popcountll(below)) + h % 3);
-  };
-  // Live slots move down, never up, so walking upwards never overwrites one not yet moved.
+  // Live slots move down in order, never up, so walking upwards never overwrites one not yet moved.
+  // Every twin and outgoing half-edge always names its half-edge's current place: a moving half-edge
+  // tells its twin where it went, and a twin that moves later carries the news along.
   uint32_t to = 0;
   for (size_t s = 0; s < slots; ++s) {
     if (corner_[3 * s] < 0) continue;
-    for (int i = 0; i < 3; ++i) {
-      corner_[3 * to + i] = corner_[3 * s + i];
-      twin_[3 * to + i] = newHalfEdge(twin_[3 * s + i]);
+    if (to != s) {
+      for (int i = 0; i < 3; ++i) {
+        const int32_t from = static_cast<int32_t>(3 * s + i), moved = static_cast<int32_t>(3 * to + i);
+        const int32_t v = corner_[from], g = twin_[from];
+        corner_[moved] = v;
+        twin_[moved] = g;
+        if (g >= 0) twin_[g] = moved;
+        if (out_[v] == from) out_[v] = moved;
+      }
+      if (!tag_.empty()) tag_[to] = tag_[s];
     }
-    if (!tag_.empty()) tag_[to] = tag_[s];
     ++to;
   }
-  for (size_t v = 0; v < out_.size(); ++v) out_[v] = newHalfEdge(out_[v]);
   corner_.resize(3 * static_cast<size_t>(to));
   twin_.resize(3 * static_cast<size_t>(to));
   if (!tag_.empty()) tag_.resize(to);
