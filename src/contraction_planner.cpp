@@ -89,12 +89,23 @@ double ContractionPlanner::verticalError(const Coordinates& xyz, const Star& sta
 void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles) {
   // The fan plan() makes for a 1-step target, in the same order.
   const int L = star.size();
-  triangles.clear();
+  triangles.resize(3 * static_cast<size_t>(L - 2));
+  int32_t* out = triangles.data();
   if (star.closed) {
-    for (int s = 1; s + 1 < L; ++s) triangles.insert(triangles.end(), {target, (target + s) % L, (target + s + 1) % L});
+    for (int s = 1; s + 1 < L; ++s, out += 3) {
+      out[0] = target;
+      out[1] = (target + s) % L;
+      out[2] = (target + s + 1) % L;
+    }
   } else {
-    for (int p = 0; p + 1 < L; ++p)
-      if (p != target && p + 1 != target) triangles.insert(triangles.end(), {target, p, p + 1});
+    for (int p = 0; p + 1 < L; ++p) {
+      if (p == target || p + 1 == target) continue;
+      out[0] = target;
+      out[1] = p;
+      out[2] = p + 1;
+      out += 3;
+    }
+    triangles.resize(static_cast<size_t>(out - triangles.data()));  // L - 2 for a boundary target
   }
 }
 

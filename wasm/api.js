@@ -94,6 +94,10 @@ function checkIndices(indices, where) {
 function checkHeights(positions, stride, idx, where) {
   if (stride !== 3) return;
   const vertexCount = positions.length / 3;
+  // Usually every height is finite: one pass over the vertices settles it without the indices.
+  let allFinite = true;
+  for (let v = 0; v < vertexCount && allFinite; v++) allFinite = Number.isFinite(positions[3 * v + 2]);
+  if (allFinite) return;
   for (let i = 0; i < idx.length; i++) {
     const v = idx[i];
     if (v < vertexCount && !Number.isFinite(positions[3 * v + 2]))
