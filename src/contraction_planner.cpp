@@ -86,6 +86,42 @@ double ContractionPlanner::verticalError(const Coordinates& xyz, const Star& sta
   return std::fabs(xyz.z(star.center) - surface);
 }
 
+double ContractionPlanner::fanError(const Coordinates& xyz, const Star& star, int target) {
+  // The fan's triangles (T, p_s, p_s+1) follow each other counter-clockwise round T, so the centre
+  // lies in the one whose first chord it is left of and whose second it is right of (floating point:
+  // this measures, it decides nothing; on a chord both neighbours interpolate the same).
+  const int L = star.size();
+  const uint32_t T = star.link[target];
+  const double tx = xyz.x(T), ty = xyz.y(T), cx = xyz.x(star.center), cy = xyz.y(star.center);
+  const int first = star.closed ? 1 : (target == 0 ? 1 : 0);
+  const int count = L - 1;  // fan vertices other than T, in order
+  auto at = [&](int s) { return star.closed ? (target + first + s) % L : first + s; };
+  auto side = [&](int s) {
+    const uint32_t u = star.link[at(s)];
+    return (xyz.x(u) - tx) * (cy - ty) - (xyz.y(u) - ty) * (cx - tx);
+  };
+  double previous = side(0);
+  for (int s = 0; s + 1 < count; ++s) {
+    const double next = side(s + 1);
+    if (previous >= 0 && next <= 0) {
+      const uint32_t a = star.link[at(s)], b = star.link[at(s + 1)];
+      const double ax = xyz.x(a), ay = xyz.y(a), bx = xyz.x(b), by = xyz.y(b);
+      const double area = (ax - tx) * (by - ty) - (ay - ty) * (bx - tx);
+      if (area > 0) {
+        const double wa = ((bx - cx) * (ty - cy) - (by - cy) * (tx - cx)) / area;
+        const double wb = ((tx - cx) * (ay - cy) - (ty - cy) * (ax - cx)) / area;
+        const double surface = wa * xyz.z(a) + wb * xyz.z(b) + (1 - wa - wb) * xyz.z(T);
+        return std::fabs(xyz.z(star.center) - surface);
+      }
+    }
+    previous = next;
+  }
+  // Rounding left no clear answer: the general measure, over the whole fan.
+  std::vector<int32_t> fan;
+  oneStepTriangles(star, target, fan);
+  return verticalError(xyz, star, fan);
+}
+
 void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles) {
   // The fan plan() makes for a 1-step target, in the same order.
   const int L = star.size();
@@ -119,39 +155,26 @@ bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSt
   if (maxSteps < 1 || star.size() < 3) return false;
   load(xy, star);
 
-  // 1-step first: it is the common case and needs no tables.
-  std::vector<int32_t>& members = members_;
-  auto allMembers = [&](int target) {
-    members.clear();
-    if (closed_) {
-      for (int p = target; p <= target + L_; ++p) members.push_back(p);
-    } else {
-      for (int p = 0; p < L_; ++p) members.push_back(p);
-    }
-  };
-  std::vector<int32_t>& candidate = candidate_;
+  // 1-step first: it is the common case and needs no tables. With heights, every valid target is
+  // scored and the fan is made for the best one only.
   double bestError = std::numeric_limits<double>::infinity();
   for (int t = 0; t < L_; ++t) {
     if (!closed_ && t != 0 && t != L_ - 1) continue;
     if (!fanValid(t)) continue;
-    allMembers(t);
-    candidate.clear();
-    fanTriangles(t, members, candidate);
     if (!heights) {
       out.k = 1;
       out.target = t;
-      out.triangles = candidate;
-      return true;
+      break;
     }
-    const double error = verticalError(xy, star, candidate);
+    const double error = fanError(xy, star, t);
     if (error < bestError) {
       bestError = error;
       out.k = 1;
       out.target = t;
-      out.triangles = candidate;
       out.error = error;
     }
   }
+  if (out.k == 1) oneStepTriangles(star, out.target, out.triangles);
   if (out.k == 1) return true;
   if (maxSteps < 2) return false;
 
@@ -160,6 +183,7 @@ bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSt
   centerCache_.assign(static_cast<size_t>(L_) * L_, kUnknown);
   solveIntervals();
   int bestCost = kInfinite, bestTarget = -1;
+  std::vector<int32_t>& members = members_;
   std::vector<int32_t>& bestMembers = bestMembers_;
   for (int t = 0; t < L_; ++t) {
     if (!closed_ && t != 0 && t != L_ - 1) continue;

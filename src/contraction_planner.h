@@ -49,6 +49,8 @@ class ContractionPlanner {
   // The triangles of the 1-step contraction onto link position `target` (a fan from it), exactly as
   // plan() lists them, so that a caller keeping many plans need not store them.
   static void oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles);
+  // verticalError of the 1-step fan onto link position `target`, without listing its triangles.
+  static double fanError(const Coordinates& xyz, const Star& star, int target);
   // |z(v) - z at v's position on the new triangles|: the vertical error the contraction makes.
   // The coordinates must have heights.
   static double verticalError(const Coordinates& xyz, const Star& star, const std::vector<int32_t>& triangles);
@@ -80,7 +82,7 @@ class ContractionPlanner {
   std::vector<int> clear_, fold_;
   std::vector<int16_t> clearHow_, clearAt_, foldAt_;
   std::vector<int> oneStep_, pathCost_, pathFrom_;
-  std::vector<int32_t> members_, candidate_, bestMembers_;  // scratch, kept to avoid allocations
+  std::vector<int32_t> members_, bestMembers_;  // scratch, kept to avoid allocations
   std::vector<uint8_t> pathFromOneStep_;
 };
 
