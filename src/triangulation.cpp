@@ -107,7 +107,8 @@ Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, ui
                            "): both lie on the same side of it");
     };
     {
-      // upEnd[a]: end of a's bucket in `up` (its start is upEnd[a - 1]).
+      // Counting sort of the upward half-edges on their origin: upEnd[a] counts them, then (prefix
+      // sums) ends a's bucket in `up`, and the fill below walks it back to the bucket's start.
       std::vector<uint32_t> upEnd(vertexCount, 0);
       for (uint32_t h = 0; h < halfEdges; ++h)
         if (corner_[h] < corner_[next(h)]) ++upEnd[corner_[h]];

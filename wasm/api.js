@@ -22,7 +22,7 @@ const ROUND_DEFAULTS = Object.freeze({ maxDegree: 6, maxSteps: 2 });
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
-// reservation costs, so it follows the measured peak: 114 bytes per vertex for a whole hierarchy of a
+// reservation costs, so it follows the measured peak: 118 bytes per vertex for a whole hierarchy of a
 // 1025 x 1025 float grid (2 triangles per vertex), input copies included; double inputs need 12 more,
 // which the memory grows for if they come.
 const BYTES_PER_VERTEX = 34;
