@@ -56,9 +56,12 @@ Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, ui
       if (a == b || b == c || a == c)
         return Status::error(triangleName(t) + " repeats vertex " + std::to_string(a == b || a == c ? a : b));
     }
+    // A height feeds only the error measure and the 'error' priority, but a NaN there would poison
+    // both, so it is refused like a bad x or y (unused vertices may hold anything).
+    const bool heights = coordinates_.hasHeights();
     for (uint32_t t = 0; t < 3 * triangleCount; ++t) {
       const uint32_t v = indices[t];
-      if (!std::isfinite(x(v)) || !std::isfinite(y(v)))
+      if (!std::isfinite(x(v)) || !std::isfinite(y(v)) || (heights && !std::isfinite(coordinates_.z(v))))
         return Status::error("vertex " + std::to_string(v) + " has a non-finite coordinate");
     }
     // Orientation: all counter-clockwise, or all clockwise (then flipped).

@@ -89,22 +89,6 @@ function checkIndices(indices, where) {
   return out;
 }
 
-// The native side checks x and y of the used vertices; z (stride 3) only feeds the error measure, so
-// a NaN or infinite height is caught here. Out-of-range indices are left for the native message.
-function checkHeights(positions, stride, idx, where) {
-  if (stride !== 3) return;
-  const vertexCount = positions.length / 3;
-  // Usually every height is finite: one pass over the vertices settles it without the indices.
-  let allFinite = true;
-  for (let v = 0; v < vertexCount && allFinite; v++) allFinite = Number.isFinite(positions[3 * v + 2]);
-  if (allFinite) return;
-  for (let i = 0; i < idx.length; i++) {
-    const v = idx[i];
-    if (v < vertexCount && !Number.isFinite(positions[3 * v + 2]))
-      throw new Error(`${where}: vertex ${v} has a non-finite coordinate (z = ${positions[3 * v + 2]})`);
-  }
-}
-
 export function createApi(Module) {
   const heap = () => Module.HEAPU8; // re-read after every allocation: growth replaces the buffer
 
@@ -156,7 +140,6 @@ export function createApi(Module) {
       if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean`);
       checkPositions(positions, o.stride, where);
       const idx = checkIndices(indices, where);
-      checkHeights(positions, o.stride, idx, where);
       const vertexCount = positions.length / o.stride;
       reserve(vertexCount, idx.length / 3, where);
       const handle = new Module.TriangulationHandle();
@@ -276,7 +259,6 @@ export function createApi(Module) {
     checkStride(o.stride, where);
     checkPositions(positions, o.stride, where);
     const idx = checkIndices(indices, where);
-    checkHeights(positions, o.stride, idx, where);
     checkInteger(o.maxDegree, 'maxDegree', where, 3);
     checkInteger(o.maxSteps, 'maxSteps', where, 1);
     if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean, got ${describe(o.keepBoundary)}`);

@@ -166,3 +166,14 @@ TEST(Triangulation, RepeatedDownwardHalfEdgeIsAnOverlap) {
   // the same side of edge (0, 1).
   EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 0.5, -1, 0.5, -2}, {1, 0, 2, 1, 0, 3}), "overlap along edge (0, 1)"));
 }
+
+TEST(Triangulation, RefusesANonFiniteHeightOfAUsedVertexOnly) {
+  const std::vector<double> xy = {0, 0, 1, 0, 0, 1, 5, 5};
+  const std::vector<uint32_t> tri = {0, 1, 2};
+  rlod::Triangulation t;
+  const rlod::Status bad = t.build(rlod::Coordinates::fromDoubles(xy, {0, NAN, 0, 0}), tri.data(), 1);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_TRUE(contains(bad.message, "vertex 1 has a non-finite coordinate")) << bad.message;
+  // Vertex 3 is used by no triangle: its height is ignored.
+  EXPECT_TRUE(t.build(rlod::Coordinates::fromDoubles(xy, {0, 1, 2, INFINITY}), tri.data(), 1).ok);
+}
