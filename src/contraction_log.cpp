@@ -6,7 +6,7 @@ namespace rlod {
 
 namespace {
 
-uint8_t* putVarint(uint8_t* out, uint32_t value) {
+uint8_t* putVarint(uint8_t* out, uint64_t value) {
   while (value >= 0x80) {
     *out++ = static_cast<uint8_t>(value | 0x80);
     value >>= 7;
@@ -15,18 +15,18 @@ uint8_t* putVarint(uint8_t* out, uint32_t value) {
   return out;
 }
 
-uint32_t getVarint(const uint8_t*& p) {
-  uint32_t value = 0;
+uint64_t getVarint(const uint8_t*& p) {
+  uint64_t value = 0;
   for (int shift = 0;; shift += 7) {
     const uint8_t byte = *p++;
-    value |= static_cast<uint32_t>(byte & 0x7F) << shift;
+    value |= static_cast<uint64_t>(byte & 0x7F) << shift;
     if (byte < 0x80) return value;
   }
 }
 
-// Zigzag: small differences of either sign become small unsigned numbers.
-uint32_t zigzag(int64_t d) { return static_cast<uint32_t>(d >= 0 ? 2 * d : -2 * d - 1); }
-int64_t unzigzag(uint32_t z) { return (z & 1) ? -static_cast<int64_t>(z >> 1) - 1 : static_cast<int64_t>(z >> 1); }
+// Zigzag: small differences of either sign become small unsigned numbers (33 bits at most here).
+uint64_t zigzag(int64_t d) { return static_cast<uint64_t>(d >= 0 ? 2 * d : -2 * d - 1); }
+int64_t unzigzag(uint64_t z) { return (z & 1) ? -static_cast<int64_t>(z >> 1) - 1 : static_cast<int64_t>(z >> 1); }
 
 }  // namespace
 
@@ -35,11 +35,12 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
   const uint32_t number = size() + 1;
   const size_t degree = link.size();
   const size_t sectors = closed ? degree : degree - 1;
-  // At most 5 bytes per value: centre, header, link, makers.
+  // At most 5 bytes per value (the zigzagged link differences 5 too: 33 bits): centre, header,
+  // link, makers.
   if (scratch_.size() < 5 * (2 + degree + sectors)) scratch_.resize(5 * (2 + degree + sectors));
   uint8_t* out = scratch_.data();
   out = putVarint(out, center);
-  out = putVarint(out, static_cast<uint32_t>(degree << 1 | (closed ? 1 : 0)));
+  out = putVarint(out, static_cast<uint64_t>(degree) << 1 | (closed ? 1 : 0));
   for (uint32_t u : link) out = putVarint(out, zigzag(static_cast<int64_t>(u) - center));
   for (size_t j = 0; j < sectors; ++j) out = putVarint(out, makers[j] == 0 ? 0 : number - makers[j]);
   const size_t size = static_cast<size_t>(out - scratch_.data());
@@ -69,15 +70,15 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
 void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
   const uint32_t at = start_[contraction - 1];
   const uint8_t* p = blocks_[at >> kBlockBits].data() + (at & ((1u << kBlockBits) - 1));
-  out.center = getVarint(p);
-  const uint32_t header = getVarint(p);
+  out.center = static_cast<uint32_t>(getVarint(p));
+  const uint64_t header = getVarint(p);
   out.closed = (header & 1) != 0;
-  const uint32_t degree = header >> 1;
+  const uint32_t degree = static_cast<uint32_t>(header >> 1);
   out.link.resize(degree);
   for (uint32_t j = 0; j < degree; ++j) out.link[j] = static_cast<uint32_t>(out.center + unzigzag(getVarint(p)));
   out.makers.resize(out.closed ? degree : degree - 1);
   for (uint32_t& m : out.makers) {
-    const uint32_t d = getVarint(p);
+    const uint32_t d = static_cast<uint32_t>(getVarint(p));
     m = d == 0 ? 0 : contraction - d;
   }
 }
