@@ -92,7 +92,8 @@ async function main(): Promise<number> {
   h.levelCount = 3;
 
   return counts + total + degree + link.length + targets.length + r.contracted.length + all.length + alive +
-    Number(ok) + message.length + Number(boundary) + Number(flipped) + Number(isTriangulation) + lod.memoryBytes();
+    Number(ok) + message.length + Number(boundary) + Number(flipped) + Number(isTriangulation) + lod.memoryBytes() +
+    lod.heapTopBytes();
 }
 
 void main();
