@@ -45,6 +45,7 @@ Status Hierarchy::build(Triangulation& t, const uint32_t* inputIndices, const Hi
   }
   finalCorners_.clear();
   finalMakers_.clear();
+  coarsest_.reset();
   for (uint32_t s = 0; s < t.slotCount(); ++s) {
     if (!t.slotAlive(s)) continue;
     for (int i = 0; i < 3; ++i) finalCorners_.push_back(t.corner(3 * s + i));
@@ -152,14 +153,16 @@ bool Hierarchy::contains(const uint32_t c[3], double x, double y) const {
 }
 
 bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const {
+  if (finalMakers_.empty()) return false;
+  if (!coarsest_) coarsest_ = std::make_unique<TriangleGrid>(*xy_, finalCorners_);
   uint32_t maker = 0;
   bool found = false;
-  for (size_t t = 0; t < finalMakers_.size() && !found; ++t) {
-    if (!contains(&finalCorners_[3 * t], x, y)) continue;
+  coarsest_->forEachNear(x, y, [&](uint32_t t) {
+    if (found || !contains(&finalCorners_[3 * t], x, y)) return;
     std::copy(&finalCorners_[3 * t], &finalCorners_[3 * t] + 3, corners);
     maker = finalMakers_[t];
     found = true;
-  }
+  });
   if (!found) return false;
   // A triangle made after `level` is covered by its maker's star; one of those sectors holds the point.
   ContractionRecord record;
@@ -179,7 +182,7 @@ bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const
 
 size_t Hierarchy::memoryBytes() const {
   return log_.memoryBytes() + (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity()) * 4 +
-         coordinates_.memoryBytes();
+         coordinates_.memoryBytes() + (coarsest_ ? coarsest_->memoryBytes() : 0);
 }
 
 }  // namespace rlod

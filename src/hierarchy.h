@@ -12,11 +12,13 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "contraction_log.h"
 #include "rounds.h"
 #include "status.h"
+#include "triangle_grid.h"
 #include "triangulation.h"
 
 namespace rlod {
@@ -86,6 +88,7 @@ class Hierarchy : private StarListener {
   // when c <= madeBy_[i] and its record (if any) is later than madeBy_[i].
   std::vector<uint32_t> madeBy_;
   std::vector<uint32_t> finalCorners_, finalMakers_;  // triangles of the coarsest level
+  mutable std::unique_ptr<TriangleGrid> coarsest_;      // over them, made by the first locate()
   std::vector<uint32_t> levelVertices_, levelTriangles_;
   std::vector<RoundStats> rounds_;
   uint64_t nodes_ = 0, edges_ = 0;

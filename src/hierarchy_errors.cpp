@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "hierarchy.h"
+#include "triangle_grid.h"
 
 namespace rlod {
 
@@ -76,73 +77,6 @@ void sortByBucket(std::vector<Item>& items, uint32_t begin, uint32_t end, uint32
     }
 }
 
-// A uniform grid over the coarsest level's triangles, so that finding where each of n points starts
-// costs O(1) even when the coarsest level is large (kept boundaries, early stops).
-class TriangleGrid {
- public:
-  TriangleGrid(const Coordinates& xy, const std::vector<uint32_t>& corners) : xy_(xy), corners_(corners) {
-    const size_t count = corners.size() / 3;
-    minX_ = minY_ = std::numeric_limits<double>::infinity();
-    double maxX = -minX_, maxY = -minY_;
-    for (uint32_t v : corners) {
-      minX_ = std::min(minX_, xy.x(v)), maxX = std::max(maxX, xy.x(v));
-      minY_ = std::min(minY_, xy.y(v)), maxY = std::max(maxY, xy.y(v));
-    }
-    side_ = std::max<int>(1, static_cast<int>(std::sqrt(static_cast<double>(count))));
-    cellW_ = (maxX - minX_) / side_;
-    cellH_ = (maxY - minY_) / side_;
-    start_.assign(static_cast<size_t>(side_) * side_ + 1, 0);
-    forEachCell(count, [&](size_t cell, uint32_t) { ++start_[cell + 1]; });
-    for (size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
-    entries_.resize(start_.back());
-    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-    forEachCell(count, [&](size_t cell, uint32_t t) { entries_[fill[cell]++] = t; });
-  }
-
-  // The triangle (index into the corner list) the point lies deepest in, with its weights.
-  int64_t find(double x, double y, double w[3]) const {
-    const size_t cell = cellOf(x, y);
-    int64_t best = -1;
-    double bestInside = -std::numeric_limits<double>::infinity(), wt[3];
-    for (uint32_t e = start_[cell]; e < start_[cell + 1]; ++e) {
-      const double inside = weights(xy_, &corners_[3 * entries_[e]], x, y, wt);
-      if (inside > bestInside) {
-        bestInside = inside;
-        best = entries_[e];
-        std::copy(wt, wt + 3, w);
-      }
-    }
-    return best;
-  }
-
- private:
-  int clampCell(double t) const { return std::min(side_ - 1, std::max(0, static_cast<int>(t))); }
-  size_t cellOf(double x, double y) const {
-    const int i = cellW_ > 0 ? clampCell((x - minX_) / cellW_) : 0;
-    const int j = cellH_ > 0 ? clampCell((y - minY_) / cellH_) : 0;
-    return static_cast<size_t>(j) * side_ + i;
-  }
-  template <typename Visit>
-  void forEachCell(size_t count, Visit visit) const {
-    for (uint32_t t = 0; t < count; ++t) {
-      const uint32_t* c = &corners_[3 * t];
-      double x0 = xy_.x(c[0]), x1 = x0, y0 = xy_.y(c[0]), y1 = y0;
-      for (int i = 1; i < 3; ++i) {
-        x0 = std::min(x0, xy_.x(c[i])), x1 = std::max(x1, xy_.x(c[i]));
-        y0 = std::min(y0, xy_.y(c[i])), y1 = std::max(y1, xy_.y(c[i]));
-      }
-      const size_t a = cellOf(x0, y0), b = cellOf(x1, y1);
-      for (size_t j = a / side_; j <= b / side_; ++j)
-        for (size_t i = a % side_; i <= b % side_; ++i) visit(j * side_ + i, t);
-    }
-  }
-
-  const Coordinates& xy_;
-  const std::vector<uint32_t>& corners_;
-  double minX_, minY_, cellW_ = 0, cellH_ = 0;
-  int side_ = 1;
-  std::vector<uint32_t> start_, entries_;
-};
 
 }  // namespace
 
@@ -171,8 +105,15 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     for (uint32_t c = 1; c <= log_.size(); ++c) {
       log_.read(c, removed);
       const uint32_t u = removed.center;
-      const int64_t t = coarsest.find(xy_->x(u), xy_->y(u), w);
-      if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});  // always: the coarsest level covers the domain
+      // The coarsest triangle u lies deepest in (always one: the coarsest level covers the domain).
+      const double x = xy_->x(u), y = xy_->y(u);
+      int64_t t = -1;
+      double deepest = -std::numeric_limits<double>::infinity();
+      coarsest.forEachNear(x, y, [&](uint32_t candidate) {
+        const double inside = weights(*xy_, &finalCorners_[3 * candidate], x, y, w);
+        if (inside > deepest) deepest = inside, t = candidate;
+      });
+      if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});
     }
   }
   sortByBucket(points, 0, static_cast<uint32_t>(points.size()), static_cast<uint32_t>(finalMakers_.size()), end);

@@ -131,10 +131,7 @@ TEST(Hierarchy, LargeRandomDelaunayWithOnePercentPinned) {
   checkBounds(m, b, false, 4);
 }
 
-TEST(Hierarchy, LocateAgreesWithBruteForce) {
-  const Mesh m = rlod::testing::randomDelaunay(30, 25, 3);
-  Built b;
-  build(m, HierarchyOptions{}, b);
+void checkLocate(const Mesh& m, const Built& b) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> ux(-1, 30), uy(-1, 25);
   std::vector<uint32_t> level;
@@ -166,6 +163,30 @@ TEST(Hierarchy, LocateAgreesWithBruteForce) {
                                  m.xy[2 * c[(e + 1) % 3] + 1], x, y), 0);
     }
   }
+}
+
+TEST(Hierarchy, LocateAgreesWithBruteForce) {
+  const Mesh m = rlod::testing::randomDelaunay(30, 25, 3);
+  Built b;
+  build(m, HierarchyOptions{}, b);
+  checkLocate(m, b);
+}
+
+TEST(Hierarchy, LocateStartsRightInALargeCoarsestLevel) {
+  // A kept boundary, and an early stop, leave hundreds of coarsest triangles (long thin ones along
+  // the boundary among them): locate() finds its start through a grid over them.
+  const Mesh m = rlod::testing::randomDelaunay(30, 25, 5);
+  HierarchyOptions kept;
+  kept.round.keepBoundary = true;
+  Built b;
+  build(m, kept, b);
+  ASSERT_GT(b.h.levelTriangleCount(b.h.levelCount() - 1), 100u);
+  checkLocate(m, b);
+  HierarchyOptions early;
+  early.maxLevels = 2;
+  Built c;
+  build(m, early, c);
+  checkLocate(m, c);
 }
 
 TEST(Hierarchy, StopsOnOptions) {
