@@ -88,6 +88,7 @@ uint32_t RoundRunner::select(const RoundOptions& options) {
     return static_cast<uint32_t>(kept_.size());
   }
   std::vector<std::pair<float, uint32_t>> order;
+  order.reserve(t_.vertexCount());  // at most one per vertex: growing by doubling would peak at 3x
   forEachAlive([&](uint32_t v) {
     if (isCandidate(v, options)) order.emplace_back(error_[v], v);
   });
