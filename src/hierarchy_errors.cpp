@@ -158,9 +158,10 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     }
     const int sectors = record.sectors();
     sortByBucket(points, node.begin, onward, static_cast<uint32_t>(sectors), end);
-    for (int j = 0, from = static_cast<int>(node.begin); j < sectors; from = static_cast<int>(end[j++])) {
-      if (static_cast<uint32_t>(from) == end[j]) continue;
-      Node child{{}, record.makers[j], born, static_cast<uint32_t>(from), end[j]};
+    uint32_t from = node.begin;
+    for (int j = 0; j < sectors; from = end[j++]) {
+      if (from == end[j]) continue;
+      Node child{{}, record.makers[j], born, from, end[j]};
       record.sector(j, child.corners);
       stack.push_back(child);
     }
