@@ -69,18 +69,12 @@ double ContractionPlanner::verticalError(const Coordinates& xyz, const Star& sta
   double bestWeight = -std::numeric_limits<double>::infinity();
   double surface = xyz.z(star.center);
   for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    const uint32_t a = star.link[triangles[t]], b = star.link[triangles[t + 1]], c = star.link[triangles[t + 2]];
-    const double ax = xyz.x(a), ay = xyz.y(a), bx = xyz.x(b), by = xyz.y(b);
-    const double qx = xyz.x(c), qy = xyz.y(c);
-    const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
-    if (!(area > 0)) continue;
-    const double wa = ((bx - vx) * (qy - vy) - (by - vy) * (qx - vx)) / area;
-    const double wb = ((qx - vx) * (ay - vy) - (qy - vy) * (ax - vx)) / area;
-    const double wc = 1 - wa - wb;
-    const double weight = std::min(wa, std::min(wb, wc));
+    const uint32_t c[3] = {star.link[triangles[t]], star.link[triangles[t + 1]], star.link[triangles[t + 2]]};
+    double w[3];
+    const double weight = barycentric(xyz, c, vx, vy, w);
     if (weight > bestWeight) {
       bestWeight = weight;
-      surface = wa * xyz.z(a) + wb * xyz.z(b) + wc * xyz.z(c);
+      surface = w[0] * xyz.z(c[0]) + w[1] * xyz.z(c[1]) + w[2] * xyz.z(c[2]);
     }
   }
   return std::fabs(xyz.z(star.center) - surface);
@@ -104,15 +98,10 @@ double ContractionPlanner::fanError(const Coordinates& xyz, const Star& star, in
   for (int s = 0; s + 1 < count; ++s) {
     const double next = side(s + 1);
     if (previous >= 0 && next <= 0) {
-      const uint32_t a = star.link[at(s)], b = star.link[at(s + 1)];
-      const double ax = xyz.x(a), ay = xyz.y(a), bx = xyz.x(b), by = xyz.y(b);
-      const double area = (ax - tx) * (by - ty) - (ay - ty) * (bx - tx);
-      if (area > 0) {
-        const double wa = ((bx - cx) * (ty - cy) - (by - cy) * (tx - cx)) / area;
-        const double wb = ((tx - cx) * (ay - cy) - (ty - cy) * (ax - cx)) / area;
-        const double surface = wa * xyz.z(a) + wb * xyz.z(b) + (1 - wa - wb) * xyz.z(T);
-        return std::fabs(xyz.z(star.center) - surface);
-      }
+      const uint32_t c[3] = {T, star.link[at(s)], star.link[at(s + 1)]};
+      double w[3];
+      if (barycentric(xyz, c, cx, cy, w) > -std::numeric_limits<double>::infinity())
+        return std::fabs(xyz.z(star.center) - (w[0] * xyz.z(c[0]) + w[1] * xyz.z(c[1]) + w[2] * xyz.z(c[2])));
     }
     previous = next;
   }

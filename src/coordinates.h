@@ -4,8 +4,10 @@
 // the very numbers the caller gave, and the coordinates take half the memory (a 1025 x 1025 grid:
 // 12 bytes per vertex instead of 24). Double inputs stay double.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -47,5 +49,20 @@ class Coordinates {
   std::vector<double> dxy_, dz_;
   std::vector<float> fxy_, fz_;
 };
+
+// Barycentric weights of (x, y) in the triangle with corners c (counter-clockwise), in floating
+// point: for measuring heights, never for deciding. Returns the smallest weight (how far inside the
+// point lies; negative outside), or -infinity, leaving w unset, when the rounded area is not positive.
+inline double barycentric(const Coordinates& xy, const uint32_t c[3], double x, double y, double w[3]) {
+  const double ax = xy.x(c[0]), ay = xy.y(c[0]);
+  const double bx = xy.x(c[1]), by = xy.y(c[1]);
+  const double qx = xy.x(c[2]), qy = xy.y(c[2]);
+  const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
+  if (!(area > 0)) return -std::numeric_limits<double>::infinity();
+  w[0] = ((bx - x) * (qy - y) - (by - y) * (qx - x)) / area;
+  w[1] = ((qx - x) * (ay - y) - (qy - y) * (ax - x)) / area;
+  w[2] = 1 - w[0] - w[1];
+  return std::min(w[0], std::min(w[1], w[2]));
+}
 
 }  // namespace rlod

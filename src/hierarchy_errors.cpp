@@ -16,18 +16,6 @@ namespace rlod {
 
 namespace {
 
-// Barycentric weights of (x, y) in the triangle; returns the smallest (how far inside it lies).
-double weights(const Coordinates& xy, const uint32_t c[3], double x, double y, double w[3]) {
-  const double ax = xy.x(c[0]), ay = xy.y(c[0]);
-  const double bx = xy.x(c[1]), by = xy.y(c[1]);
-  const double qx = xy.x(c[2]), qy = xy.y(c[2]);
-  const double area = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
-  w[0] = ((bx - x) * (qy - y) - (by - y) * (qx - x)) / area;
-  w[1] = ((qx - x) * (ay - y) - (qy - y) * (ax - x)) / area;
-  w[2] = 1 - w[0] - w[1];
-  return std::min(w[0], std::min(w[1], w[2]));
-}
-
 // The sector of the record's star holding (x, y), from the sides of the spokes seen from the centre
 // (the point is in the star's link polygon, and the centre in its kernel); where rounding leaves no
 // clear answer, the sector the point lies deepest in.
@@ -49,7 +37,7 @@ int sectorOf(const Coordinates& xy, const ContractionRecord& r, double x, double
   uint32_t c[3];
   for (int j = 0; j < sectors; ++j) {
     r.sector(j, c);
-    const double inside = weights(xy, c, x, y, w);
+    const double inside = barycentric(xy, c, x, y, w);
     if (inside > deepest) deepest = inside, best = j;
   }
   return best;
@@ -110,7 +98,7 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
       int64_t t = -1;
       double deepest = -std::numeric_limits<double>::infinity();
       coarsest.forEachNear(x, y, [&](uint32_t candidate) {
-        const double inside = weights(*xy_, &finalCorners_[3 * candidate], x, y, w);
+        const double inside = barycentric(*xy_, &finalCorners_[3 * candidate], x, y, w);
         if (inside > deepest) deepest = inside, t = candidate;
       });
       if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});
@@ -143,11 +131,14 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
       const Point point = points[p];
       const uint32_t u = point.vertex;
       double w[3];
-      weights(*xy_, node.corners, xy_->x(u), xy_->y(u), w);
-      const double z = w[0] * xy_->z(node.corners[0]) + w[1] * xy_->z(node.corners[1]) + w[2] * xy_->z(node.corners[2]);
-      const double error = std::fabs(z - xy_->z(u));
-      for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
-        levelErrors_[level] = std::max(levelErrors_[level], error);
+      // A triangle that rounding makes flat (it is exactly valid) cannot weigh the point: its
+      // levels go without this point's measure rather than take a meaningless one.
+      if (barycentric(*xy_, node.corners, xy_->x(u), xy_->y(u), w) > -std::numeric_limits<double>::infinity()) {
+        const double z = w[0] * xy_->z(node.corners[0]) + w[1] * xy_->z(node.corners[1]) + w[2] * xy_->z(node.corners[2]);
+        const double error = std::fabs(z - xy_->z(u));
+        for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
+          levelErrors_[level] = std::max(levelErrors_[level], error);
+      }
       if (point.removedAt < born) std::swap(points[onward++], points[p]);
     }
     if (onward == node.begin) continue;
