@@ -16,7 +16,7 @@ import { benchMartini, martiniThresholds } from './martini.mjs';
 import { compareLevels } from './compare.mjs';
 import { printDataset } from './report.mjs';
 
-// Our configurations: the defaults of API.md, and the error-driven order meant for terrains.
+// Our configurations: the defaults of docs/API.md, and the error-driven order meant for terrains.
 const VARIANTS = {
   index: { label: "ours, priority 'index' (default)", options: { stride: 3 } },
   error: { label: "ours, priority 'error'", options: { stride: 3, priority: 'error' } },

@@ -23,7 +23,7 @@ export async function loadOurs() {
 
 let heapBaseline;
 
-// Peak / current wasm memory if the module exposes it under one of these names (optional in API.md).
+// Peak / current wasm memory if the module exposes it under one of these names (optional in docs/API.md).
 function memoryBytes(lod, h) {
   for (const v of [lod.memoryBytes, lod.heapBytes, h?.stats?.memoryBytes, h?.stats?.peakMemoryBytes]) {
     const n = typeof v === 'function' ? v.call(lod) : v;

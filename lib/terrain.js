@@ -1,10 +1,12 @@
 // Terrain height grids and their regular triangulations, shared by tests, benchmarks and the demo.
 // Pure ESM without dependencies, so it runs unchanged in Node and in the browser.
 //
-// Conventions used everywhere in this repository:
+// Conventions used everywhere in this repository (tests, benchmarks and the demo):
 //   heights are row-major: heights[row * width + column];
 //   vertex (row, column) has id row * width + column and sits at
-//   x = column * cellSize, y = row * cellSize, z = height * heightScale.
+//   x = column * cellSize, y = row * cellSize, z = height * heightScale;
+//   so row 0 is the south edge (smallest y). Images list their top (north) row first:
+//   imageRowsToGrid turns such a raster into this order.
 
 import { hash2, createRng } from './random.js';
 
@@ -23,6 +25,17 @@ export function decodeTerrainRGB(rgba, width, height) {
     heights[i] = -10000 + (rgba[k] * 65536 + rgba[k + 1] * 256 + rgba[k + 2]) * 0.1;
   }
   return heights;
+}
+
+/**
+ * A raster listed top row first (an image) in this file's order, bottom row first, so that its
+ * north is at the largest y. Returns a new array.
+ */
+export function imageRowsToGrid(heights, width, height) {
+  if (heights.length !== width * height) throw new Error(`imageRowsToGrid: expected ${width * height} heights, got ${heights.length}`);
+  const out = new heights.constructor(heights.length);
+  for (let row = 0; row < height; row++) out.set(heights.subarray(row * width, (row + 1) * width), (height - 1 - row) * width);
+  return out;
 }
 
 /**
@@ -55,11 +68,14 @@ function gridDimensions(gridSize) {
 }
 
 /**
- * Regular triangulation of a height grid: two triangles per cell, all cut along the same
- * diagonal, every triangle counter-clockwise in (x, y) (positive signed area with y = row).
+ * Regular triangulation of a height grid: two triangles per cell, every triangle counter-clockwise
+ * in (x, y) (positive signed area with y = row). diagonal: 'same' (default) cuts every cell along
+ * the same diagonal, as Martini's and most terrain tools' grids; 'alternate' flips it in a
+ * chequerboard, so that the grid has no preferred direction (vertex degrees 4 and 8).
  * Returns { positions: Float32Array (x, y, z per vertex), indices: Uint32Array }.
  */
-export function gridMesh(gridSize, heights, { cellSize = 1, heightScale = 1 } = {}) {
+export function gridMesh(gridSize, heights, { cellSize = 1, heightScale = 1, diagonal = 'same' } = {}) {
+  if (diagonal !== 'same' && diagonal !== 'alternate') throw new Error(`gridMesh: diagonal must be 'same' or 'alternate', got ${diagonal}`);
   const { width, height } = gridDimensions(gridSize);
   if (heights && heights.length !== width * height) {
     throw new Error(`gridMesh: expected ${width * height} heights, got ${heights.length}`);
@@ -80,9 +96,15 @@ export function gridMesh(gridSize, heights, { cellSize = 1, heightScale = 1 } = 
       const b = a + 1; // (col + 1, row)
       const c = a + width; // (col, row + 1)
       const d = c + 1; // (col + 1, row + 1)
-      // (a, b, d): cross((1,0), (1,1)) = +1; (a, d, c): cross((1,1), (0,1)) = +1. Both CCW.
-      indices[k++] = a; indices[k++] = b; indices[k++] = d;
-      indices[k++] = a; indices[k++] = d; indices[k++] = c;
+      if (diagonal === 'alternate' && (row + col) & 1) {
+        // Diagonal b-c: (a, b, c) and (b, d, c), both counter-clockwise.
+        indices[k++] = a; indices[k++] = b; indices[k++] = c;
+        indices[k++] = b; indices[k++] = d; indices[k++] = c;
+      } else {
+        // (a, b, d): cross((1,0), (1,1)) = +1; (a, d, c): cross((1,1), (0,1)) = +1. Both CCW.
+        indices[k++] = a; indices[k++] = b; indices[k++] = d;
+        indices[k++] = a; indices[k++] = d; indices[k++] = c;
+      }
     }
   }
   return { positions, indices };

@@ -26,7 +26,7 @@ mkdirSync(join(root, 'build'), { recursive: true });
 const report = join(root, 'build', 'jest-report.json');
 const jest = spawnSync(
   process.execPath,
-  ['--experimental-vm-modules', 'node_modules/jest/bin/jest.js', '--runInBand', '--json', `--outputFile=${report}`, ...process.argv.slice(2)],
+  ['--experimental-vm-modules', '--expose-gc', 'node_modules/jest/bin/jest.js', '--runInBand', '--json', `--outputFile=${report}`, ...process.argv.slice(2)],
   { cwd: root, stdio: 'inherit' },
 );
 try {

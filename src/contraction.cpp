@@ -11,6 +11,20 @@ bool onStraightBoundary(const Triangulation& t, const Star& star) {
   return orient2d(t.x(before), t.y(before), t.x(v), t.y(v), t.x(after), t.y(after)) == 0;
 }
 
+std::string immovableReason(uint32_t v, Immovable why) {
+  const std::string name = "vertex " + std::to_string(v);
+  switch (why) {
+    case Immovable::kMovable: return name + " can move";
+    case Immovable::kRemoved: return name + " is not in the triangulation (removed or unused)";
+    case Immovable::kPinned: return name + " is pinned";
+    case Immovable::kBoundaryCorner: return name + " is a boundary corner";
+    case Immovable::kKeptBoundary: return name + " is on the boundary and keepBoundary is set";
+    case Immovable::kTooHighDegree: return name + " has too high a degree";
+    case Immovable::kNoPlan: break;
+  }
+  return name + " has no contraction plan";
+}
+
 Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, bool heights) {
   plan_.k = 0;
   if (!t.isAlive(v)) return Immovable::kRemoved;

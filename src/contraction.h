@@ -1,23 +1,34 @@
 // Which vertices may move, and performing a planned contraction.
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include "contraction_planner.h"
+#include "options.h"
 #include "triangulation.h"
 
 namespace rlod {
 
+// What may move in one contraction: a build's limits, or none for step-by-step work. It has no
+// defaults of its own (those are Options'); make one with of() or unlimited().
 struct ContractionRules {
-  // true: no boundary vertex moves (terrain tiles that must stitch with their neighbours).
-  // false: a boundary vertex lying exactly on the straight segment between its two boundary
-  // neighbours may contract along the boundary onto one of them; the domain stays the same.
-  bool keepBoundary = false;
-  int maxSteps = 2;
-  int maxDegree = 1 << 30;
+  bool keepBoundary;  // see Options::keepBoundary
+  int maxSteps;
+  int maxDegree;
+
+  // The limits a build's rounds use.
+  static ContractionRules of(const Options& options) {
+    return {options.keepBoundary, options.maxSteps, options.maxDegree};
+  }
+  // Any degree and any number of steps, so that a plan is found whenever one exists (the planner's
+  // tables are O(d^2) memory and O(d^3) time for degree d): the step-by-step Triangulation API.
+  static ContractionRules unlimited(bool keepBoundary) { return {keepBoundary, 1 << 20, 1 << 30}; }
 };
 
 // Why a vertex has no plan; kNoPlan covers "no plan with k <= maxSteps".
 enum class Immovable { kMovable, kRemoved, kPinned, kBoundaryCorner, kKeptBoundary, kTooHighDegree, kNoPlan };
+// Why vertex v cannot move, as a sentence for an error message ("vertex 7 is pinned").
+std::string immovableReason(uint32_t v, Immovable why);
 
 class Contractor {
  public:

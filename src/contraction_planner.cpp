@@ -29,7 +29,7 @@ void ContractionPlanner::load(const Coordinates& xy, const Star& star) {
 }
 
 // A fan from `target` over the link is valid when every link edge not incident to the target makes a
-// strictly counter-clockwise triangle with it (DESIGN.md, fact 1). Direct predicates: no cache, as
+// strictly counter-clockwise triangle with it (docs/DESIGN.md, fact 1). Direct predicates: no cache, as
 // this runs for every candidate of every round.
 bool ContractionPlanner::fanValid(int target) {
   const int edges = closed_ ? L_ : L_ - 1;

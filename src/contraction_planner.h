@@ -1,8 +1,8 @@
 // Plans k-step contractions: the smallest k, the flips, the merge target and the triangles that result.
 //
-// A k-step contraction of v is k-1 split-and-merge operations followed by a merge (paper, section 2).
+// A k-step contraction of v is k-1 split-and-merge operations followed by a merge (the paper, section 2; docs/DESIGN.md).
 // A split-and-merge removes one or two consecutive neighbours w (w') of v by flipping the edges (v, w)
-// (then (v, w')) around one pivot neighbour (DESIGN.md, fact 2); each flip must sit in a strictly
+// (then (v, w')) around one pivot neighbour (docs/DESIGN.md, fact 2); each flip must sit in a strictly
 // convex quadrilateral. The final merge moves v onto a neighbour u that sees the whole remaining link:
 // every triangle (u, a, b) over a remaining link edge (a, b) not incident to u is strictly
 // counter-clockwise.

@@ -8,8 +8,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "realloc_array.h"
 
 namespace rlod {
 
@@ -17,20 +20,39 @@ class Coordinates {
  public:
   Coordinates() = default;
   // `z` is empty or one height per vertex.
-  static Coordinates fromDoubles(std::vector<double> xy, std::vector<double> z = {}) {
-    Coordinates c;
-    c.isFloat_ = false;
-    c.vertices_ = static_cast<uint32_t>(xy.size() / 2);
-    c.dxy_ = std::move(xy);
-    c.dz_ = std::move(z);
-    return c;
+  static Coordinates fromDoubles(const std::vector<double>& xy, const std::vector<double>& z = {}) {
+    return adopt(ReallocArray<double>::copyOf(xy.data(), xy.size()), ReallocArray<double>::copyOf(z.data(), z.size()));
   }
-  static Coordinates fromFloats(std::vector<float> xy, std::vector<float> z = {}) {
+  static Coordinates fromFloats(const std::vector<float>& xy, const std::vector<float>& z = {}) {
+    return adopt(ReallocArray<float>::copyOf(xy.data(), xy.size()), ReallocArray<float>::copyOf(z.data(), z.size()));
+  }
+  // From `count` interleaved vertices of `stride` values each (2: x, y; 3: x, y, z with z a height),
+  // float or double as T, which the coordinates keep.
+  template <typename T>
+  static Coordinates fromInterleaved(const T* values, uint32_t count, int stride) {
+    ReallocArray<T> xy, z;
+    xy.resize(2 * static_cast<size_t>(count));
+    if (stride == 3) z.resize(count);
+    for (size_t v = 0; v < count; ++v) {
+      xy[2 * v] = values[v * stride];
+      xy[2 * v + 1] = values[v * stride + 1];
+      if (stride == 3) z[v] = values[v * stride + 2];
+    }
+    return adopt(std::move(xy), std::move(z));
+  }
+  // Takes over x, y pairs and heights (empty, or one per vertex) without a copy.
+  template <typename T>
+  static Coordinates adopt(ReallocArray<T> xy, ReallocArray<T> z) {
     Coordinates c;
-    c.isFloat_ = true;
     c.vertices_ = static_cast<uint32_t>(xy.size() / 2);
-    c.fxy_ = std::move(xy);
-    c.fz_ = std::move(z);
+    if constexpr (std::is_same_v<T, float>) {
+      c.isFloat_ = true;
+      c.fxy_ = std::move(xy);
+      c.fz_ = std::move(z);
+    } else {
+      c.dxy_ = std::move(xy);
+      c.dz_ = std::move(z);
+    }
     return c;
   }
 
@@ -39,15 +61,13 @@ class Coordinates {
   double x(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v}]) : dxy_[2 * size_t{v}]; }
   double y(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v} + 1]) : dxy_[2 * size_t{v} + 1]; }
   double z(uint32_t v) const { return isFloat_ ? static_cast<double>(fz_[v]) : dz_[v]; }
-  size_t memoryBytes() const {
-    return dxy_.capacity() * 8 + dz_.capacity() * 8 + fxy_.capacity() * 4 + fz_.capacity() * 4;
-  }
+  size_t memoryBytes() const { return dxy_.size() * 8 + dz_.size() * 8 + fxy_.size() * 4 + fz_.size() * 4; }
 
  private:
   bool isFloat_ = false;
   uint32_t vertices_ = 0;
-  std::vector<double> dxy_, dz_;
-  std::vector<float> fxy_, fz_;
+  ReallocArray<double> dxy_, dz_;
+  ReallocArray<float> fxy_, fz_;
 };
 
 // Barycentric weights of (x, y) in the triangle with corners c (counter-clockwise), in floating

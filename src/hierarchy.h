@@ -8,7 +8,7 @@
 // coarsest level locates a point in any level (Kirkpatrick's point location).
 //
 // Every triangle indexes the one input vertex buffer: a level's index buffer is all triangles alive at
-// that level. Level 0 is the caller's input index buffer itself.
+// that level. Level 0 is the input's index buffer, which the hierarchy keeps.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -16,33 +16,26 @@
 #include <vector>
 
 #include "contraction_log.h"
-#include "rounds.h"
+#include "coordinates.h"
+#include "options.h"
+#include "realloc_array.h"
 #include "status.h"
 #include "triangle_grid.h"
-#include "triangulation.h"
 
 namespace rlod {
-
-struct HierarchyOptions {
-  RoundOptions round;
-  uint32_t minVertices = 0;          // stop when a level has no more than this many vertices
-  double stopFraction = 1.0 / 28.0;  // stop when a round would remove fewer than this fraction
-  uint32_t maxLevels = 0xFFFFFFFFu;
-};
 
 struct RoundStats {
   uint32_t removed = 0;
   std::vector<uint32_t> steps;  // steps[k]: contractions that took k steps (index 0 unused)
 };
 
-class Hierarchy : private StarListener {
+// Made by buildHierarchy() (build_hierarchy.h), which fills it through HierarchyBuilder; it owns
+// everything it reads afterwards (coordinates, the input's index buffer, the contraction log).
+class Hierarchy {
  public:
-  // Consumes `t`: it ends as the coarsest level, and its coordinates are taken over (t is unusable
-  // afterwards; destroy it to free its arrays). `inputIndices` are the indices t was built from: level 0
-  // reads them, so they must outlive the hierarchy. The coordinates' heights, if any, serve
-  // Priority::kError and the per-level vertical error.
-  Status build(Triangulation& t, const uint32_t* inputIndices, const HierarchyOptions& options,
-               const std::function<void(int round, uint32_t vertexCount)>& progress);
+  Hierarchy() = default;
+  Hierarchy(const Hierarchy&) = delete;
+  Hierarchy& operator=(const Hierarchy&) = delete;
 
   int levelCount() const { return static_cast<int>(levelVertices_.size()); }
   uint32_t levelVertexCount(int level) const { return levelVertices_[level]; }
@@ -65,25 +58,24 @@ class Hierarchy : private StarListener {
   // use (hierarchy_errors.cpp); empty without heights.
   const std::vector<double>& levelMaxErrors() const;
   size_t memoryBytes() const;
+  // Wall time of buildHierarchy(), input checks included.
+  double buildMs() const { return buildMs_; }
+  // Frees everything: no levels.
+  void clear() { *this = Hierarchy(); }
 
  private:
-  void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
-                      const std::vector<int32_t>& newSlots) override;
-  uint64_t countParents(const Star& star, const std::vector<int32_t>& triangles);
-  void fanSides(const Star& star, int target);
+  friend class HierarchyBuilder;
+  Hierarchy(Hierarchy&&) = default;
+  Hierarchy& operator=(Hierarchy&&) = default;
   bool contains(const uint32_t corners[3], double x, double y) const;
   // The round whose contractions made level r: contraction c belongs to the smallest r with
   // madeBy_[r] >= c.
   int roundOf(uint32_t contraction) const;
 
-  Triangulation* building_ = nullptr;      // during build() only
-  const Coordinates* xy_ = nullptr;        // the triangulation's during build(), then coordinates_
-  Coordinates coordinates_;                // taken over from it at the end
-  const uint32_t* inputIndices_ = nullptr;
-  uint32_t inputTriangles_ = 0;
+  Coordinates coordinates_;
+  ReallocArray<uint32_t> inputIndices_;  // level 0
   bool flippedInput_ = false;
   ContractionLog log_;
-  bool logFull_ = false;
   // madeBy_[i]: contractions made up to level i (madeBy_[0] = 0). A triangle made by c is in level i
   // when c <= madeBy_[i] and its record (if any) is later than madeBy_[i].
   std::vector<uint32_t> madeBy_;
@@ -92,8 +84,7 @@ class Hierarchy : private StarListener {
   std::vector<uint32_t> levelVertices_, levelTriangles_;
   std::vector<RoundStats> rounds_;
   uint64_t nodes_ = 0, edges_ = 0;
-  std::vector<uint32_t> makers_;   // scratch
-  std::vector<int> sideOfChord_;   // scratch for fan contractions
+  double buildMs_ = 0;
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
 };
@@ -102,7 +93,7 @@ template <typename Visit>
 void Hierarchy::forEachTriangle(int level, Visit visit) const {
   if (level == 0) {
     // The input triangles, in input order (counter-clockwise if the input was flipped).
-    for (size_t t = 0; t < inputTriangles_; ++t) {
+    for (size_t t = 0; 3 * t < inputIndices_.size(); ++t) {
       const uint32_t* c = &inputIndices_[3 * t];
       if (flippedInput_) visit(c[0], c[2], c[1]);
       else visit(c[0], c[1], c[2]);

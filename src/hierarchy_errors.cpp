@@ -72,7 +72,7 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   if (errorsReady_) return levelErrors_;
   errorsReady_ = true;
   levelErrors_.clear();
-  if (!xy_->hasHeights() || finalMakers_.empty()) return levelErrors_;
+  if (!coordinates_.hasHeights() || finalMakers_.empty()) return levelErrors_;
   const int levels = levelCount();
   levelErrors_.assign(levels, 0.0);
 
@@ -87,18 +87,18 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   points.reserve(log_.size());
   std::vector<uint32_t> end;  // bucket ends after a sort
   {
-    const TriangleGrid coarsest(*xy_, finalCorners_);
+    const TriangleGrid coarsest(coordinates_, finalCorners_);
     ContractionRecord removed;
     double w[3];
     for (uint32_t c = 1; c <= log_.size(); ++c) {
       log_.read(c, removed);
       const uint32_t u = removed.center;
       // The coarsest triangle u lies deepest in (always one: the coarsest level covers the domain).
-      const double x = xy_->x(u), y = xy_->y(u);
+      const double x = coordinates_.x(u), y = coordinates_.y(u);
       int64_t t = -1;
       double deepest = -std::numeric_limits<double>::infinity();
       coarsest.forEachNear(x, y, [&](uint32_t candidate) {
-        const double inside = barycentric(*xy_, &finalCorners_[3 * candidate], x, y, w);
+        const double inside = barycentric(coordinates_, &finalCorners_[3 * candidate], x, y, w);
         if (inside > deepest) deepest = inside, t = candidate;
       });
       if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});
@@ -133,9 +133,9 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
       double w[3];
       // A triangle that rounding makes flat (it is exactly valid) cannot weigh the point: its
       // levels go without this point's measure rather than take a meaningless one.
-      if (barycentric(*xy_, node.corners, xy_->x(u), xy_->y(u), w) > -std::numeric_limits<double>::infinity()) {
-        const double z = w[0] * xy_->z(node.corners[0]) + w[1] * xy_->z(node.corners[1]) + w[2] * xy_->z(node.corners[2]);
-        const double error = std::fabs(z - xy_->z(u));
+      if (barycentric(coordinates_, node.corners, coordinates_.x(u), coordinates_.y(u), w) > -std::numeric_limits<double>::infinity()) {
+        const double z = w[0] * coordinates_.z(node.corners[0]) + w[1] * coordinates_.z(node.corners[1]) + w[2] * coordinates_.z(node.corners[2]);
+        const double error = std::fabs(z - coordinates_.z(u));
         for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
           levelErrors_[level] = std::max(levelErrors_[level], error);
       }
@@ -145,7 +145,7 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     log_.read(node.maker, record);
     for (uint32_t p = node.begin; p < onward; ++p) {
       const uint32_t u = points[p].vertex;
-      points[p].bucket = static_cast<uint32_t>(sectorOf(*xy_, record, xy_->x(u), xy_->y(u)));
+      points[p].bucket = static_cast<uint32_t>(sectorOf(coordinates_, record, coordinates_.x(u), coordinates_.y(u)));
     }
     const int sectors = record.sectors();
     sortByBucket(points, node.begin, onward, static_cast<uint32_t>(sectors), end);

@@ -35,6 +35,22 @@ class ReallocArray {
   }
   ~ReallocArray() { std::free(data_); }
 
+  // Takes over `n` values at `p`, a block from malloc (freed here with free()): a buffer handed over
+  // by a caller is kept without a copy.
+  static ReallocArray adopt(T* p, size_t n) {
+    ReallocArray a;
+    a.data_ = n ? p : nullptr;
+    a.size_ = n;
+    if (!n) std::free(p);
+    return a;
+  }
+  static ReallocArray copyOf(const T* values, size_t n) {
+    ReallocArray a;
+    a.setSize(n);
+    if (n) std::memcpy(a.data_, values, n * sizeof(T));
+    return a;
+  }
+
   size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   T* data() { return data_; }

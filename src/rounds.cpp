@@ -22,11 +22,11 @@ void RoundRunner::forEachAlive(Visit visit) {
     if (t_.isAlive(v)) visit(v);
 }
 
-bool RoundRunner::isCandidate(uint32_t v, const RoundOptions& options) {
+bool RoundRunner::isCandidate(uint32_t v, const Options& options) {
   if (state_[v] != kUnknown) return state_[v] == kCandidate;
   bool ok = false;
   if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
-    ok = contractor_.plan(t_, v, rules(options), heightsFor(options)) == Immovable::kMovable;
+    ok = contractor_.plan(t_, v, ContractionRules::of(options), heightsFor(options)) == Immovable::kMovable;
     if (ok && !error_.empty()) error_[v] = static_cast<float>(contractor_.plan().error);
   }
   state_[v] = ok ? kCandidate : kRejected;
@@ -39,20 +39,20 @@ void RoundRunner::blockNeighbours(uint32_t v) {
 
 void RoundRunner::keepPlan(uint32_t v, bool justPlanned) {
   // The contractor holds v's plan only when isCandidate(v) has just made it.
-  if (!justPlanned) contractor_.plan(t_, v, rules(cachedFor_), heightsFor(cachedFor_));
+  if (!justPlanned) contractor_.plan(t_, v, ContractionRules::of(cachedFor_), heightsFor(cachedFor_));
   const ContractionPlan& plan = contractor_.plan();
   kept_.push_back({v, static_cast<uint32_t>(plan.target), static_cast<uint16_t>(plan.k),
                    static_cast<uint16_t>(plan.flipped.size())});
   if (plan.k != 1) keptTriangles_.insert(keptTriangles_.end(), plan.triangles.begin(), plan.triangles.end());
 }
 
-void RoundRunner::select(const RoundOptions& options, std::vector<uint32_t>& chosen) {
+void RoundRunner::select(const Options& options, std::vector<uint32_t>& chosen) {
   select(options);
   chosen.clear();
   for (const KeptPlan& plan : kept_) chosen.push_back(plan.vertex);
 }
 
-uint32_t RoundRunner::select(const RoundOptions& options) {
+uint32_t RoundRunner::select(const Options& options) {
   if (contracted_ && !aliveListed_) {
     alive_.reserve(t_.vertexCount());
     forEachAlive([&](uint32_t v) { alive_.push_back(v); });

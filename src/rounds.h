@@ -1,28 +1,18 @@
-// Rounds of independent contractions (paper, section 4).
+// Rounds of independent contractions (the paper, section 4; docs/DESIGN.md).
 //
 // A round picks a maximal independent set of candidates -- no two adjacent -- and contracts each.
 // Independent stars do not overlap, so the contractions do not interact and their order does not
-// matter (DESIGN.md, fact 3). Candidate status is cached per vertex and re-examined only where a
+// matter (docs/DESIGN.md, fact 3). Candidate status is cached per vertex and re-examined only where a
 // contraction changed the star: the link vertices of each contracted vertex.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "contraction.h"
+#include "options.h"
 #include "triangulation.h"
 
 namespace rlod {
-
-enum class Priority { kIndex, kError };
-
-struct RoundOptions {
-  int maxDegree = 6;
-  int maxSteps = 2;
-  bool keepBoundary = false;
-  // kIndex: visit candidates by vertex id (deterministic). kError: smallest vertical error first,
-  // ties by id, using the triangulation's heights.
-  Priority priority = Priority::kIndex;
-};
 
 struct Contraction {
   uint32_t vertex;
@@ -37,24 +27,22 @@ class RoundRunner {
   explicit RoundRunner(Triangulation& t);
 
   // Chooses the round's independent set without changing the triangulation, keeping each chosen
-  // vertex's plan for contract().
-  void select(const RoundOptions& options, std::vector<uint32_t>& chosen);
+  // vertex's plan for contract(). The round reads the options' maxDegree, maxSteps, keepBoundary
+  // and priority (kIndex: by vertex id; kError: smallest vertical error first, ties by id).
+  void select(const Options& options, std::vector<uint32_t>& chosen);
   // The same, returning only how many were chosen.
-  uint32_t select(const RoundOptions& options);
+  uint32_t select(const Options& options);
   // Contracts the vertices chosen by the last select() and reports each contraction.
   void contract(std::vector<Contraction>& done, StarListener* listener);
   // The same without the report (it would cost 16 bytes per contraction at the largest round);
   // `steps[k]` counts the contractions that took k steps.
   void contract(StarListener* listener, std::vector<uint32_t>& steps);
 
-  uint32_t aliveCount() const { return t_.vertexCount(); }
-
  private:
   enum State : uint8_t { kUnknown = 0, kCandidate = 1, kRejected = 2 };
-  bool isCandidate(uint32_t v, const RoundOptions& options);
-  ContractionRules rules(const RoundOptions& options) const { return {options.keepBoundary, options.maxSteps, options.maxDegree}; }
+  bool isCandidate(uint32_t v, const Options& options);
   // Heights steer the planner's choice of target only under Priority::kError.
-  bool heightsFor(const RoundOptions& options) const {
+  bool heightsFor(const Options& options) const {
     return options.priority == Priority::kError && heights_;
   }
   void keepPlan(uint32_t v, bool justPlanned);
@@ -75,7 +63,7 @@ class RoundRunner {
   std::vector<float> error_;       // per vertex, allocated for Priority::kError only
   std::vector<uint8_t> blocked_;   // == stamp_: chosen or next to a chosen vertex this round
   uint8_t stamp_ = 0;
-  RoundOptions cachedFor_;
+  Options cachedFor_;
   bool cacheValid_ = false;
   Contractor contractor_;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not

@@ -1,6 +1,6 @@
 // The star of a vertex: its incident triangles and its link polygon, in counter-clockwise order.
 //
-// Everything a contraction does happens inside the star (DESIGN.md, fact 3): it replaces the star's
+// Everything a contraction does happens inside the star (docs/DESIGN.md, fact 3): it replaces the star's
 // triangles by a triangulation of the link polygon without the centre. Link positions (indices into
 // `link`) are the common language of the planner, the triangulation and the hierarchy recorder.
 #pragma once

@@ -8,9 +8,11 @@ namespace rlod {
 struct Status {
   bool ok = true;
   std::string message;
+  bool cancelled = false;  // the caller's progress callback asked to stop
 
   static Status success() { return {}; }
   static Status error(std::string text) { return {false, std::move(text)}; }
+  static Status cancel() { return {false, "the build was cancelled", true}; }
 };
 
 }  // namespace rlod

@@ -37,158 +37,186 @@ Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32
                triangleCount);
 }
 
+// Each step reads only what the steps before it have checked: indices before coordinates, the corner
+// table before twins, twins before the sweeps around vertices.
 Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount) {
   clear();
   coordinates_ = std::move(coordinates);
-  const uint32_t vertexCount = coordinates_.size();
-  Status status = [&]() -> Status {
-    if (triangleCount == 0) return Status::error("the mesh has no triangles");
-    // Indices first: every later check reads coordinates through them.
-    for (uint32_t t = 0; t < triangleCount; ++t) {
-      for (int i = 0; i < 3; ++i) {
-        const uint32_t v = indices[3 * t + i];
-        if (v >= vertexCount)
-          return Status::error("index " + std::to_string(v) + " in " + triangleName(t) +
-                               " is out of range (there are " + std::to_string(vertexCount) +
-                               " vertices)");
-      }
-      const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-      if (a == b || b == c || a == c)
-        return Status::error(triangleName(t) + " repeats vertex " + std::to_string(a == b || a == c ? a : b));
-    }
-    // A height feeds only the error measure and the 'error' priority, but a NaN there would poison
-    // both, so it is refused like a bad x or y (unused vertices may hold anything).
-    const bool heights = coordinates_.hasHeights();
-    for (uint32_t t = 0; t < 3 * triangleCount; ++t) {
-      const uint32_t v = indices[t];
-      if (!std::isfinite(x(v)) || !std::isfinite(y(v)) || (heights && !std::isfinite(coordinates_.z(v))))
-        return Status::error("vertex " + std::to_string(v) + " has a non-finite coordinate");
-    }
-    // Orientation: all counter-clockwise, or all clockwise (then flipped).
-    int firstSign = 0;
-    uint32_t firstTriangle = 0;
-    for (uint32_t t = 0; t < triangleCount; ++t) {
-      const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-      const int s = orientSign(x(a), y(a), x(b), y(b), x(c), y(c));
-      if (s == 0) return Status::error(triangleName(t) + " has zero area (its vertices are collinear)");
-      if (firstSign == 0) {
-        firstSign = s;
-        firstTriangle = t;
-      } else if (s != firstSign) {
-        return Status::error("mixed orientation: " + triangleName(t) + " is " +
-                             (s > 0 ? "counter-clockwise" : "clockwise") + " but " +
-                             triangleName(firstTriangle) + " is " +
-                             (firstSign > 0 ? "counter-clockwise" : "clockwise"));
-      }
-    }
-    flippedInput_ = firstSign < 0;
-
-    corner_.resize(3 * static_cast<size_t>(triangleCount));
-    for (uint32_t t = 0; t < triangleCount; ++t) {
-      corner_[3 * t] = static_cast<int32_t>(indices[3 * t]);
-      corner_[3 * t + 1] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 2 : 1)]);
-      corner_[3 * t + 2] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 1 : 2)]);
-    }
-
-    // Twins. An interior edge {a, b}, a < b, is the half-edges a -> b and b -> a: bucketing only the
-    // "upward" ones (a counting sort on a, O(n)) lets each downward b -> a find its twin among a's few,
-    // with half the memory of bucketing them all. A repeated half-edge means overlapping triangles
-    // or an edge in more than two: upward ones repeat inside a bucket (found with a stamp per
-    // destination), downward ones claim an already taken twin.
-    const uint32_t halfEdges = 3 * triangleCount;
-    auto edgeError = [&](uint32_t a, uint32_t b) {
-      int count = 0;
-      for (uint32_t t = 0; t < triangleCount; ++t) {
-        int shared = 0;
-        for (int i = 0; i < 3; ++i) shared += corner_[3 * t + i] == static_cast<int32_t>(a) || corner_[3 * t + i] == static_cast<int32_t>(b);
-        count += shared == 2;
-      }
-      if (count > 2)
-        return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " +
-                             std::to_string(count) + " triangles (at most two allowed)");
-      return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " + std::to_string(b) +
-                           "): both lie on the same side of it");
-    };
-    {
-      // Counting sort of the upward half-edges on their origin: upEnd[a] counts them, then (prefix
-      // sums) ends a's bucket in `up`, and the fill below walks it back to the bucket's start.
-      std::vector<uint32_t> upEnd(vertexCount, 0);
-      for (uint32_t h = 0; h < halfEdges; ++h)
-        if (corner_[h] < corner_[next(h)]) ++upEnd[corner_[h]];
-      for (uint32_t v = 1; v < vertexCount; ++v) upEnd[v] += upEnd[v - 1];
-      std::vector<uint32_t> up(vertexCount ? upEnd[vertexCount - 1] : 0);
-      for (uint32_t h = halfEdges; h-- > 0;)
-        if (corner_[h] < corner_[next(h)]) up[--upEnd[corner_[h]]] = h;
-      // The fill left upEnd[a] at the start of a's bucket; the bucket ends where a + 1's starts.
-      auto bucketEnd = [&](uint32_t a) { return a + 1 < vertexCount ? upEnd[a + 1] : static_cast<uint32_t>(up.size()); };
-      {
-        std::vector<uint32_t> seenFrom(vertexCount, UINT32_MAX);
-        for (uint32_t a = 0; a < vertexCount; ++a)
-          for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
-            const uint32_t b = corner_[next(up[i])];
-            if (seenFrom[b] == a) return edgeError(a, b);
-            seenFrom[b] = a;
-          }
-      }
-      twin_.assign(halfEdges, -1);
-      for (uint32_t h = 0; h < halfEdges; ++h) {
-        const uint32_t b = corner_[h], a = corner_[next(h)];
-        if (a > b) continue;  // upward: found by its twin
-        for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
-          const uint32_t g = up[i];
-          if (corner_[next(g)] != static_cast<int32_t>(b)) continue;
-          if (twin_[g] >= 0) return edgeError(a, b);
-          twin_[h] = static_cast<int32_t>(g);
-          twin_[g] = static_cast<int32_t>(h);
-          break;
-        }
-      }
-    }
-
-    out_.assign(vertexCount, -1);
-    boundary_.assign(vertexCount, 0);
-    for (uint32_t h = 0; h < halfEdges; ++h) {
-      const uint32_t a = corner_[h];
-      if (twin_[h] < 0) {
-        // Two unmatched a -> b (a downward half-edge repeated without a twin) overlap.
-        if (boundary_[a] && corner_[next(h)] == corner_[next(static_cast<uint32_t>(out_[a]))])
-          return edgeError(std::min<uint32_t>(a, corner_[next(h)]), std::max<uint32_t>(a, corner_[next(h)]));
-        if (boundary_[a])
-          return Status::error("vertex " + std::to_string(a) +
-                               " is non-manifold: the boundary passes through it more than once");
-        boundary_[a] = 1;
-        out_[a] = static_cast<int32_t>(h);
-      } else if (out_[a] < 0) {
-        out_[a] = static_cast<int32_t>(h);
-      }
-    }
-    std::vector<uint32_t> incident(vertexCount, 0);  // triangles per vertex
-    for (uint32_t h = 0; h < halfEdges; ++h) ++incident[corner_[h]];
-    for (uint32_t v = 0; v < vertexCount; ++v) {
-      if (out_[v] < 0) continue;
-      ++aliveVertices_;
-      // Every triangle at v must be reached by the sweep around v, else its triangles form several fans.
-      int visited = 0;
-      const uint32_t degreeInTable = incident[v];
-      uint32_t h = static_cast<uint32_t>(out_[v]);
-      while (true) {
-        ++visited;
-        if (visited > static_cast<int>(degreeInTable)) break;
-        const int32_t t = twin_[prev(h)];
-        if (t < 0 || static_cast<uint32_t>(t) == static_cast<uint32_t>(out_[v])) break;
-        h = static_cast<uint32_t>(t);
-      }
-      if (visited != static_cast<int>(degreeInTable))
-        return Status::error("vertex " + std::to_string(v) +
-                             " is non-manifold: its triangles form more than one fan");
-    }
-    std::vector<uint32_t>().swap(incident);
+  Status status = checkIndices(indices, triangleCount);
+  if (status.ok) status = checkFinite(indices, triangleCount);
+  if (status.ok) status = storeCounterClockwise(indices, triangleCount);
+  if (status.ok) status = matchTwins();
+  if (status.ok) status = findBoundary();
+  if (status.ok) status = checkVertexFans();
+  if (status.ok) {
     aliveTriangles_ = triangleCount;
-    locked_.assign(vertexCount, 0);
-    return checkTopology();
-  }();
+    locked_.assign(coordinates_.size(), 0);
+    status = checkTopology();
+  }
   if (!status.ok) clear();
   return status;
+}
+
+Status Triangulation::checkIndices(const uint32_t* indices, uint32_t triangleCount) const {
+  if (triangleCount == 0) return Status::error("the mesh has no triangles");
+  const uint32_t vertexCount = coordinates_.size();
+  for (uint32_t t = 0; t < triangleCount; ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t v = indices[3 * t + i];
+      if (v >= vertexCount)
+        return Status::error("index " + std::to_string(v) + " in " + triangleName(t) + " is out of range (there are " +
+                             std::to_string(vertexCount) + " vertices)");
+    }
+    const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+    if (a == b || b == c || a == c)
+      return Status::error(triangleName(t) + " repeats vertex " + std::to_string(a == b || a == c ? a : b));
+  }
+  return Status::success();
+}
+
+Status Triangulation::checkFinite(const uint32_t* indices, uint32_t triangleCount) const {
+  // A height feeds only the error measure and the 'error' priority, but a NaN there would poison
+  // both, so it is refused like a bad x or y (unused vertices may hold anything).
+  const bool heights = coordinates_.hasHeights();
+  for (uint32_t t = 0; t < 3 * triangleCount; ++t) {
+    const uint32_t v = indices[t];
+    if (!std::isfinite(x(v)) || !std::isfinite(y(v)) || (heights && !std::isfinite(coordinates_.z(v))))
+      return Status::error("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  }
+  return Status::success();
+}
+
+Status Triangulation::storeCounterClockwise(const uint32_t* indices, uint32_t triangleCount) {
+  // All counter-clockwise, or all clockwise (then flipped).
+  int firstSign = 0;
+  uint32_t firstTriangle = 0;
+  for (uint32_t t = 0; t < triangleCount; ++t) {
+    const uint32_t a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+    const int s = orientSign(x(a), y(a), x(b), y(b), x(c), y(c));
+    if (s == 0) return Status::error(triangleName(t) + " has zero area (its vertices are collinear)");
+    if (firstSign == 0) {
+      firstSign = s;
+      firstTriangle = t;
+    } else if (s != firstSign) {
+      return Status::error("mixed orientation: " + triangleName(t) + " is " + (s > 0 ? "counter-clockwise" : "clockwise") +
+                           " but " + triangleName(firstTriangle) + " is " +
+                           (firstSign > 0 ? "counter-clockwise" : "clockwise"));
+    }
+  }
+  flippedInput_ = firstSign < 0;
+  corner_.resize(3 * static_cast<size_t>(triangleCount));
+  for (uint32_t t = 0; t < triangleCount; ++t) {
+    corner_[3 * t] = static_cast<int32_t>(indices[3 * t]);
+    corner_[3 * t + 1] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 2 : 1)]);
+    corner_[3 * t + 2] = static_cast<int32_t>(indices[3 * t + (flippedInput_ ? 1 : 2)]);
+  }
+  return Status::success();
+}
+
+// Called when a half-edge a -> b (or its edge) turned up twice: says which of the two ways it is wrong.
+Status Triangulation::edgeConflict(uint32_t a, uint32_t b) const {
+  int count = 0;
+  for (uint32_t t = 0; t < slotCount(); ++t) {
+    int shared = 0;
+    for (int i = 0; i < 3; ++i)
+      shared += corner_[3 * t + i] == static_cast<int32_t>(a) || corner_[3 * t + i] == static_cast<int32_t>(b);
+    count += shared == 2;
+  }
+  if (count > 2)
+    return Status::error("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is in " + std::to_string(count) +
+                         " triangles (at most two allowed)");
+  return Status::error("two triangles overlap along edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                       "): both lie on the same side of it");
+}
+
+// An interior edge {a, b}, a < b, is the half-edges a -> b and b -> a: bucketing only the "upward"
+// ones (a counting sort on a, O(n)) lets each downward b -> a find its twin among a's few, with half
+// the memory of bucketing them all. A repeated half-edge means overlapping triangles or an edge in
+// more than two: upward ones repeat inside a bucket (found with a stamp per destination), downward
+// ones claim an already taken twin.
+Status Triangulation::matchTwins() {
+  const uint32_t vertexCount = coordinates_.size();
+  const uint32_t halfEdges = static_cast<uint32_t>(corner_.size());
+  // Counting sort of the upward half-edges on their origin: upEnd[a] counts them, then (prefix sums)
+  // ends a's bucket in `up`, and the fill below walks it back to the bucket's start.
+  std::vector<uint32_t> upEnd(vertexCount, 0);
+  for (uint32_t h = 0; h < halfEdges; ++h)
+    if (corner_[h] < corner_[next(h)]) ++upEnd[corner_[h]];
+  for (uint32_t v = 1; v < vertexCount; ++v) upEnd[v] += upEnd[v - 1];
+  std::vector<uint32_t> up(vertexCount ? upEnd[vertexCount - 1] : 0);
+  for (uint32_t h = halfEdges; h-- > 0;)
+    if (corner_[h] < corner_[next(h)]) up[--upEnd[corner_[h]]] = h;
+  // The fill left upEnd[a] at the start of a's bucket; the bucket ends where a + 1's starts.
+  auto bucketEnd = [&](uint32_t a) { return a + 1 < vertexCount ? upEnd[a + 1] : static_cast<uint32_t>(up.size()); };
+  {
+    std::vector<uint32_t> seenFrom(vertexCount, UINT32_MAX);
+    for (uint32_t a = 0; a < vertexCount; ++a)
+      for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
+        const uint32_t b = corner_[next(up[i])];
+        if (seenFrom[b] == a) return edgeConflict(a, b);
+        seenFrom[b] = a;
+      }
+  }
+  twin_.assign(halfEdges, -1);
+  for (uint32_t h = 0; h < halfEdges; ++h) {
+    const uint32_t b = corner_[h], a = corner_[next(h)];
+    if (a > b) continue;  // upward: found by its twin
+    for (uint32_t i = upEnd[a]; i < bucketEnd(a); ++i) {
+      const uint32_t g = up[i];
+      if (corner_[next(g)] != static_cast<int32_t>(b)) continue;
+      if (twin_[g] >= 0) return edgeConflict(a, b);
+      twin_[h] = static_cast<int32_t>(g);
+      twin_[g] = static_cast<int32_t>(h);
+      break;
+    }
+  }
+  return Status::success();
+}
+
+// Every vertex gets an outgoing half-edge, the boundary one on the boundary; a vertex the boundary
+// passes twice is refused.
+Status Triangulation::findBoundary() {
+  const uint32_t vertexCount = coordinates_.size();
+  out_.assign(vertexCount, -1);
+  boundary_.assign(vertexCount, 0);
+  for (uint32_t h = 0; h < corner_.size(); ++h) {
+    const uint32_t a = corner_[h];
+    if (twin_[h] < 0) {
+      // Two unmatched a -> b (a downward half-edge repeated without a twin) overlap.
+      if (boundary_[a] && corner_[next(h)] == corner_[next(static_cast<uint32_t>(out_[a]))])
+        return edgeConflict(std::min<uint32_t>(a, corner_[next(h)]), std::max<uint32_t>(a, corner_[next(h)]));
+      if (boundary_[a])
+        return Status::error("vertex " + std::to_string(a) + " is non-manifold: the boundary passes through it more than once");
+      boundary_[a] = 1;
+      out_[a] = static_cast<int32_t>(h);
+    } else if (out_[a] < 0) {
+      out_[a] = static_cast<int32_t>(h);
+    }
+  }
+  return Status::success();
+}
+
+// Every triangle at v must be reached by the sweep around v, else its triangles form several fans.
+Status Triangulation::checkVertexFans() {
+  const uint32_t vertexCount = coordinates_.size();
+  std::vector<uint32_t> incident(vertexCount, 0);  // triangles per vertex
+  for (uint32_t h = 0; h < corner_.size(); ++h) ++incident[corner_[h]];
+  for (uint32_t v = 0; v < vertexCount; ++v) {
+    if (out_[v] < 0) continue;
+    ++aliveVertices_;
+    uint32_t visited = 0;
+    uint32_t h = static_cast<uint32_t>(out_[v]);
+    while (true) {
+      ++visited;
+      if (visited > incident[v]) break;
+      const int32_t t = twin_[prev(h)];
+      if (t < 0 || static_cast<uint32_t>(t) == static_cast<uint32_t>(out_[v])) break;
+      h = static_cast<uint32_t>(t);
+    }
+    if (visited != incident[v])
+      return Status::error("vertex " + std::to_string(v) + " is non-manifold: its triangles form more than one fan");
+  }
+  return Status::success();
 }
 
 int Triangulation::degree(uint32_t v) const {

@@ -88,11 +88,10 @@ class Triangulation {
   int32_t findHalfEdge(uint32_t a, uint32_t b) const;
 
   // Pins: a pinned vertex, or an endpoint of a pinned edge, is never contracted. Pinned edges must be
-  // edges of the current triangulation; they survive because their endpoints do (DESIGN.md, fact 4).
+  // edges of the current triangulation; they survive because their endpoints do (docs/DESIGN.md, fact 4).
   Status pin(const uint32_t* ids, size_t count);
   Status pinEdges(const uint32_t* pairs, size_t pairCount);
   bool isLocked(uint32_t v) const { return locked_[v] != 0; }
-  const std::vector<uint32_t>& pinnedEdges() const { return pinnedEdges_; }
 
   // Full exact consistency and planarity check of the current state, O(n log n).
   Status validate() const;
@@ -122,6 +121,14 @@ class Triangulation {
 
  private:
   void clear();
+  // The steps of build(), in order.
+  Status checkIndices(const uint32_t* indices, uint32_t triangleCount) const;
+  Status checkFinite(const uint32_t* indices, uint32_t triangleCount) const;
+  Status storeCounterClockwise(const uint32_t* indices, uint32_t triangleCount);
+  Status matchTwins();
+  Status findBoundary();
+  Status checkVertexFans();
+  Status edgeConflict(uint32_t a, uint32_t b) const;
   int32_t allocateSlot();
   void releaseSlot(int32_t slot);
   // Re-points out_[v] at an outgoing half-edge, the boundary one for a boundary vertex.

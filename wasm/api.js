@@ -1,24 +1,12 @@
-// The public JavaScript API (shared/API.md) over an instantiated Emscripten module. Shared by the
-// Node entry (node.js) and the browser/bundler entry (browser.js).
+// The public JavaScript API (docs/API.md, typed in wasm/index.d.ts) over an instantiated Emscripten
+// module. Shared by the Node entry (node.js) and the browser/bundler entry (browser.js).
 //
-// Typed arrays are copied into the wasm heap for each call and freed right after; everything handed
-// back is a copy, so it stays valid after later calls and memory growth.
+// Typed arrays are copied into the wasm heap and handed over to the bindings, which free them (see
+// wasm/bindings.cpp); everything handed back is a copy, valid after later calls and memory growth.
+// Options are checked in wasm/options.js; native handles are owned as in wasm/handles.js.
 
-const HIERARCHY_DEFAULTS = Object.freeze({
-  stride: 3,
-  pinned: undefined,
-  pinnedEdges: undefined,
-  maxDegree: 6,
-  maxSteps: 2,
-  keepBoundary: false,
-  priority: 'index',
-  minVertices: 0,
-  stopFraction: 1 / 28,
-  maxLevels: Infinity,
-  onProgress: undefined,
-});
-const TRIANGULATION_DEFAULTS = Object.freeze({ stride: 3, keepBoundary: false });
-const ROUND_DEFAULTS = Object.freeze({ maxDegree: 6, maxSteps: 2 });
+import { createOptionChecks } from './options.js';
+import { NativeHandle, disposable } from './handles.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
@@ -31,87 +19,94 @@ const BYTES_PER_TRIANGLE = 42;
 // one and succeed: anything at or above the limit is refused before it reaches _malloc.
 const MAX_WASM_BYTES = 2 ** 31;
 
-function describe(value) {
-  if (value === null) return 'null';
-  if (Array.isArray(value)) return 'an Array';
-  if (ArrayBuffer.isView(value)) return `a ${value.constructor.name}`;
-  return typeof value === 'object' ? `a ${value.constructor?.name ?? 'object'}` : `${typeof value} ${String(value)}`;
-}
-
-function checkOptions(options, defaults, where) {
-  if (options === undefined || options === null) return { ...defaults };
-  if (typeof options !== 'object' || Array.isArray(options))
-    throw new TypeError(`${where}: options must be an object, got ${describe(options)}`);
-  for (const name of Object.keys(options))
-    if (!(name in defaults))
-      throw new TypeError(`${where}: unknown option '${name}' (known: ${Object.keys(defaults).join(', ')})`);
-  const merged = { ...defaults };
-  for (const [name, value] of Object.entries(options)) if (value !== undefined) merged[name] = value;
-  return merged;
-}
-
-function checkInteger(value, name, where, min, max = Number.MAX_SAFE_INTEGER) {
-  if (typeof value !== 'number' || !Number.isInteger(value))
-    throw new TypeError(`${where}: option '${name}' must be an integer, got ${describe(value)}`);
-  if (value < min || value > max)
-    throw new RangeError(`${where}: option '${name}' must be between ${min} and ${max}, got ${value}`);
-}
-
-function checkStride(stride, where) {
-  if (stride !== 2 && stride !== 3) throw new RangeError(`${where}: option 'stride' must be 2 or 3, got ${describe(stride)}`);
-}
-
-function checkPositions(positions, stride, where) {
-  if (!(positions instanceof Float32Array) && !(positions instanceof Float64Array))
-    throw new TypeError(`${where}: positions must be a Float32Array or Float64Array, got ${describe(positions)}`);
-  if (positions.length % stride !== 0)
-    throw new RangeError(`${where}: positions length ${positions.length} is not a multiple of stride ${stride}`);
-}
-
-// Uint32Array as is; other integer arrays are converted after checking every value.
-function toUint32(values, what, where) {
-  if (values instanceof Uint32Array) return values;
-  if (!Array.isArray(values) && !ArrayBuffer.isView(values))
-    throw new TypeError(`${where}: ${what} must be a Uint32Array, got ${describe(values)}`);
-  const out = new Uint32Array(values.length);
-  for (let i = 0; i < values.length; i++) {
-    const v = values[i];
-    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
-      throw new TypeError(`${where}: ${what}[${i}] is not a vertex index (${describe(v)})`);
-    out[i] = v;
-  }
-  return out;
-}
-
-function checkIndices(indices, where) {
-  const out = toUint32(indices, 'indices', where);
-  if (out.length % 3 !== 0) throw new RangeError(`${where}: indices length ${out.length} is not a multiple of 3`);
-  return out;
-}
-
 export function createApi(Module) {
-  const heap = () => Module.HEAPU8; // re-read after every allocation: growth replaces the buffer
+  const options = createOptionChecks(Module);
+  const { describe } = options;
+
+  function checkPositions(positions, stride, where) {
+    if (!(positions instanceof Float32Array) && !(positions instanceof Float64Array))
+      throw new TypeError(`${where}: positions must be a Float32Array or Float64Array, got ${describe(positions)}`);
+    if (positions.length % stride !== 0)
+      throw new RangeError(`${where}: positions length ${positions.length} is not a multiple of stride ${stride}`);
+  }
+
+  // Uint32Array as is; other integer arrays are converted after checking every value.
+  function toUint32(values, what, where) {
+    if (values instanceof Uint32Array) return values;
+    if (!Array.isArray(values) && !ArrayBuffer.isView(values))
+      throw new TypeError(`${where}: ${what} must be a Uint32Array, got ${describe(values)}`);
+    const out = new Uint32Array(values.length);
+    for (let i = 0; i < values.length; i++) {
+      const v = values[i];
+      if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff)
+        throw new TypeError(`${where}: ${what}[${i}] is not a vertex index (${describe(v)})`);
+      out[i] = v;
+    }
+    return out;
+  }
+
+  function checkIndices(indices, where) {
+    const out = toUint32(indices, 'indices', where);
+    if (out.length % 3 !== 0) throw new RangeError(`${where}: indices length ${out.length} is not a multiple of 3`);
+    return out;
+  }
 
   function allocate(bytes) {
     const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(Math.max(8, bytes)) >>> 0 : 0;
-    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is ${Module.maxMemoryBytes ?? 'about 2 GiB'})`);
+    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 2 GiB)`);
     return pointer;
   }
 
-  // Copies typed arrays into the heap, runs fn(pointers), frees them whatever happens.
-  function withHeap(arrays, fn) {
+  // A block for handOver: `bytes` long, filled by write(heapBuffer, pointer).
+  const copyOf = (array) => ({
+    bytes: array.byteLength,
+    write: (buffer, pointer) => new Uint8Array(buffer, pointer, array.byteLength).set(new Uint8Array(array.buffer, array.byteOffset, array.byteLength)),
+  });
+  // Positions go over as the core keeps them (src/coordinates.h): x, y pairs and, for stride 3, a
+  // separate array of heights, in the caller's precision, so that it adopts both without a copy.
+  function positionBlocks(positions, stride) {
+    const Type = positions.constructor;
+    const n = positions.length / stride;
+    const xy = {
+      bytes: 2 * n * Type.BYTES_PER_ELEMENT,
+      write(buffer, pointer) {
+        const out = new Type(buffer, pointer, 2 * n);
+        for (let v = 0; v < n; v++) {
+          out[2 * v] = positions[stride * v];
+          out[2 * v + 1] = positions[stride * v + 1];
+        }
+      },
+    };
+    if (stride === 2) return [xy, null];
+    const z = {
+      bytes: n * Type.BYTES_PER_ELEMENT,
+      write(buffer, pointer) {
+        const out = new Type(buffer, pointer, n);
+        for (let v = 0; v < n; v++) out[v] = positions[stride * v + 2];
+      },
+    };
+    return [xy, z];
+  }
+
+  // Allocates and fills each block (null passes a null pointer) and calls fn(...pointers). The
+  // bindings free every block they are given; only a failure before the call leaves them to free here.
+  function handOver(blocks, fn) {
     const pointers = [];
     try {
-      for (const a of arrays) {
-        const bytes = a ? a.byteLength : 0;
-        const pointer = allocate(bytes);
+      for (const block of blocks) {
+        if (!block) {
+          pointers.push(0);
+          continue;
+        }
+        const pointer = allocate(block.bytes);
         pointers.push(pointer);
-        if (bytes) heap().set(new Uint8Array(a.buffer, a.byteOffset, bytes), pointer);
+        block.write(Module.HEAPU8.buffer, pointer); // the buffer is read after allocating: growth replaces it
       }
-      return fn(...pointers);
-    } finally {
-      for (const p of pointers) Module._free(p);
+    } catch (error) {
+      for (const p of pointers) if (p) Module._free(p);
+      throw error;
     }
+    return fn(...pointers);
   }
 
   // Grows memory up front so that the build itself cannot run out half-way.
@@ -132,30 +127,31 @@ export function createApi(Module) {
   }
 
   class Triangulation {
-    #handle;
-    constructor(positions, indices, options) {
+    #native;
+    constructor(positions, indices, userOptions) {
       const where = 'Triangulation';
-      const o = checkOptions(options, TRIANGULATION_DEFAULTS, where);
-      checkStride(o.stride, where);
-      if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean`);
+      const o = options.triangulation(userOptions);
       checkPositions(positions, o.stride, where);
       const idx = checkIndices(indices, where);
       const vertexCount = positions.length / o.stride;
       reserve(vertexCount, idx.length / 3, where);
       const handle = new Module.TriangulationHandle();
-      const message = withHeap([positions, idx], (p, i) =>
-        handle.build(p, vertexCount, o.stride, positions instanceof Float64Array, i, idx.length / 3, o.keepBoundary),
-      );
+      let message;
+      try {
+        message = handOver([...positionBlocks(positions, o.stride), copyOf(idx)], (xy, z, i) =>
+          handle.build(xy, z, vertexCount, positions instanceof Float64Array, i, idx.length / 3, o.keepBoundary),
+        );
+      } catch (error) {
+        handle.delete();
+        throw error;
+      }
       if (message) {
         handle.delete();
         throw new Error(`${where}: ${message}`);
       }
-      this.#handle = handle;
+      this.#native = new NativeHandle(this, handle, 'Triangulation');
     }
-    get #h() {
-      if (!this.#handle) throw new Error('Triangulation: used after delete()');
-      return this.#handle;
-    }
+    get #h() { return this.#native.get(); }
     get vertexCount() { return this.#h.vertexCount(); }
     get triangleCount() { return this.#h.triangleCount(); }
     indices() { return this.#h.indices(); }
@@ -180,37 +176,29 @@ export function createApi(Module) {
     }
     pin(ids) {
       const values = toUint32(ids, 'ids', 'pin');
-      const message = withHeap([values], (p) => this.#h.pin(p, values.length));
+      const message = handOver([copyOf(values)], (p) => this.#h.pin(p, values.length));
       if (message) throw new Error(`pin: ${message}`);
     }
     pinEdges(pairs) {
       const values = toUint32(pairs, 'pairs', 'pinEdges');
       if (values.length % 2) throw new RangeError(`pinEdges: pairs length ${values.length} is odd`);
-      const message = withHeap([values], (p) => this.#h.pinEdges(p, values.length / 2));
+      const message = handOver([copyOf(values)], (p) => this.#h.pinEdges(p, values.length / 2));
       if (message) throw new Error(`pinEdges: ${message}`);
     }
-    round(options) {
-      const o = checkOptions(options, ROUND_DEFAULTS, 'round');
-      checkInteger(o.maxDegree, 'maxDegree', 'round', 3);
-      checkInteger(o.maxSteps, 'maxSteps', 'round', 1);
-      const r = this.#h.round(o.maxDegree, o.maxSteps);
+    round(roundOptions) {
+      const r = this.#h.round(options.round(roundOptions));
       return { contracted: r.contracted, targets: r.targets, steps: r.steps };
     }
     validate() { return this.#h.validate(); }
-    delete() {
-      if (this.#handle) this.#handle.delete();
-      this.#handle = undefined;
-    }
+    delete() { this.#native?.delete(); }
   }
+  disposable(Triangulation);
 
   class Hierarchy {
-    #handle;
+    #native;
     #stats;
-    constructor(handle) { this.#handle = handle; }
-    get #h() {
-      if (!this.#handle) throw new Error('Hierarchy: used after delete()');
-      return this.#handle;
-    }
+    constructor(handle) { this.#native = new NativeHandle(this, handle, 'Hierarchy'); }
+    get #h() { return this.#native.get(); }
     get levelCount() { return this.#h.levelCount(); }
     #checkLevel(i, where) {
       const n = this.#h.levelCount();
@@ -230,7 +218,7 @@ export function createApi(Module) {
       if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y)) return null;
       return this.#h.locate(x, y, level);
     }
-    // Computed on first access (the per-level vertical errors walk the DAG), then cached.
+    // Computed on first access, then cached.
     get stats() {
       if (!this.#stats) {
         const s = this.#h.stats();
@@ -247,54 +235,47 @@ export function createApi(Module) {
       }
       return this.#stats;
     }
-    delete() {
-      if (this.#handle) this.#handle.delete();
-      this.#handle = undefined;
-    }
+    delete() { this.#native.delete(); }
+  }
+  disposable(Hierarchy);
+
+  function abortError(signal) {
+    return signal.reason ?? new DOMException('buildHierarchy: the build was aborted', 'AbortError');
   }
 
-  function buildHierarchy(positions, indices, options) {
+  function buildHierarchy(positions, indices, userOptions) {
     const where = 'buildHierarchy';
-    const o = checkOptions(options, HIERARCHY_DEFAULTS, where);
-    checkStride(o.stride, where);
+    const o = options.buildHierarchy(userOptions);
     checkPositions(positions, o.stride, where);
     const idx = checkIndices(indices, where);
-    checkInteger(o.maxDegree, 'maxDegree', where, 3);
-    checkInteger(o.maxSteps, 'maxSteps', where, 1);
-    if (typeof o.keepBoundary !== 'boolean') throw new TypeError(`${where}: option 'keepBoundary' must be a boolean, got ${describe(o.keepBoundary)}`);
-    if (o.priority !== 'index' && o.priority !== 'error')
-      throw new RangeError(`${where}: option 'priority' must be 'index' or 'error', got ${describe(o.priority)}`);
-    checkInteger(o.minVertices, 'minVertices', where, 0);
-    if (typeof o.stopFraction !== 'number' || !(o.stopFraction >= 0 && o.stopFraction <= 1))
-      throw new RangeError(`${where}: option 'stopFraction' must be a number in [0, 1], got ${describe(o.stopFraction)}`);
-    if (o.maxLevels !== Infinity) checkInteger(o.maxLevels, 'maxLevels', where, 1);
-    if (o.onProgress !== undefined && typeof o.onProgress !== 'function')
-      throw new TypeError(`${where}: option 'onProgress' must be a function, got ${describe(o.onProgress)}`);
     const pinned = o.pinned === undefined ? new Uint32Array(0) : toUint32(o.pinned, "option 'pinned'", where);
     const pinnedEdges = o.pinnedEdges === undefined ? new Uint32Array(0) : toUint32(o.pinnedEdges, "option 'pinnedEdges'", where);
     if (pinnedEdges.length % 2) throw new RangeError(`${where}: option 'pinnedEdges' has odd length ${pinnedEdges.length}`);
+    if (o.signal?.aborted) throw abortError(o.signal);
 
     const vertexCount = positions.length / o.stride;
     reserve(vertexCount, idx.length / 3, where);
+    // A callback that throws must not unwind through the native build (it would leak and leave the
+    // module inconsistent): the error is kept, the build is cancelled, and the error rethrown.
+    let callbackError;
+    const progress = o.onProgress || o.signal
+      ? (round, count) => {
+          try {
+            o.onProgress?.(round, count);
+          } catch (error) {
+            callbackError = { error };
+            return false;
+          }
+          return !o.signal?.aborted;
+        }
+      : null;
     const handle = new Module.HierarchyHandle();
-    const native = {
-      maxDegree: o.maxDegree,
-      maxSteps: o.maxSteps,
-      keepBoundary: o.keepBoundary,
-      priority: o.priority,
-      minVertices: o.minVertices,
-      stopFraction: o.stopFraction,
-      maxLevels: o.maxLevels === Infinity ? 0xffffffff : o.maxLevels,
-    };
     let message;
     try {
-      // Positions are read into the handle and their copy freed first, so it never overlaps the build.
-      withHeap([positions], (p) => handle.setPositions(p, vertexCount, o.stride, positions instanceof Float64Array));
-      const indexPointer = allocate(idx.byteLength);
-      handle.adoptIndices(indexPointer); // the handle frees it: level 0 reads it for the hierarchy's life
-      heap().set(new Uint8Array(idx.buffer, idx.byteOffset, idx.byteLength), indexPointer);
-      message = withHeap([pinned, pinnedEdges], (pin, edges) =>
-        handle.build(idx.length / 3, pin, pinned.length, edges, pinnedEdges.length / 2, native, o.onProgress ?? null),
+      const blocks = [...positionBlocks(positions, o.stride), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)];
+      message = handOver(blocks, (xy, z, i, pin, edges) =>
+        handle.build(xy, z, vertexCount, positions instanceof Float64Array, i, idx.length / 3, pin, pinned.length,
+          edges, pinnedEdges.length / 2, o.core, progress),
       );
     } catch (error) {
       handle.delete();
@@ -302,6 +283,8 @@ export function createApi(Module) {
     }
     if (message) {
       handle.delete();
+      if (callbackError) throw callbackError.error;
+      if (message === 'cancelled') throw abortError(o.signal);
       throw new Error(`${where}: ${message}`);
     }
     return new Hierarchy(handle);

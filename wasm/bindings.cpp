@@ -1,20 +1,26 @@
-// embind bindings: thin handles over the core. Arrays arrive as pointers into the wasm heap (the JS
-// wrapper copies typed arrays there) and leave as fresh JS typed arrays (copies, so they stay valid
-// after later calls and memory growth). Errors are returned as strings for the wrapper to throw:
-// the module is built without C++ exceptions and must stay usable after bad input.
+// embind bindings: marshalling only. Every decision and default lives in the core (src/).
+//
+// Arrays arrive as pointers into the wasm heap. The wrapper (wasm/api.js) copies each typed array
+// into a malloc'd block and hands it over: the binding frees every pointer it is given as soon as
+// it has read it, or passes it on to the core, which keeps positions and the index buffer without
+// a copy (so a build never holds the caller's copy and its own at once). Results leave as
+// fresh JS typed arrays (copies, valid after later calls and memory growth). Errors are returned as
+// strings for the wrapper to throw: the module has no C++ exceptions and must stay usable.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdlib>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "build_hierarchy.h"
 #include "contraction.h"
-#include "hierarchy.h"
+#include "options.h"
 #include "rounds.h"
 #include "triangulation.h"
 
@@ -22,28 +28,49 @@ using emscripten::val;
 
 namespace {
 
-// Reads stride-2 or stride-3 float32/float64 positions into coordinates of the same precision, with
-// heights when the stride is 3.
-template <typename T>
-void readInto(const T* p, uint32_t vertexCount, int stride, std::vector<T>& xy, std::vector<T>& z) {
-  xy.resize(2 * static_cast<size_t>(vertexCount));
-  if (stride == 3) z.resize(vertexCount);
-  for (size_t v = 0; v < vertexCount; ++v) {
-    xy[2 * v] = p[v * stride];
-    xy[2 * v + 1] = p[v * stride + 1];
-    if (stride == 3) z[v] = p[v * stride + 2];
+// A malloc'd block handed over by the wrapper, freed when this goes out of scope (or earlier), or
+// passed on: the hierarchy keeps the index block as level 0 without copying it.
+class HandedOver {
+ public:
+  explicit HandedOver(uintptr_t pointer) : p_(reinterpret_cast<void*>(pointer)) {}
+  HandedOver(const HandedOver&) = delete;
+  HandedOver& operator=(const HandedOver&) = delete;
+  ~HandedOver() { free(); }
+  template <typename T>
+  const T* as() const { return static_cast<const T*>(p_); }
+  bool isNull() const { return p_ == nullptr; }
+  void free() {
+    std::free(p_);
+    p_ = nullptr;
   }
+  // Ownership passes on (to a ReallocArray::adopt).
+  template <typename T>
+  T* release() {
+    T* p = static_cast<T*>(p_);
+    p_ = nullptr;
+    return p;
+  }
+
+ private:
+  void* p_;
+};
+
+// The wrapper hands positions over as the core keeps them: x, y pairs and heights (z may be null).
+template <typename T>
+rlod::Coordinates adoptCoordinates(HandedOver& xy, HandedOver& z, uint32_t vertexCount) {
+  const size_t heightCount = z.isNull() ? 0 : vertexCount;
+  rlod::ReallocArray<T> heights = rlod::ReallocArray<T>::adopt(z.release<T>(), heightCount);
+  return rlod::Coordinates::adopt(rlod::ReallocArray<T>::adopt(xy.release<T>(), 2 * static_cast<size_t>(vertexCount)),
+                                  std::move(heights));
 }
 
-rlod::Coordinates readPositions(uintptr_t pointer, uint32_t vertexCount, int stride, bool isDouble) {
-  if (isDouble) {
-    std::vector<double> xy, z;
-    readInto(reinterpret_cast<const double*>(pointer), vertexCount, stride, xy, z);
-    return rlod::Coordinates::fromDoubles(std::move(xy), std::move(z));
-  }
-  std::vector<float> xy, z;
-  readInto(reinterpret_cast<const float*>(pointer), vertexCount, stride, xy, z);
-  return rlod::Coordinates::fromFloats(std::move(xy), std::move(z));
+rlod::Coordinates adoptPositions(HandedOver& xy, HandedOver& z, uint32_t vertexCount, bool isDouble) {
+  return isDouble ? adoptCoordinates<double>(xy, z, vertexCount) : adoptCoordinates<float>(xy, z, vertexCount);
+}
+
+std::vector<uint32_t> readIds(const HandedOver& ids, size_t count) {
+  const uint32_t* p = ids.as<uint32_t>();
+  return std::vector<uint32_t>(p, p + count);
 }
 
 template <typename T>
@@ -53,14 +80,37 @@ val copyToJs(const char* type, const std::vector<T>& data) {
 
 val uint32Array(const std::vector<uint32_t>& data) { return copyToJs("Uint32Array", data); }
 
+std::string messageOf(const rlod::Status& s) { return s.ok ? std::string() : s.message; }
+
+// Options fields that JavaScript spells differently from C++: enums as their names, "no limit" as
+// Infinity.
+std::string getPriority(const rlod::Options& o) { return rlod::priorityName(o.priority); }
+void setPriority(rlod::Options& o, std::string name) { rlod::parsePriority(name, o.priority); }
+double getMaxLevels(const rlod::Options& o) {
+  return o.maxLevels == rlod::Options::kUnlimited ? std::numeric_limits<double>::infinity() : o.maxLevels;
+}
+void setMaxLevels(rlod::Options& o, double levels) {
+  o.maxLevels = std::isinf(levels) ? rlod::Options::kUnlimited : static_cast<uint32_t>(levels);
+}
+
+rlod::Options defaultOptions() { return {}; }
+std::string checkOptions(const rlod::Options& o) { return messageOf(rlod::checkOptions(o)); }
+// The allowed names of each enum option, for the wrapper's messages.
+val optionChoices() {
+  val choices = val::object();
+  val priority = val::array();
+  for (const std::string& name : rlod::priorityNames()) priority.call<void>("push", name);
+  choices.set("priority", priority);
+  return choices;
+}
+
 class TriangulationHandle {
  public:
-  std::string build(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble, uintptr_t indices,
+  std::string build(uintptr_t xy, uintptr_t z, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, bool keepBoundary) {
-    rules_.keepBoundary = keepBoundary;
-    const rlod::Status status = t_.build(readPositions(positions, vertexCount, stride, isDouble),
-                                         reinterpret_cast<const uint32_t*>(indices), triangleCount);
-    return status.ok ? std::string() : status.message;
+    keepBoundary_ = keepBoundary;
+    HandedOver pairs(xy), heights(z), i(indices);
+    return messageOf(t_.build(adoptPositions(pairs, heights, vertexCount, isDouble), i.as<uint32_t>(), triangleCount));
   }
 
   uint32_t inputVertexCount() const { return t_.inputVertexCount(); }
@@ -68,8 +118,6 @@ class TriangulationHandle {
   uint32_t triangleCount() const { return t_.triangleCount(); }
   int degree(uint32_t v) const { return t_.degree(v); }
   bool isBoundary(uint32_t v) const { return t_.isBoundary(v); }
-  bool isAlive(uint32_t v) const { return t_.isAlive(v); }
-  bool isLocked(uint32_t v) const { return v < t_.inputVertexCount() && t_.isLocked(v); }
 
   val indices() const {
     std::vector<uint32_t> out;
@@ -89,7 +137,7 @@ class TriangulationHandle {
 
   val oneStepTargets(uint32_t v) {
     std::vector<uint32_t> out;
-    rlod::ContractionRules rules = rules_;
+    rlod::ContractionRules rules = rlod::ContractionRules::unlimited(keepBoundary_);
     rules.maxSteps = 1;
     if (contractor_.plan(t_, v, rules) == rlod::Immovable::kMovable) {
       std::vector<int32_t> positions;
@@ -100,21 +148,23 @@ class TriangulationHandle {
   }
 
   val contractibility(uint32_t v) {
-    if (contractor_.plan(t_, v, unlimited()) != rlod::Immovable::kMovable) return val::null();
+    if (contractor_.plan(t_, v, rlod::ContractionRules::unlimited(keepBoundary_)) != rlod::Immovable::kMovable)
+      return val::null();
+    const rlod::ContractionPlan& plan = contractor_.plan();
     val result = val::object();
-    result.set("k", contractor_.plan().k);
-    result.set("target", contractor_.star().link[contractor_.plan().target]);
-    result.set("flips", static_cast<int>(contractor_.plan().flipped.size()));
+    result.set("k", plan.k);
+    result.set("target", contractor_.star().link[plan.target]);
+    result.set("flips", static_cast<int>(plan.flipped.size()));
     val flipped = val::array();
-    for (int32_t p : contractor_.plan().flipped) flipped.call<void>("push", contractor_.star().link[p]);
+    for (int32_t p : plan.flipped) flipped.call<void>("push", contractor_.star().link[p]);
     result.set("flipped", flipped);
     return result;
   }
 
   // {k, target, flips} or a string naming why v cannot be contracted.
   val contract(uint32_t v) {
-    const rlod::Immovable why = contractor_.plan(t_, v, unlimited());
-    if (why != rlod::Immovable::kMovable) return val(reason(v, why));
+    const rlod::Immovable why = contractor_.plan(t_, v, rlod::ContractionRules::unlimited(keepBoundary_));
+    if (why != rlod::Immovable::kMovable) return val(rlod::immovableReason(v, why));
     val result = val::object();
     result.set("k", contractor_.plan().k);
     result.set("flips", static_cast<int>(contractor_.plan().flipped.size()));
@@ -125,21 +175,20 @@ class TriangulationHandle {
   bool flip(uint32_t a, uint32_t b) { return t_.flip(a, b); }
 
   std::string pin(uintptr_t ids, uint32_t count) {
-    const rlod::Status s = t_.pin(reinterpret_cast<const uint32_t*>(ids), count);
-    return s.ok ? std::string() : s.message;
+    HandedOver p(ids);
+    return messageOf(t_.pin(p.as<uint32_t>(), count));
   }
 
   std::string pinEdges(uintptr_t pairs, uint32_t pairCount) {
-    const rlod::Status s = t_.pinEdges(reinterpret_cast<const uint32_t*>(pairs), pairCount);
-    return s.ok ? std::string() : s.message;
+    HandedOver p(pairs);
+    return messageOf(t_.pinEdges(p.as<uint32_t>(), pairCount));
   }
 
-  val round(int maxDegree, int maxSteps) {
+  // One round with the options' maxDegree and maxSteps, in vertex order, the boundary as built.
+  val round(rlod::Options options) {
+    options.keepBoundary = keepBoundary_;
+    options.priority = rlod::Priority::kIndex;
     rlod::RoundRunner runner(t_);
-    rlod::RoundOptions options;
-    options.maxDegree = maxDegree;
-    options.maxSteps = maxSteps;
-    options.keepBoundary = rules_.keepBoundary;
     std::vector<uint32_t> chosen;
     std::vector<rlod::Contraction> done;
     runner.select(options, chosen);
@@ -166,71 +215,31 @@ class TriangulationHandle {
   }
 
  private:
-  rlod::ContractionRules unlimited() const {
-    rlod::ContractionRules rules = rules_;
-    rules.maxSteps = 1 << 20;
-    return rules;
-  }
-
-  std::string reason(uint32_t v, rlod::Immovable why) const {
-    const std::string name = "vertex " + std::to_string(v);
-    switch (why) {
-      case rlod::Immovable::kRemoved: return name + " is not in the triangulation (removed or unused)";
-      case rlod::Immovable::kPinned: return name + " is pinned";
-      case rlod::Immovable::kBoundaryCorner: return name + " is a boundary corner";
-      case rlod::Immovable::kKeptBoundary: return name + " is on the boundary and keepBoundary is set";
-      case rlod::Immovable::kTooHighDegree: return name + " has too high a degree";
-      default: return name + " has no contraction plan";
-    }
-  }
-
   rlod::Triangulation t_;
-  rlod::ContractionRules rules_;
+  bool keepBoundary_ = false;
   rlod::Contractor contractor_;
   rlod::ContractionPlanner planner_;
 };
 
 class HierarchyHandle {
  public:
-  ~HierarchyHandle() { std::free(indices_); }
-
-  // Takes the coordinates (x, y, and z as heights when stride is 3) from the positions the wrapper
-  // copied into the heap; the wrapper frees that copy before build(), so it never overlaps the build.
-  void setPositions(uintptr_t positions, uint32_t vertexCount, int stride, bool isDouble) {
-    coordinates_ = readPositions(positions, vertexCount, stride, isDouble);
-  }
-
-  // Takes ownership of a malloc'd copy of the indices: level 0 reads it for the handle's lifetime.
-  void adoptIndices(uintptr_t indices) {
-    std::free(indices_);
-    indices_ = reinterpret_cast<uint32_t*>(indices);
-  }
-
-  // Builds everything; returns "" or an error message. Options arrive already checked by the wrapper.
-  std::string build(uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
-                    uint32_t pinnedEdgeCount, val options, val onProgress) {
-    const auto start = std::chrono::steady_clock::now();
-    rlod::Triangulation t;
-    rlod::Status status = t.build(std::move(coordinates_), indices_, triangleCount);
-    if (status.ok) status = t.pin(reinterpret_cast<const uint32_t*>(pinned), pinnedCount);
-    if (status.ok) status = t.pinEdges(reinterpret_cast<const uint32_t*>(pinnedEdges), pinnedEdgeCount);
-    if (!status.ok) return status.message;
-
-    rlod::HierarchyOptions o;
-    o.round.maxDegree = options["maxDegree"].as<int>();
-    o.round.maxSteps = options["maxSteps"].as<int>();
-    o.round.keepBoundary = options["keepBoundary"].as<bool>();
-    o.round.priority = options["priority"].as<std::string>() == "error" ? rlod::Priority::kError : rlod::Priority::kIndex;
-    o.minVertices = options["minVertices"].as<uint32_t>();
-    o.stopFraction = options["stopFraction"].as<double>();
-    o.maxLevels = options["maxLevels"].as<uint32_t>();
-    const bool report = !onProgress.isNull() && !onProgress.isUndefined();
-    status = h_.build(t, indices_, o, [&](int round, uint32_t vertices) {
-      if (report) onProgress(round, vertices);
-    });
-    if (!status.ok) return status.message;
-    buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    return std::string();
+  // Returns "" or the error message; "cancelled" when onProgress returned false.
+  std::string build(uintptr_t xy, uintptr_t z, uint32_t vertexCount, bool isDouble, uintptr_t indices,
+                    uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
+                    uint32_t pinnedEdgeCount, const rlod::Options& options, val onProgress) {
+    HandedOver pairs(xy), heights(z), i(indices), pins(pinned), edges(pinnedEdges);
+    rlod::HierarchyInput input;
+    input.coordinates = adoptPositions(pairs, heights, vertexCount, isDouble);
+    input.indices = rlod::ReallocArray<uint32_t>::adopt(i.release<uint32_t>(), 3 * static_cast<size_t>(triangleCount));
+    input.pinned = readIds(pins, pinnedCount);
+    input.pinnedEdges = readIds(edges, 2 * static_cast<size_t>(pinnedEdgeCount));
+    pins.free();
+    edges.free();
+    rlod::Progress progress;
+    if (!onProgress.isNull() && !onProgress.isUndefined())
+      progress = [&](int round, uint32_t vertices) { return onProgress(round, vertices).as<bool>(); };
+    const rlod::Status status = rlod::buildHierarchy(std::move(input), options, h_, progress);
+    return status.cancelled ? std::string("cancelled") : messageOf(status);
   }
 
   int levelCount() const { return h_.levelCount(); }
@@ -267,7 +276,7 @@ class HierarchyHandle {
 
   val stats() const {
     val result = val::object();
-    result.set("buildMs", buildMs_);
+    result.set("buildMs", h_.buildMs());
     result.set("dagNodes", static_cast<double>(h_.nodeCount()));
     result.set("dagEdges", static_cast<double>(h_.edgeCount()));
     result.set("memoryBytes", static_cast<double>(h_.memoryBytes()));
@@ -287,15 +296,10 @@ class HierarchyHandle {
 
   // Per-level maximum vertical error: a walk through the DAG, so the wrapper asks for it only when
   // it is read.
-  val maxErrors() const {
-    return copyToJs("Float64Array", h_.levelMaxErrors());
-  }
+  val maxErrors() const { return copyToJs("Float64Array", h_.levelMaxErrors()); }
 
  private:
-  rlod::Coordinates coordinates_;  // until build() hands them on
-  uint32_t* indices_ = nullptr;  // owned (malloc'd by the wrapper)
   rlod::Hierarchy h_;
-  double buildMs_ = 0;
 };
 
 // The top of the allocator's heap: malloc only grows it, so after a build it is the build's high-water
@@ -305,6 +309,17 @@ double heapTop() { return static_cast<double>(reinterpret_cast<uintptr_t>(sbrk(0
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(restricted_lod) {
+  emscripten::value_object<rlod::Options>("Options")
+      .field("maxDegree", &rlod::Options::maxDegree)
+      .field("maxSteps", &rlod::Options::maxSteps)
+      .field("keepBoundary", &rlod::Options::keepBoundary)
+      .field("priority", &getPriority, &setPriority)
+      .field("minVertices", &rlod::Options::minVertices)
+      .field("stopFraction", &rlod::Options::stopFraction)
+      .field("maxLevels", &getMaxLevels, &setMaxLevels);
+  emscripten::function("defaultOptions", &defaultOptions);
+  emscripten::function("checkOptions", &checkOptions);
+  emscripten::function("optionChoices", &optionChoices);
   emscripten::function("heapTop", &heapTop);
   emscripten::class_<TriangulationHandle>("TriangulationHandle")
       .constructor<>()
@@ -314,8 +329,6 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("triangleCount", &TriangulationHandle::triangleCount)
       .function("degree", &TriangulationHandle::degree)
       .function("isBoundary", &TriangulationHandle::isBoundary)
-      .function("isAlive", &TriangulationHandle::isAlive)
-      .function("isLocked", &TriangulationHandle::isLocked)
       .function("indices", &TriangulationHandle::indices)
       .function("link", &TriangulationHandle::link)
       .function("oneStepTargets", &TriangulationHandle::oneStepTargets)
@@ -328,8 +341,6 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("validate", &TriangulationHandle::validate);
   emscripten::class_<HierarchyHandle>("HierarchyHandle")
       .constructor<>()
-      .function("setPositions", &HierarchyHandle::setPositions)
-      .function("adoptIndices", &HierarchyHandle::adoptIndices)
       .function("build", &HierarchyHandle::build)
       .function("levelCount", &HierarchyHandle::levelCount)
       .function("levelVertexCount", &HierarchyHandle::levelVertexCount)

@@ -1,6 +1,7 @@
-// Types of the public API (shared/API.md) as wasm/api.js implements it. One file serves both
+// Types of the public API (docs/API.md) as wasm/api.js implements it. One file serves both
 // entries: Node (wasm/node.js, reads the .wasm from disk) and browsers/bundlers (wasm/browser.js,
 // fetches it relative to the module's URL).
+/// <reference lib="esnext.disposable" />
 
 /** x,y (stride 2) or x,y,z (stride 3) per vertex. */
 export type Positions = Float32Array | Float64Array;
@@ -55,6 +56,11 @@ export interface HierarchyOptions {
   maxLevels?: number;
   /** Called after each round with the round number and the new level's vertex count. */
   onProgress?: (round: number, vertexCount: number) => void;
+  /**
+   * Aborts the build between rounds: buildHierarchy throws the signal's reason (an AbortError by
+   * default) and frees everything it had built.
+   */
+  signal?: AbortSignal;
 }
 
 export interface Level {
@@ -91,8 +97,13 @@ export interface Hierarchy {
   /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. */
   locate(x: number, y: number, level: number): Uint32Array | null;
   readonly stats: HierarchyStats;
-  /** Frees the native memory; the object cannot be used afterwards. */
+  /**
+   * Frees the native memory; the object cannot be used afterwards. A hierarchy that is garbage-
+   * collected without it is freed then, with a one-time console warning.
+   */
   delete(): void;
+  /** The same as delete(), for `using h = lod.buildHierarchy(...)`. */
+  [Symbol.dispose](): void;
 }
 
 export interface TriangulationOptions {
@@ -167,6 +178,8 @@ export interface Triangulation {
   round(options?: RoundOptions): RoundResult;
   /** Exact planarity and consistency check. */
   validate(): ValidationResult;
-  /** Frees the native memory; the object cannot be used afterwards. */
+  /** Frees the native memory; the object cannot be used afterwards (see Hierarchy.delete). */
   delete(): void;
+  /** The same as delete(), for `using t = new lod.Triangulation(...)`. */
+  [Symbol.dispose](): void;
 }

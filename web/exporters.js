@@ -2,8 +2,8 @@
 // The shared vertex buffer holds every input vertex; a coarse level uses few of them, so the level
 // is compacted first (only its vertices, renumbered) - the file then has the level's true size.
 import * as THREE from 'three';
-import { OBJExporter } from 'three/examples/jsm/exporters/OBJExporter.js';
-import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { OBJExporter } from 'three/addons/exporters/OBJExporter.js';
+import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 
 export function compactLevel(positions, colours, levelIndices) {
   const remap = new Map();

@@ -5,6 +5,7 @@ import fujiUrl from '../fixtures/fuji.png?url';
 import { Viewer } from './viewer.js';
 import { Pins } from './pins.js';
 import { exportObj, exportGlb } from './exporters.js';
+import { testHooks } from './test-hooks.js';
 import {
   $, fmt, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
 } from './ui.js';
@@ -23,8 +24,6 @@ const state = {
   appliedKey: '', // pins of the shown build, to tell "pending" pins apart
   loading: null, // 'sample' or 'file': what the last load request was
 };
-// Read by the browser test (and handy in the console): timings of level switches.
-window.__demo = { switchTimes: [], builds: 0, viewer, pins };
 
 // ---- talking to the worker ----
 
@@ -113,12 +112,10 @@ function showBuilt(data) {
   selectLevel(state.level, false);
   updatePinText();
   setStatus('ready');
-  window.__demo.builds++;
-  // Where the time goes after the build, for the curious (and the browser test's log).
-  window.__demo.lastBuild = {
+  testHooks.buildShown({
     buildMs: data.figures.wallMs, extractMs: data.figures.extractMs, presenceMs: data.figures.presenceMs,
     handOverMs: received - data.postedAt, showMs: performance.timeOrigin + performance.now() - received,
-  };
+  });
 }
 
 /** Shows level i. timed: false for the first draw after a build (shader compile, buffer upload). */
@@ -138,7 +135,7 @@ function selectLevel(i, timed = true) {
   if (!timed) return;
   // CPU time of the switch (index swap, draw submission, labels, pin markers); the GPU finishes later.
   const ms = performance.now() - t0;
-  window.__demo.switchTimes.push(ms);
+  testHooks.levelSwitched(ms);
   $('switch-time').textContent = `${ms.toFixed(1)} ms`;
 }
 

@@ -3,9 +3,9 @@
 // screen; a BVH per level is built on the first click on that level and kept.
 import * as THREE from 'three';
 import { MeshBVH } from 'three-mesh-bvh';
-import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
-import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 
 const PRESENT = new THREE.Color(0x3ddc97); // pinned and present in the shown level
 const PENDING = new THREE.Color(0xffb020); // pinned, not built yet (and missing from the shown level)

@@ -2,7 +2,7 @@
 // level, and a level switch that is nothing but geometry.setIndex(). Also lights, camera framing,
 // wireframe overlay, colour by height and the render-on-demand loop.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { heightColours, uniformColours } from './colours.js';
 import { uniqueEdges } from './edges.js';
 

@@ -18,6 +18,10 @@ export default defineConfig({
   },
   optimizeDeps: {
     // The worker's dependencies are found late; list them so the first visit does not reload.
-    include: ['three', 'three-mesh-bvh', 'delaunator'],
+    include: [
+      'three', 'three-mesh-bvh', 'delaunator',
+      'three/addons/loaders/OBJLoader.js', 'three/addons/loaders/PLYLoader.js', 'three/addons/loaders/STLLoader.js',
+      'three/addons/loaders/GLTFLoader.js', 'three/addons/utils/BufferGeometryUtils.js',
+    ],
   },
 });

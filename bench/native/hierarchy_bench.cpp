@@ -11,7 +11,7 @@
 #endif
 
 #include "contraction.h"
-#include "hierarchy.h"
+#include "build_hierarchy.h"
 #include "../../tests/native/test_meshes.h"
 
 using rlod::testing::Mesh;
@@ -44,10 +44,10 @@ void BM_BuildHierarchy(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
   const Mesh m = terrain(size);
   for (auto _ : state) {
-    rlod::Triangulation t;
-    t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount());
     rlod::Hierarchy h;
-    h.build(t, m.indices.data(), rlod::HierarchyOptions{}, nullptr);
+    rlod::buildHierarchy({rlod::Coordinates::fromDoubles(m.xy, m.z),
+                          rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()), {}, {}},
+                         rlod::Options{}, h);
     benchmark::DoNotOptimize(h.levelCount());
   }
   // Time per input vertex (printed with an SI prefix, e.g. 900n = 900 ns): flat across sizes when
@@ -88,7 +88,7 @@ void BM_Contractibility(benchmark::State& state) {
   rlod::Contractor contractor;
   int k = 0;
   for (auto _ : state) {
-    contractor.plan(t, 0, {false, 1 << 20});
+    contractor.plan(t, 0, rlod::ContractionRules::unlimited(false));
     k = contractor.plan().k;
     benchmark::DoNotOptimize(k);
   }
@@ -110,7 +110,7 @@ void BM_ContractGridVertex(benchmark::State& state) {
     state.ResumeTiming();
     for (uint32_t r = 1; r < 300; r += 3)
       for (uint32_t c = 1; c < 300; c += 3) {
-        contractor.plan(t, r * 301 + c, {false, 2});
+        contractor.plan(t, r * 301 + c, rlod::ContractionRules::of(rlod::Options{}));
         contractor.apply(t, nullptr);
         ++contractions;
       }
@@ -131,7 +131,7 @@ void BM_Contract(benchmark::State& state) {
     state.PauseTiming();
     rlod::Triangulation t = base;
     state.ResumeTiming();
-    contractor.plan(t, 0, {false, 1 << 20});
+    contractor.plan(t, 0, rlod::ContractionRules::unlimited(false));
     contractor.apply(t, nullptr);
     benchmark::DoNotOptimize(t.triangleCount());
   }

@@ -26,7 +26,6 @@ using rlod::testing::Mesh;
 
 namespace {
 
-constexpr int kUnlimited = 1 << 20;
 
 Triangulation built(const Mesh& m) {
   Triangulation t;
@@ -97,7 +96,7 @@ Mesh randomStar(int d, std::mt19937& rng, Shape shape) {
 // Checks the plan for interior vertex v against the theorems, performs it, and checks that exactly the
 // star changed: deg(v) triangles replaced by deg(v) - 2 and the result valid.
 void contractAndCheck(Triangulation& t, uint32_t v, Contractor& contractor) {
-  ASSERT_EQ(contractor.plan(t, v, {false, kUnlimited}), Immovable::kMovable) << "vertex " << v;
+  ASSERT_EQ(contractor.plan(t, v, ContractionRules::unlimited(false)), Immovable::kMovable) << "vertex " << v;
   const Star star = contractor.star();
   const int d = star.size(), k = contractor.plan().k;
   ASSERT_TRUE(star.closed);
@@ -161,7 +160,7 @@ TEST(Contraction, Figure5HexagonsNeedTwoSteps) {
     planner.oneStepTargets(t.coordinates(), s, targets);
     if (!targets.empty()) continue;
     ++found;
-    ASSERT_EQ(contractor.plan(t, 0, {false, kUnlimited}), Immovable::kMovable);
+    ASSERT_EQ(contractor.plan(t, 0, ContractionRules::unlimited(false)), Immovable::kMovable);
     EXPECT_EQ(contractor.plan().k, 2);
     EXPECT_EQ(contractor.plan().flipped.size(), 1u);
     contractor.apply(t, nullptr);
@@ -179,7 +178,7 @@ TEST(Contraction, StarShapedLinksMeetBothTheorems) {
   for (int d = 6; d <= 40; ++d) {
     for (int trial = 0; trial < 60; ++trial) {
       Mesh m = randomStar(d, rng, trial % 3 == 0 ? Shape::kSpiky : Shape::kPinwheel);
-      const int k = [&] { Triangulation probe = built(m); contractor.plan(probe, 0, {false, kUnlimited}); return contractor.plan().k; }();
+      const int k = [&] { Triangulation probe = built(m); contractor.plan(probe, 0, ContractionRules::unlimited(false)); return contractor.plan().k; }();
       Triangulation t = built(m);
       contractAndCheck(t, 0, contractor);
       worst[d] = std::max(worst[d], k);
@@ -231,10 +230,12 @@ TEST(Contraction, ContractingEverythingInRandomOrderStaysValid) {
     int contracted = 0;
     for (int pass = 0; pass < 3; ++pass)
       for (uint32_t v : order)
-        if (contractor.plan(t, v, {false, kUnlimited}) == Immovable::kMovable) {
+        if (contractor.plan(t, v, ContractionRules::unlimited(false)) == Immovable::kMovable) {
           contractor.apply(t, nullptr);
           ++contracted;
-          if (contracted % 50 == 0) ASSERT_TRUE(t.validate().ok) << t.validate().message;
+          if (contracted % 50 == 0) {
+            ASSERT_TRUE(t.validate().ok) << t.validate().message;
+          }
         }
     const rlod::Status s = t.validate();
     ASSERT_TRUE(s.ok) << s.message;
@@ -253,15 +254,15 @@ TEST(Contraction, BoundaryVerticesMoveOnlyAlongStraightRuns) {
   const Mesh m = rlod::testing::grid(6, 5);
   Triangulation t = built(m);
   Contractor contractor;
-  EXPECT_EQ(contractor.plan(t, 0, {false, kUnlimited}), Immovable::kBoundaryCorner);
-  EXPECT_EQ(contractor.plan(t, 2, {true, kUnlimited}), Immovable::kKeptBoundary);
-  ASSERT_EQ(contractor.plan(t, 2, {false, kUnlimited}), Immovable::kMovable);
+  EXPECT_EQ(contractor.plan(t, 0, ContractionRules::unlimited(false)), Immovable::kBoundaryCorner);
+  EXPECT_EQ(contractor.plan(t, 2, ContractionRules::unlimited(true)), Immovable::kKeptBoundary);
+  ASSERT_EQ(contractor.plan(t, 2, ContractionRules::unlimited(false)), Immovable::kMovable);
   const uint32_t target = contractor.apply(t, nullptr);
   EXPECT_TRUE(target == 1 || target == 3);
   EXPECT_TRUE(t.validate().ok) << t.validate().message;
   const uint32_t pins[] = {8};
   ASSERT_TRUE(t.pin(pins, 1).ok);
-  EXPECT_EQ(contractor.plan(t, 8, {false, kUnlimited}), Immovable::kPinned);
+  EXPECT_EQ(contractor.plan(t, 8, ContractionRules::unlimited(false)), Immovable::kPinned);
 }
 
 TEST(Contraction, MeasuresCorollary2AndObservation1) {
@@ -281,7 +282,7 @@ TEST(Contraction, MeasuresCorollary2AndObservation1) {
       t.star(v, s);
       planner.oneStepTargets(t.coordinates(), s, targets);
       oneStepEdges += static_cast<int>(targets.size());
-      ASSERT_EQ(contractor.plan(t, v, {false, kUnlimited}), Immovable::kMovable);
+      ASSERT_EQ(contractor.plan(t, v, ContractionRules::unlimited(false)), Immovable::kMovable);
       ++byK[contractor.plan().k];
     }
     EXPECT_GE(oneStepEdges, 2);  // Corollary 2
@@ -292,7 +293,9 @@ TEST(Contraction, MeasuresCorollary2AndObservation1) {
       cumulative += byK[k];
       const double fraction = static_cast<double>(cumulative) / interior;
       std::cout << " | k<=" << k << ": " << fraction;
-      if (k >= 2) EXPECT_GE(fraction, (k - 1.0) / (k + 2.0));  // Observation 1
+      if (k >= 2) {
+        EXPECT_GE(fraction, (k - 1.0) / (k + 2.0));  // Observation 1
+      }
     }
     std::cout << "\n";
   }
@@ -328,7 +331,7 @@ TEST(Contraction, CompactionKeepsTrianglesTagsAndStars) {
     Contractor contractor;
     int contracted = 0, compactions = 0;
     for (uint32_t v : order) {
-      if (contractor.plan(t, v, {false, kUnlimited}) != Immovable::kMovable) continue;
+      if (contractor.plan(t, v, ContractionRules::unlimited(false)) != Immovable::kMovable) continue;
       contractor.apply(t, nullptr);
       if (++contracted % 37 != 0) continue;
       const auto before = taggedTriangles(t);

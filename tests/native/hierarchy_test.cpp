@@ -6,12 +6,13 @@
 #include <iostream>
 #include <random>
 
-#include "hierarchy.h"
+#include "build_hierarchy.h"
+#include "rounds.h"
 #include "level_validator.h"
 #include "test_meshes.h"
 
 using rlod::Hierarchy;
-using rlod::HierarchyOptions;
+using rlod::Options;
 using rlod::Triangulation;
 using rlod::testing::Mesh;
 
@@ -22,21 +23,20 @@ struct Built {
   std::vector<uint32_t> pins, pinEdges;
 };
 
-void build(const Mesh& m, const HierarchyOptions& o, Built& out, int pinEvery = 0, int pinEdgeEvery = 0) {
-  Triangulation t;
-  ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
-  if (pinEvery) {
+void build(const Mesh& m, const Options& o, Built& out, int pinEvery = 0, int pinEdgeEvery = 0) {
+  if (pinEvery)
     for (uint32_t v = 0; v < m.vertexCount(); v += pinEvery) out.pins.push_back(v);
-    ASSERT_TRUE(t.pin(out.pins.data(), out.pins.size()).ok);
-  }
   if (pinEdgeEvery) {
     for (uint32_t tri = 0; tri < m.triangleCount(); tri += pinEdgeEvery) {
       out.pinEdges.push_back(m.indices[3 * tri]);
       out.pinEdges.push_back(m.indices[3 * tri + 1]);
     }
-    ASSERT_TRUE(t.pinEdges(out.pinEdges.data(), out.pinEdges.size() / 2).ok);
   }
-  ASSERT_TRUE(out.h.build(t, m.indices.data(), o, nullptr).ok);
+  rlod::HierarchyInput input{rlod::Coordinates::fromDoubles(m.xy, m.z),
+                             rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()), out.pins,
+                             out.pinEdges};
+  const rlod::Status s = rlod::buildHierarchy(std::move(input), o, out.h);
+  ASSERT_TRUE(s.ok) << s.message;
 }
 
 int boundaryCorners(const Mesh& m, bool all) {
@@ -80,7 +80,7 @@ void checkBounds(const Mesh& m, const Built& b, bool keepBoundary, double depthC
 TEST(Hierarchy, GridRunsToAHandfulOfTriangles) {
   const Mesh m = rlod::testing::grid(65, 65);
   Built b;
-  build(m, HierarchyOptions{}, b);
+  build(m, Options{}, b);
   validateAll(m, b, false);
   checkBounds(m, b, false, 4);
   EXPECT_LE(b.h.levelTriangleCount(b.h.levelCount() - 1), 8u);
@@ -88,8 +88,8 @@ TEST(Hierarchy, GridRunsToAHandfulOfTriangles) {
 
 TEST(Hierarchy, KeepBoundaryKeepsEveryBoundaryVertex) {
   const Mesh m = rlod::testing::grid(40, 30);
-  HierarchyOptions o;
-  o.round.keepBoundary = true;
+  Options o;
+  o.keepBoundary = true;
   Built b;
   build(m, o, b);
   validateAll(m, b, true);
@@ -100,7 +100,7 @@ TEST(Hierarchy, RandomDelaunayWithPinsAndPinnedEdges) {
   for (uint32_t seed = 1; seed <= 3; ++seed) {
     const Mesh m = rlod::testing::randomDelaunay(60, 50, seed);
     Built b;
-    build(m, HierarchyOptions{}, b, 100, 500);
+    build(m, Options{}, b, 100, 500);
     validateAll(m, b, false);
     checkBounds(m, b, false, 4);
   }
@@ -109,8 +109,8 @@ TEST(Hierarchy, RandomDelaunayWithPinsAndPinnedEdges) {
 TEST(Hierarchy, FlippedHighDegreeTriangulationsAndErrorPriority) {
   const Mesh m = rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(40, 40, 9), 30000, 9);
   for (auto priority : {rlod::Priority::kIndex, rlod::Priority::kError}) {
-    HierarchyOptions o;
-    o.round.priority = priority;
+    Options o;
+    o.priority = priority;
     o.stopFraction = 0;
     Built b;
     build(m, o, b, 50);
@@ -126,7 +126,7 @@ TEST(Hierarchy, FlippedHighDegreeTriangulationsAndErrorPriority) {
 TEST(Hierarchy, LargeRandomDelaunayWithOnePercentPinned) {
   const Mesh m = rlod::testing::randomDelaunay(317, 317, 4);  // ~10^5 vertices
   Built b;
-  build(m, HierarchyOptions{}, b, 100);
+  build(m, Options{}, b, 100);
   validateAll(m, b, false);
   checkBounds(m, b, false, 4);
 }
@@ -168,7 +168,7 @@ void checkLocate(const Mesh& m, const Built& b) {
 TEST(Hierarchy, LocateAgreesWithBruteForce) {
   const Mesh m = rlod::testing::randomDelaunay(30, 25, 3);
   Built b;
-  build(m, HierarchyOptions{}, b);
+  build(m, Options{}, b);
   checkLocate(m, b);
 }
 
@@ -176,13 +176,13 @@ TEST(Hierarchy, LocateStartsRightInALargeCoarsestLevel) {
   // A kept boundary, and an early stop, leave hundreds of coarsest triangles (long thin ones along
   // the boundary among them): locate() finds its start through a grid over them.
   const Mesh m = rlod::testing::randomDelaunay(30, 25, 5);
-  HierarchyOptions kept;
-  kept.round.keepBoundary = true;
+  Options kept;
+  kept.keepBoundary = true;
   Built b;
   build(m, kept, b);
   ASSERT_GT(b.h.levelTriangleCount(b.h.levelCount() - 1), 100u);
   checkLocate(m, b);
-  HierarchyOptions early;
+  Options early;
   early.maxLevels = 2;
   Built c;
   build(m, early, c);
@@ -191,12 +191,12 @@ TEST(Hierarchy, LocateStartsRightInALargeCoarsestLevel) {
 
 TEST(Hierarchy, StopsOnOptions) {
   const Mesh m = rlod::testing::grid(33, 33);
-  HierarchyOptions o;
+  Options o;
   o.maxLevels = 3;
   Built b;
   build(m, o, b);
   EXPECT_EQ(b.h.levelCount(), 3);
-  HierarchyOptions p;
+  Options p;
   p.minVertices = 200;
   Built c;
   build(m, p, c);
@@ -215,7 +215,7 @@ TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
     Triangulation t;
     ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
     rlod::RoundRunner runner(t);
-    rlod::RoundOptions o;
+    Options o;
     o.priority = priority;
     std::vector<uint32_t> chosen;
     std::vector<rlod::Contraction> done;

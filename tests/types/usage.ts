@@ -75,6 +75,13 @@ async function main(): Promise<number> {
   const alive: number = t.vertexCount + t.triangleCount;
   t.delete();
 
+  // `using` frees at the end of the block (Symbol.dispose).
+  {
+    using disposed = lod.buildHierarchy(positions, indices, { signal: new AbortController().signal });
+    using steps = new lod.Triangulation(positions, indices);
+    void (disposed.levelCount + steps.vertexCount);
+  }
+
   // Wrong uses that the declarations must reject.
   // @ts-expect-error stride is 2 or 3
   lod.buildHierarchy(positions, indices, { stride: 4 });

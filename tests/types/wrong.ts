@@ -21,6 +21,7 @@ h.levelCount = 3; // wrong
 const steps: string = h.stats.rounds[0]!.steps[1]!; // wrong
 h.stats.maxError.toUpperCase(); // wrong
 h.free(); // wrong
+lod.buildHierarchy(positions, indices, { signal: true }); // wrong
 const t = new lod.Triangulation(positions, indices, { stride: 3, pinned: [0] }); // wrong
 t.contractibility(0).k; // wrong
 const moved: boolean = t.contract(0); // wrong

@@ -88,7 +88,7 @@ async function shot(name) {
 }
 
 test('opens on fuji with the hierarchy built', async () => {
-  await page.goto(url);
+  await page.goto(`${url}?test`); // ?test publishes window.__demo (web/test-hooks.js)
   await waitForBuild(0);
   expect(await text('status')).toBe('ready');
   expect(await count('triangle-count')).toBeGreaterThan(500_000); // 511 x 511 cells, two triangles each

@@ -1,13 +1,13 @@
 // Node tests of the demo's pure mesh helpers (web/mesh/*, web/edges.js), with the real library for
 // the up-axis search. Run: node --experimental-vm-modules node_modules/.bin/jest tests/web
 import { readFileSync } from 'node:fs';
-import { gridMesh } from '../../web/mesh/grid.js';
+import { decodeTerrainRGB, gridMesh, imageRowsToGrid } from '../../lib/terrain.js';
 import { diamondSquare } from '../../web/mesh/fractal.js';
 import { randomPointMesh } from '../../web/mesh/random-points.js';
 import { boundaryCorners, usedVertexCount, pinPresence } from '../../web/mesh/analysis.js';
 import { parseMeshFile } from '../../web/mesh/mesh-files.js';
 import { findUpAxis, projectUp } from '../../web/mesh/up-axis.js';
-import { terrainRgbHeights, isGreyscale } from '../../web/mesh/terrain-image.js';
+import { isGreyscale } from '../../web/mesh/terrain-image.js';
 import { uniqueEdges } from '../../web/edges.js';
 import { init } from '../../wasm/node.js';
 
@@ -15,13 +15,19 @@ const fixture = (name) => new URL(`../../fixtures/${name}`, import.meta.url);
 const signedArea = (p, i) => (p[3 * i[1]] - p[3 * i[0]]) * (p[3 * i[2] + 1] - p[3 * i[0] + 1]) -
   (p[3 * i[1] + 1] - p[3 * i[0] + 1]) * (p[3 * i[2]] - p[3 * i[0]]);
 
-test('grid mesh: counter-clockwise triangles, 4 corners, accepted by the library', async () => {
-  const heights = new Float32Array(5 * 4).map((_, k) => k % 3);
-  const { positions, indices } = gridMesh(heights, 5, 4, 2);
+test("the demo's grids (lib/terrain.js, alternating diagonal): counter-clockwise, 4 corners, accepted by the library", async () => {
+  const image = new Float32Array(5 * 4).map((_, k) => k % 7); // top row first, as decoded from a picture
+  const heights = imageRowsToGrid(image, 5, 4);
+  const { positions, indices } = gridMesh({ width: 5, height: 4 }, heights, { cellSize: 2, diagonal: 'alternate' });
   expect(indices.length).toBe(4 * 3 * 6);
   for (let t = 0; t < indices.length; t += 3) expect(signedArea(positions, indices.subarray(t, t + 3))).toBeGreaterThan(0);
-  expect(positions[2]).toBe(heights[0]);
-  expect(positions[1]).toBe(3 * 2); // row 0 (the image's top) has the largest y
+  const degree = new Array(20).fill(0);
+  for (const v of uniqueEdges(indices)) degree[v]++;
+  const interior = [6, 7, 8, 11, 12, 13]; // rows 1-2, columns 1-3
+  expect(new Set(interior.map((v) => degree[v]))).toEqual(new Set([4, 8]));
+  // The image's top row is the grid's last (largest y): north stays up.
+  expect(positions[3 * (3 * 5) + 2]).toBe(image[0]);
+  expect(positions[3 * (3 * 5) + 1]).toBe(3 * 2);
   expect(boundaryCorners(positions, indices)).toBe(4);
   const lod = await init();
   const t = new lod.Triangulation(positions, indices, { stride: 3 });
@@ -48,13 +54,13 @@ test('random points: a Delaunay triangulation of a disk that the library accepts
 
 test('terrain-RGB decoding and grey-scale detection', () => {
   const rgba = Uint8Array.from([1, 134, 160, 255, 9, 9, 9, 255]); // 1*65536+134*256+160 = 100000 -> 0 m
-  expect(terrainRgbHeights(rgba, 2, 1)[0]).toBeCloseTo(0, 5);
+  expect(decodeTerrainRGB(rgba, 2, 1)[0]).toBeCloseTo(0, 5);
   expect(isGreyscale(rgba)).toBe(false);
   expect(isGreyscale(rgba.subarray(4))).toBe(true);
 });
 
 test('unique edges: each edge of a triangulation once, boundary included', () => {
-  const { indices } = gridMesh(new Float32Array(9), 3, 3); // 8 triangles, 16 edges
+  const { indices } = gridMesh(3, new Float32Array(9)); // 8 triangles, 16 edges
   const edges = uniqueEdges(indices);
   expect(edges.length).toBe(2 * 16);
   const keys = new Set();

@@ -1,17 +1,6 @@
 // A deterministic fractal terrain: diamond-square midpoint displacement on a (2^k + 1)^2 grid, seeded so
 // every visitor (and every test run) sees the same mountains for the same size.
-
-/** Small, fast, seedable PRNG (mulberry32): returns floats in [0, 1). */
-export function seededRandom(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { createRng } from '../../lib/random.js';
 
 /**
  * @param {number} size  grid side, must be 2^k + 1 (129, 257, 513, 1025, 2049)
@@ -22,7 +11,7 @@ export function seededRandom(seed) {
 export function diamondSquare(size, seed = 1, roughness = 0.52) {
   const span = size - 1;
   if (span < 2 || (span & (span - 1)) !== 0) throw new Error(`fractal size must be 2^k + 1, got ${size}`);
-  const rand = seededRandom(seed);
+  const rand = createRng(seed);
   const h = new Float64Array(size * size);
   const at = (x, y) => y * size + x;
   let amplitude = span * 0.35;

@@ -2,11 +2,11 @@
 // triangle list: a Float32Array of positions and a Uint32Array of indices.
 // Runs in the worker: the loaders' parse() methods need no DOM for geometry.
 import { BufferGeometry, Float32BufferAttribute, Mesh, Object3D } from 'three';
-import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
-import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
-import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
-import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { mergeVertices } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
+import { STLLoader } from 'three/addons/loaders/STLLoader.js';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
 
 export const MESH_EXTENSIONS = ['obj', 'ply', 'stl', 'gltf', 'glb'];
 

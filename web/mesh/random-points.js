@@ -1,7 +1,7 @@
 // Scattered points with a smooth height function, triangulated with delaunator. Delaunator gives the
 // Delaunay triangulation of the convex hull: a triangulation of a disk, which is what the library needs.
 import Delaunator from 'delaunator';
-import { seededRandom } from './fractal.js';
+import { createRng } from '../../lib/random.js';
 
 /** Rolling hills: a few Gaussian bumps plus gentle waves, deterministic. */
 function hills(x, y) {
@@ -17,7 +17,7 @@ function hills(x, y) {
  * @returns {{positions: Float32Array, indices: Uint32Array}} on a 1000 x 1000 square, z in the same unit
  */
 export function randomPointMesh(count, seed = 7) {
-  const rand = seededRandom(seed);
+  const rand = createRng(seed);
   const extent = 1000;
   const xy = new Float64Array(count * 2);
   for (let i = 0; i < count; i++) {

@@ -1,8 +1,8 @@
 // Turns what the visitor picked (a bundled sample or a dropped file) into a mesh the library can take:
 // { positions: Float32Array (x, y planar, z height), indices: Uint32Array, info }.
 // Runs in the worker.
-import { gridMesh } from './grid.js';
-import { decodeImage, isGreyscale, terrainRgbHeights, greyscaleHeights } from './terrain-image.js';
+import { decodeTerrainRGB, gridMesh, imageRowsToGrid } from '../../lib/terrain.js';
+import { decodeImage, isGreyscale, greyscaleHeights } from './terrain-image.js';
 import { diamondSquare } from './fractal.js';
 import { randomPointMesh } from './random-points.js';
 import { parseMeshFile, MESH_EXTENSIONS } from './mesh-files.js';
@@ -17,13 +17,17 @@ const IMAGE_EXTENSIONS = ['png', 'jpg', 'jpeg', 'webp', 'bmp', 'gif'];
 async function imageMesh(blob, name) {
   const { rgba, width, height } = await decodeImage(blob);
   const grey = isGreyscale(rgba);
-  const heights = grey ? greyscaleHeights(rgba, width, height) : terrainRgbHeights(rgba, width, height);
-  const cell = grey ? 1 : FUJI_CELL_METRES;
+  const raster = grey ? greyscaleHeights(rgba, width, height) : decodeTerrainRGB(rgba, width, height);
+  const cellSize = grey ? 1 : FUJI_CELL_METRES;
   return {
-    ...gridMesh(heights, width, height, cell),
+    ...terrainMesh(imageRowsToGrid(raster, width, height), width, height, cellSize),
     info: { name, kind: grey ? `grey-scale heightmap ${width}x${height}` : `terrain-RGB ${width}x${height}`, unit: grey ? '' : 'm' },
   };
 }
+
+// The alternating diagonal gives the grid no preferred direction: a single one makes long straight
+// ridges look stair-cased at coarse levels.
+const terrainMesh = (heights, width, height, cellSize) => gridMesh({ width, height }, heights, { cellSize, diagonal: 'alternate' });
 
 export async function sampleMesh({ name, size }, fujiUrl) {
   if (name === 'fuji') {
@@ -35,7 +39,7 @@ export async function sampleMesh({ name, size }, fujiUrl) {
   if (name === 'fractal') {
     const side = Number(size) || 513;
     const heights = diamondSquare(side, 20240611);
-    return { ...gridMesh(heights, side, side, 1), info: { name: `fractal ${side}x${side}`, kind: 'diamond-square', unit: '' } };
+    return { ...terrainMesh(heights, side, side, 1), info: { name: `fractal ${side}x${side}`, kind: 'diamond-square', unit: '' } };
   }
   if (name === 'random') {
     const count = Number(size) || 20000;

@@ -1,5 +1,5 @@
 // Height fields from images, decoded in the worker. Two kinds are understood:
-//  - Mapbox terrain-RGB: height = -10000 + (R*65536 + G*256 + B) * 0.1 metres;
+//  - Mapbox terrain-RGB: height = -10000 + (R*65536 + G*256 + B) * 0.1 metres (lib/terrain.js);
 //  - grey-scale heightmaps (every pixel has R = G = B): height = grey level, scaled (see below).
 // An image is grey-scale when no pixel has differing channels; anything else is read as terrain-RGB.
 
@@ -19,15 +19,6 @@ export function isGreyscale(rgba) {
     if (rgba[i] !== rgba[i + 1] || rgba[i] !== rgba[i + 2]) return false;
   }
   return true;
-}
-
-export function terrainRgbHeights(rgba, width, height) {
-  const out = new Float32Array(width * height);
-  for (let i = 0; i < out.length; i++) {
-    const r = rgba[4 * i], g = rgba[4 * i + 1], b = rgba[4 * i + 2];
-    out[i] = -10000 + (r * 65536 + g * 256 + b) * 0.1;
-  }
-  return out;
 }
 
 /**

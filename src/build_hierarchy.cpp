@@ -1,0 +1,178 @@
+// The build: checks the input, runs the rounds over its triangulation and records them into the
+// Hierarchy. As each star is replaced, the builder appends the contraction's record to the log, tags
+// the new triangles with it and counts the DAG's nodes and parent links.
+#include <chrono>
+
+#include "build_hierarchy.h"
+#include "predicates.h"
+#include "rounds.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+class HierarchyBuilder : private StarListener {
+ public:
+  // `t` is the input, pinned; `inputIndices` what it was built from (the hierarchy keeps them as
+  // level 0). `t` ends as the coarsest level and its coordinates move into the hierarchy.
+  HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices);
+  // `start`: when buildHierarchy() was called, for Hierarchy::buildMs().
+  Status run(const Options& options, const Progress& progress, std::chrono::steady_clock::time_point start);
+
+ private:
+  void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                      const std::vector<int32_t>& newSlots) override;
+  uint64_t countParents(const Star& star, const std::vector<int32_t>& triangles);
+  void fanSides(const Star& star, int target);
+  void keepCoarsestLevel();
+
+  Hierarchy& h_;
+  Triangulation& t_;
+  bool logFull_ = false;
+  std::vector<uint32_t> makers_;   // scratch
+  std::vector<int> sideOfChord_;   // scratch for fan contractions
+};
+
+HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices)
+    : h_(out), t_(t) {
+  h_.inputIndices_ = std::move(inputIndices);
+  h_.flippedInput_ = t.flippedInput();
+  h_.madeBy_.assign(1, 0);
+  h_.nodes_ = t.triangleCount();
+  h_.levelVertices_.assign(1, t.vertexCount());
+  h_.levelTriangles_.assign(1, t.triangleCount());
+  t.enableSlotTags();  // every input triangle: made by "contraction 0"
+}
+
+Status HierarchyBuilder::run(const Options& options, const Progress& progress,
+                             std::chrono::steady_clock::time_point start) {
+  RoundRunner runner(t_);
+  while (static_cast<uint32_t>(h_.levelCount()) < options.maxLevels) {
+    const uint32_t vertices = t_.vertexCount();
+    if (vertices <= options.minVertices) break;
+    const uint32_t chosen = runner.select(options);
+    if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
+    RoundStats stats;
+    stats.removed = chosen;
+    h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
+    runner.contract(this, stats.steps);
+    if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
+    h_.rounds_.push_back(std::move(stats));
+    h_.madeBy_.push_back(h_.log_.size());
+    h_.levelVertices_.push_back(t_.vertexCount());
+    h_.levelTriangles_.push_back(t_.triangleCount());
+    // A round frees two slots per contraction; giving them back lets the log grow into that memory.
+    if (t_.freeSlotCount() > t_.slotCount() / 8) t_.compact();
+    if (progress && !progress(static_cast<int>(h_.rounds_.size()), t_.vertexCount())) return Status::cancel();
+  }
+  keepCoarsestLevel();
+  h_.coordinates_ = t_.takeCoordinates();
+  h_.buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+
+void HierarchyBuilder::keepCoarsestLevel() {
+  for (uint32_t s = 0; s < t_.slotCount(); ++s) {
+    if (!t_.slotAlive(s)) continue;
+    for (int i = 0; i < 3; ++i) h_.finalCorners_.push_back(t_.corner(3 * s + i));
+    h_.finalMakers_.push_back(t_.slotTag(s));
+  }
+}
+
+void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                                      const std::vector<int32_t>& newSlots) {
+  // The star's slots were reused for the new triangles, but their tags still name the old ones' makers.
+  const int sectors = static_cast<int>(star.slots.size());
+  makers_.resize(sectors);
+  for (int j = 0; j < sectors; ++j) makers_[j] = t_.slotTag(star.slots[j]);
+  const uint32_t c = h_.log_.append(star.center, star.closed, star.link, makers_.data());
+  if (c == 0) logFull_ = true;
+  for (int32_t slot : newSlots) t_.setSlotTag(slot, c);
+  h_.nodes_ += newSlots.size();
+  h_.edges_ += countParents(star, triangles);
+}
+
+// Parent links of the new triangles: each overlaps the old sectors (center, link[j], link[j+1]) that
+// its angular range seen from the centre covers. The centre lies in the star's kernel, so: if it is
+// strictly beyond edge (a, b) of the triangle, or on that edge, the range runs from b round to a;
+// otherwise the triangle contains the centre and covers every sector.
+uint64_t HierarchyBuilder::countParents(const Star& star, const std::vector<int32_t>& triangles) {
+  const int L = star.size();
+  const int sectors = static_cast<int>(star.slots.size());
+  const size_t count = triangles.size() / 3;
+  const Coordinates& xy = t_.coordinates();
+  const double cx = xy.x(star.center), cy = xy.y(star.center);
+  auto px = [&](int p) { return xy.x(star.link[p]); };
+  auto py = [&](int p) { return xy.y(star.link[p]); };
+  // A 1-step contraction of an interior vertex is a fan from its target: its sectors follow from
+  // L - 3 orientations instead of three per triangle.
+  bool fan = star.closed;
+  for (size_t t = 0; fan && t < count; ++t) fan = triangles[3 * t] == triangles[0];
+  if (fan) fanSides(star, triangles[0]);
+  uint64_t links = 0;
+  for (size_t t = 0; t < count; ++t) {
+    const int* q = &triangles[3 * t];
+    int side[3];
+    if (fan) {
+      // Triangle (t, u_j, u_j+1): its edges (t, u_j) and (u_j+1, t) are chords of the fan.
+      side[0] = sideOfChord_[q[1]];
+      side[1] = 1;  // a link edge: the old star triangle over it is positive
+      side[2] = -sideOfChord_[q[2]];
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const int a = q[i], b = q[(i + 1) % 3];
+        side[i] = orientSign(cx, cy, px(a), py(a), px(b), py(b));
+      }
+    }
+    int edge = -1;
+    for (int i = 0; i < 3 && edge < 0; ++i)
+      if (side[i] < 0) edge = i;
+    for (int i = 0; i < 3 && edge < 0; ++i)
+      if (side[i] == 0) edge = i;
+    if (edge < 0) {
+      links += sectors;
+      continue;
+    }
+    const int from = q[(edge + 1) % 3];
+    int to = q[edge];
+    if (to <= from) to += L;
+    links += to - from;
+  }
+  return links;
+}
+
+void HierarchyBuilder::fanSides(const Star& star, int target) {
+  const int L = star.size();
+  sideOfChord_.resize(L);
+  const uint32_t c = star.center, t = star.link[target];
+  const Coordinates& xy = t_.coordinates();
+  for (int step = 1; step < L; ++step) {
+    const int j = (target + step) % L;
+    if (step == 1) sideOfChord_[j] = 1;
+    else if (step == L - 1) sideOfChord_[j] = -1;
+    else {
+      const uint32_t u = star.link[j];
+      sideOfChord_[j] = orientSign(xy.x(c), xy.y(c), xy.x(t), xy.y(t), xy.x(u), xy.y(u));
+    }
+  }
+}
+
+Status buildHierarchy(HierarchyInput input, const Options& options, Hierarchy& out, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  out.clear();
+  Status status = checkOptions(options);
+  if (!status.ok) return status;
+  Triangulation t;
+  status = t.build(std::move(input.coordinates), input.indices.data(), static_cast<uint32_t>(input.indices.size() / 3));
+  if (status.ok) status = t.pin(input.pinned.data(), input.pinned.size());
+  if (status.ok) status = t.pinEdges(input.pinnedEdges.data(), input.pinnedEdges.size() / 2);
+  if (!status.ok) return status;
+  // The triangulation has its own copy of the pins; these go before the rounds reach their peak.
+  std::vector<uint32_t>().swap(input.pinned);
+  std::vector<uint32_t>().swap(input.pinnedEdges);
+  HierarchyBuilder builder(out, t, std::move(input.indices));
+  status = builder.run(options, progress, start);
+  if (!status.ok) out.clear();
+  return status;
+}
+
+}  // namespace rlod

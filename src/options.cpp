@@ -1,0 +1,55 @@
+#include "options.h"
+
+#include <cmath>
+#include <limits>
+
+namespace rlod {
+
+namespace {
+
+struct PriorityName {
+  Priority value;
+  const char* name;
+};
+constexpr PriorityName kPriorityNames[] = {{Priority::kIndex, "index"}, {Priority::kError, "error"}};
+
+Status outOfRange(const char* name, double value, double min, double max) {
+  return Status::error(std::string("option '") + name + "' must be between " + std::to_string(static_cast<int64_t>(min)) +
+                       " and " + std::to_string(static_cast<int64_t>(max)) + ", got " +
+                       std::to_string(static_cast<int64_t>(value)));
+}
+
+}  // namespace
+
+Status checkOptions(const Options& o) {
+  constexpr int kIntMax = std::numeric_limits<int>::max();
+  if (o.maxDegree < 3) return outOfRange("maxDegree", o.maxDegree, 3, kIntMax);
+  if (o.maxSteps < 1) return outOfRange("maxSteps", o.maxSteps, 1, kIntMax);
+  if (o.maxLevels < 1) return outOfRange("maxLevels", o.maxLevels, 1, Options::kUnlimited);
+  if (!(o.stopFraction >= 0 && o.stopFraction <= 1))
+    return Status::error("option 'stopFraction' must be a number in [0, 1], got " + std::to_string(o.stopFraction));
+  return Status::success();
+}
+
+const char* priorityName(Priority priority) {
+  for (const PriorityName& p : kPriorityNames)
+    if (p.value == priority) return p.name;
+  return "?";
+}
+
+std::vector<std::string> priorityNames() {
+  std::vector<std::string> names;
+  for (const PriorityName& p : kPriorityNames) names.push_back(p.name);
+  return names;
+}
+
+bool parsePriority(const std::string& name, Priority& out) {
+  for (const PriorityName& p : kPriorityNames)
+    if (name == p.name) {
+      out = p.value;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace rlod

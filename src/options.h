@@ -1,0 +1,49 @@
+// Every option of a build, with its default, stated once. The wasm bindings expose this struct to
+// JavaScript field by field under the same names (wasm/bindings.cpp), and the JS wrapper reads the
+// defaults from there, so this header is the only place a default is written.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "status.h"
+
+namespace rlod {
+
+// The order in which a round considers candidates.
+enum class Priority : uint8_t {
+  kError,  // cheapest vertical error first, using the heights
+  kIndex,  // by vertex id: geometry only, deterministic, fastest
+};
+
+struct Options {
+  // Candidates have at most this degree.
+  int maxDegree = 6;
+  // k of the k-step contractions allowed.
+  int maxSteps = 2;
+  // true: no boundary vertex moves (terrain tiles that must stitch with their neighbours).
+  // false: a boundary vertex lying exactly on the straight segment between its two boundary
+  // neighbours may contract along the boundary onto one of them; the domain stays the same.
+  bool keepBoundary = false;
+  Priority priority = Priority::kIndex;
+  // Stop when a level has no more than this many vertices.
+  uint32_t minVertices = 0;
+  // Stop when a round would remove fewer than this fraction of its level's vertices (the paper's
+  // constant, which keeps the depth O(log n/m)); 0 runs until no candidate is left.
+  double stopFraction = 1.0 / 28.0;
+  // Levels, the input included; kUnlimited for no limit.
+  uint32_t maxLevels = kUnlimited;
+
+  static constexpr uint32_t kUnlimited = 0xFFFFFFFFu;
+};
+
+// The ranges the options must lie in; the message names the option, as the caller spelled it.
+Status checkOptions(const Options& options);
+
+// Names of the enum values, as the JavaScript API spells them.
+const char* priorityName(Priority priority);
+std::vector<std::string> priorityNames();
+// False (and `out` unchanged) for an unknown name.
+bool parsePriority(const std::string& name, Priority& out);
+
+}  // namespace rlod
