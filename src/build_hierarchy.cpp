@@ -27,6 +27,7 @@ class HierarchyBuilder : private StarListener {
 
   Hierarchy& h_;
   Triangulation& t_;
+  RoundRunner* runner_ = nullptr;  // during run()
   bool logFull_ = false;
   std::vector<uint32_t> makers_;   // scratch
   std::vector<int> sideOfChord_;   // scratch for fan contractions
@@ -40,12 +41,14 @@ HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArra
   h_.nodes_ = t.triangleCount();
   h_.levelVertices_.assign(1, t.vertexCount());
   h_.levelTriangles_.assign(1, t.triangleCount());
+  h_.levelErrors_.assign(1, 0.0);
   t.enableSlotTags();  // every input triangle: made by "contraction 0"
 }
 
 Status HierarchyBuilder::run(const Options& options, const Progress& progress,
                              std::chrono::steady_clock::time_point start) {
   RoundRunner runner(t_);
+  runner_ = &runner;
   while (static_cast<uint32_t>(h_.levelCount()) < options.maxLevels) {
     const uint32_t vertices = t_.vertexCount();
     if (vertices <= options.minVertices) break;
@@ -54,16 +57,23 @@ Status HierarchyBuilder::run(const Options& options, const Progress& progress,
     RoundStats stats;
     stats.removed = chosen;
     h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
+    if (runner.carriesError()) h_.contractionErrors_.reserve(h_.contractionErrors_.size() + chosen);
     runner.contract(this, stats.steps);
     if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
     h_.rounds_.push_back(std::move(stats));
     h_.madeBy_.push_back(h_.log_.size());
     h_.levelVertices_.push_back(t_.vertexCount());
     h_.levelTriangles_.push_back(t_.triangleCount());
+    if (runner.carriesError()) h_.levelErrors_.push_back(runner.levelMaxError());
     // A round frees two slots per contraction; giving them back lets the log grow into that memory.
-    if (t_.freeSlotCount() > t_.slotCount() / 8) t_.compact();
+    if (t_.freeSlotCount() > t_.slotCount() / 8) runner.compact();
     if (progress && !progress(static_cast<int>(h_.rounds_.size()), t_.vertexCount())) return Status::cancel();
   }
+  runner_ = nullptr;
+  // Rounds that carried the error measured every level exactly; otherwise levelMaxErrors() measures
+  // them when first asked.
+  h_.errorsReady_ = runner.carriesError();
+  if (!h_.errorsReady_) h_.levelErrors_.clear();
   keepCoarsestLevel();
   h_.coordinates_ = t_.takeCoordinates();
   h_.buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -89,6 +99,7 @@ void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_
   for (int32_t slot : newSlots) t_.setSlotTag(slot, c);
   h_.nodes_ += newSlots.size();
   h_.edges_ += countParents(star, triangles);
+  if (runner_->carriesError()) h_.contractionErrors_.push_back(static_cast<float>(runner_->contractionError()));
 }
 
 // Parent links of the new triangles: each overlaps the old sectors (center, link[j], link[j+1]) that

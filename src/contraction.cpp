@@ -25,7 +25,7 @@ std::string immovableReason(uint32_t v, Immovable why) {
   return name + " has no contraction plan";
 }
 
-Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, bool heights) {
+Immovable Contractor::check(const Triangulation& t, uint32_t v, const ContractionRules& rules) {
   plan_.k = 0;
   if (!t.isAlive(v)) return Immovable::kRemoved;
   if (t.isLocked(v)) return Immovable::kPinned;
@@ -35,8 +35,21 @@ Immovable Contractor::plan(const Triangulation& t, uint32_t v, const Contraction
     if (rules.keepBoundary) return Immovable::kKeptBoundary;
     if (!onStraightBoundary(t, star_)) return Immovable::kBoundaryCorner;
   }
-  return planner_.plan(t.coordinates(), star_, rules.maxSteps, plan_, heights) ? Immovable::kMovable
-                                                                               : Immovable::kNoPlan;
+  return Immovable::kMovable;
+}
+
+Immovable Contractor::plan(const Triangulation& t, uint32_t v, const ContractionRules& rules) {
+  const Immovable why = check(t, v, rules);
+  if (why != Immovable::kMovable) return why;
+  return planner_.plan(t.coordinates(), star_, rules.maxSteps, plan_) ? Immovable::kMovable : Immovable::kNoPlan;
+}
+
+void Contractor::setOneStepPlan(int target) {
+  plan_.k = 1;
+  plan_.target = target;
+  plan_.oneStepTargets.assign(1, target);
+  plan_.flipped.clear();
+  ContractionPlanner::oneStepTriangles(star_, target, plan_.triangles);
 }
 
 uint32_t Contractor::apply(Triangulation& t, StarListener* listener) {

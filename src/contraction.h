@@ -32,10 +32,13 @@ std::string immovableReason(uint32_t v, Immovable why);
 
 class Contractor {
  public:
-  // Plans the contraction of v into plan() (the star into star()). `heights` (the triangulation's
-  // coordinates must have them) makes the planner prefer the 1-step target with the smallest
-  // vertical error.
-  Immovable plan(const Triangulation& t, uint32_t v, const ContractionRules& rules, bool heights = false);
+  // Plans the contraction of v into plan() (the star into star()).
+  Immovable plan(const Triangulation& t, uint32_t v, const ContractionRules& rules);
+  // Only the checks that need no plan (removed, pinned, degree, boundary), reading the star into
+  // star(); then planner() tells which 1-step targets are valid, and setOneStepPlan() keeps one.
+  Immovable check(const Triangulation& t, uint32_t v, const ContractionRules& rules);
+  ContractionPlanner& planner() { return planner_; }
+  void setOneStepPlan(int target);
   // Performs the last successful plan. Returns the vertex v was merged onto.
   uint32_t apply(Triangulation& t, StarListener* listener);
 

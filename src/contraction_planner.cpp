@@ -63,54 +63,6 @@ void ContractionPlanner::oneStepTargets(const Coordinates& xy, const Star& star,
   }
 }
 
-double ContractionPlanner::verticalError(const Coordinates& xyz, const Star& star,
-                                         const std::vector<int32_t>& triangles) {
-  const double vx = xyz.x(star.center), vy = xyz.y(star.center);
-  double bestWeight = -std::numeric_limits<double>::infinity();
-  double surface = xyz.z(star.center);
-  for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
-    const uint32_t c[3] = {star.link[triangles[t]], star.link[triangles[t + 1]], star.link[triangles[t + 2]]};
-    double w[3];
-    const double weight = barycentric(xyz, c, vx, vy, w);
-    if (weight > bestWeight) {
-      bestWeight = weight;
-      surface = w[0] * xyz.z(c[0]) + w[1] * xyz.z(c[1]) + w[2] * xyz.z(c[2]);
-    }
-  }
-  return std::fabs(xyz.z(star.center) - surface);
-}
-
-double ContractionPlanner::fanError(const Coordinates& xyz, const Star& star, int target) {
-  // The fan's triangles (T, p_s, p_s+1) follow each other counter-clockwise round T, so the centre
-  // lies in the one whose first chord it is left of and whose second it is right of (floating point:
-  // this measures, it decides nothing; on a chord both neighbours interpolate the same).
-  const int L = star.size();
-  const uint32_t T = star.link[target];
-  const double tx = xyz.x(T), ty = xyz.y(T), cx = xyz.x(star.center), cy = xyz.y(star.center);
-  const int first = star.closed ? 1 : (target == 0 ? 1 : 0);
-  const int count = L - 1;  // fan vertices other than T, in order
-  auto at = [&](int s) { return star.closed ? (target + first + s) % L : first + s; };
-  auto side = [&](int s) {
-    const uint32_t u = star.link[at(s)];
-    return (xyz.x(u) - tx) * (cy - ty) - (xyz.y(u) - ty) * (cx - tx);
-  };
-  double previous = side(0);
-  for (int s = 0; s + 1 < count; ++s) {
-    const double next = side(s + 1);
-    if (previous >= 0 && next <= 0) {
-      const uint32_t c[3] = {T, star.link[at(s)], star.link[at(s + 1)]};
-      double w[3];
-      if (barycentric(xyz, c, cx, cy, w) > -std::numeric_limits<double>::infinity())
-        return std::fabs(xyz.z(star.center) - (w[0] * xyz.z(c[0]) + w[1] * xyz.z(c[1]) + w[2] * xyz.z(c[2])));
-    }
-    previous = next;
-  }
-  // Rounding left no clear answer: the general measure, over the whole fan.
-  std::vector<int32_t> fan;
-  oneStepTriangles(star, target, fan);
-  return verticalError(xyz, star, fan);
-}
-
 void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles) {
   // The fan plan() makes for a 1-step target, in the same order.
   const int L = star.size();
@@ -134,37 +86,26 @@ void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vec
   }
 }
 
-bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out,
-                              bool heights) {
+bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out) {
   out.k = 0;
   out.target = -1;
+  out.oneStepTargets.clear();
   out.flipped.clear();
   out.triangles.clear();
-  out.error = 0;
   if (maxSteps < 1 || star.size() < 3) return false;
   load(xy, star);
 
-  // 1-step first: it is the common case and needs no tables. With heights, every valid target is
-  // scored and the fan is made for the best one only.
-  double bestError = std::numeric_limits<double>::infinity();
+  // 1-step first: it is the common case and needs no tables.
   for (int t = 0; t < L_; ++t) {
     if (!closed_ && t != 0 && t != L_ - 1) continue;
-    if (!fanValid(t)) continue;
-    if (!heights) {
-      out.k = 1;
-      out.target = t;
-      break;
-    }
-    const double error = fanError(xy, star, t);
-    if (error < bestError) {
-      bestError = error;
-      out.k = 1;
-      out.target = t;
-      out.error = error;
-    }
+    if (fanValid(t)) out.oneStepTargets.push_back(t);
   }
-  if (out.k == 1) oneStepTriangles(star, out.target, out.triangles);
-  if (out.k == 1) return true;
+  if (!out.oneStepTargets.empty()) {
+    out.k = 1;
+    out.target = out.oneStepTargets[0];
+    oneStepTriangles(star, out.target, out.triangles);
+    return true;
+  }
   if (maxSteps < 2) return false;
 
   // k >= 2: the exact search described in the header.
@@ -188,7 +129,6 @@ bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSt
   out.target = bestTarget;
   for (size_t s = 0; s + 1 < bestMembers.size(); ++s) emitInterval(bestMembers[s], bestMembers[s + 1], out);
   fanTriangles(bestTarget, bestMembers, out.triangles);
-  if (heights) out.error = verticalError(xy, star, out.triangles);
   return true;
 }
 

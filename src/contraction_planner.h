@@ -27,36 +27,35 @@ namespace rlod {
 struct ContractionPlan {
   int k = 0;            // 0: no plan
   int target = -1;      // link position of the neighbour v is merged onto
+  // For k == 1: every link position v is 1-step contractible onto, in link order (target is the first).
+  std::vector<int32_t> oneStepTargets;
   // Link positions of the neighbours whose edge to v is flipped away, in the order of the flips.
   std::vector<int32_t> flipped;
   // The triangles that replace the star, as link positions, three per triangle, counter-clockwise.
   std::vector<int32_t> triangles;
-  // The vertical error of the contraction (see verticalError), when plan() was given heights.
-  double error = 0;
 };
 
 class ContractionPlanner {
  public:
   // The smallest-k plan with k <= maxSteps, or false. For a boundary star (star.closed == false) the
   // target must be one of the two boundary neighbours; the caller decides whether the centre may move
-  // at all (it must lie on the straight segment between them). When `heights` is given and several
-  // 1-step targets exist, the one with the smallest vertical error is chosen.
-  bool plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out, bool heights = false);
+  // at all (it must lie on the straight segment between them). With several 1-step targets the first
+  // in link order is chosen; all of them are listed in out.oneStepTargets for a caller that chooses
+  // by another measure.
+  bool plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out);
 
   // All link positions onto which the centre is 1-step contractible.
   void oneStepTargets(const Coordinates& xy, const Star& star, std::vector<int32_t>& positions);
+  // One at a time: load() the star, then ask whether a fan from link position `target` is valid (a
+  // boundary star's target must be one of its two boundary neighbours).
+  void load(const Coordinates& xy, const Star& star);
+  bool isOneStepTarget(int target) { return (closed_ || target == 0 || target == L_ - 1) && L_ >= 3 && fanValid(target); }
 
   // The triangles of the 1-step contraction onto link position `target` (a fan from it), exactly as
   // plan() lists them, so that a caller keeping many plans need not store them.
   static void oneStepTriangles(const Star& star, int target, std::vector<int32_t>& triangles);
-  // verticalError of the 1-step fan onto link position `target`, without listing its triangles.
-  static double fanError(const Coordinates& xyz, const Star& star, int target);
-  // |z(v) - z at v's position on the new triangles|: the vertical error the contraction makes.
-  // The coordinates must have heights.
-  static double verticalError(const Coordinates& xyz, const Star& star, const std::vector<int32_t>& triangles);
 
  private:
-  void load(const Coordinates& xy, const Star& star);
   bool fanValid(int target);
   int orientLink(int a, int b, int c);  // sign of orient(link a, link b, link c), cached
   int orientCenter(int a, int b);       // sign of orient(v, link a, link b), cached

@@ -52,8 +52,23 @@ bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const
   return true;
 }
 
+int Hierarchy::levelForError(double e) const {
+  const std::vector<double>& errors = levelMaxErrors();
+  int best = 0;
+  for (int i = 0; i < static_cast<int>(errors.size()); ++i)
+    if (errors[i] <= e) best = i;
+  return best;
+}
+
+int Hierarchy::levelForTriangles(uint64_t n) const {
+  for (int i = 0; i < levelCount(); ++i)
+    if (levelTriangles_[i] <= n) return i;
+  return 0;
+}
+
 size_t Hierarchy::memoryBytes() const {
-  return log_.memoryBytes() + (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity()) * 4 +
+  return log_.memoryBytes() +
+         (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity() + contractionErrors_.capacity()) * 4 +
          coordinates_.memoryBytes() + inputIndices_.size() * 4 + (coarsest_ ? coarsest_->memoryBytes() : 0);
 }
 

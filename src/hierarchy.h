@@ -54,9 +54,17 @@ class Hierarchy {
   uint64_t nodeCount() const { return nodes_; }
   uint64_t edgeCount() const { return edges_; }
   const std::vector<RoundStats>& rounds() const { return rounds_; }
-  // Largest |z_input - z_level| over the input vertices, per level (0 at level 0). Computed on first
-  // use (hierarchy_errors.cpp); empty without heights.
+  // Largest |z_input - z_level| over the input vertices, per level (0 at level 0). Measured by the
+  // build when it carried the error (priority kError), else computed on first use
+  // (hierarchy_errors.cpp); empty without heights.
   const std::vector<double>& levelMaxErrors() const;
+  // The coarsest level whose maximum error is at most e (level 0 when none is coarser); the finest
+  // level with at most n triangles (level 0 when none has so few).
+  int levelForError(double e) const;
+  int levelForTriangles(uint64_t n) const;
+  // Per contraction c (1-based), the largest error among the triangles it made, when the build
+  // carried the error; empty otherwise.
+  const std::vector<float>& contractionErrors() const { return contractionErrors_; }
   size_t memoryBytes() const;
   // Wall time of buildHierarchy(), input checks included.
   double buildMs() const { return buildMs_; }
@@ -87,6 +95,7 @@ class Hierarchy {
   double buildMs_ = 0;
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
+  std::vector<float> contractionErrors_;  // [c - 1], rounded up
 };
 
 template <typename Visit>

@@ -26,6 +26,8 @@ Status checkOptions(const Options& o) {
   if (o.maxDegree < 3) return outOfRange("maxDegree", o.maxDegree, 3, kIntMax);
   if (o.maxSteps < 1) return outOfRange("maxSteps", o.maxSteps, 1, kIntMax);
   if (o.maxLevels < 1) return outOfRange("maxLevels", o.maxLevels, 1, Options::kUnlimited);
+  if (!(o.roundFraction > 0 && o.roundFraction <= 1))
+    return Status::error("option 'roundFraction' must be a number in (0, 1], got " + std::to_string(o.roundFraction));
   if (!(o.stopFraction >= 0 && o.stopFraction <= 1))
     return Status::error("option 'stopFraction' must be a number in [0, 1], got " + std::to_string(o.stopFraction));
   return Status::success();

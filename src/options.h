@@ -26,6 +26,10 @@ struct Options {
   // neighbours may contract along the boundary onto one of them; the domain stays the same.
   bool keepBoundary = false;
   Priority priority = Priority::kIndex;
+  // Under Priority::kError, a round admits the cheapest contractions until this fraction of its
+  // level's vertices is removed, and stops before the expensive ones. Smaller fractions give more,
+  // better levels and a deeper hierarchy.
+  double roundFraction = 0.1;
   // Stop when a level has no more than this many vertices.
   uint32_t minVertices = 0;
   // Stop when a round would remove fewer than this fraction of its level's vertices (the paper's

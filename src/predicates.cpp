@@ -52,6 +52,7 @@ constexpr double kSplitter = 0x1p27 + 1.0;
 // Error-bound coefficients of Shewchuk's orient2d analysis ("Adaptive Precision Floating-Point
 // Arithmetic and Fast Robust Geometric Predicates", 1997), valid without overflow/underflow.
 constexpr double kErrBoundA = (3.0 + 16.0 * kEps) * kEps;
+static_assert(kErrBoundA == detail::kOrientErrorBound, "the inline filter uses this bound");
 constexpr double kErrBoundB = (2.0 + 12.0 * kEps) * kEps;
 constexpr double kErrBoundC = (9.0 + 64.0 * kEps) * kEps * kEps;
 constexpr double kResultErrBound = (3.0 + 8.0 * kEps) * kEps;
@@ -59,6 +60,7 @@ constexpr double kResultErrBound = (3.0 + 8.0 * kEps) * kEps;
 // subnormal ulp (2^-1075) in absolute terms. A few of those are far below this slack. (Differences
 // and sums are exact when their result is subnormal, so they add no absolute error.)
 constexpr double kUnderflowSlack = 0x1p-1060;
+static_assert(kUnderflowSlack == detail::kOrientUnderflowSlack, "the inline filter uses this slack");
 // Coordinate range in which adaptiveOrient never overflows or underflows: nonzero coordinates have
 // their lowest bit >= 2^-452, so every product of coordinates, differences and tails is either 0 or
 // >= 2^-904 (normal, and its error bound kErrBoundC * detsum >= 2^-1007 is normal too); magnitudes
@@ -311,8 +313,10 @@ RLOD_NOINLINE double wideOrient(double ax, double ay, double bx, double by, doub
   return scaleKeepingSign(positive ? approx : -approx, 32 * lowLimb + minExp);
 }
 
-// Everything the filter could not decide.
-RLOD_NOINLINE double orient2dSlow(double ax, double ay, double bx, double by, double cx, double cy) {
+}  // namespace
+
+// Everything the filter (predicates.h) could not decide.
+double detail::orient2dExact(double ax, double ay, double bx, double by, double cx, double cy) {
   const double c[6] = {ax, ay, bx, by, cx, cy};
   double maxAbs = 0.0, minAbs = std::numeric_limits<double>::infinity();
   for (double v : c) {
@@ -331,18 +335,6 @@ RLOD_NOINLINE double orient2dSlow(double ax, double ay, double bx, double by, do
     return scaleKeepingSign(d, -2 * k);  // the determinant scaled by 2^(2k)
   }
   return wideOrient(ax, ay, bx, by, cx, cy);
-}
-
-}  // namespace
-
-double orient2d(double ax, double ay, double bx, double by, double cx, double cy) {
-  const double detLeft = (ax - cx) * (by - cy);
-  const double detRight = (ay - cy) * (bx - cx);
-  const double det = detLeft - detRight;
-  // inf or NaN anywhere makes this comparison false and sends the case to the slow path.
-  const double errbound = kErrBoundA * (std::fabs(detLeft) + std::fabs(detRight)) + kUnderflowSlack;
-  if (std::fabs(det) > errbound) return det;
-  return orient2dSlow(ax, ay, bx, by, cx, cy);
 }
 
 double orient2dNaive(double ax, double ay, double bx, double by, double cx, double cy) {

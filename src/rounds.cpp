@@ -1,6 +1,9 @@
 #include "rounds.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <utility>
 
 namespace rlod {
@@ -22,15 +25,55 @@ void RoundRunner::forEachAlive(Visit visit) {
     if (t_.isAlive(v)) visit(v);
 }
 
+bool RoundRunner::mayMove(uint32_t v, const Options& options) const {
+  return !t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary);
+}
+
 bool RoundRunner::isCandidate(uint32_t v, const Options& options) {
   if (state_[v] != kUnknown) return state_[v] == kCandidate;
-  bool ok = false;
-  if (!t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary)) {
-    ok = contractor_.plan(t_, v, ContractionRules::of(options), heightsFor(options)) == Immovable::kMovable;
-    if (ok && !error_.empty()) error_[v] = static_cast<float>(contractor_.plan().error);
-  }
+  const bool ok = mayMove(v, options) && contractor_.plan(t_, v, ContractionRules::of(options)) == Immovable::kMovable;
   state_[v] = ok ? kCandidate : kRejected;
   return ok;
+}
+
+bool RoundRunner::evaluate(uint32_t v, const Options& options) {
+  state_[v] = kRejected;
+  if (!mayMove(v, options) || contractor_.check(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
+  const Star& star = contractor_.star();
+  // 1-step targets, those whose centre alone errs least first: a target whose centre error cannot
+  // beat the best cost so far is not even validated, and a measuring scan stops once it cannot beat
+  // it. Targets are validated (exactly) only when they come up.
+  errors_->load(star);
+  ContractionPlanner& planner = contractor_.planner();
+  planner.load(t_.coordinates(), star);
+  byCentre_.clear();
+  for (int p = 0; p < star.size(); ++p)
+    if (star.closed || p == 0 || p == star.size() - 1) byCentre_.emplace_back(errors_->centreError(star, p), p);
+  std::sort(byCentre_.begin(), byCentre_.end());
+  double best = std::numeric_limits<double>::infinity();
+  int bestTarget = -1;
+  // A star that owns no points costs its centre's error: the first valid target is the best.
+  const bool empty = errors_->ownsNothing(star);
+  for (const auto& [centre, candidate] : byCentre_) {
+    if (centre >= best) break;
+    if (!planner.isOneStepTarget(candidate)) continue;
+    const double c = empty ? centre : errors_->fanCost(star, candidate, best);
+    if (c < best || bestTarget < 0) best = c, bestTarget = candidate;
+    if (empty) break;
+  }
+  uint8_t target = kReplan;
+  if (bestTarget >= 0) {
+    target = bestTarget < kReplan ? static_cast<uint8_t>(bestTarget) : kReplan;
+    if (target == kReplan) contractor_.setOneStepPlan(bestTarget);  // kept by keepPlan()
+  } else {
+    // No 1-step target: the smallest-k plan, measured over its triangles.
+    if (contractor_.plan(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
+    best = errors_->cost(contractor_.star(), contractor_.plan().triangles);
+  }
+  cost_[v] = static_cast<float>(best);
+  target_[v] = target;
+  state_[v] = kCandidate;
+  return true;
 }
 
 void RoundRunner::blockNeighbours(uint32_t v) {
@@ -39,11 +82,27 @@ void RoundRunner::blockNeighbours(uint32_t v) {
 
 void RoundRunner::keepPlan(uint32_t v, bool justPlanned) {
   // The contractor holds v's plan only when isCandidate(v) has just made it.
-  if (!justPlanned) contractor_.plan(t_, v, ContractionRules::of(cachedFor_), heightsFor(cachedFor_));
+  if (!justPlanned) contractor_.plan(t_, v, ContractionRules::of(cachedFor_));
   const ContractionPlan& plan = contractor_.plan();
   kept_.push_back({v, static_cast<uint32_t>(plan.target), static_cast<uint16_t>(plan.k),
-                   static_cast<uint16_t>(plan.flipped.size())});
+                   static_cast<uint16_t>(plan.flipped.size()), static_cast<uint32_t>(keptTriangles_.size())});
   if (plan.k != 1) keptTriangles_.insert(keptTriangles_.end(), plan.triangles.begin(), plan.triangles.end());
+}
+
+void RoundRunner::keepChosenTarget(uint32_t v) {
+  // A measured 1-step plan needs only its target: v's star has not changed since (it would be
+  // kUnknown otherwise), so the fan is valid and the same.
+  if (target_[v] != kReplan) {
+    kept_.push_back({v, target_[v], 1, 0, 0});
+    return;
+  }
+  // A k-step plan (or a 1-step one at degree >= 255): plan again, the same way, and keep it.
+  evaluate(v, cachedFor_);
+  if (target_[v] != kReplan) {
+    kept_.push_back({v, target_[v], 1, 0, 0});
+    return;
+  }
+  keepPlan(v, true);
 }
 
 void RoundRunner::select(const Options& options, std::vector<uint32_t>& chosen) {
@@ -59,16 +118,17 @@ uint32_t RoundRunner::select(const Options& options) {
     aliveListed_ = true;
   }
   kept_.clear();
-  // Rounds choose about a quarter of the vertices; growing from there avoids most copies.
-  if (kept_.capacity() == 0) kept_.reserve(t_.vertexCount() / 4);
   keptTriangles_.clear();
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps &&
                            cachedFor_.keepBoundary == options.keepBoundary && cachedFor_.priority == options.priority;
   if (!sameOptions) std::fill(state_.begin(), state_.end(), kUnknown);
-  if (options.priority == Priority::kError && error_.empty()) {
-    error_.assign(state_.size(), 0.0f);
-    std::fill(state_.begin(), state_.end(), kUnknown);  // their errors were not kept
+  const bool byError = options.priority == Priority::kError && heights_;
+  if (byError && !errors_) {
+    errors_ = std::make_unique<CarriedError>(t_);
+    cost_.assign(state_.size(), -1.0f);
+    target_.assign(state_.size(), kReplan);
+    std::fill(state_.begin(), state_.end(), kUnknown);  // their costs were never measured
   }
   cachedFor_ = options;
   cacheValid_ = true;
@@ -76,30 +136,82 @@ uint32_t RoundRunner::select(const Options& options) {
     std::fill(blocked_.begin(), blocked_.end(), 0);
     stamp_ = 1;
   }
-  if (options.priority == Priority::kIndex) {
-    forEachAlive([&](uint32_t v) {
-      if (blocked_[v] == stamp_) return;
-      const bool planning = state_[v] == kUnknown;
-      if (!isCandidate(v, options)) return;
-      keepPlan(v, planning);
-      blocked_[v] = stamp_;
-      blockNeighbours(v);
-    });
-    return static_cast<uint32_t>(kept_.size());
-  }
-  std::vector<std::pair<float, uint32_t>> order;
-  order.reserve(t_.vertexCount());  // at most one per vertex: growing by doubling would peak at 3x
+  return byError ? selectByError(options) : selectByIndex(options);
+}
+
+uint32_t RoundRunner::selectByIndex(const Options& options) {
+  // Rounds choose about a quarter of the vertices; growing from there avoids most copies.
+  if (kept_.capacity() == 0) kept_.reserve(t_.vertexCount() / 4);
   forEachAlive([&](uint32_t v) {
-    if (isCandidate(v, options)) order.emplace_back(error_[v], v);
-  });
-  std::sort(order.begin(), order.end());
-  for (const auto& entry : order) {
-    const uint32_t v = entry.second;
-    if (blocked_[v] == stamp_) continue;
-    keepPlan(v, false);
+    if (blocked_[v] == stamp_) return;
+    const bool planning = state_[v] == kUnknown;
+    if (!isCandidate(v, options)) return;
+    keepPlan(v, planning);
     blocked_[v] = stamp_;
     blockNeighbours(v);
+  });
+  return static_cast<uint32_t>(kept_.size());
+}
+
+uint32_t RoundRunner::selectByError(const Options& options) {
+  const uint32_t n = t_.vertexCount();
+  uint32_t want = static_cast<uint32_t>(std::ceil(options.roundFraction * n));
+  if (options.minVertices < n) want = std::min(want, n - options.minVertices);
+  want = std::max(want, 1u);
+  if (kept_.capacity() < want) kept_.reserve(want);
+  // Every candidate with its cost; never measured vertices are measured now, in id order (the
+  // triangulation is walked coherently). Changed ones keep their stale cost for the moment.
+  heap_.clear();
+  heap_.reserve(n);  // at most one entry per vertex: growing by doubling would peak at 3x
+  forEachAlive([&](uint32_t v) {
+    if (state_[v] == kRejected) return;
+    if (state_[v] == kUnknown && cost_[v] < 0 && !evaluate(v, options)) return;
+    heap_.emplace_back(cost_[v], v);
+  });
+  // Batches of the cheapest, each a lazy priority queue: a changed member is measured again when it
+  // comes up, and admitted only when its cost is still the cheapest in the batch and no more than
+  // every cost outside it; a dearer one goes back in line, or back to the pool beyond the batch.
+  // Members next to an admitted vertex are passed over unmeasured.
+  const auto cheapestFirst = std::greater<std::pair<float, uint32_t>>();
+  uint32_t admitted = 0;
+  size_t pool = 0;  // heap_[pool..] is still to be considered
+  while (admitted < want && pool < heap_.size()) {
+    const size_t end = std::min(heap_.size(), pool + 2 * static_cast<size_t>(want - admitted) + 64);
+    const auto first = heap_.begin() + static_cast<std::ptrdiff_t>(pool);
+    auto live = heap_.begin() + static_cast<std::ptrdiff_t>(end);
+    if (end < heap_.size()) std::nth_element(first, live, heap_.end());
+    const float outside = end < heap_.size() ? live->first : std::numeric_limits<float>::infinity();
+    std::make_heap(first, live, cheapestFirst);
+    deferred_.clear();
+    while (first != live && admitted < want) {
+      std::pop_heap(first, live, cheapestFirst);
+      --live;
+      const uint32_t v = live->second;
+      if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
+      if (state_[v] == kUnknown) {
+        if (!evaluate(v, options)) continue;
+        live->first = cost_[v];
+        if (cost_[v] > outside) {
+          deferred_.push_back(*live);
+          continue;
+        }
+        if (first != live && cost_[v] > first->first) {
+          ++live;
+          std::push_heap(first, live, cheapestFirst);
+          continue;
+        }
+      }
+      keepChosenTarget(v);
+      blocked_[v] = stamp_;
+      blockNeighbours(v);
+      ++admitted;
+    }
+    // The members measured dearer than the pool go back to it, in the places of finished ones.
+    pool = end - deferred_.size();
+    std::copy(deferred_.begin(), deferred_.end(), heap_.begin() + static_cast<std::ptrdiff_t>(pool));
   }
+  // Independent contractions commute: carried out in id order, they walk the mesh coherently.
+  std::sort(kept_.begin(), kept_.end(), [](const KeptPlan& a, const KeptPlan& b) { return a.vertex < b.vertex; });
   return static_cast<uint32_t>(kept_.size());
 }
 
@@ -116,9 +228,16 @@ void RoundRunner::contract(StarListener* listener, std::vector<uint32_t>& steps)
   });
 }
 
+void RoundRunner::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                                 const std::vector<int32_t>& newSlots) {
+  contractionError_ = errors_->deal(star, triangles, newSlots);
+  if (forward_) forward_->onStarReplaced(star, triangles, newSlots);
+}
+
 template <typename Report>
 void RoundRunner::contractKept(StarListener* listener, Report report) {
-  size_t nextTriangle = 0;
+  forward_ = listener;
+  StarListener* told = errors_ ? this : listener;
   for (const KeptPlan& plan : kept_) {
     // The star is read again for its outer half-edges, which neighbouring contractions may have
     // renewed; its link order is unchanged.
@@ -128,20 +247,29 @@ void RoundRunner::contractKept(StarListener* listener, Report report) {
     } else {
       // The link polygon of L vertices becomes L - 2 triangles.
       const size_t count = 3 * (star_.link.size() - 2);
-      triangles_.assign(keptTriangles_.begin() + nextTriangle, keptTriangles_.begin() + nextTriangle + count);
-      nextTriangle += count;
+      triangles_.assign(keptTriangles_.begin() + plan.triangles, keptTriangles_.begin() + plan.triangles + count);
     }
     const uint32_t target = star_.link[plan.target];
     for (uint32_t u : star_.link) state_[u] = kUnknown;
-    t_.replaceStar(star_, triangles_, listener);
+    t_.replaceStar(star_, triangles_, told);
     state_[plan.vertex] = kRejected;
+    // The link vertices' stars now hold the new triangles, whose points a contraction of theirs must
+    // deal again: their stale costs rise to that error, a likelier guess of what a new measure gives.
+    if (errors_)
+      for (uint32_t u : star_.link) cost_[u] = std::max(cost_[u], static_cast<float>(contractionError_));
     report(Contraction{plan.vertex, target, plan.k, plan.flips});
   }
   kept_.clear();
+  forward_ = nullptr;
   if (aliveListed_)
     alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }),
                  alive_.end());
   contracted_ = true;
+}
+
+void RoundRunner::compact() {
+  if (errors_) errors_->compactAlongside();
+  t_.compact();
 }
 
 }  // namespace rlod

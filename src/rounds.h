@@ -1,13 +1,25 @@
 // Rounds of independent contractions (the paper, section 4; docs/DESIGN.md).
 //
-// A round picks a maximal independent set of candidates -- no two adjacent -- and contracts each.
+// A round picks an independent set of candidates -- no two adjacent -- and contracts each.
 // Independent stars do not overlap, so the contractions do not interact and their order does not
 // matter (docs/DESIGN.md, fact 3). Candidate status is cached per vertex and re-examined only where a
 // contraction changed the star: the link vertices of each contracted vertex.
+//
+// Two orders (Options::priority):
+//   kIndex  visits candidates by vertex id and takes a maximal independent set: geometry only.
+//   kError  carries the true vertical error (carried_error.h). Each candidate's cost is the error
+//           its contraction would leave, minimised over its 1-step targets; a round admits
+//           candidates cheapest first until Options::roundFraction of the level is removed, so the
+//           expensive ones wait for later rounds. Costs of changed stars are refreshed lazily, when
+//           they come up (a candidate whose refreshed cost is higher goes back in line).
+// Without heights there is no error to order by, and kError rounds are kIndex rounds.
 #pragma once
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
+#include "carried_error.h"
 #include "contraction.h"
 #include "options.h"
 #include "triangulation.h"
@@ -21,14 +33,13 @@ struct Contraction {
   int flips;
 };
 
-class RoundRunner {
+class RoundRunner : private StarListener {
  public:
-  // The triangulation's heights, if it has them, measure vertical error for Priority::kError.
   explicit RoundRunner(Triangulation& t);
 
   // Chooses the round's independent set without changing the triangulation, keeping each chosen
-  // vertex's plan for contract(). The round reads the options' maxDegree, maxSteps, keepBoundary
-  // and priority (kIndex: by vertex id; kError: smallest vertical error first, ties by id).
+  // vertex's plan for contract(). The round reads the options' maxDegree, maxSteps, keepBoundary,
+  // priority, roundFraction and minVertices.
   void select(const Options& options, std::vector<uint32_t>& chosen);
   // The same, returning only how many were chosen.
   uint32_t select(const Options& options);
@@ -38,17 +49,33 @@ class RoundRunner {
   // `steps[k]` counts the contractions that took k steps.
   void contract(StarListener* listener, std::vector<uint32_t>& steps);
 
+  // Whether the rounds carry the vertical error (priority kError on a triangulation with heights).
+  bool carriesError() const { return errors_ != nullptr; }
+  // With carriesError(): the current level's largest vertical error against the input, and that of
+  // the triangles the contraction being reported to the listener has made.
+  double levelMaxError() const { return errors_->maxError(); }
+  double contractionError() const { return contractionError_; }
+
+  // Triangulation::compact(), keeping the per-triangle data in step.
+  void compact();
+
  private:
   enum State : uint8_t { kUnknown = 0, kCandidate = 1, kRejected = 2 };
+  static constexpr uint8_t kReplan = 0xFF;  // no kept 1-step target: plan again when chosen
+
   bool isCandidate(uint32_t v, const Options& options);
-  // Heights steer the planner's choice of target only under Priority::kError.
-  bool heightsFor(const Options& options) const {
-    return options.priority == Priority::kError && heights_;
-  }
+  bool mayMove(uint32_t v, const Options& options) const;
+  uint32_t selectByIndex(const Options& options);
+  uint32_t selectByError(const Options& options);
+  // Plans v and measures its cheapest plan into cost_[v] and target_[v]; false if v cannot move.
+  bool evaluate(uint32_t v, const Options& options);
   void keepPlan(uint32_t v, bool justPlanned);
+  void keepChosenTarget(uint32_t v);
   template <typename Report>
   void contractKept(StarListener* listener, Report report);
   void blockNeighbours(uint32_t v);
+  void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                      const std::vector<int32_t>& newSlots) override;
 
   Triangulation& t_;
   const bool heights_;
@@ -60,20 +87,29 @@ class RoundRunner {
   template <typename Visit>
   void forEachAlive(Visit visit);
   std::vector<uint8_t> state_;
-  std::vector<float> error_;       // per vertex, allocated for Priority::kError only
   std::vector<uint8_t> blocked_;   // == stamp_: chosen or next to a chosen vertex this round
   uint8_t stamp_ = 0;
   Options cachedFor_;
   bool cacheValid_ = false;
   Contractor contractor_;
+  // Priority kError only: the carried error, and per vertex the cost of its cheapest plan (-1 before
+  // the first evaluation; stale while the vertex is kUnknown) and that plan's 1-step target.
+  std::unique_ptr<CarriedError> errors_;
+  std::vector<float> cost_;
+  std::vector<uint8_t> target_;
+  std::vector<std::pair<float, uint32_t>> heap_, deferred_;
+  std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of evaluate()
+  StarListener* forward_ = nullptr;  // the caller's listener, told after the error is dealt
+  double contractionError_ = 0;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
   // change each other, so a plan made at selection is still valid when it is carried out.
-  // 1-step plans (most of them) keep no triangles: the fan is made again from the target. The others'
-  // triangles follow each other in keptTriangles_, deg - 2 of them per plan, in the order kept.
+  // 1-step plans (most of them) keep no triangles: the fan is made again from the target. The others
+  // keep their deg - 2 triangles in keptTriangles_.
   struct KeptPlan {
     uint32_t vertex;
     uint32_t target;     // link position
     uint16_t k, flips;   // below the degree, which the planner's O(d^3) tables keep far under 2^16
+    uint32_t triangles;  // k > 1: where its triangles start in keptTriangles_
   };
   std::vector<KeptPlan> kept_;
   std::vector<int32_t> keptTriangles_, triangles_;

@@ -314,6 +314,7 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .field("maxSteps", &rlod::Options::maxSteps)
       .field("keepBoundary", &rlod::Options::keepBoundary)
       .field("priority", &getPriority, &setPriority)
+      .field("roundFraction", &rlod::Options::roundFraction)
       .field("minVertices", &rlod::Options::minVertices)
       .field("stopFraction", &rlod::Options::stopFraction)
       .field("maxLevels", &getMaxLevels, &setMaxLevels);

@@ -36,6 +36,7 @@ const CORE_TYPES = {
   maxSteps: integerIn(-(2 ** 31), INT32_MAX),
   keepBoundary: ofType('boolean', 'a boolean'),
   priority: 'choice',
+  roundFraction: ofType('number', 'a number in (0, 1]'),
   minVertices: integerIn(0, UINT32_MAX),
   stopFraction: ofType('number', 'a number in [0, 1]'),
   maxLevels: (value, name, where) => value === Infinity || integerIn(0, UINT32_MAX - 1)(value, name, where),

@@ -349,34 +349,3 @@ TEST(Contraction, CompactionKeepsTrianglesTagsAndStars) {
     EXPECT_TRUE(t.validate().ok);
   }
 }
-
-TEST(Contraction, FanErrorEqualsTheGeneralMeasure) {
-  // The planner scores 1-step targets under priority 'error' without listing the fan's triangles;
-  // the score must be the vertical error of the fan it then makes.
-  for (uint32_t seed = 1; seed <= 3; ++seed) {
-    Mesh m = rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(30, 30, seed), 2000, seed + 5);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> height(-50, 50);
-    for (double& z : m.z) z = height(rng);
-    Triangulation t;
-    ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
-    ContractionPlanner planner;
-    Star star;
-    std::vector<int32_t> targets, fan;
-    int compared = 0;
-    for (uint32_t v = 0; v < m.vertexCount(); ++v) {
-      if (!t.isAlive(v)) continue;
-      t.star(v, star);
-      if (!star.closed) continue;  // boundary vertices move only along straight runs (tested elsewhere)
-      planner.oneStepTargets(t.coordinates(), star, targets);
-      for (int target : targets) {
-        ContractionPlanner::oneStepTriangles(star, target, fan);
-        const double general = ContractionPlanner::verticalError(t.coordinates(), star, fan);
-        EXPECT_NEAR(ContractionPlanner::fanError(t.coordinates(), star, target), general, 1e-9 * (1 + general))
-            << "vertex " << v << " target " << target;
-        ++compared;
-      }
-    }
-    EXPECT_GT(compared, 1000);
-  }
-}

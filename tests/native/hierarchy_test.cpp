@@ -219,7 +219,7 @@ TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
     o.priority = priority;
     std::vector<uint32_t> chosen;
     std::vector<rlod::Contraction> done;
-    for (int round = 0; round < 60; ++round) {
+    for (int round = 0; round < 200; ++round) {
       runner.select(o, chosen);
       if (chosen.empty()) break;
       const uint32_t before = t.vertexCount();

@@ -1,0 +1,395 @@
+#include "carried_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "predicates.h"
+
+namespace rlod {
+
+namespace {
+
+// The float nearest to e (>= 0) from above: stored errors never understate.
+float roundedUp(double e) {
+  float f = static_cast<float>(e);
+  if (static_cast<double>(f) < e) {
+    uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    ++bits;  // the next float up, for a finite non-negative f
+    std::memcpy(&f, &bits, sizeof f);
+  }
+  return f;
+}
+
+}  // namespace
+
+CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()) {
+  head_.assign(t.slotCount(), kNone);
+  next_.assign(t.inputVertexCount(), kNone);
+  error_.assign(t.inputVertexCount(), 0.0f);
+}
+
+// ---- Planes ----
+
+CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2) {
+  Plane p;
+  const double inverse = 1.0 / (dx1 * dy2 - dx2 * dy1);
+  p.gx = (dz1 * dy2 - dz2 * dy1) * inverse;
+  p.gy = (dx1 * dz2 - dx2 * dz1) * inverse;
+  // Exactly valid but flat after rounding (extreme coordinates): measured against the corners' range.
+  p.flat = !(std::isfinite(inverse) && std::isfinite(p.gx) && std::isfinite(p.gy));
+  p.zMin = std::min(0.0, std::min(dz1, dz2));
+  p.zMax = std::max(0.0, std::max(dz1, dz2));
+  return p;
+}
+
+double CarriedError::Plane::value(double dx, double dy) const { return flat ? 0.5 * (zMin + zMax) : gx * dx + gy * dy; }
+
+double CarriedError::Plane::error(double dx, double dy, double dz) const {
+  if (flat) return std::max(0.0, std::max(dz - zMax, zMin - dz));
+  return std::fabs(dz - gx * dx - gy * dy);
+}
+
+// ---- The fan from one target ----
+
+void CarriedError::load(const Star& star) const {
+  link_.resize(star.size());
+  for (int p = 0; p < star.size(); ++p) {
+    const uint32_t u = star.link[p];
+    link_[p] = {xyz_.x(u), xyz_.y(u), xyz_.z(u), p};
+  }
+  centre_ = {xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center), -1};
+}
+
+void CarriedError::loadFan(const Star& star, int target) const {
+  const int L = star.size();
+  const FanVertex& T = link_[target];
+  tx_ = T.dx, ty_ = T.dy, tz_ = T.dz;
+  fan_.resize(L - 1);
+  FanVertex* out = fan_.data();
+  auto add = [&](int p) { *out++ = {link_[p].dx - tx_, link_[p].dy - ty_, link_[p].dz - tz_, p}; };
+  if (star.closed) {
+    for (int p = target + 1; p < L; ++p) add(p);
+    for (int p = 0; p < target; ++p) add(p);
+  } else {
+    for (int p = 0; p < L; ++p)
+      if (p != target) add(p);
+  }
+  planes_.clear();
+}
+
+void CarriedError::loadPlanes() const {
+  for (size_t i = 0; i + 1 < fan_.size(); ++i) {
+    const FanVertex &a = fan_[i], &b = fan_[i + 1];
+    planes_.push_back(Plane::through(a.dx, a.dy, a.dz, b.dx, b.dy, b.dz));
+  }
+}
+
+int CarriedError::coneOf(double dx, double dy) const {
+  // Triangle i lies between chords target -> w[i] and target -> w[i+1]; each is under 180 degrees
+  // and together they span under 360, so "left of chord i, strictly right of chord i+1" picks one.
+  // Measuring only: where rounding leaves no cone, the last is as good.
+  const int last = static_cast<int>(fan_.size()) - 2;
+  double left = fan_[0].dx * dy - fan_[0].dy * dx;
+  for (int i = 0; i < last; ++i) {
+    const double right = fan_[i + 1].dx * dy - fan_[i + 1].dy * dx;
+    if (left >= 0 && right < 0) return i;
+    left = right;
+  }
+  return last;
+}
+
+int CarriedError::coneBetween(int lo, int hi, double dx, double dy) const {
+  for (int i = lo; i < hi; ++i)
+    if (fan_[i + 1].dx * dy - fan_[i + 1].dy * dx < 0) return i;
+  return hi;
+}
+
+int CarriedError::coneBetweenExactly(int lo, int hi, double x, double y) const {
+  for (int i = lo; i < hi; ++i) {
+    const FanVertex& u = link_[fan_[i + 1].position];
+    if (orient2d(tx_, ty_, u.dx, u.dy, x, y) < 0) return i;
+  }
+  return hi;
+}
+
+int CarriedError::coneOfExactly(double x, double y) const {
+  // The same test with the exact predicate; the last chord is the polygon's edge, so a point on it
+  // belongs to the last triangle, and every point of the polygon gets exactly one triangle. The
+  // floating-point answer is tried first: two exact tests confirm it almost always.
+  const int last = static_cast<int>(fan_.size()) - 2;
+  auto side = [&](int i) {
+    const FanVertex& u = link_[fan_[i].position];
+    return orient2d(tx_, ty_, u.dx, u.dy, x, y);
+  };
+  const int guess = coneOf(x - tx_, y - ty_);
+  if (side(guess) >= 0 && (guess == last || side(guess + 1) < 0)) return guess;
+  double left = side(0);
+  for (int i = 0; i < last; ++i) {
+    const double right = side(i + 1);
+    if (left >= 0 && right < 0) return i;
+    left = right;
+  }
+  return last;
+}
+
+void CarriedError::sectorCones(const Star& star, int target, int centreCone) const {
+  // Seen from the target, sector j = (centre, link[j], link[j+1]) spans the cones between its
+  // corners: link[j] and link[j+1] lie on consecutive chords, the centre inside centreCone, and the
+  // target, when it is a corner, at the apex. (The fan is valid, so the angular order round the
+  // target is the fan order.)
+  const int L = star.size();
+  const int lastCone = static_cast<int>(fan_.size()) - 2;
+  fanIndex_.resize(L);
+  for (size_t k = 0; k < fan_.size(); ++k) fanIndex_[fan_[k].position] = static_cast<int>(k);
+  const int sectors = static_cast<int>(star.slots.size());
+  sectorLo_.resize(sectors);
+  sectorHi_.resize(sectors);
+  for (int j = 0; j < sectors; ++j) {
+    const int a = j, b = star.next(j);
+    int lo, hi;
+    if (a == target) lo = 0, hi = centreCone;
+    else if (b == target) lo = centreCone, hi = lastCone;
+    else lo = std::min(fanIndex_[a], centreCone), hi = std::max(fanIndex_[a], centreCone);
+    sectorLo_[j] = lo;
+    sectorHi_[j] = hi;
+  }
+}
+
+double CarriedError::centreError(const Star& star, int target) const {
+  // fanCost's first term without loading the fan: the chords are walked from the target round.
+  const int L = star.size();
+  const FanVertex& T = link_[target];
+  const double vx = centre_.dx - T.dx, vy = centre_.dy - T.dy;
+  auto at = [&](int i) -> const FanVertex& {  // fan vertex i
+    if (!star.closed) return link_[i < target ? i : i + 1];
+    const int p = target + 1 + i;
+    return link_[p < L ? p : p - L];
+  };
+  const int last = L - 3;  // fan triangles 0..last
+  int cone = last;
+  double left = (at(0).dx - T.dx) * vy - (at(0).dy - T.dy) * vx;
+  for (int i = 0; i < last; ++i) {
+    const FanVertex& w = at(i + 1);
+    const double right = (w.dx - T.dx) * vy - (w.dy - T.dy) * vx;
+    if (left >= 0 && right < 0) {
+      cone = i;
+      break;
+    }
+    left = right;
+  }
+  const FanVertex &a = at(cone), &b = at(cone + 1);
+  return Plane::through(a.dx - T.dx, a.dy - T.dy, a.dz - T.dz, b.dx - T.dx, b.dy - T.dy, b.dz - T.dz)
+      .error(vx, vy, centre_.dz - T.dz);
+}
+
+double CarriedError::fanCost(const Star& star, int target, double bound) const {
+  loadFan(star, target);
+  loadPlanes();
+  // The centre, then each triangle's worst point (first in its list): the likeliest maxima.
+  const double vx = centre_.dx - tx_, vy = centre_.dy - ty_, vz = centre_.dz - tz_;
+  const int centreCone = coneOf(vx, vy);
+  const double dv = vz - planes_[centreCone].value(vx, vy);
+  sectorCones(star, target, centreCone);
+  // A point of sector j lies in one of the sector's cones.
+  auto errorAt = [&](int j, uint32_t p) {
+    const double dx = xyz_.x(p) - tx_, dy = xyz_.y(p) - ty_;
+    return planes_[coneBetween(sectorLo_[j], sectorHi_[j], dx, dy)].error(dx, dy, xyz_.z(p) - tz_);
+  };
+  double worst = std::fabs(dv);
+  const int sectors = static_cast<int>(star.slots.size());
+  for (int j = 0; j < sectors; ++j)
+    if (head_[star.slots[j]] != kNone) worst = std::max(worst, errorAt(j, head_[star.slots[j]]));
+  if (worst >= bound) return worst;
+  spokeBounds(star, centreCone, vx, vy, vz, dv);
+  // A point lies within its error of its triangle's plane, and that plane within the spokes' bound
+  // of the new surface; lists run in bands of decreasing error, so once the points from one on
+  // cannot reach `worst`, the scan of that list stops.
+  for (int j = 0; j < sectors; ++j) {
+    const int32_t slot = star.slots[j];
+    if (head_[slot] == kNone) continue;
+    const double shift = std::max(spoke_[j], spoke_[star.next(j)]);
+    const double top = error_[head_[slot]], last = top * kLastBand;
+    for (uint32_t p = next_[head_[slot]]; p != kNone && scanBound(error_[p], top, last) + shift > worst; p = next_[p])
+      worst = std::max(worst, errorAt(j, p));
+    if (worst >= bound) return worst;
+  }
+  return worst;
+}
+
+void CarriedError::spokeBounds(const Star& star, int centreCone, double vx, double vy, double vz, double dv) const {
+  // Along spoke v -> u the old surface and the new one are both linear between the points where the
+  // spoke crosses the fan's chords (those its angle from the target sweeps over). Their difference
+  // is dv at v, 0 at u, and largest at v or a crossing; over a sector (v, u_j, u_j+1) it is largest
+  // on the sector's two spokes (along the link edge both surfaces agree).
+  const int L = star.size();
+  spoke_.assign(L, std::fabs(dv));
+  const int triangles = static_cast<int>(fan_.size()) - 1;
+  for (int k = 0; k <= triangles; ++k) {
+    // Spoke to fan vertex k crosses chords centreCone+1 .. k-1, or k+1 .. centreCone.
+    const int from = k > centreCone ? centreCone + 1 : k + 1, to = k > centreCone ? k - 1 : centreCone;
+    if (from > to) continue;
+    const FanVertex& u = fan_[k];
+    double largest = spoke_[u.position];
+    for (int m = from; m <= to; ++m) {
+      const double a = fan_[m].dx * vy - fan_[m].dy * vx, b = fan_[m].dx * u.dy - fan_[m].dy * u.dx;
+      const double t = a / (a - b);
+      const double qx = vx + t * (u.dx - vx), qy = vy + t * (u.dy - vy);
+      largest = std::max(largest, std::fabs((1 - t) * vz + t * u.dz - planes_[m].value(qx, qy)));
+    }
+    spoke_[u.position] = largest;
+  }
+}
+
+// ---- Any plan ----
+
+int CarriedError::triangleOf(const Star& star, const std::vector<int32_t>& triangles, double x, double y) const {
+  // The first of the plan's triangles that contains the point (closed): exactly one owner.
+  const size_t count = triangles.size() / 3;
+  for (size_t i = 0; i + 1 < count; ++i) {
+    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]], c = star.link[triangles[3 * i + 2]];
+    if (orient2d(xyz_.x(a), xyz_.y(a), xyz_.x(b), xyz_.y(b), x, y) >= 0 &&
+        orient2d(xyz_.x(b), xyz_.y(b), xyz_.x(c), xyz_.y(c), x, y) >= 0 &&
+        orient2d(xyz_.x(c), xyz_.y(c), xyz_.x(a), xyz_.y(a), x, y) >= 0)
+      return static_cast<int>(i);
+  }
+  return static_cast<int>(count) - 1;
+}
+
+void CarriedError::loadPlanPlanes(const Star& star, const std::vector<int32_t>& triangles) const {
+  // Each plane relative to its triangle's first corner, kept in planeBase_.
+  planes_.clear();
+  planeBase_.clear();
+  for (size_t i = 0; 3 * i < triangles.size(); ++i) {
+    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]], c = star.link[triangles[3 * i + 2]];
+    const double ax = xyz_.x(a), ay = xyz_.y(a), az = xyz_.z(a);
+    planes_.push_back(Plane::through(xyz_.x(b) - ax, xyz_.y(b) - ay, xyz_.z(b) - az, xyz_.x(c) - ax, xyz_.y(c) - ay,
+                                     xyz_.z(c) - az));
+    planeBase_.push_back({ax, ay, az, 0});
+  }
+}
+
+double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangles) const {
+  loadPlanPlanes(star, triangles);
+  auto errorAt = [&](uint32_t p) {
+    const double x = xyz_.x(p), y = xyz_.y(p);
+    const int i = triangleOf(star, triangles, x, y);
+    const FanVertex& base = planeBase_[i];
+    return planes_[i].error(x - base.dx, y - base.dy, xyz_.z(p) - base.dz);
+  };
+  double worst = errorAt(star.center);
+  for (int32_t slot : star.slots)
+    for (uint32_t p = head_[slot]; p != kNone; p = next_[p]) worst = std::max(worst, errorAt(p));
+  return worst;
+}
+
+// ---- Dealing ----
+
+double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
+  if (t_.slotCount() > head_.size()) head_.resize(t_.slotCount(), kNone);  // not reached by contractions
+  // A fan (every 1-step contraction) is located by its chords; other plans triangle by triangle.
+  const size_t count = triangles.size() / 3;
+  bool fan = true;
+  for (size_t i = 0; fan && i < count; ++i) fan = triangles[3 * i] == triangles[0];
+  if (fan) {
+    load(star);
+    loadFan(star, triangles[0]);
+    loadPlanes();
+    sectorCones(star, triangles[0], coneOfExactly(centre_.dx, centre_.dy));
+  } else {
+    loadPlanPlanes(star, triangles);
+  }
+  // Lists are moved, not copied (a star of a coarse level may own most of the points): each point
+  // goes to the front of its new triangle's list, which is then put in band order.
+  dealtHead_.assign(count, kNone);
+  dealtWorst_.assign(count, -1.0f);
+  double worst = 0;
+  auto place = [&](uint32_t p, uint32_t sector) {
+    const double x = xyz_.x(p), y = xyz_.y(p), z = xyz_.z(p);
+    int at;
+    double e;
+    if (fan) {
+      // Exactly: the sector's cones follow from the exact cone of the centre; exact tests between them.
+      at = sector == kNone ? coneOfExactly(x, y) : coneBetweenExactly(sectorLo_[sector], sectorHi_[sector], x, y);
+      e = planes_[at].error(x - tx_, y - ty_, z - tz_);
+    } else {
+      at = triangleOf(star, triangles, x, y);
+      const FanVertex& base = planeBase_[at];
+      e = planes_[at].error(x - base.dx, y - base.dy, z - base.dz);
+    }
+    const float stored = roundedUp(e);
+    error_[p] = stored;
+    dealtWorst_[at] = std::max(dealtWorst_[at], stored);
+    worst = std::max(worst, static_cast<double>(stored));
+    next_[p] = dealtHead_[at];
+    dealtHead_[at] = p;
+  };
+  place(star.center, kNone);
+  for (size_t j = 0; j < star.slots.size(); ++j) {
+    const int32_t slot = star.slots[j];
+    for (uint32_t p = head_[slot]; p != kNone;) {
+      const uint32_t following = next_[p];
+      place(p, static_cast<uint32_t>(j));
+      p = following;
+    }
+    head_[slot] = kNone;
+  }
+  for (size_t i = 0; i < count; ++i) orderInBands(newSlots[i], dealtHead_[i], dealtWorst_[i]);
+  return worst;
+}
+
+// A triangle's list starts with its worst point; the others follow in bands of halving error: band b
+// holds errors in (worst / 2^(b+1), worst / 2^b], the last band everything smaller. So every point
+// after one of error e, outside the last band, has error at most 2e (see scanBound). Band order
+// costs a pass over the list, where a full sort would cost a log factor on the long lists of the
+// coarse levels.
+void CarriedError::orderInBands(int32_t slot, uint32_t list, float worst) {
+  uint32_t bandHead[kBands], bandTail[kBands];
+  std::fill(bandHead, bandHead + kBands, kNone);
+  uint32_t first = kNone;
+  for (uint32_t p = list; p != kNone;) {
+    const uint32_t following = next_[p];
+    if (first == kNone && error_[p] == worst) {
+      first = p;
+    } else {
+      const int b = bandOf(error_[p], worst);
+      if (bandHead[b] == kNone) bandTail[b] = p;
+      next_[p] = bandHead[b];
+      bandHead[b] = p;
+    }
+    p = following;
+  }
+  // Concatenated from the last band to the first, behind the worst point.
+  uint32_t rest = kNone;
+  for (int b = kBands - 1; b >= 0; --b) {
+    if (bandHead[b] == kNone) continue;
+    next_[bandTail[b]] = rest;
+    rest = bandHead[b];
+  }
+  if (first != kNone) next_[first] = rest;
+  head_[slot] = first;
+}
+
+int CarriedError::bandOf(float error, float worst) {
+  int band = 0;
+  for (float limit = worst * 0.5f; band < kBands - 1 && error <= limit; limit *= 0.5f) ++band;
+  return band;
+}
+
+double CarriedError::maxError() const {
+  float worst = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s)
+    if (t_.slotAlive(s) && head_[s] != kNone) worst = std::max(worst, error_[head_[s]]);
+  return worst;
+}
+
+void CarriedError::compactAlongside() {
+  uint32_t to = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s)
+    if (t_.slotAlive(s)) head_[to++] = head_[s];
+  head_.resize(to);
+}
+
+}  // namespace rlod

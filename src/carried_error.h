@@ -1,0 +1,127 @@
+// The true vertical error of a shrinking triangulation against its input, carried along.
+//
+// Every removed input vertex lies in exactly one live triangle (docs/DESIGN.md, fact 5). Each triangle
+// owns the removed vertices ("points") inside it, assigned with the exact predicate (a point on an
+// edge shared by two new triangles goes to one of them), and knows the largest |z_point - z_surface|
+// among them. A contraction only replaces its star, so only the star's points and the removed
+// centre are dealt again, to the new triangles.
+//
+// The cost of a contraction is the error it would leave: the largest vertical distance, over the
+// centre and every point of the star, to the triangles that would replace the star. Rounds choose
+// targets and order candidates by it (rounds.h).
+//
+// Heights are measured in floating point: a point's error is |z - plane(x, y)| with the plane of its
+// triangle. Errors are stored as floats rounded up, so a stored error is never below the true one.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "realloc_array.h"
+#include "star.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+class CarriedError {
+ public:
+  // `t` must have heights; it is read, never changed.
+  explicit CarriedError(const Triangulation& t);
+
+  // Reads the star's coordinates: fanCost and centreError measure the star loaded last.
+  void load(const Star& star) const;
+  // The cost of the 1-step contraction of star.center onto link position `target` (a fan from it).
+  // Once the cost reaches `bound` the scan stops and some value >= bound is returned.
+  double fanCost(const Star& star, int target, double bound) const;
+  // The centre's own error under that fan: a lower bound of fanCost, in O(degree), and equal to it
+  // when the star owns no points.
+  double centreError(const Star& star, int target) const;
+  bool ownsNothing(const Star& star) const {
+    for (int32_t slot : star.slots)
+      if (head_[slot] != kNone) return false;
+    return true;
+  }
+  // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
+  double cost(const Star& star, const std::vector<int32_t>& triangles) const;
+
+  // After t.replaceStar(star, triangles): deals the star's points and its removed centre to the new
+  // triangles in `newSlots`. Returns the largest error among the new triangles.
+  double deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots);
+
+  // The largest error of a live triangle: the level's maximum vertical error against the input.
+  double maxError() const;
+  // A live triangle's stored error and its points (for tests and the hierarchy's cuts).
+  double triangleError(uint32_t slot) const { return head_[slot] == kNone ? 0.0 : error_[head_[slot]]; }
+  template <typename Visit>
+  void forEachPoint(uint32_t slot, Visit visit) const {
+    for (uint32_t p = head_[slot]; p != kNone; p = next_[p]) visit(p);
+  }
+  // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
+  // just before that.
+  void compactAlongside();
+
+ private:
+  // z = gx dx + gy dy relative to a base corner; flat when rounding left the triangle no area.
+  struct Plane {
+    double gx, gy;
+    bool flat;
+    double zMin, zMax;  // of the corners relative to the base, for the flat case
+    static Plane through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2);
+    double value(double dx, double dy) const;
+    double error(double dx, double dy, double dz) const;
+  };
+  // A fan vertex relative to the target, and its link position.
+  struct FanVertex {
+    double dx, dy, dz;
+    int position;
+  };
+  // The fan from link position `target`: its other vertices w in counter-clockwise order (fan_),
+  // relative to the target at (tx_, ty_, tz_); loadPlanes() adds the planes of its triangles
+  // (target, w[i], w[i+1]).
+  void loadFan(const Star& star, int target) const;
+  void loadPlanes() const;
+  // The fan triangle holding a point given relative to the target, in floating point (measuring).
+  int coneOf(double dx, double dy) const;
+  // The same with the exact predicate, for dealing.
+  int coneOfExactly(double x, double y) const;
+  // sectorLo_[j]..sectorHi_[j]: the fan cones that sector j of the star overlaps, given the cone of
+  // the centre; and the cone among lo..hi that holds a point of the sector (floating point, exact).
+  void sectorCones(const Star& star, int target, int centreCone) const;
+  int coneBetween(int lo, int hi, double dx, double dy) const;
+  int coneBetweenExactly(int lo, int hi, double x, double y) const;
+  // spoke_[p]: the largest |old surface - new surface| on spoke centre -> link[p], for fanCost.
+  void spokeBounds(const Star& star, int centreCone, double vx, double vy, double vz, double dv) const;
+  // Plans other than fans: planes relative to each triangle's first corner (planeBase_), and the
+  // triangle holding a point.
+  void loadPlanPlanes(const Star& star, const std::vector<int32_t>& triangles) const;
+  int triangleOf(const Star& star, const std::vector<int32_t>& triangles, double x, double y) const;
+
+  const Triangulation& t_;
+  const Coordinates& xyz_;
+  static constexpr uint32_t kNone = 0xFFFFFFFFu;
+  // Per slot: the first point of the triangle's list, kNone when none. The list starts with its
+  // worst point, which carries the triangle's error (see link()).
+  ReallocArray<uint32_t> head_;
+  std::vector<uint32_t> next_;    // per vertex: the next point of the same triangle
+  std::vector<float> error_;      // per removed vertex: its error in the triangle that owns it
+  // Scratch.
+  mutable std::vector<FanVertex> link_, fan_, planeBase_;
+  mutable FanVertex centre_{0, 0, 0, -1};
+  mutable std::vector<Plane> planes_;
+  mutable std::vector<double> spoke_;
+  mutable std::vector<int> fanIndex_, sectorLo_, sectorHi_;
+  mutable double tx_ = 0, ty_ = 0, tz_ = 0;
+  std::vector<uint32_t> dealtHead_;  // per new triangle while dealing
+  std::vector<float> dealtWorst_;
+  // The order of a triangle's list (link()): the worst point, then bands of halving error.
+  static constexpr int kBands = 12;
+  void orderInBands(int32_t slot, uint32_t list, float worst);
+  static int bandOf(float error, float worst);
+  // An upper bound of the errors of the points from one of error `e` on, in a list whose worst is
+  // `top` and whose last band starts below `last` = top / 2^(kBands - 1).
+  static double scanBound(float e, double top, double last) { return e > last ? std::min(top, 2.0 * e) : last; }
+  static constexpr double kLastBand = 1.0 / (1 << (kBands - 1));
+};
+
+}  // namespace rlod
