@@ -1,7 +1,9 @@
 // The build: checks the input, runs the rounds over its triangulation and records them into the
 // Hierarchy. As each star is replaced, the builder appends the contraction's record to the log, tags
 // the new triangles with it and counts the DAG's nodes and parent links.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "build_hierarchy.h"
 #include "predicates.h"
@@ -24,6 +26,8 @@ class HierarchyBuilder : private StarListener {
   uint64_t countParents(const Star& star, const std::vector<int32_t>& triangles);
   void fanSides(const Star& star, int target);
   void keepCoarsestLevel();
+  uint32_t depthBudget() const;
+  Options roundFor(const Options& options, uint32_t levelLimit) const;
 
   Hierarchy& h_;
   Triangulation& t_;
@@ -45,14 +49,40 @@ HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArra
   t.enableSlotTags();  // every input triangle: made by "contraction 0"
 }
 
+// The depth the rounds may reach: 8 log2(n / (m + b)) + 8 levels, m the vertices that never move
+// (pinned, or ends of pinned edges) and b the boundary vertices. Rounds that remove the cheapest
+// fifth of a level stay well inside it on terrains; a mesh made mostly of boundary reaches it, and
+// then its rounds take more (see roundFor) and its coarsest level keeps more vertices.
+uint32_t HierarchyBuilder::depthBudget() const {
+  uint64_t fixed = 0;
+  for (uint32_t v = 0; v < t_.inputVertexCount(); ++v)
+    if (t_.isAlive(v) && (t_.isLocked(v) || t_.isBoundary(v))) ++fixed;
+  const double n = t_.vertexCount();
+  const double levels = 8 * std::log2(n / std::max<double>(1, fixed)) + 8;
+  return static_cast<uint32_t>(std::max(2.0, std::floor(levels)));
+}
+
+// The round's options: under priority kError the share of the level a round removes grows, when
+// the depth budget runs short, to what reaches a handful of vertices in the levels left.
+Options HierarchyBuilder::roundFor(const Options& options, uint32_t levelLimit) const {
+  Options round = options;
+  if (options.priority != Priority::kError) return round;
+  const double left = static_cast<double>(levelLimit) - h_.levelCount();
+  const double goal = 4, vertices = t_.vertexCount();
+  if (left >= 1 && vertices > goal)
+    round.roundFraction = std::max(options.roundFraction, 1 - std::pow(goal / vertices, 1 / left));
+  return round;
+}
+
 Status HierarchyBuilder::run(const Options& options, const Progress& progress,
                              std::chrono::steady_clock::time_point start) {
   RoundRunner runner(t_);
   runner_ = &runner;
-  while (static_cast<uint32_t>(h_.levelCount()) < options.maxLevels) {
+  const uint32_t levelLimit = std::min(options.maxLevels, depthBudget());
+  while (static_cast<uint32_t>(h_.levelCount()) < levelLimit) {
     const uint32_t vertices = t_.vertexCount();
     if (vertices <= options.minVertices) break;
-    const uint32_t chosen = runner.select(options);
+    const uint32_t chosen = runner.select(roundFor(options, levelLimit));
     if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
     RoundStats stats;
     stats.removed = chosen;

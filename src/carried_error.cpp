@@ -192,6 +192,20 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   const double vx = centre_.dx - tx_, vy = centre_.dy - ty_, vz = centre_.dz - tz_;
   const int centreCone = coneOf(vx, vy);
   const double dv = vz - planes_[centreCone].value(vx, vy);
+  // Lists of at most one point (the fine levels) need neither sector cones nor spoke bounds.
+  bool single = true;
+  for (int32_t slot : star.slots)
+    if (head_[slot] != kNone && next_[head_[slot]] != kNone) single = false;
+  if (single) {
+    double worst = std::fabs(dv);
+    for (int32_t slot : star.slots) {
+      const uint32_t p = head_[slot];
+      if (p == kNone) continue;
+      const double dx = xyz_.x(p) - tx_, dy = xyz_.y(p) - ty_;
+      worst = std::max(worst, planes_[coneOf(dx, dy)].error(dx, dy, xyz_.z(p) - tz_));
+    }
+    return worst;
+  }
   sectorCones(star, target, centreCone);
   // A point of sector j lies in one of the sector's cones.
   auto errorAt = [&](int j, uint32_t p) {

@@ -25,17 +25,20 @@ struct Options {
   // false: a boundary vertex lying exactly on the straight segment between its two boundary
   // neighbours may contract along the boundary onto one of them; the domain stays the same.
   bool keepBoundary = false;
-  Priority priority = Priority::kIndex;
+  Priority priority = Priority::kError;
   // Under Priority::kError, a round admits the cheapest contractions until this fraction of its
   // level's vertices is removed, and stops before the expensive ones. Smaller fractions give more,
-  // better levels and a deeper hierarchy.
-  double roundFraction = 0.1;
+  // better levels and a deeper hierarchy; near a quarter the independent sets run out and the
+  // rounds must take expensive contractions (measured on terrains: 0.16 to 0.2 are alike, 0.25
+  // several times worse).
+  double roundFraction = 0.2;
   // Stop when a level has no more than this many vertices.
   uint32_t minVertices = 0;
   // Stop when a round would remove fewer than this fraction of its level's vertices (the paper's
   // constant, which keeps the depth O(log n/m)); 0 runs until no candidate is left.
   double stopFraction = 1.0 / 28.0;
-  // Levels, the input included; kUnlimited for no limit.
+  // Levels, the input included; kUnlimited for no limit. The depth never exceeds
+  // 8 log2(n / (m + b)) + 8 levels either (m fixed vertices, b boundary vertices).
   uint32_t maxLevels = kUnlimited;
 
   static constexpr uint32_t kUnlimited = 0xFFFFFFFFu;

@@ -176,7 +176,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
   uint32_t admitted = 0;
   size_t pool = 0;  // heap_[pool..] is still to be considered
   while (admitted < want && pool < heap_.size()) {
-    const size_t end = std::min(heap_.size(), pool + 2 * static_cast<size_t>(want - admitted) + 64);
+    const size_t end = std::min(heap_.size(), pool + 8 * static_cast<size_t>(want - admitted) + 1024);
     const auto first = heap_.begin() + static_cast<std::ptrdiff_t>(pool);
     auto live = heap_.begin() + static_cast<std::ptrdiff_t>(end);
     if (end < heap_.size()) std::nth_element(first, live, heap_.end());

@@ -213,6 +213,14 @@ export function createApi(Module) {
         triangleCount: this.#h.levelTriangleCount(i),
       };
     }
+    levelForError(e) {
+      if (typeof e !== 'number' || Number.isNaN(e)) throw new TypeError(`levelForError: error bound must be a number, got ${describe(e)}`);
+      return this.#h.levelForError(e);
+    }
+    levelForTriangles(n) {
+      if (typeof n !== 'number' || Number.isNaN(n)) throw new TypeError(`levelForTriangles: triangle count must be a number, got ${describe(n)}`);
+      return this.#h.levelForTriangles(Math.min(n, Number.MAX_SAFE_INTEGER));
+    }
     locate(x, y, level) {
       this.#checkLevel(level, 'locate');
       if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y)) return null;
@@ -225,7 +233,8 @@ export function createApi(Module) {
         const levels = this.#h.levelCount();
         s.levelVertexCounts = Array.from({ length: levels }, (_, i) => this.#h.levelVertexCount(i));
         s.levelTriangleCounts = Array.from({ length: levels }, (_, i) => this.#h.levelTriangleCount(i));
-        // maxError walks every removed vertex through the DAG: computed when first read.
+        // Measured by the build under priority 'error'; otherwise a walk of every removed vertex
+        // through the DAG, done when first read.
         let maxError;
         Object.defineProperty(s, 'maxError', {
           enumerable: true,

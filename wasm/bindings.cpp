@@ -243,6 +243,8 @@ class HierarchyHandle {
   }
 
   int levelCount() const { return h_.levelCount(); }
+  int levelForError(double e) const { return h_.levelForError(e); }
+  int levelForTriangles(double n) const { return h_.levelForTriangles(n < 0 ? 0 : static_cast<uint64_t>(n)); }
   uint32_t levelVertexCount(int level) const { return h_.levelVertexCount(level); }
   uint32_t levelTriangleCount(int level) const { return h_.levelTriangleCount(level); }
 
@@ -294,8 +296,8 @@ class HierarchyHandle {
     return result;
   }
 
-  // Per-level maximum vertical error: a walk through the DAG, so the wrapper asks for it only when
-  // it is read.
+  // Per-level maximum vertical error: measured by the build under priority 'error', else a walk
+  // through the DAG, so the wrapper asks for it only when it is read.
   val maxErrors() const { return copyToJs("Float64Array", h_.levelMaxErrors()); }
 
  private:
@@ -344,6 +346,8 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .constructor<>()
       .function("build", &HierarchyHandle::build)
       .function("levelCount", &HierarchyHandle::levelCount)
+      .function("levelForError", &HierarchyHandle::levelForError)
+      .function("levelForTriangles", &HierarchyHandle::levelForTriangles)
       .function("levelVertexCount", &HierarchyHandle::levelVertexCount)
       .function("levelTriangleCount", &HierarchyHandle::levelTriangleCount)
       .function("levelIndices", &HierarchyHandle::levelIndices)

@@ -46,11 +46,22 @@ export interface HierarchyOptions {
   maxSteps?: number;
   /** true: no boundary vertex moves; false (default): straight boundary runs may contract. */
   keepBoundary?: boolean;
-  /** 'index' (deterministic order, default) or 'error' (smallest vertical error first). */
+  /**
+   * 'error' (default): the rounds carry the true vertical error against the input and remove the
+   * cheapest contractions first; 'index': geometry only, deterministic vertex order, fastest.
+   */
   priority?: 'index' | 'error';
+  /**
+   * Under priority 'error', the share of a level a round removes (0 < f <= 1); default 0.2.
+   * Smaller gives more, finer-spaced levels; near 0.25 and above quality drops sharply.
+   */
+  roundFraction?: number;
   /** Stop when a level has no more than this many vertices; default 0. */
   minVertices?: number;
-  /** Stop when a round would remove less than this fraction (0..1) of its level; default 1/28. */
+  /**
+   * Stop when a round would remove less than this fraction (0..1) of its level; default 1/28. The
+   * depth also never exceeds 8 log2(n / (m + b)) + 8 levels (m pinned, b boundary vertices).
+   */
   stopFraction?: number;
   /** Integer >= 1 or Infinity (default). */
   maxLevels?: number;
@@ -83,7 +94,11 @@ export interface HierarchyStats {
   /** Native memory held by the hierarchy. */
   memoryBytes: number;
   rounds: RoundStats[];
-  /** Largest vertical error of each level against the input. */
+  /**
+   * Largest vertical error |z_input - z_level| over the input vertices, per level (0 at level 0).
+   * Under priority 'error' the build measures it exactly (floats rounded up, never below the true
+   * value); under 'index' it is computed when first read. Empty without heights (stride 2).
+   */
   maxError: number[];
   levelVertexCounts: number[];
   levelTriangleCounts: number[];
@@ -96,6 +111,10 @@ export interface Hierarchy {
   level(i: number): Level;
   /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. */
   locate(x: number, y: number, level: number): Uint32Array | null;
+  /** The coarsest level whose stats.maxError is at most e (level 0 when none is coarser). */
+  levelForError(e: number): number;
+  /** The finest level with at most n triangles (level 0 when none has so few). */
+  levelForTriangles(n: number): number;
   readonly stats: HierarchyStats;
   /**
    * Frees the native memory; the object cannot be used afterwards. A hierarchy that is garbage-

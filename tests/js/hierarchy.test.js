@@ -5,13 +5,14 @@ import { loadFujiGrid } from '../../lib/png-node.js';
 import { gridMesh } from '../../lib/terrain.js';
 import { createRng } from '../../lib/random.js';
 import { validateLevel, bruteForceLocate } from './validator.js';
+import { verticalErrorStats } from '../../lib/mesh-error.js';
 
 let lod;
 let fuji;
 beforeAll(async () => {
   lod = await init();
   const g = loadFujiGrid();
-  fuji = { ...gridMesh(g.size, g.heights), size: g.size };
+  fuji = { ...gridMesh(g.size, g.heights), size: g.size, heights: g.heights };
 });
 
 function sameArray(a, b) {
@@ -39,8 +40,10 @@ test('fuji: every level valid, depth O(log n), a handful of triangles at the top
   try {
     validateAll({ positions: fuji.positions, stride: 3, indices: fuji.indices }, h);
     const levels = h.levelCount;
-    // The boundary has 4 corners; depth is c * log2(n / 4) with an honest constant.
-    expect(levels - 1).toBeLessThanOrEqual(3 * Math.log2(n / 4));
+    // The depth budget 8 log2(n / (m + b)) + 8 (no pins; 2048 boundary vertices), and rounds that
+    // remove about a fifth of a level: about log(n / 4) / -log(0.8) levels to the top.
+    expect(levels).toBeLessThanOrEqual(8 * Math.log2(n / 2048) + 8);
+    expect(levels).toBeLessThanOrEqual(Math.log(n / 4) / -Math.log(0.8) + 4);
     const top = h.level(levels - 1);
     expect(top.vertexCount).toBeLessThanOrEqual(8);
     const s = h.stats;
@@ -119,13 +122,28 @@ test('the same input and options give the same hierarchy', () => {
   }
 });
 
-test('error priority gives lower vertical error than index order at the same depth', () => {
-  const byIndex = lod.buildHierarchy(fuji.positions, fuji.indices, { maxLevels: 8 });
-  const byError = lod.buildHierarchy(fuji.positions, fuji.indices, { maxLevels: 8, priority: 'error' });
+test("priority 'error' (the default) beats 'index' at every triangle count, and its errors are exact", () => {
+  const byError = lod.buildHierarchy(fuji.positions, fuji.indices);
+  const byIndex = lod.buildHierarchy(fuji.positions, fuji.indices, { priority: 'index' });
   try {
-    const e1 = byIndex.stats.maxError, e2 = byError.stats.maxError;
-    console.log(`max vertical error by level, index: ${e1.map((e) => e.toFixed(1)).join(' ')}; error: ${e2.map((e) => e.toFixed(1)).join(' ')}`);
-    expect(e2[2]).toBeLessThan(e1[2]);
+    const grid = { width: fuji.size, height: fuji.size, heights: fuji.heights };
+    const indexCounts = byIndex.stats.levelTriangleCounts;
+    let compared = 0;
+    for (let i = 2; i < byError.levelCount; i += 6) {
+      const level = byError.level(i);
+      const measured = verticalErrorStats(grid, fuji.positions, level.indices).max;
+      // The build's own figure is the measured one (floats rounded up, never below).
+      expect(byError.stats.maxError[i]).toBeGreaterThanOrEqual(measured - 1e-3);
+      expect(byError.stats.maxError[i]).toBeLessThanOrEqual(measured * (1 + 1e-6) + 1e-3);
+      // The 'index' level with at least as many triangles still errs more.
+      let j = 0;
+      while (j + 1 < indexCounts.length && indexCounts[j + 1] >= level.triangleCount) j++;
+      expect(byIndex.stats.maxError[j]).toBeGreaterThan(measured);
+      compared++;
+    }
+    expect(compared).toBeGreaterThan(4);
+    expect(byError.levelForError(byError.stats.maxError[10])).toBeGreaterThanOrEqual(10);
+    expect(byError.levelForTriangles(byError.stats.levelTriangleCounts[10])).toBe(10);
   } finally {
     byIndex.delete();
     byError.delete();

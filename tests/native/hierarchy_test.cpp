@@ -232,3 +232,80 @@ TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
     EXPECT_LE(t.vertexCount(), 8u);
   }
 }
+
+namespace {
+
+// The largest |z - level surface| over the input vertices, by brute force over the level's triangles.
+double bruteForceError(const Mesh& m, const std::vector<uint32_t>& level) {
+  double worst = 0;
+  for (uint32_t p = 0; p < m.vertexCount(); ++p) {
+    const double x = m.xy[2 * p], y = m.xy[2 * p + 1];
+    for (size_t t = 0; t < level.size(); t += 3) {
+      const uint32_t a = level[t], b = level[t + 1], c = level[t + 2];
+      auto o = [&](uint32_t u, uint32_t v) { return rlod::orient2d(m.xy[2 * u], m.xy[2 * u + 1], m.xy[2 * v], m.xy[2 * v + 1], x, y); };
+      if (o(a, b) < 0 || o(b, c) < 0 || o(c, a) < 0) continue;
+      const double area = o(a, b) + o(b, c) + o(c, a);
+      const double z = (o(b, c) * m.z[a] + o(c, a) * m.z[b] + o(a, b) * m.z[c]) / area;
+      worst = std::max(worst, std::fabs(z - m.z[p]));
+      break;
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Hierarchy, ErrorPriorityMeasuresEveryLevelExactly) {
+  Mesh m = rlod::testing::randomDelaunay(30, 30, 8);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-2, 2);
+  for (uint32_t v = 0; v < m.vertexCount(); ++v) m.z[v] = 20 * std::sin(0.3 * m.xy[2 * v]) * std::cos(0.2 * m.xy[2 * v + 1]) + noise(rng);
+  Built b;
+  build(m, Options{}, b, 40);  // priority 'error' is the default
+  validateAll(m, b, false);
+  const std::vector<double>& errors = b.h.levelMaxErrors();
+  ASSERT_EQ(static_cast<int>(errors.size()), b.h.levelCount());
+  std::vector<uint32_t> level;
+  for (int i = 0; i < b.h.levelCount(); ++i) {
+    b.h.level(i, level);
+    const double measured = bruteForceError(m, level);
+    // Stored as floats rounded up: never below the true error, and within float precision of it.
+    EXPECT_GE(errors[i], measured - 1e-9) << "level " << i;
+    EXPECT_LE(errors[i], measured * (1 + 1e-6) + 1e-9) << "level " << i;
+  }
+  // Each round removes at most the round fraction of its level (rounded up).
+  for (int i = 1; i < b.h.levelCount(); ++i)
+    EXPECT_LE(b.h.levelVertexCount(i - 1) - b.h.levelVertexCount(i),
+              static_cast<uint32_t>(std::ceil(Options{}.roundFraction * b.h.levelVertexCount(i - 1))));
+  // Levels by error and by budget.
+  const int last = b.h.levelCount() - 1;
+  EXPECT_EQ(b.h.levelForError(-1), 0);
+  EXPECT_EQ(b.h.levelForError(1e30), last);
+  for (int i = 0; i <= last; ++i) {
+    const int chosen = b.h.levelForError(errors[i]);
+    EXPECT_GE(chosen, i);
+    EXPECT_LE(errors[chosen], errors[i]);
+    for (int j = chosen + 1; j <= last; ++j) EXPECT_GT(errors[j], errors[i]);
+    const uint32_t budget = b.h.levelTriangleCount(i);
+    EXPECT_EQ(b.h.levelForTriangles(budget), i);
+    // One triangle fewer than the finer level holds: this level is the finest that fits.
+    if (i > 0) EXPECT_EQ(b.h.levelForTriangles(b.h.levelTriangleCount(i - 1) - 1), i);
+  }
+  EXPECT_EQ(b.h.levelForTriangles(0), 0);  // none has so few: level 0
+}
+
+TEST(Hierarchy, DepthStaysWithinTheBudgetOnAMeshThatIsMostlyBoundary) {
+  // A 300 x 3 strip: 600 of its 900 vertices are on the boundary, so the budget 8 log2(n / b) + 8
+  // is about 12 levels, while rounds of a fifth would need about 30 to reach a handful of vertices.
+  const Mesh m = rlod::testing::grid(300, 3);
+  for (auto priority : {rlod::Priority::kError, rlod::Priority::kIndex}) {
+    Options o;
+    o.priority = priority;
+    Built b;
+    build(m, o, b);
+    validateAll(m, b, false);
+    const double budget = 8 * std::log2(900.0 / 600.0) + 8;
+    EXPECT_LE(b.h.levelCount(), budget) << "priority " << static_cast<int>(priority);
+    EXPECT_LT(b.h.levelVertexCount(b.h.levelCount() - 1), 900u);
+  }
+}
