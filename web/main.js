@@ -5,13 +5,16 @@ import fujiUrl from '../fixtures/fuji.png?url';
 import { Viewer } from './viewer.js';
 import { Pins } from './pins.js';
 import { exportObj, exportGlb } from './exporters.js';
+import { ErrorChart } from './error-chart.js';
+import { levelForError } from './error-levels.js';
 import { testHooks } from './test-hooks.js';
 import {
-  $, fmt, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
+  $, fmt, formatError, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
 } from './ui.js';
 
 const viewer = new Viewer($('canvas'));
 const pins = new Pins(viewer);
+const errorChart = new ErrorChart($('error-chart'), { onSelect: (i) => showLevel(i) });
 const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
 
 const state = {
@@ -61,6 +64,17 @@ worker.onmessage = ({ data }) => {
     state.built.stats = data.stats;
     renderTheory(state.built.figures, data.stats);
     showLevelError(state.level);
+    const errors = data.stats.maxError ?? null;
+    errorChart.set({ triangles: state.built.levels.triangleCounts, errors });
+    $('error-bound').disabled = !errors;
+    testHooks.statsShown(data.stats);
+  } else if (data.type === 'martini') {
+    if (!state.built) return;
+    errorChart.set({ martini: data.points });
+    $('martini-note').textContent = data.points
+      ? `Martini (@mapbox/martini): ${data.points.length} meshes, one per error threshold, from the same heights.`
+      : data.note;
+    testHooks.martiniShown(data.points);
   } else if (data.type === 'error') {
     state.busy = false;
     $('build-button').disabled = !state.built;
@@ -90,6 +104,11 @@ function showBuilt(data) {
     state.baseName = (state.info.name || 'mesh').replace(/\.[^.]+$/, '').replace(/[^\w-]+/g, '-').toLowerCase();
     $('mesh-info').textContent = `${state.info.name} - ${state.info.kind}, ${fmt(data.figures.n)} vertices`;
     state.level = 0;
+    // Martini's curve belongs to the mesh: a rebuild with other pins gets it back from the worker's cache.
+    errorChart.set({ martini: null, unit: state.info.unit || '' });
+    $('martini-note').textContent = 'Martini: measuring\u2026';
+    $('error-unit').textContent = state.info.unit || '';
+    $('error-bound').value = '';
     if (state.loading === 'file') { // the picker names what is shown
       $('sample-select').value = 'file';
       $('size-row').hidden = true;
@@ -108,6 +127,9 @@ function showBuilt(data) {
   slider.value = String(state.level);
   renderTheory(data.figures, {});
   renderChart(data.levels.vertexCounts, state.level);
+  errorChart.set({ triangles: data.levels.triangleCounts, errors: null }); // the errors come with the stats
+  $('error-bound').disabled = true;
+  $('error-bound-level').textContent = '\u00a0';
   if ($('wireframe').checked) viewer.setWireframe(true);
   selectLevel(state.level, false);
   updatePinText();
@@ -132,6 +154,7 @@ function selectLevel(i, timed = true) {
   $('vertex-count').textContent = fmt(built.levels.vertexCounts[i]);
   showLevelError(i);
   highlightChart(i);
+  errorChart.setCurrent(i);
   if (!timed) return;
   // CPU time of the switch (index swap, draw submission, labels, pin markers); the GPU finishes later.
   const ms = performance.now() - t0;
@@ -139,12 +162,31 @@ function selectLevel(i, timed = true) {
   $('switch-time').textContent = `${ms.toFixed(1)} ms`;
 }
 
+/** The exact max vertical error of level i as the build measured it (stats.maxError), with the unit. */
 function showLevelError(i) {
   const stats = state.built.stats;
-  const err = stats?.maxError?.[i];
-  const unit = state.info?.unit ? ` ${state.info.unit}` : '';
-  $('level-error').textContent = !stats ? '\u2026' : Number.isFinite(err) ? `${err < 10 ? err.toFixed(2) : err.toFixed(1)}${unit}` : '-';
+  $('level-error').textContent = stats ? formatError(stats.maxError?.[i], state.info?.unit) : '\u2026';
 }
+
+/** Shows level i from a control other than the slider (chart, error bound): the slider follows. */
+function showLevel(i) {
+  if (!state.built) return;
+  $('level-slider').value = String(i);
+  selectLevel(i);
+}
+
+// An error bound shows the coarsest level within it, as h.levelForError would (web/error-levels.js).
+$('error-bound').addEventListener('input', (e) => {
+  const bound = e.target.valueAsNumber;
+  const errors = state.built?.stats?.maxError;
+  const out = $('error-bound-level');
+  if (!errors || !Number.isFinite(bound) || bound < 0) { out.textContent = '\u00a0'; return; }
+  const level = levelForError(errors, bound);
+  const unit = state.info?.unit;
+  out.textContent = `\u2192 level ${level}: max error ${formatError(errors[level], unit)}, ${fmt(state.built.levels.triangleCounts[level])} triangles` +
+    (level === errors.length - 1 ? ' (the coarsest)' : '');
+  showLevel(level);
+});
 
 // ---- pins ----
 

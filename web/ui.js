@@ -7,6 +7,17 @@ const number = new Intl.NumberFormat('en-US');
 export const fmt = (x) => (Number.isFinite(x) ? number.format(x) : '-');
 export const fixed = (x, digits = 2) => (Number.isFinite(x) ? x.toFixed(digits) : '-');
 
+const wholeNumber = new Intl.NumberFormat('en-US', { maximumFractionDigits: 0 });
+const threeDigits = new Intl.NumberFormat('en-US', { maximumSignificantDigits: 3 });
+/**
+ * A vertical error for reading: three significant digits (whole numbers from 1000 up, where
+ * rounding to three would hide metres), exactly "0" for the input level, then the unit if any.
+ */
+export function formatError(e, unit = '') {
+  if (!Number.isFinite(e)) return '-';
+  return `${(e >= 1000 ? wholeNumber : threeDigits).format(e)}${unit ? ` ${unit}` : ''}`;
+}
+
 export function setStatus(text, fraction = null) {
   const status = $('status');
   status.textContent = text;

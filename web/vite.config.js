@@ -19,7 +19,7 @@ export default defineConfig({
   optimizeDeps: {
     // The worker's dependencies are found late; list them so the first visit does not reload.
     include: [
-      'three', 'three-mesh-bvh', 'delaunator',
+      'three', 'three-mesh-bvh', 'delaunator', '@mapbox/martini',
       'three/addons/loaders/OBJLoader.js', 'three/addons/loaders/PLYLoader.js', 'three/addons/loaders/STLLoader.js',
       'three/addons/loaders/GLTFLoader.js', 'three/addons/utils/BufferGeometryUtils.js',
     ],

@@ -9,13 +9,16 @@
 //   { type: 'built', id, mesh?: { positions, info }, levels: { buffer, offsets, vertexCounts, triangleCounts },
 //     figures, presence, pinned, pinnedEdges }
 //   { type: 'stats', id, stats }                                          right after 'built'
+//   { type: 'martini', id, points: [{ threshold, triangles, maxError }] | null, note }   after 'stats'
 //   { type: 'error', id, message, notHeightField }
 import { init } from '../wasm/browser.js';
 import { sampleMesh, fileMesh } from './mesh/sources.js';
 import { boundaryCorners, usedVertexCount, pinPresence } from './mesh/analysis.js';
+import { martiniInput, martiniThresholds, martiniCurve } from './mesh/martini-curve.js';
 
 let lodPromise = null;
-let current = null; // { positions, indices, info, n, corners }
+let current = null; // { positions, indices, info, n, corners, grid?, martini? }
+let latestId = 0; // the newest request: older background work stops when it sees a newer one
 
 function lod() {
   lodPromise ??= init();
@@ -114,11 +117,43 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
   }
 }
 
+/**
+ * Martini's measured curve for the comparison chart, after the build so that it delays nothing the
+ * page shows. It depends on the heights only, so it is kept with the mesh and re-sent on rebuilds.
+ * Measuring takes about 1.5 s on fuji and 20 s on a 2049^2 grid: the worker yields between
+ * thresholds (one step is at most about 2.5 s there), so a newer request is served soon, and this
+ * one is then dropped unfinished.
+ */
+async function postMartini(id, mesh) {
+  if (id !== latestId) return; // superseded while it was building
+  if (!mesh.martini) {
+    const input = mesh.grid ? martiniInput(mesh.grid) : { reason: 'Martini is not shown: it needs a height grid, and this mesh is not one.' };
+    if (input.reason) {
+      mesh.martini = { points: null, note: input.reason };
+    } else {
+      const points = [];
+      try {
+        for (const point of martiniCurve(mesh.grid, input, martiniThresholds(mesh.grid.heights))) {
+          points.push(point);
+          await new Promise((resolve) => setTimeout(resolve, 0));
+          if (id !== latestId) return;
+        }
+        mesh.martini = { points, note: '' };
+      } catch (err) { // e.g. out of memory on a huge grid: the build shown is still fine
+        mesh.martini = { points: null, note: `Martini failed: ${err?.message ?? err}` };
+      }
+    }
+  }
+  postMessage({ type: 'martini', id, ...mesh.martini });
+}
+
 onmessage = async ({ data }) => {
   const { id } = data;
+  latestId = id;
   try {
     if (data.type === 'load') await load(id, data.source, data.fujiUrl);
     else if (data.type === 'build') await build(id, data.pinned, data.pinnedEdges);
+    await postMartini(id, current); // reached only when the build succeeded, so current is its mesh
   } catch (err) {
     postMessage({ type: 'error', id, message: err?.message ?? String(err), notHeightField: Boolean(err?.notHeightField) });
   }

@@ -87,6 +87,20 @@ async function shot(name) {
   await page.screenshot({ path: `${shots}demo-${name}.png` });
 }
 
+const chart = '[data-testid=error-chart]';
+const shownLevel = async () => Number((await text('level-label')).split('/')[0]);
+/** The HUD's error figure as a number; it must read "<digits> m" (thousands separated). */
+async function shownError() {
+  const shown = await text('level-error');
+  expect(shown).toMatch(/^\d{1,3}(,\d{3})*(\.\d+)? m$/);
+  return Number(shown.replace(/[, m]/g, ''));
+}
+/** The page shows three significant digits, whole numbers from 1000: the rounding allowed. */
+const rounding = (e) => (e >= 1000 ? 0.5 : 0.005 * e);
+/** Waits for Martini's measured series (it follows the stats, measured in the worker). */
+const waitForMartini = () => page.waitForFunction((sel) => document.querySelectorAll(`${sel} path.martini`).length > 3,
+  chart, { timeout: READY_MS, polling: 250 });
+
 test('opens on fuji with the hierarchy built', async () => {
   await page.goto(`${url}?test`); // ?test publishes window.__demo (web/test-hooks.js)
   await waitForBuild(0);
@@ -101,6 +115,74 @@ test('opens on fuji with the hierarchy built', async () => {
   expect(Number(await page.locator('#fig-levels').textContent())).toBe(Number(await page.getByTestId('level-slider').getAttribute('max')) + 1);
   await expect(page.getByTestId('level-error').textContent()).resolves.toMatch(/^0(\.0+)? m$/); // level 0 is the input
   await shot('1-fuji');
+});
+
+test('the level error is the build\'s measured figure, with its unit, at every level', async () => {
+  const maxError = await page.evaluate(() => window.__demo.maxError);
+  const last = Number(await page.getByTestId('level-slider').getAttribute('max'));
+  expect(maxError).toHaveLength(last + 1);
+  expect(maxError[0]).toBe(0);
+  expect(maxError.every((e) => Number.isFinite(e) && e >= 0)).toBe(true);
+  expect(maxError[last]).toBeGreaterThan(100); // a few triangles over a 3.7 km mountain
+  const slider = page.getByTestId('level-slider');
+  for (let level = 0; level <= last; level++) {
+    await slider.fill(String(level));
+    expect(await shownLevel()).toBe(level);
+    const shown = await shownError();
+    expect(Math.abs(shown - maxError[level])).toBeLessThanOrEqual(rounding(maxError[level]));
+  }
+  await slider.fill('0');
+  expect(await shownError()).toBe(0);
+});
+
+test('the error chart has a point per level, rings the shown one, and a click selects a level', async () => {
+  const maxError = await page.evaluate(() => window.__demo.maxError);
+  const dots = page.locator(`${chart} circle.ours`);
+  await expect(dots.count()).resolves.toBe(maxError.length);
+  const current = async () => page.locator(`${chart} circle.ours.current`).evaluateAll((els) => els.map((e) => Number(e.dataset.level)));
+  expect(await current()).toEqual([await shownLevel()]);
+  // Martini's series: measured in the worker after the build, for fuji padded to 513^2.
+  await waitForMartini();
+  const martini = await page.evaluate(() => window.__demo.martini);
+  await expect(page.locator(`${chart} path.martini`).count()).resolves.toBe(martini.length);
+  await expect(page.getByTestId('martini-note').textContent()).resolves.toMatch(/Martini.*\d+ meshes/);
+  for (let i = 1; i < martini.length; i++) {
+    expect(martini[i].threshold).toBeLessThan(martini[i - 1].threshold); // finer and finer meshes
+    expect(martini[i].triangles).toBeGreaterThan(martini[i - 1].triangles);
+  }
+  // Measured, not Martini's own estimate: finite everywhere, and above the threshold at the coarse end.
+  expect(martini.every((p) => Number.isFinite(p.maxError) && p.maxError >= 0)).toBe(true);
+  expect(martini[0].maxError).toBeGreaterThan(martini[0].threshold);
+  expect(martini.at(-1).triangles).toBeGreaterThan(400_000); // the curve spans our range
+  // A click on a point shows that level; the slider and the ring follow.
+  for (const level of [Math.floor(maxError.length / 3), maxError.length - 1]) {
+    await page.locator(`${chart} circle.ours[data-level="${level}"]`).click();
+    expect(await shownLevel()).toBe(level);
+    expect(Number(await page.getByTestId('level-slider').inputValue())).toBe(level);
+    expect(await current()).toEqual([level]);
+  }
+});
+
+test('an error bound shows the coarsest level within it', async () => {
+  const maxError = await page.evaluate(() => window.__demo.maxError);
+  const last = maxError.length - 1;
+  const input = page.getByTestId('error-bound');
+  await expect(input.isEnabled()).resolves.toBe(true);
+  for (const bound of [10, 100, 1, 0.01, maxError[5], maxError[last] + 1, 25.5]) {
+    await input.fill(String(bound));
+    const level = await shownLevel();
+    expect(maxError[level]).toBeLessThanOrEqual(bound);
+    // Every coarser level exceeds the bound, so the next one does (or this is the coarsest).
+    for (let i = level + 1; i <= last; i++) expect(maxError[i]).toBeGreaterThan(bound);
+    expect(await shownError()).toBeLessThanOrEqual(bound + rounding(bound));
+    await expect(page.getByTestId('error-bound-level').textContent()).resolves.toMatch(new RegExp(`level ${level}\\b`));
+  }
+  expect(await shownLevel()).toBeGreaterThan(0); // 25.5 m: some way up the hierarchy
+  await page.locator('section.errors').scrollIntoViewIfNeeded();
+  await shot('1b-error-chart');
+  await page.locator('section.errors').screenshot({ path: `${shots}demo-1c-error-panel.png` });
+  await page.getByTestId('level-slider').fill('0'); // the next tests start at the input level
+  await input.fill('');
 });
 
 test('scrubbing to the coarsest level drops the triangle count, quickly', async () => {
@@ -153,6 +235,7 @@ test('click pins, shift-click unpins, alt-click pins an edge; a rebuild keeps th
   await waitForBuild(before);
   expect(await text('pin-count')).toBe('3');
   expect(await text('pin-check')).toMatch(/all 3 pinned vertices and 1 pinned edge present in all \d+ levels/);
+  await waitForMartini(); // the same heights: the worker sends its curve again
   // At the coarsest level the three pins are still there (green markers), plus the boundary corners.
   await slider.focus();
   await page.keyboard.press('End');
@@ -209,6 +292,7 @@ test('loads a grey-scale heightmap through the file input', async () => {
   await waitForBuild(before);
   await expect(page.locator('#mesh-info').textContent()).resolves.toMatch(/grey-scale heightmap 129x129/);
   expect(await count('vertex-count')).toBe(129 * 129);
+  await waitForMartini(); // 129 = 2^7 + 1: Martini takes it as it is
   await shot('5-heightmap');
 });
 
@@ -246,6 +330,12 @@ test('a closed mesh (not a height field) gets a plain message, and the page keep
   await page.getByTestId('sample-select').selectOption('random');
   await waitForBuild(before);
   expect(await message.isVisible()).toBe(false);
+  // Not a grid: our series only, and a note saying why Martini is missing.
+  await page.waitForFunction(() => /Martini is not shown: it needs a height grid/.test(document.querySelector('[data-testid=martini-note]').textContent),
+    null, { timeout: READY_MS, polling: 250 });
+  const levels = Number(await page.getByTestId('level-slider').getAttribute('max')) + 1;
+  await page.waitForFunction(([sel, n]) => document.querySelectorAll(`${sel} circle.ours`).length === n, [chart, levels], { timeout: READY_MS });
+  expect(await page.locator(`${chart} path.martini`).count()).toBe(0);
   await shot('7-random-points');
 });
 

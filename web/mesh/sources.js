@@ -1,6 +1,7 @@
 // Turns what the visitor picked (a bundled sample or a dropped file) into a mesh the library can take:
-// { positions: Float32Array (x, y planar, z height), indices: Uint32Array, info }.
-// Runs in the worker.
+// { positions: Float32Array (x, y planar, z height), indices: Uint32Array, info, grid? }.
+// Height-grid meshes also keep grid: { width, height, heights } (z = heights, vertex id = row * width
+// + column), so that Martini can be run on the very same samples. Runs in the worker.
 import { decodeTerrainRGB, gridMesh, imageRowsToGrid } from '../../lib/terrain.js';
 import { decodeImage, isGreyscale, greyscaleHeights } from './terrain-image.js';
 import { diamondSquare } from './fractal.js';
@@ -27,7 +28,10 @@ async function imageMesh(blob, name) {
 
 // The alternating diagonal gives the grid no preferred direction: a single one makes long straight
 // ridges look stair-cased at coarse levels.
-const terrainMesh = (heights, width, height, cellSize) => gridMesh({ width, height }, heights, { cellSize, diagonal: 'alternate' });
+const terrainMesh = (heights, width, height, cellSize) => ({
+  ...gridMesh({ width, height }, heights, { cellSize, diagonal: 'alternate' }),
+  grid: { width, height, heights },
+});
 
 export async function sampleMesh({ name, size }, fujiUrl) {
   if (name === 'fuji') {
