@@ -1,13 +1,15 @@
 // Benchmark: our LOD hierarchy against meshoptimizer's LOD chain and Martini on terrain grids.
 //
-//   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--json PATH]
+//   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--json PATH]
 //
 // Every tool gets the same (2^k+1)^2 height grid (Martini needs that size), the two mesh simplifiers
 // the same full triangulation of it. Times are medians over several runs in one process; the
-// quality table uses the true vertical error of every mesh against the input grid. Results also go
-// to bench/results.json for the README table.
+// quality tables use the true vertical error of every mesh against the input grid. For the default
+// options (priority 'error') every level is compared with Martini, Delatin and meshoptimizer at its
+// own triangle count (bench/quality.mjs), and the comparison is plotted to docs/quality-<name>.svg.
+// Results also go to bench/results.json for the README table.
 
-import { writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { datasets } from './datasets.mjs';
 import { loadOurs, benchOurs } from './ours.mjs';
@@ -15,21 +17,28 @@ import { readyMeshopt, benchMeshopt } from './meshopt.mjs';
 import { benchMartini, martiniThresholds } from './martini.mjs';
 import { compareLevels } from './compare.mjs';
 import { printDataset } from './report.mjs';
+import { compareQuality, hierarchyShape, qualitySvg } from './quality.mjs';
 
-// Our configurations: the defaults of docs/API.md, and the error-driven order meant for terrains.
+// Our configurations: the defaults of docs/API.md (priority 'error', named so that a change of the
+// default cannot silently change what is measured), and the geometry-only order.
 const VARIANTS = {
-  index: { label: "ours, priority 'index' (default)", options: { stride: 3 } },
-  error: { label: "ours, priority 'error'", options: { stride: 3, priority: 'error' } },
+  index: { label: "ours, priority 'index'", options: { stride: 3, priority: 'index' } },
+  error: { label: "ours, priority 'error' (default)", options: { stride: 3, priority: 'error' } },
 };
+// The configuration compared level by level with every tool and plotted; the others keep the
+// nearest-count table against the meshopt chain and Martini.
+const QUALITY_VARIANT = 'error';
+const PLOT_DIR = new URL('../docs/', import.meta.url);
 
 function parseArgs(argv) {
-  const args = { large: false, runs: undefined, priority: 'both', json: fileURLToPath(new URL('./results.json', import.meta.url)) };
+  const args = { large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)) };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--large') args.large = true;
+    else if (argv[i] === '--no-quality') args.quality = false;
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else if (argv[i] === '--priority') args.priority = argv[++i];
     else if (argv[i] === '--json') args.json = argv[++i];
-    else throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --json PATH)`);
+    else throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --json PATH)`);
   }
   if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0)) throw new Error('--runs needs a positive integer');
   if (!['index', 'error', 'both'].includes(args.priority)) throw new Error('--priority must be index, error or both');
@@ -50,6 +59,14 @@ function summarize(result) {
   };
 }
 
+/** Writes the dataset's quality figure to docs/quality-<name>.svg; returns its path. */
+function writePlot(result) {
+  const path = fileURLToPath(new URL(`quality-${result.name}.svg`, PLOT_DIR));
+  mkdirSync(fileURLToPath(PLOT_DIR), { recursive: true });
+  writeFileSync(path, qualitySvg(result.name, result.size, result.ours[result.quality.variant].label, result.quality));
+  return path;
+}
+
 async function main() {
   const args = parseArgs(process.argv.slice(2));
   const { lod, error: loadError } = await loadOurs();
@@ -62,6 +79,7 @@ async function main() {
     for (const key of lod ? args.variants : []) {
       try {
         ours[key] = { label: VARIANTS[key].label, ...benchOurs(lod, dataset, VARIANTS[key].options) };
+        ours[key].shape = hierarchyShape(ours[key], dataset.positions.length / 3);
       } catch (e) {
         oursErrors[key] = `buildHierarchy failed: ${e.message}`;
       }
@@ -73,9 +91,17 @@ async function main() {
     const meshopt = benchMeshopt(dataset, coarsest.length ? Math.min(...coarsest) : 2);
     const martini = benchMartini(dataset);
     const thresholds = martiniThresholds(martini.tile);
+    const compareQualityOf = args.quality && ours[QUALITY_VARIANT] ? QUALITY_VARIANT : null;
     const rows = {};
-    for (const [key, o] of Object.entries(ours)) rows[key] = compareLevels(dataset, o, meshopt, martini, thresholds);
+    for (const [key, o] of Object.entries(ours)) {
+      if (key !== compareQualityOf) rows[key] = compareLevels(dataset, o, meshopt, martini, thresholds);
+    }
     if (!Object.keys(ours).length) rows.meshopt = compareLevels(dataset, null, meshopt, martini, thresholds);
+    let quality;
+    if (compareQualityOf) {
+      console.log(`\n${dataset.name}: quality of ${ours[compareQualityOf].label} against Martini, Delatin and meshopt at each level's count`);
+      quality = { variant: compareQualityOf, ...compareQuality(dataset, ours[compareQualityOf], martini.tile) };
+    }
 
     const result = {
       name: dataset.name,
@@ -88,8 +114,10 @@ async function main() {
       meshopt,
       martini,
       rows,
+      quality,
     };
     printDataset(result);
+    if (quality) console.log(`wrote ${writePlot(result)}`);
     results.push(summarize(result));
   }
 

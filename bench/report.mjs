@@ -1,6 +1,7 @@
 // Console output of the benchmark: a summary per dataset and level-by-level tables.
 
 import { fmtInt, fmtMs, fmtErr, fmtRatio, fmtBytes } from './util.mjs';
+import { BAND } from './quality.mjs';
 
 function pad(cells, widths) {
   return cells.map((c, i) => String(c).padStart(widths[i])).join('  ');
@@ -47,6 +48,72 @@ export function printDataset(result) {
       (o.peakBytesPerVertex === undefined ? '' : ` (${o.peakBytesPerVertex.toFixed(0)} B/vertex beyond the input)`) +
       `; ours/meshopt ${fmtRatio(o.buildMs, meshopt.chainMs)}, ` +
       `ours/martini ${fmtRatio(o.buildMs, martini.buildMs)}`);
+    if (o.shape) printShape(o.shape);
   }
   for (const [key, r] of Object.entries(rows)) printRows(ours[key]?.label ?? 'meshopt levels (ours not built)', r);
+  if (result.quality) printQuality(ours[result.quality.variant].label, result.quality, triangles);
+}
+
+function printShape({ levels, dagNodesPerVertex, stepRatio }) {
+  const step = stepRatio
+    ? `successive triangle-count ratio min ${stepRatio.min.toFixed(2)} / median ${stepRatio.median.toFixed(2)} / max ${stepRatio.max.toFixed(2)}`
+    : 'one level';
+  console.log(`  ${levels} levels, DAG nodes / n ${dagNodesPerVertex.toFixed(2)}, ${step}`);
+}
+
+function fmtX(r) {
+  return r === undefined ? '-' : r.toFixed(2);
+}
+
+function pct(share) {
+  return `${+(share * 100).toFixed(1)}%`;
+}
+
+// What a row's numbers do not show: a tool that stopped short of the count or cut into the domain.
+function rowNotes(r) {
+  const notes = [];
+  for (const [name, m] of [['delatin', r.delatin], ['meshopt', r.meshopt]]) {
+    if (!m) continue;
+    if (Math.abs(m.triangles - r.triangles) > Math.max(2, 0.01 * r.triangles)) notes.push(`${name} ${fmtInt(m.triangles)} tris`);
+    if (m.uncovered) notes.push(`${name} ${fmtInt(m.uncovered)} uncov`);
+  }
+  if (r.ours.uncovered) notes.push(`ours ${fmtInt(r.ours.uncovered)} uncov`);
+  return notes.join(', ');
+}
+
+function printQuality(label, quality, inputTriangles) {
+  const { rows, summary } = quality;
+  const inBand = (t) => t >= BAND.min * inputTriangles && t <= BAND.max * inputTriangles;
+  console.log(`\nQuality of ${label} at equal triangle counts: measured |interpolated - true height| over every grid sample, metres`);
+  console.log(`(Martini read log-log between its two bracketing meshes; Delatin refined to the count, up to ${pct(BAND.max)} of the input; ` +
+    `meshopt one simplify of the full grid; ratios are ours / theirs; * = in the summary band)`);
+  const head = ['level', 'triangles', 'ours max', 'ours rms', 'mart max', 'mart rms', 'max/mart', 'del max', 'max/del', 'mopt max', 'mopt rms', 'rms/mopt', ' '];
+  const widths = [6, 10, 9, 9, 9, 9, 8, 9, 8, 9, 9, 8, 0];
+  console.log(pad(head, widths));
+  for (const r of rows) {
+    console.log(pad([
+      `${r.level}${inBand(r.triangles) ? '*' : ' '}`,
+      fmtInt(r.triangles),
+      fmtErr(r.ours.max),
+      fmtErr(r.ours.rms),
+      fmtErr(r.martini?.max),
+      fmtErr(r.martini?.rms),
+      fmtX(r.ratios.maxVsMartini),
+      fmtErr(r.delatin?.max),
+      fmtX(r.ratios.maxVsDelatin),
+      fmtErr(r.meshopt.max),
+      fmtErr(r.meshopt.rms),
+      fmtX(r.ratios.rmsVsMeshopt),
+      rowNotes(r),
+    ], widths).trimEnd());
+  }
+  console.log(summaryLine(summary));
+}
+
+function summaryLine({ levels, maxVsMartini, rmsVsMeshopt, maxVsDelatin }) {
+  if (!levels.length) return `summary: no level holds ${pct(BAND.min)}-${pct(BAND.max)} of the input's triangles`;
+  const part = (name, s) => (s ? `${name} worst ${s.worst.toFixed(2)} (geo mean ${s.geoMean.toFixed(2)})` : `${name} -`);
+  return `summary over levels ${levels[0]}-${levels[levels.length - 1]} (${levels.length} levels holding ${pct(BAND.min)}-${pct(BAND.max)} ` +
+    `of the input's triangles): ${part('max/Martini', maxVsMartini)}, ${part('rms/meshopt', rmsVsMeshopt)}, ` +
+    `${part('max/Delatin', maxVsDelatin)}`;
 }
