@@ -11,22 +11,16 @@
 const INSIDE_EPS = 1e-7;
 
 /**
- * Statistics of |z_input - z_mesh| over the grid points.
- * grid: { width, height, heights (row-major), cellSize = 1, heightScale = 1 } - the same layout and
- * scale as lib/terrain.js gridMesh. positions: x, y, z per vertex (stride 3 unless given).
- * Returns { max, mean, rms, uncovered, maxAt: { row, col } | null }; max, mean and rms are over
- * the covered points, uncovered counts grid points no triangle contains (a mesh that lost part of
- * the domain, e.g. a cut-off corner).
+ * Calls visit(t, p, e) for every grid point p that triangle t (index into the triangles) covers,
+ * with e = |z_input - z_triangle| there. Grid points on an edge or a vertex are visited for every
+ * triangle they touch (inclusive edges).
  */
-export function verticalErrorStats(grid, positions, indices, { stride = 3 } = {}) {
+function forEachCoveredPoint(grid, positions, indices, stride, visit) {
   const { width, height, heights, cellSize = 1, heightScale = 1 } = grid;
   if (heights.length !== width * height) {
-    throw new Error(`verticalErrorStats: expected ${width * height} heights, got ${heights.length}`);
+    throw new Error(`mesh error: expected ${width * height} heights for a ${width}x${height} grid, got ${heights.length}`);
   }
-  // Per grid point: the largest error any covering triangle gives it, -1 while uncovered.
-  const error = new Float64Array(width * height).fill(-1);
   const inv = 1 / cellSize;
-
   for (let t = 0; t + 2 < indices.length; t += 3) {
     const i0 = indices[t] * stride, i1 = indices[t + 1] * stride, i2 = indices[t + 2] * stride;
     // Work in grid units so that grid point (col, row) is simply (col, row).
@@ -51,11 +45,27 @@ export function verticalErrorStats(grid, positions, indices, { stride = 3 } = {}
         const w2 = 1 - w0 - w1;
         if (w2 < -INSIDE_EPS) continue;
         const p = row * width + col;
-        const e = Math.abs(heights[p] * heightScale - (w0 * z0 + w1 * z1 + w2 * z2));
-        if (e > error[p]) error[p] = e;
+        visit(t / 3, p, Math.abs(heights[p] * heightScale - (w0 * z0 + w1 * z1 + w2 * z2)));
       }
     }
   }
+}
+
+/**
+ * Statistics of |z_input - z_mesh| over the grid points.
+ * grid: { width, height, heights (row-major), cellSize = 1, heightScale = 1 } - the same layout and
+ * scale as lib/terrain.js gridMesh. positions: x, y, z per vertex (stride 3 unless given).
+ * Returns { max, mean, rms, uncovered, maxAt: { row, col } | null }; max, mean and rms are over
+ * the covered points, uncovered counts grid points no triangle contains (a mesh that lost part of
+ * the domain, e.g. a cut-off corner).
+ */
+export function verticalErrorStats(grid, positions, indices, { stride = 3 } = {}) {
+  const { width } = grid;
+  // Per grid point: the largest error any covering triangle gives it, -1 while uncovered.
+  const error = new Float64Array(grid.width * grid.height).fill(-1);
+  forEachCoveredPoint(grid, positions, indices, stride, (t, p, e) => {
+    if (e > error[p]) error[p] = e;
+  });
 
   let max = 0, sum = 0, sumSq = 0, covered = 0, maxAt = null;
   for (let p = 0; p < error.length; p++) {
@@ -76,6 +86,18 @@ export function verticalErrorStats(grid, positions, indices, { stride = 3 } = {}
     uncovered: error.length - covered,
     maxAt,
   };
+}
+
+/**
+ * Each triangle's own vertical error: the largest |z_input - z_triangle| over the grid points it
+ * covers (a Float64Array, one per triangle).
+ */
+export function triangleVerticalErrors(grid, positions, indices, { stride = 3 } = {}) {
+  const errors = new Float64Array(indices.length / 3);
+  forEachCoveredPoint(grid, positions, indices, stride, (t, p, e) => {
+    if (e > errors[t]) errors[t] = e;
+  });
+  return errors;
 }
 
 /**

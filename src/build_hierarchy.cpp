@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "build_hierarchy.h"
+#include "float_bound.h"
 #include "predicates.h"
 #include "rounds.h"
 #include "triangulation.h"
@@ -25,7 +27,9 @@ class HierarchyBuilder : private StarListener {
                       const std::vector<int32_t>& newSlots) override;
   uint64_t countParents(const Star& star, const std::vector<int32_t>& triangles);
   void fanSides(const Star& star, int target);
-  void keepCoarsestLevel();
+  void keepCoarsestLevel(const RoundRunner& runner);
+  Hierarchy::CutBound cutBound(const Star& star) const;
+  void measureCutGrid();
   uint32_t depthBudget() const;
   Options roundFor(const Options& options, uint32_t levelLimit) const;
 
@@ -39,6 +43,7 @@ class HierarchyBuilder : private StarListener {
 
 HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices)
     : h_(out), t_(t) {
+  if (t.coordinates().hasHeights()) measureCutGrid();
   h_.inputIndices_ = std::move(inputIndices);
   h_.flippedInput_ = t.flippedInput();
   h_.madeBy_.assign(1, 0);
@@ -87,7 +92,6 @@ Status HierarchyBuilder::run(const Options& options, const Progress& progress,
     RoundStats stats;
     stats.removed = chosen;
     h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
-    if (runner.carriesError()) h_.contractionErrors_.reserve(h_.contractionErrors_.size() + chosen);
     runner.contract(this, stats.steps);
     if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
     h_.rounds_.push_back(std::move(stats));
@@ -104,18 +108,65 @@ Status HierarchyBuilder::run(const Options& options, const Progress& progress,
   // them when first asked.
   h_.errorsReady_ = runner.carriesError();
   if (!h_.errorsReady_) h_.levelErrors_.clear();
-  keepCoarsestLevel();
+  // Without a round the input is the coarsest level and every error is 0.
+  h_.supportsCuts_ = t_.coordinates().hasHeights() && options.priority == Priority::kError &&
+                     (runner.carriesError() || h_.rounds_.empty());
+  keepCoarsestLevel(runner);
   h_.coordinates_ = t_.takeCoordinates();
   h_.buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return Status::success();
 }
 
-void HierarchyBuilder::keepCoarsestLevel() {
+void HierarchyBuilder::keepCoarsestLevel(const RoundRunner& runner) {
   for (uint32_t s = 0; s < t_.slotCount(); ++s) {
     if (!t_.slotAlive(s)) continue;
     for (int i = 0; i < 3; ++i) h_.finalCorners_.push_back(t_.corner(3 * s + i));
     h_.finalMakers_.push_back(t_.slotTag(s));
+    h_.finalErrors_.push_back(runner.carriesError() ? static_cast<float>(runner.triangleError(s)) : 0.0f);
   }
+}
+
+// 65535 steps over the bounding box of the used vertices on each axis (a flat axis gets step 1).
+void HierarchyBuilder::measureCutGrid() {
+  const Coordinates& xyz = t_.coordinates();
+  double lo[3], hi[3];
+  for (int i = 0; i < 3; ++i) lo[i] = std::numeric_limits<double>::infinity(), hi[i] = -lo[i];
+  for (uint32_t v = 0; v < t_.inputVertexCount(); ++v) {
+    if (!t_.isAlive(v)) continue;
+    const double p[3] = {xyz.x(v), xyz.y(v), xyz.z(v)};
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  }
+  Hierarchy::CutGrid& grid = h_.cutGrid_;
+  for (int i = 0; i < 3; ++i) {
+    grid.origin[i] = lo[i];
+    grid.step[i] = hi[i] > lo[i] ? (hi[i] - lo[i]) / 65534 : 1;
+  }
+}
+
+// The contraction's error and box (Hierarchy::CutBound): its own new triangles' error and the box of
+// its star, grown to hold those of the contractions that made its star's triangles.
+Hierarchy::CutBound HierarchyBuilder::cutBound(const Star& star) const {
+  const Coordinates& xyz = t_.coordinates();
+  const Hierarchy::CutGrid& grid = h_.cutGrid_;
+  Hierarchy::CutBound b;
+  b.error = roundedUp(runner_->contractionError());
+  for (int i = 0; i < 3; ++i) b.lo[i] = 65535, b.hi[i] = 0;
+  auto hold = [&](uint32_t v) {
+    const double p[3] = {xyz.x(v), xyz.y(v), xyz.z(v)};
+    for (int i = 0; i < 3; ++i) {
+      b.lo[i] = std::min(b.lo[i], grid.below(i, p[i]));
+      b.hi[i] = std::max(b.hi[i], grid.above(i, p[i]));
+    }
+  };
+  hold(star.center);
+  for (uint32_t u : star.link) hold(u);
+  for (uint32_t m : makers_) {
+    if (m == 0) continue;
+    const Hierarchy::CutBound& made = h_.cutBounds_[m - 1];
+    b.error = std::max(b.error, made.error);
+    for (int i = 0; i < 3; ++i) b.lo[i] = std::min(b.lo[i], made.lo[i]), b.hi[i] = std::max(b.hi[i], made.hi[i]);
+  }
+  return b;
 }
 
 void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
@@ -124,12 +175,14 @@ void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_
   const int sectors = static_cast<int>(star.slots.size());
   makers_.resize(sectors);
   for (int j = 0; j < sectors; ++j) makers_[j] = t_.slotTag(star.slots[j]);
-  const uint32_t c = h_.log_.append(star.center, star.closed, star.link, makers_.data());
+  const bool errors = runner_->carriesError();
+  const uint32_t c = h_.log_.append(star.center, star.closed, star.link, makers_.data(),
+                                    errors ? runner_->starErrors().data() : nullptr);
   if (c == 0) logFull_ = true;
   for (int32_t slot : newSlots) t_.setSlotTag(slot, c);
   h_.nodes_ += newSlots.size();
   h_.edges_ += countParents(star, triangles);
-  if (runner_->carriesError()) h_.contractionErrors_.push_back(static_cast<float>(runner_->contractionError()));
+  if (errors) h_.cutBounds_.push_back(cutBound(star));
 }
 
 // Parent links of the new triangles: each overlaps the old sectors (center, link[j], link[j+1]) that

@@ -5,25 +5,10 @@
 #include <cstring>
 #include <limits>
 
+#include "float_bound.h"
 #include "predicates.h"
 
 namespace rlod {
-
-namespace {
-
-// The float nearest to e (>= 0) from above: stored errors never understate.
-float roundedUp(double e) {
-  float f = static_cast<float>(e);
-  if (static_cast<double>(f) < e) {
-    uint32_t bits;
-    std::memcpy(&bits, &f, sizeof bits);
-    ++bits;  // the next float up, for a finite non-negative f
-    std::memcpy(&f, &bits, sizeof f);
-  }
-  return f;
-}
-
-}  // namespace
 
 CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()) {
   head_.assign(t.slotCount(), kNone);

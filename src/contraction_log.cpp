@@ -1,6 +1,7 @@
 #include "contraction_log.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace rlod {
 
@@ -31,18 +32,25 @@ int64_t unzigzag(uint64_t z) { return (z & 1) ? -static_cast<int64_t>(z >> 1) - 
 }  // namespace
 
 uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<uint32_t>& link,
-                                const uint32_t* makers) {
+                                const uint32_t* makers, const float* errors) {
   const uint32_t number = size() + 1;
+  if (number == 1) withErrors_ = errors != nullptr;
   const size_t degree = link.size();
   const size_t sectors = closed ? degree : degree - 1;
   // At most 5 bytes per value (the zigzagged link differences 5 too: 33 bits): centre, header,
-  // link, makers.
-  if (scratch_.size() < 5 * (2 + degree + sectors)) scratch_.resize(5 * (2 + degree + sectors));
+  // link, makers; then 4 bytes per error.
+  if (scratch_.size() < 5 * (2 + degree + sectors) + 4 * sectors) scratch_.resize(5 * (2 + degree + sectors) + 4 * sectors);
   uint8_t* out = scratch_.data();
   out = putVarint(out, center);
   out = putVarint(out, static_cast<uint64_t>(degree) << 1 | (closed ? 1 : 0));
   for (uint32_t u : link) out = putVarint(out, zigzag(static_cast<int64_t>(u) - center));
   for (size_t j = 0; j < sectors; ++j) out = putVarint(out, makers[j] == 0 ? 0 : number - makers[j]);
+  if (withErrors_)
+    for (size_t j = 0; j < sectors; ++j)
+      if (makers[j] != 0) {
+        std::memcpy(out, &errors[j], 4);
+        out += 4;
+      }
   const size_t size = static_cast<size_t>(out - scratch_.data());
 
   // A record never straddles two blocks; one larger than a block (a huge degree) gets a block of its
@@ -81,6 +89,13 @@ void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
     const uint32_t d = static_cast<uint32_t>(getVarint(p));
     m = d == 0 ? 0 : contraction - d;
   }
+  out.errors.assign(withErrors_ ? out.makers.size() : 0, 0.0f);
+  if (withErrors_)
+    for (size_t j = 0; j < out.makers.size(); ++j)
+      if (out.makers[j] != 0) {
+        std::memcpy(&out.errors[j], p, 4);
+        p += 4;
+      }
 }
 
 size_t ContractionLog::memoryBytes() const {
@@ -90,6 +105,7 @@ size_t ContractionLog::memoryBytes() const {
 }
 
 void ContractionLog::clear() {
+  withErrors_ = false;
   blocks_.clear();
   end_ = 0;
   start_.clear();

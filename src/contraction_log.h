@@ -10,6 +10,9 @@
 // Records are byte-coded (LEB128 varints: link vertices relative to the centre, makers relative to the
 // record's own number), about 30 bytes per contraction on terrains instead of 16 bytes per triangle,
 // and stored in blocks of at most 1 MiB so that the log never copies itself whole while it grows.
+// A build that measures errors adds each sector triangle's error as a raw float (4 bytes a sector
+// made by a contraction; an input triangle owns no removed vertex, its error is 0): what cuts
+// through the hierarchy report (cuts.h).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +25,9 @@ struct ContractionRecord {
   bool closed = true;             // an interior vertex; false: a boundary vertex (its link is a path)
   std::vector<uint32_t> link;     // counter-clockwise
   std::vector<uint32_t> makers;   // per sector j (link.size() of them, or one fewer when open)
+  // Per sector j, the vertical error its triangle carried (when the build measured errors; else
+  // empty).
+  std::vector<float> errors;
 
   int sectors() const { return static_cast<int>(makers.size()); }
   // Corners of sector j's triangle, counter-clockwise.
@@ -37,7 +43,9 @@ class ContractionLog {
   // Room for this many records' offsets (the bytes come block by block).
   void reserve(uint32_t contractions) { start_.reserve(contractions + 1); }
   // Appends the next record; returns its number, or 0 when the log has reached its 4 GiB limit.
-  uint32_t append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers);
+  // `errors` (one per sector) is given for every record or for none.
+  uint32_t append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers,
+                  const float* errors = nullptr);
   void read(uint32_t contraction, ContractionRecord& out) const;
   uint32_t size() const { return static_cast<uint32_t>(start_.size()); }  // records
   size_t memoryBytes() const;
@@ -49,6 +57,7 @@ class ContractionLog {
   uint64_t end_ = 0;                // virtual offset where the next record goes
   std::vector<uint32_t> start_;     // virtual offset of record c at start_[c - 1]
   std::vector<uint8_t> scratch_;
+  bool withErrors_ = false;  // set by the first record
 };
 
 }  // namespace rlod

@@ -1,6 +1,7 @@
 #include "hierarchy.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "predicates.h"
 
@@ -52,6 +53,18 @@ bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const
   return true;
 }
 
+uint16_t Hierarchy::CutGrid::below(int i, double v) const {
+  double q = std::floor((v - origin[i]) / step[i]);
+  while (q > 0 && at(i, static_cast<uint16_t>(std::min(q, 65535.0))) > v) --q;  // rounding put it a step too high
+  return static_cast<uint16_t>(std::max(0.0, std::min(q, 65535.0)));
+}
+
+uint16_t Hierarchy::CutGrid::above(int i, double v) const {
+  double q = std::ceil((v - origin[i]) / step[i]);
+  while (q < 65535 && at(i, static_cast<uint16_t>(std::max(q, 0.0))) < v) ++q;
+  return static_cast<uint16_t>(std::max(0.0, std::min(q, 65535.0)));
+}
+
 int Hierarchy::levelForError(double e) const {
   const std::vector<double>& errors = levelMaxErrors();
   int best = 0;
@@ -68,7 +81,8 @@ int Hierarchy::levelForTriangles(uint64_t n) const {
 
 size_t Hierarchy::memoryBytes() const {
   return log_.memoryBytes() +
-         (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity() + contractionErrors_.capacity()) * 4 +
+         (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity() + finalErrors_.capacity()) * 4 +
+         cutBounds_.memoryBytes() +
          coordinates_.memoryBytes() + inputIndices_.size() * 4 + (coarsest_ ? coarsest_->memoryBytes() : 0);
 }
 

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "chunked_array.h"
 #include "contraction_log.h"
 #include "coordinates.h"
 #include "options.h"
@@ -62,9 +63,33 @@ class Hierarchy {
   // level with at most n triangles (level 0 when none has so few).
   int levelForError(double e) const;
   int levelForTriangles(uint64_t n) const;
-  // Per contraction c (1-based), the largest error among the triangles it made, when the build
-  // carried the error; empty otherwise.
-  const std::vector<float>& contractionErrors() const { return contractionErrors_; }
+  // What cuts need of each contraction c (1-based, [c - 1]), when the build carried the error (else
+  // empty): the largest error of a triangle it or any contraction it depends on made, and a box
+  // holding every such triangle, in steps of a grid over the input's bounding box (CutGrid). Both
+  // are made by max and min alone, so they never shrink along dependencies, exactly: a distance to
+  // a box computed in floating point never grows along them either (cuts.h relies on it).
+  struct CutBound {
+    float error;  // rounded up
+    uint16_t lo[3], hi[3];
+  };
+  // The grid boxes are measured in: coordinate i of step q is origin[i] + q * step[i].
+  struct CutGrid {
+    double origin[3] = {0, 0, 0}, step[3] = {1, 1, 1};
+    uint16_t below(int i, double v) const;  // the last step at or below v
+    uint16_t above(int i, double v) const;  // the first step at or above v
+    double at(int i, uint16_t q) const { return origin[i] + q * step[i]; }
+  };
+  const ChunkedArray<CutBound>& cutBounds() const { return cutBounds_; }
+  const CutGrid& cutGrid() const { return cutGrid_; }
+  // Whether the build measured what cuts need (cuts.h): priority kError with heights.
+  bool supportsCuts() const { return supportsCuts_; }
+  // The error each coarsest-level triangle carries (in finalCorners_ order), with cutBounds().
+  const std::vector<float>& finalErrors() const { return finalErrors_; }
+  const ContractionLog& log() const { return log_; }
+  const Coordinates& coordinates() const { return coordinates_; }
+  // Triangles of the coarsest level (three corners each) and the contraction that made each.
+  const std::vector<uint32_t>& coarsestCorners() const { return finalCorners_; }
+  const std::vector<uint32_t>& coarsestMakers() const { return finalMakers_; }
   size_t memoryBytes() const;
   // Wall time of buildHierarchy(), input checks included.
   double buildMs() const { return buildMs_; }
@@ -95,7 +120,10 @@ class Hierarchy {
   double buildMs_ = 0;
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
-  std::vector<float> contractionErrors_;  // [c - 1], rounded up
+  ChunkedArray<CutBound> cutBounds_;
+  CutGrid cutGrid_;
+  bool supportsCuts_ = false;
+  std::vector<float> finalErrors_;
 };
 
 template <typename Visit>

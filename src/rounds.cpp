@@ -161,8 +161,11 @@ uint32_t RoundRunner::selectByError(const Options& options) {
   if (kept_.capacity() < want) kept_.reserve(want);
   // Every candidate with its cost; never measured vertices are measured now, in id order (the
   // triangulation is walked coherently). Changed ones keep their stale cost for the moment.
+  // At most one entry per vertex: reserved (growing by doubling would peak at 3x), and given back as
+  // the levels shrink, so that it does not hold the first level's size to the end.
   heap_.clear();
-  heap_.reserve(n);  // at most one entry per vertex: growing by doubling would peak at 3x
+  if (heap_.capacity() > 2 * static_cast<size_t>(n)) heap_.shrink_to_fit();
+  heap_.reserve(n);
   forEachAlive([&](uint32_t v) {
     if (state_[v] == kRejected) return;
     if (state_[v] == kUnknown && cost_[v] < 0 && !evaluate(v, options)) return;
@@ -230,6 +233,9 @@ void RoundRunner::contract(StarListener* listener, std::vector<uint32_t>& steps)
 
 void RoundRunner::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
                                  const std::vector<int32_t>& newSlots) {
+  // The star's triangles are about to give their points away: their errors first.
+  starErrors_.resize(star.slots.size());
+  for (size_t j = 0; j < star.slots.size(); ++j) starErrors_[j] = static_cast<float>(errors_->triangleError(star.slots[j]));
   contractionError_ = errors_->deal(star, triangles, newSlots);
   if (forward_) forward_->onStarReplaced(star, triangles, newSlots);
 }

@@ -55,6 +55,10 @@ class RoundRunner : private StarListener {
   // the triangles the contraction being reported to the listener has made.
   double levelMaxError() const { return errors_->maxError(); }
   double contractionError() const { return contractionError_; }
+  // The errors the star's triangles carried (per sector), for the contraction being reported, and
+  // the error a live triangle carries.
+  const std::vector<float>& starErrors() const { return starErrors_; }
+  double triangleError(uint32_t slot) const { return errors_->triangleError(slot); }
 
   // Triangulation::compact(), keeping the per-triangle data in step.
   void compact();
@@ -101,6 +105,7 @@ class RoundRunner : private StarListener {
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of evaluate()
   StarListener* forward_ = nullptr;  // the caller's listener, told after the error is dealt
   double contractionError_ = 0;
+  std::vector<float> starErrors_;
   // Plans of the chosen vertices, kept between select() and contract(). Independent stars do not
   // change each other, so a plan made at selection is still valid when it is carried out.
   // 1-step plans (most of them) keep no triangles: the fan is made again from the target. The others

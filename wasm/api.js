@@ -7,6 +7,7 @@
 
 import { createOptionChecks } from './options.js';
 import { NativeHandle, disposable } from './handles.js';
+import { createCutApi } from './cuts.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
@@ -22,6 +23,7 @@ const MAX_WASM_BYTES = 2 ** 31;
 export function createApi(Module) {
   const options = createOptionChecks(Module);
   const { describe } = options;
+  const cuts = createCutApi(Module, describe);
 
   function checkPositions(positions, stride, where) {
     if (!(positions instanceof Float32Array) && !(positions instanceof Float64Array))
@@ -212,6 +214,24 @@ export function createApi(Module) {
         vertexCount: this.#h.levelVertexCount(i),
         triangleCount: this.#h.levelTriangleCount(i),
       };
+    }
+    /** A cut for { maxError } or for a view { eye, fovY, viewportHeight, pixelError }: docs/API.md. */
+    extract(cutOptions) {
+      const kind = cuts.checkExtract(cutOptions);
+      this.#requireCuts('extract');
+      if (kind === 'error') return cuts.takeCut(this.#h.extractByError(cutOptions.maxError));
+      const [x, y, z] = cutOptions.eye;
+      return cuts.takeCut(this.#h.extractByView(x, y, z, cutOptions.fovY, cutOptions.viewportHeight, cutOptions.pixelError));
+    }
+    /** An incremental cut for a camera: cut.update({ eye }) moves it. */
+    cut(view) {
+      const checked = cuts.checkCut(view);
+      this.#requireCuts('cut');
+      return new cuts.Cut(this.#h, () => this.#native.deleted, checked);
+    }
+    #requireCuts(where) {
+      if (!this.#h.supportsCuts())
+        throw new Error(`${where}: needs a hierarchy built with priority 'error' (the default) from positions with heights (stride 3)`);
     }
     levelForError(e) {
       if (typeof e !== 'number' || Number.isNaN(e)) throw new TypeError(`levelForError: error bound must be a number, got ${describe(e)}`);

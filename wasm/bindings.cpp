@@ -20,6 +20,7 @@
 
 #include "build_hierarchy.h"
 #include "contraction.h"
+#include "cuts.h"
 #include "options.h"
 #include "rounds.h"
 #include "triangulation.h"
@@ -221,6 +222,18 @@ class TriangulationHandle {
   rlod::ContractionPlanner planner_;
 };
 
+// A cut as JavaScript receives it: where its index buffer lies in the heap (the wrapper copies it
+// out with a slice of the heap, much faster than embind's typed-array constructor), counts, error.
+val cutToJs(const std::vector<uint32_t>& indices, uint32_t vertexCount, double maxError) {
+  val result = val::object();
+  result.set("pointer", static_cast<double>(reinterpret_cast<uintptr_t>(indices.data())));
+  result.set("length", static_cast<double>(indices.size()));
+  result.set("triangleCount", static_cast<uint32_t>(indices.size() / 3));
+  result.set("vertexCount", vertexCount);
+  result.set("maxError", maxError);
+  return result;
+}
+
 class HierarchyHandle {
  public:
   // Returns "" or the error message; "cancelled" when onProgress returned false.
@@ -300,8 +313,43 @@ class HierarchyHandle {
   // through the DAG, so the wrapper asks for it only when it is read.
   val maxErrors() const { return copyToJs("Float64Array", h_.levelMaxErrors()); }
 
+  // Cuts need the errors a build with priority 'error' carries.
+  bool supportsCuts() const { return h_.supportsCuts(); }
+  val extractByError(double maxError) const { return extract(rlod::CutCriterion::byError(maxError)); }
+  val extractByView(double x, double y, double z, double fovY, double viewportHeight, double pixelError) const {
+    const double eye[3] = {x, y, z};
+    return extract(rlod::CutCriterion::byView(eye, fovY, viewportHeight, pixelError));
+  }
+  const rlod::Hierarchy& hierarchy() const { return h_; }
+
  private:
+  // The cut stays here until the next extract, for the wrapper to copy its indices out.
+  val extract(const rlod::CutCriterion& criterion) const {
+    rlod::extractCut(h_, criterion, lastCut_);
+    return cutToJs(lastCut_.indices, lastCut_.vertexCount, lastCut_.maxError);
+  }
+
   rlod::Hierarchy h_;
+  mutable rlod::Cut lastCut_;
+};
+
+// An incremental cut over a hierarchy handle, which the wrapper keeps alive as long as the cut.
+class CutHandle {
+ public:
+  explicit CutHandle(const HierarchyHandle& h) : cut_(h.hierarchy()) {}
+  val updateByView(double x, double y, double z, double fovY, double viewportHeight, double pixelError) {
+    const double eye[3] = {x, y, z};
+    return result(cut_.update(rlod::CutCriterion::byView(eye, fovY, viewportHeight, pixelError)));
+  }
+  val updateByError(double maxError) { return result(cut_.update(rlod::CutCriterion::byError(maxError))); }
+
+ private:
+  val result(uint64_t changed) {
+    val out = cutToJs(cut_.indices(), cut_.vertexCount(), cut_.maxError());
+    out.set("changed", static_cast<double>(changed));
+    return out;
+  }
+  rlod::IncrementalCut cut_;
 };
 
 // The top of the allocator's heap: malloc only grows it, so after a build it is the build's high-water
@@ -353,5 +401,12 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("levelIndices", &HierarchyHandle::levelIndices)
       .function("locate", &HierarchyHandle::locate)
       .function("stats", &HierarchyHandle::stats)
-      .function("maxErrors", &HierarchyHandle::maxErrors);
+      .function("maxErrors", &HierarchyHandle::maxErrors)
+      .function("supportsCuts", &HierarchyHandle::supportsCuts)
+      .function("extractByError", &HierarchyHandle::extractByError)
+      .function("extractByView", &HierarchyHandle::extractByView);
+  emscripten::class_<CutHandle>("CutHandle")
+      .constructor<const HierarchyHandle&>()
+      .function("updateByView", &CutHandle::updateByView)
+      .function("updateByError", &CutHandle::updateByError);
 }

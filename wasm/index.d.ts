@@ -104,6 +104,48 @@ export interface HierarchyStats {
   levelTriangleCounts: number[];
 }
 
+/** A mesh cut through the hierarchy: levels mixed where the bound or the view needs it. */
+export interface CutResult {
+  /** Its triangles, three input vertex ids each (a copy), counter-clockwise. */
+  indices: Uint32Array;
+  triangleCount: number;
+  vertexCount: number;
+  /** The cut's true maximum vertical error against the input (its triangles' errors). */
+  maxError: number;
+}
+
+/** Every triangle's vertical error at most `maxError` (the mesh's height unit). */
+export interface ErrorBound {
+  maxError: number;
+}
+
+/** The camera part of a view: vertical field of view in radians, viewport height in pixels. */
+export interface Camera {
+  fovY: number;
+  viewportHeight: number;
+  /** Every triangle's vertical error, projected from its distance to the eye, at most this many pixels. */
+  pixelError: number;
+}
+
+/** A view: the eye in the mesh's coordinates (x, y, z), and the camera. */
+export interface View extends Camera {
+  eye: readonly [number, number, number] | ArrayLike<number>;
+}
+
+export interface CutUpdate extends CutResult {
+  /** Triangles that left or entered the cut in this update. */
+  changed: number;
+}
+
+/** A cut kept between views, moved by update() rather than found again. */
+export interface Cut {
+  /** Moves the cut to a new eye (and, if given, camera), or to an error bound. */
+  update(view: ({ eye: View['eye'] } & Partial<Camera>) | ErrorBound): CutUpdate;
+  /** Frees the native memory (about 90 bytes per input vertex); see Hierarchy.delete. */
+  delete(): void;
+  [Symbol.dispose](): void;
+}
+
 export interface Hierarchy {
   /** Levels 0 (input) .. levelCount-1 (coarsest). */
   readonly levelCount: number;
@@ -111,6 +153,13 @@ export interface Hierarchy {
   level(i: number): Level;
   /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. */
   locate(x: number, y: number, level: number): Uint32Array | null;
+  /**
+   * The coarsest cut whose every triangle has vertical error at most maxError, or a view-dependent
+   * cut. Needs priority 'error' (the default) and heights; throws otherwise.
+   */
+  extract(bound: ErrorBound | View): CutResult;
+  /** An incremental cut for a camera (defaults: 1 px, fovY 1, viewport 1080 px); call update({ eye }). */
+  cut(camera?: Partial<Camera>): Cut;
   /** The coarsest level whose stats.maxError is at most e (level 0 when none is coarser). */
   levelForError(e: number): number;
   /** The finest level with at most n triangles (level 0 when none has so few). */

@@ -82,7 +82,7 @@ describe('npm pack', () => {
   test('the tarball holds the built wasm and JS, the types and the licence, nothing else', () => {
     const files = packed.files.map((f) => f.path);
     for (const needed of [
-      'package.json', 'LICENSE', 'wasm/api.js', 'wasm/options.js', 'wasm/handles.js', 'wasm/node.js', 'wasm/browser.js', 'wasm/index.d.ts',
+      'package.json', 'LICENSE', 'wasm/api.js', 'wasm/options.js', 'wasm/handles.js', 'wasm/cuts.js', 'wasm/node.js', 'wasm/browser.js', 'wasm/index.d.ts',
       'dist/restricted-lod.node.cjs', 'dist/restricted-lod.node.wasm', 'dist/restricted-lod.web.js', 'dist/restricted-lod.web.wasm',
     ])
       expect(files).toContain(needed);
@@ -91,7 +91,7 @@ describe('npm pack', () => {
       expect(f).not.toMatch(/\.(cpp|h|cmake)$|CMakeLists/);
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|node|browser)\.js|wasm\/index\.d\.ts|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|node|browser)\.js|wasm\/index\.d\.ts|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
     expect(extra).toEqual([]);
   });
 

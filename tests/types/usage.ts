@@ -3,6 +3,9 @@
 import { init } from 'restricted-lod';
 import type {
   Contractibility,
+  Cut,
+  CutResult,
+  CutUpdate,
   Hierarchy,
   HierarchyOptions,
   HierarchyStats,
@@ -74,6 +77,14 @@ async function main(): Promise<number> {
   const all: Uint32Array = t.indices();
   const alive: number = t.vertexCount + t.triangleCount;
   t.delete();
+
+  // Cuts: by error bound, by view, incrementally.
+  const byError: CutResult = h.extract({ maxError: 5 });
+  const byView: CutResult = h.extract({ eye: [1, 2, 3], fovY: 0.8, viewportHeight: 900, pixelError: 1 });
+  const cut: Cut = h.cut({ pixelError: 2 });
+  const moved: CutUpdate = cut.update({ eye: [0, 0, 10] });
+  void (byError.maxError + byView.triangleCount + moved.changed + moved.indices.length + h.levelForError(2) + h.levelForTriangles(100));
+  cut.delete();
 
   // `using` frees at the end of the block (Symbol.dispose).
   {

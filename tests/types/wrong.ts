@@ -22,6 +22,9 @@ const steps: string = h.stats.rounds[0]!.steps[1]!; // wrong
 h.stats.maxError.toUpperCase(); // wrong
 h.free(); // wrong
 lod.buildHierarchy(positions, indices, { signal: true }); // wrong
+h.extract({ maxErr: 1 }); // wrong
+h.extract({ eye: [0, 0, 0] }); // wrong
+h.cut().update({ fovY: 1 }); // wrong
 const t = new lod.Triangulation(positions, indices, { stride: 3, pinned: [0] }); // wrong
 t.contractibility(0).k; // wrong
 const moved: boolean = t.contract(0); // wrong
