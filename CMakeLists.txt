@@ -9,6 +9,19 @@ endif()
 # Exact predicates rely on IEEE rounding of each operation: no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off -Wall -Wextra)
 
+# Sanitizer builds (scripts/sanitize.mjs, scripts/fuzz.mjs), each in a build directory of its own:
+# -DRLOD_SANITIZE=address,undefined instruments the core and the tests; -DRLOD_FUZZ=ON (clang) also
+# adds libFuzzer's coverage instrumentation and the fuzz targets in tests/fuzz.
+set(RLOD_SANITIZE "" CACHE STRING "sanitizers to build with, e.g. address,undefined (empty: none)")
+option(RLOD_FUZZ "build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(RLOD_SANITIZE AND NOT EMSCRIPTEN)
+  add_compile_options(-fsanitize=${RLOD_SANITIZE} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RLOD_SANITIZE} -fno-sanitize-recover=undefined)
+endif()
+if(RLOD_FUZZ AND NOT EMSCRIPTEN)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(rlod_core STATIC ${CORE_SOURCES})
 target_include_directories(rlod_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -51,4 +64,16 @@ else()
       target_link_libraries(${bench_name} rlod_core benchmark::benchmark_main)
     endforeach()
   endif()
+endif()
+
+# libFuzzer targets (scripts/fuzz.mjs): tests/fuzz/NAME_fuzz.cpp becomes NAME_fuzz, against the core.
+if(RLOD_FUZZ AND NOT EMSCRIPTEN)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
+  foreach(fuzz_source ${FUZZ_SOURCES})
+    get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
+    add_executable(${fuzz_name} ${fuzz_source})
+    target_include_directories(${fuzz_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/native ${CMAKE_SOURCE_DIR}/tests/fuzz)
+    target_link_libraries(${fuzz_name} rlod_core)
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
