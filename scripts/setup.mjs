@@ -19,6 +19,27 @@ const packages = [
   ['libbenchmark-dev', () => existsSync('/usr/include/benchmark/benchmark.h')],
 ];
 if (forTests) packages.push(['chromium', () => existsSync('/usr/bin/chromium')]);
+// clang with libFuzzer and the sanitizer runtimes: npm run fuzz, npm run test:sanitize, and npm test
+// under CI, which runs both. Debian 12's clang is clang-14, whose runtimes are libclang-rt-14-dev.
+if (forTests || process.argv.includes('--sanitizers')) {
+  packages.push(['clang', () => has('clang++')]);
+  packages.push([`libclang-rt-${clangMajor()}-dev`, () => hasFuzzerRuntime()]);
+}
+
+function clangMajor() {
+  const r = spawnSync('clang++', ['--version'], { encoding: 'utf8' });
+  const m = /clang version (\d+)/.exec(r.stdout ?? '');
+  return m ? m[1] : '14';
+}
+
+function hasFuzzerRuntime() {
+  const r = spawnSync('clang++', ['-print-file-name=libclang_rt.fuzzer-x86_64.a'], { encoding: 'utf8' });
+  const path = (r.stdout ?? '').trim();
+  if (path.startsWith('/') && existsSync(path)) return true;
+  // Older clang spells it by resource directory.
+  const dir = spawnSync('clang++', ['-print-resource-dir'], { encoding: 'utf8' }).stdout?.trim();
+  return !!dir && existsSync(join(dir, 'lib', 'linux', 'libclang_rt.fuzzer-x86_64.a'));
+}
 
 function has(command) {
   return spawnSync('sh', ['-c', `command -v ${command}`], { stdio: 'ignore' }).status === 0;
