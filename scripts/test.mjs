@@ -60,9 +60,9 @@ if (process.env.CI) {
     console.log(`\n== fuzz burst: ${seconds} s per target (build/fuzz)`);
     const started = Date.now();
     try {
-      buildFuzzers();
+      const buildDir = buildFuzzers();
       for (const target of FUZZ_TARGETS) {
-        const r = await runTarget(target, { seconds });
+        const r = await runTarget(target, { seconds, buildDir });
         if (r.ok) passed += 1;
         else (failed += 1), (extraFailed += 1);
       }
