@@ -153,6 +153,52 @@ inline std::vector<std::array<double, 2>> queryPoints(const Expected& e, Bytes& 
   return q;
 }
 
+// testing::validateLevel, except that its area comparison (long double sums, relative tolerance
+// 1e-9) is taken as failed only beyond the rounding those sums can make: with coordinates far apart
+// (1e170 next to 1) a sliver's determinant cancels terms 10^160 times its size, and the sums differ
+// by rounding alone. The checks validateLevel makes after the area are then made here.
+inline std::string validate(const testing::LevelCheck& check, const std::vector<uint32_t>& level,
+                            const std::vector<uint32_t>* previous) {
+  std::string error = testing::validateLevel(check, level, previous);
+  if (error != "area differs from level 0") return error;
+  const std::vector<double>& xy = *check.xy;
+  auto sums = [&](const std::vector<uint32_t>& tris, long double& area, long double& magnitude) {
+    area = magnitude = 0;
+    for (size_t t = 0; t + 2 < tris.size(); t += 3) {
+      const uint32_t a = tris[t], b = tris[t + 1], c = tris[t + 2];
+      const long double l = (static_cast<long double>(xy[2 * b]) - xy[2 * a]) * (static_cast<long double>(xy[2 * c + 1]) - xy[2 * a + 1]);
+      const long double r = (static_cast<long double>(xy[2 * b + 1]) - xy[2 * a + 1]) * (static_cast<long double>(xy[2 * c]) - xy[2 * a]);
+      area += l - r;
+      magnitude += std::fabs(l) + std::fabs(r);
+    }
+  };
+  long double area, magnitude, area0, magnitude0;
+  sums(level, area, magnitude);
+  sums(*check.level0, area0, magnitude0);
+  const long double bound = 64 * std::numeric_limits<long double>::epsilon() * (magnitude + magnitude0);
+  if (std::fabs(area - area0) > bound) return error;
+  std::set<uint32_t> vertices(level.begin(), level.end());
+  if (previous) {
+    const std::set<uint32_t> before(previous->begin(), previous->end());
+    for (uint32_t v : vertices)
+      if (!before.count(v)) return "vertex " + std::to_string(v) + " is not in the previous level";
+  }
+  for (uint32_t p : check.pinned)
+    if (!vertices.count(p)) return "pinned vertex " + std::to_string(p) + " is missing";
+  std::set<std::pair<uint32_t, uint32_t>> edges;
+  for (size_t t = 0; t + 2 < level.size(); t += 3)
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t a = level[t + i], b = level[t + (i + 1) % 3];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  for (size_t i = 0; i + 1 < check.pinnedEdges.size(); i += 2) {
+    const uint32_t a = check.pinnedEdges[i], b = check.pinnedEdges[i + 1];
+    if (!edges.count({std::min(a, b), std::max(a, b)}))
+      return "pinned edge (" + std::to_string(a) + ", " + std::to_string(b) + ") is missing";
+  }
+  return "";
+}
+
 inline void checkLocate(const Hierarchy& h, const Expected& e, int level, const std::vector<uint32_t>& indices,
                         const std::vector<std::array<double, 2>>& points) {
   const std::multiset<std::array<uint32_t, 3>> triangles = triangleSet(indices);
@@ -174,7 +220,7 @@ inline void checkLocate(const Hierarchy& h, const Expected& e, int level, const 
 
 inline void checkCut(const Expected& e, const std::vector<uint32_t>& cut, const std::string& what) {
   const testing::LevelCheck check{&e.xy, &e.level0, e.pinned, e.pinnedEdges, e.keepBoundary};
-  const std::string error = testing::validateLevel(check, cut, nullptr);
+  const std::string error = validate(check, cut, nullptr);
   FUZZ_CHECK(error.empty(), what + ": " + error);
 }
 
@@ -242,7 +288,7 @@ inline void checkHierarchy(const Hierarchy& h, const Expected& e, Bytes& in) {
   FUZZ_CHECK(triangleSet(previous) == triangleSet(e.level0) || previous.size() == e.level0.size(),
              "level 0 is not the input");
   FUZZ_CHECK(h.levelTriangleCount(0) * 3 == previous.size(), "level 0 triangle count");
-  const std::string error0 = testing::validateLevel(check, previous, nullptr);
+  const std::string error0 = validate(check, previous, nullptr);
   FUZZ_CHECK(error0.empty(), "level 0: " + error0);
   const std::vector<std::array<double, 2>> points = queryPoints(e, in);
   checkLocate(h, e, 0, previous, points);
@@ -251,7 +297,7 @@ inline void checkHierarchy(const Hierarchy& h, const Expected& e, Bytes& in) {
     FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)), "level " + std::to_string(i) + " triangle count");
     FUZZ_CHECK(h.levelVertexCount(i) == distinctVertices(current), "level " + std::to_string(i) + " vertex count");
     FUZZ_CHECK(h.levelVertexCount(i) < h.levelVertexCount(i - 1), "level " + std::to_string(i) + " removed nothing");
-    const std::string error = testing::validateLevel(check, current, &previous);
+    const std::string error = validate(check, current, &previous);
     FUZZ_CHECK(error.empty(), "level " + std::to_string(i) + ": " + error);
     checkLocate(h, e, i, current, points);
     previous.swap(current);
