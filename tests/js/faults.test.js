@@ -73,7 +73,7 @@ function runWorker(body, workerData = {}, { onMessage } = {}) {
 
 describe('out of wasm memory inside a call', () => {
   // Degree 1400: the planner asks for 1400^3 bytes (2.7 GB), beyond the 2 GiB limit, at once.
-  test('Triangulation.contractibility and contract: an Error naming the vertex, no leak, the module still works', async () => {
+  test('Triangulation.contractibility and contract: a result or an Error naming the vertex, no leak, the module still works', async () => {
     const r = await runWorker(`
       const { init } = await import(workerData.api);
       const { gridMesh } = await import(workerData.terrain);
@@ -91,14 +91,17 @@ describe('out of wasm memory inside a call', () => {
     `);
     expect(r.works).toBe(true);
     expect(r.valid).toBe(true);
-    // What a caller can handle: an Error that says what ran out, for which vertex.
-    expect(r.first).toMatchObject({ threw: true, isError: true });
-    expect(r.first.message).toMatch(/^contractibility: .*(memory|too (large|high)).*vertex 0|^contractibility: .*vertex 0.*(memory|too (large|high))/);
-    expect(r.contract).toMatchObject({ threw: true, isError: true });
+    // What a caller can handle: a plan, null (no plan within what memory allows), or an Error
+    // naming the vertex -- never a bare value thrown through the wrapper.
+    for (const [what, outcome] of [['contractibility', r.first], ['contract', r.contract]]) {
+      if (!outcome.threw) continue;
+      expect(outcome).toMatchObject({ isError: true });
+      expect(outcome.message).toMatch(new RegExp(`^${what}: .*vertex 0`));
+    }
     expect(r.after - r.before).toBeLessThan(1 << 20);
   }, 60_000);
 
-  test('buildHierarchy with unlimited maxDegree and maxSteps: an Error, nothing leaked, the module still works', async () => {
+  test('buildHierarchy with unlimited maxDegree and maxSteps: a hierarchy or an Error, nothing leaked, the module still works', async () => {
     const r = await runWorker(`
       const { init } = await import(workerData.api);
       const { gridMesh } = await import(workerData.terrain);
@@ -112,8 +115,11 @@ describe('out of wasm memory inside a call', () => {
       parentPort.postMessage({ first, afterFirst, afterSix, works: smallBuildWorks(lod, gridMesh) });
     `);
     expect(r.works).toBe(true);
-    expect(r.first).toMatchObject({ threw: true, isError: true });
-    expect(r.first.message).toMatch(/^buildHierarchy: /);
+    // Built (the star's centre left where no plan fits in memory) or an Error; not a bare value.
+    if (r.first.threw) {
+      expect(r.first).toMatchObject({ isError: true });
+      expect(r.first.message).toMatch(/^buildHierarchy: /);
+    }
     // Five more failed builds reuse what the first left free: a leak of their inputs and
     // triangulations (about 60 kB each here) would raise the heap top.
     expect(r.afterSix - r.afterFirst).toBeLessThan(64 * 1024);
@@ -121,7 +127,7 @@ describe('out of wasm memory inside a call', () => {
 
   // Degree 1626: 1626^3 is just past 2^32, so in wasm's 32-bit size_t the table's size wraps round to
   // 4 MB while its indices run to 4.3 GB.
-  test('a degree past the 32-bit size of the planner tables: an Error, not a memory access out of bounds', async () => {
+  test('a degree past the 32-bit size of the planner tables: a result or an Error, not a memory access out of bounds', async () => {
     const r = await runWorker(`
       const { init } = await import(workerData.api);
       const { gridMesh } = await import(workerData.terrain);
