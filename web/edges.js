@@ -25,3 +25,15 @@ export function uniqueEdges(indices) {
   result.set(extra, count);
   return result;
 }
+
+/**
+ * Every side of every triangle into `out` (six ids per triangle): interior edges come twice. This is
+ * for a mesh that changes every frame (a cut), where finding each edge once would cost a hash set
+ * per frame; drawn with a lower opacity, the doubled edges look like single ones.
+ */
+export function triangleSides(indices, out) {
+  for (let i = 0, j = 0; i < indices.length; i += 3, j += 6) {
+    const a = indices[i], b = indices[i + 1], c = indices[i + 2];
+    out[j] = a; out[j + 1] = b; out[j + 2] = b; out[j + 3] = c; out[j + 4] = c; out[j + 5] = a;
+  }
+}

@@ -1,6 +1,7 @@
 // The "error vs triangles" chart: maximum vertical error against triangle count, log-log, as SVG.
 // Two series: our levels (one point each; a click selects that level) and Martini's curve measured
-// the same way (web/mesh/martini-curve.js). The shown level is ringed, with guides to both axes.
+// the same way (web/mesh/martini-curve.js). The shown level is ringed, with guides to both axes; in
+// the cut modes the ring marks the cut on screen instead (levels mixed: it lies off the levels' line).
 // An error of 0 (level 0 is the input itself) has no place on a log axis, so zeros get a row of
 // their own under the axis break, labelled 0.
 
@@ -41,6 +42,7 @@ export class ErrorChart {
     this.martini = null; // [{ threshold, triangles, maxError }] or null (hidden)
     this.unit = '';
     this.current = 0;
+    this.cut = null; // { triangles, error } of the cut on screen, or null when a level is shown
     this.scale = null; // { x(v), y(v) } of the last render
     svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
     svg.addEventListener('click', (event) => this.#click(event));
@@ -63,8 +65,14 @@ export class ErrorChart {
   /** Rings level i; cheap, since it runs on every level switch. */
   setCurrent(i) {
     this.current = i;
-    for (const dot of this.svg.querySelectorAll('circle.ours')) dot.classList.toggle('current', Number(dot.dataset.level) === i);
+    for (const dot of this.svg.querySelectorAll('circle.ours')) dot.classList.toggle('current', !this.cut && Number(dot.dataset.level) === i);
     this.#placeMarker();
+  }
+
+  /** Rings a cut ({ triangles, error }) instead of the current level; null: the level again. */
+  setCut(point) {
+    this.cut = point;
+    this.setCurrent(this.current);
   }
 
   render() {
@@ -142,11 +150,14 @@ export class ErrorChart {
   #placeMarker() {
     const marker = this.svg.querySelector('.marker');
     if (!marker) return;
-    const p = this.ours?.[this.current];
+    const p = this.cut ?? this.ours?.[this.current];
     const shown = this.scale && p && p.triangles > 0 && Number.isFinite(p.error);
     marker.style.display = shown ? '' : 'none';
+    marker.classList.toggle('cut', Boolean(this.cut));
     if (!shown) return;
-    const cx = this.scale.x(p.triangles), cy = this.scale.y(p.error);
+    // A cut may lie beyond the levels' and Martini's range the axes were made for: kept inside.
+    const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
+    const cx = clamp(this.scale.x(p.triangles), LEFT, W - RIGHT), cy = clamp(this.scale.y(p.error), TOP, H - BOTTOM);
     const set = (el, attrs) => { for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v); };
     set(marker.querySelector('.ring'), { cx, cy });
     set(marker.querySelector('.gx'), { x1: cx, x2: cx, y1: cy, y2: H - BOTTOM });

@@ -1,6 +1,6 @@
-// Picking a level by an error bound, on the page. The hierarchy lives in the worker and is deleted
-// once its levels and stats are posted, so h.levelForError cannot be asked; stats.maxError holds
-// every level's exact maximum error, and this applies the library's own rule to it
+// Picking a level by an error bound, on the page. The hierarchy lives in the worker, so asking
+// h.levelForError would be a round trip per keystroke; stats.maxError holds every level's exact
+// maximum error, and this applies the library's own rule to it
 // (Hierarchy::levelForError in src/hierarchy.cpp): the coarsest level i with maxError[i] <= e,
 // else 0. Errors need not grow with the level, so every level is looked at, not a binary search.
 

@@ -1,4 +1,4 @@
-// Export of the level on screen as OBJ or binary glTF (GLB), with three.js's own exporters.
+// Export of the level (or cut) on screen as OBJ or binary glTF (GLB), with three.js's own exporters.
 // The shared vertex buffer holds every input vertex; a coarse level uses few of them, so the level
 // is compacted first (only its vertices, renumbered) - the file then has the level's true size.
 import * as THREE from 'three';
@@ -42,13 +42,15 @@ function download(data, filename, type) {
 function levelMesh(viewer, withColours) {
   const { geometry } = viewer;
   const g = compactLevel(geometry.attributes.position.array, withColours ? geometry.attributes.color.array : null,
-    viewer.levelIndices(viewer.level));
+    viewer.shownIndices());
   return new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: withColours, roughness: 0.9 }));
 }
 
+const shownName = (viewer) => (viewer.cutShown ? 'cut' : `level${viewer.level}`);
+
 export function exportObj(viewer, baseName) {
   const mesh = levelMesh(viewer, false);
-  download(new OBJExporter().parse(mesh), `${baseName}-level${viewer.level}.obj`, 'text/plain');
+  download(new OBJExporter().parse(mesh), `${baseName}-${shownName(viewer)}.obj`, 'text/plain');
   mesh.geometry.dispose();
 }
 
@@ -57,6 +59,6 @@ export async function exportGlb(viewer, baseName) {
   // glTF is y-up; the mesh is z-up, so turn it to stand the right way in glTF viewers.
   mesh.rotation.x = -Math.PI / 2;
   const glb = await new GLTFExporter().parseAsync(mesh, { binary: true });
-  download(glb, `${baseName}-level${viewer.level}.glb`, 'model/gltf-binary');
+  download(glb, `${baseName}-${shownName(viewer)}.glb`, 'model/gltf-binary');
   mesh.geometry.dispose();
 }

@@ -1,9 +1,12 @@
-// The demo page: wires the controls to the worker (which loads meshes and builds hierarchies) and to
-// the viewer (which shows one level at a time), plus pinning and export.
+// The demo page: wires the controls to the workers (which load meshes, build hierarchies and cut
+// through them; web/build-workers.js) and to the viewer (which shows one level or one cut at a time,
+// web/cut-mode.js), plus pinning and export.
 import * as THREE from 'three';
 import fujiUrl from '../fixtures/fuji.png?url';
 import { Viewer } from './viewer.js';
 import { Pins } from './pins.js';
+import { BuildWorkers } from './build-workers.js';
+import { CutMode } from './cut-mode.js';
 import { exportObj, exportGlb } from './exporters.js';
 import { ErrorChart } from './error-chart.js';
 import { levelForError } from './error-levels.js';
@@ -15,59 +18,90 @@ import {
 const viewer = new Viewer($('canvas'));
 const pins = new Pins(viewer);
 const errorChart = new ErrorChart($('error-chart'), { onSelect: (i) => showLevel(i) });
-const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+const workers = new BuildWorkers({ onMessage, onLost });
 
 const state = {
   requestId: 0,
-  busy: false,
+  busy: false, // a load or build is running
   built: null, // the last 'built' message: counts, stats, figures, presence, applied pins
   info: null,
   baseName: 'mesh',
   level: 0,
   appliedKey: '', // pins of the shown build, to tell "pending" pins apart
-  loading: null, // 'sample' or 'file': what the last load request was
+  loading: null, // the source of the last load request: { kind: 'sample', name, size } or { kind: 'file', name }
+  shownSource: null, // the source of the mesh on screen, for the pickers after a cancelled load
 };
+
+const cutMode = new CutMode({
+  viewer,
+  context: () => ({
+    unit: state.info?.unit || '', errors: state.built?.stats?.maxError ?? null,
+    triangleCounts: state.built?.levels.triangleCounts ?? [], level: state.level,
+  }),
+  onLevels: () => {
+    errorChart.setCut(null);
+    selectLevel(state.level);
+  },
+  onShown: (cut) => {
+    pins.update(viewer.shownIndices());
+    errorChart.setCut({ triangles: cut.triangleCount, error: cut.maxError });
+    testHooks.cutShown(cut);
+  },
+});
+testHooks.attach({ viewer, cutMode, workers });
 
 // ---- talking to the worker ----
 
 function send(message, transfer = []) {
   message.id = ++state.requestId;
-  state.busy = true;
-  $('build-button').disabled = true;
-  worker.postMessage(message, transfer);
+  workers.start(message, transfer);
+  setBusy(true);
+}
+
+/** While a load or build runs: Build is off and Cancel is offered. */
+function setBusy(busy) {
+  state.busy = busy;
+  $('build-button').disabled = busy || !workers.canRebuild;
+  $('cancel-build').hidden = !busy;
 }
 
 function loadSource(source, transfer = []) {
-  state.loading = source.kind;
+  state.loading = { kind: source.kind, name: source.name, size: source.size };
   showMessage(null);
   setStatus(source.kind === 'file' ? `loading ${source.name}...` : 'loading...', 0);
   send({ type: 'load', source, fujiUrl: new URL(fujiUrl, location.href).href }, transfer);
 }
 
 function build() {
-  if (state.busy || !state.built) return;
+  if (state.busy || !state.built || !workers.canRebuild) return;
   showMessage(null);
   setStatus('building...', 0.05);
   send({ type: 'build', pinned: pins.pinnedArray(), pinnedEdges: pins.edgeArray() });
 }
 
-worker.onmessage = ({ data }) => {
+function onMessage(data, from) {
+  if (data.type === 'cut') { // from the current worker: it holds the hierarchy on screen
+    cutMode.requests.receive(data);
+    return;
+  }
   if (data.id !== state.requestId) return; // a newer request superseded this one
   if (data.type === 'progress') {
     setStatus(data.text, data.fraction);
   } else if (data.type === 'built') {
-    state.busy = false;
-    $('build-button').disabled = false;
+    workers.promote(); // its worker keeps the hierarchy for cuts; the previous one is ended
+    setBusy(false);
     showBuilt(data);
+    cutMode.attach(workers.current);
   } else if (data.type === 'stats') {
     if (!state.built) return;
     state.built.stats = data.stats;
     renderTheory(state.built.figures, data.stats);
-    showLevelError(state.level);
+    if (cutMode.mode === 'levels') showLevelError(state.level);
     const errors = data.stats.maxError ?? null;
     errorChart.set({ triangles: state.built.levels.triangleCounts, errors });
     $('error-bound').disabled = !errors;
     testHooks.statsShown(data.stats);
+    cutMode.statsShown();
   } else if (data.type === 'martini') {
     if (!state.built) return;
     errorChart.set({ martini: data.points });
@@ -75,23 +109,57 @@ worker.onmessage = ({ data }) => {
       ? `Martini (@mapbox/martini): ${data.points.length} meshes, one per error threshold, from the same heights.`
       : data.note;
     testHooks.martiniShown(data.points);
-  } else if (data.type === 'error') {
-    state.busy = false;
-    $('build-button').disabled = !state.built;
+  } else if (data.type === 'error' && from === 'builder') {
+    workers.cancel(); // the builder has nothing to keep; the current worker still holds what is shown
+    setBusy(false);
+    restorePickers();
     setStatus(data.notHeightField ? 'error: not a height field' : 'error');
     const [headline, ...rest] = data.message.split(' Details - ');
     showMessage(`<b>${escapeHtml(headline)}</b>${rest.length ? `<br><small>${escapeHtml(rest.join(' '))}</small>` : ''}` +
       (state.built ? '<br><small>The previous mesh is still shown.</small>' : ''));
   }
-};
+}
 
-worker.onerror = (event) => {
-  // A worker that failed to even start (e.g. the wasm build is missing) must not leave "loading...".
-  event.preventDefault();
-  state.busy = false;
-  setStatus('error');
-  showMessage(`<b>The worker failed:</b> ${escapeHtml(event.message || 'could not load the library')}`);
-};
+/** A worker failed outside any request: it could not start (e.g. the wasm build is missing), or it crashed. */
+function onLost(from, message) {
+  if (from === 'builder') { // mid-load or mid-build: the shown mesh and its hierarchy are untouched
+    setBusy(false);
+    restorePickers();
+    setStatus('error');
+    showMessage(`<b>The worker failed:</b> ${escapeHtml(message)}` +
+      (state.built ? '<br><small>The previous mesh is still shown; you can build again.</small>' : ''));
+    return;
+  }
+  // The worker holding the hierarchy: the levels stay on the page, cuts and rebuilds need a new load.
+  cutMode.attach(null);
+  setBusy(state.busy);
+  showMessage(`<b>The worker holding the hierarchy failed:</b> ${escapeHtml(message)}` +
+    '<br><small>The levels are still shown; load a mesh to build again.</small>');
+}
+
+/** Cancel: the builder is ended; what is shown stays, with its hierarchy. */
+function cancelBuild() {
+  if (!workers.cancel()) return;
+  state.requestId++; // nothing the ended request sent is wanted
+  setBusy(false);
+  restorePickers();
+  showMessage(null);
+  setStatus(state.built ? 'cancelled - the previous mesh is still shown' : 'cancelled');
+}
+
+/** After a load that did not happen, the sample pickers name what is shown again. */
+function restorePickers() {
+  const shown = state.shownSource;
+  if (!shown) return;
+  if (shown.kind === 'file') {
+    $('sample-select').value = 'file';
+    $('size-row').hidden = true;
+  } else {
+    $('sample-select').value = shown.name;
+    fillSizes(shown.name);
+    if (shown.size) $('sample-size').value = String(shown.size);
+  }
+}
 
 // ---- showing a build ----
 
@@ -108,8 +176,11 @@ function showBuilt(data) {
     errorChart.set({ martini: null, unit: state.info.unit || '' });
     $('martini-note').textContent = 'Martini: measuring\u2026';
     $('error-unit').textContent = state.info.unit || '';
+    $('cut-error-unit').textContent = state.info.unit || '';
     $('error-bound').value = '';
-    if (state.loading === 'file') { // the picker names what is shown
+    $('cut-error-bound').value = ''; // bounds are in the mesh's units
+    state.shownSource = state.loading;
+    if (state.loading?.kind === 'file') { // the picker names what is shown
       $('sample-select').value = 'file';
       $('size-row').hidden = true;
     }
@@ -135,6 +206,7 @@ function showBuilt(data) {
   updatePinText();
   setStatus('ready');
   testHooks.buildShown({
+    triangleCounts: data.levels.triangleCounts,
     buildMs: data.figures.wallMs, extractMs: data.figures.extractMs, presenceMs: data.figures.presenceMs,
     handOverMs: received - data.postedAt, showMs: performance.timeOrigin + performance.now() - received,
   });
@@ -147,7 +219,7 @@ function selectLevel(i, timed = true) {
   const t0 = performance.now();
   state.level = i;
   viewer.showLevel(i);
-  pins.update(viewer.levelIndices(i));
+  pins.update(viewer.shownIndices());
   viewer.render(); // now, not on the next frame: the switch time below includes the draw submission
   $('level-label').textContent = `${i} / ${built.levels.vertexCounts.length - 1}`;
   $('triangle-count').textContent = fmt(built.levels.triangleCounts[i]);
@@ -172,7 +244,9 @@ function showLevelError(i) {
 function showLevel(i) {
   if (!state.built) return;
   $('level-slider').value = String(i);
-  selectLevel(i);
+  if (cutMode.mode === 'levels') { selectLevel(i); return; }
+  state.level = i;
+  cutMode.setMode('levels'); // a level was asked for: levels mode, showing it
 }
 
 // An error bound shows the coarsest level within it, as h.levelForError would (web/error-levels.js).
@@ -227,8 +301,9 @@ viewer.canvas.addEventListener('click', (event) => {
   if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > 4) return; // that was an orbit drag
   const ndc = pointerNdc(event);
   const edgeMode = event.altKey || $('edge-mode').checked;
-  // Pinned edges must be edges of the input, so edge picking always uses level 0.
-  const hit = pins.hit(ndc, edgeMode && !event.shiftKey ? 0 : state.level);
+  // Pinned edges must be edges of the input, so edge picking always uses level 0. So does picking on a
+  // cut: it has no picking structure of its own, and it is within a pixel or the bound of level 0.
+  const hit = pins.hit(ndc, (edgeMode && !event.shiftKey) || cutMode.mode !== 'levels' ? 0 : state.level);
   if (!hit) return;
   if (event.shiftKey) {
     const v = nearestPinned(hit);
@@ -239,7 +314,7 @@ viewer.canvas.addEventListener('click', (event) => {
   } else {
     pins.pinVertex(pins.nearestVertex(hit));
   }
-  pins.update(viewer.levelIndices(state.level));
+  pins.update(viewer.shownIndices());
   updatePinText();
 });
 
@@ -258,10 +333,11 @@ function nearestPinned(hit) {
 
 $('clear-pins').addEventListener('click', () => {
   pins.clear();
-  pins.update(state.built ? viewer.levelIndices(state.level) : null);
+  pins.update(state.built ? viewer.shownIndices() : null);
   updatePinText();
 });
 $('build-button').addEventListener('click', build);
+$('cancel-build').addEventListener('click', cancelBuild);
 
 // ---- mesh sources ----
 
@@ -305,7 +381,7 @@ $('level-slider').addEventListener('input', (e) => selectLevel(Number(e.target.v
 
 window.addEventListener('keydown', (e) => {
   // Controls that use arrows themselves (the slider steps itself) keep them; checkboxes and buttons don't.
-  if (!state.built || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
+  if (!state.built || cutMode.mode !== 'levels' || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
   const step = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[e.key];
   if (!step) return;
   e.preventDefault();
@@ -321,7 +397,8 @@ $('exaggeration').addEventListener('input', (e) => {
   const s = Number(e.target.value);
   $('exaggeration-value').textContent = `${s}\u00d7`;
   viewer.setExaggeration(s);
-  if (state.built) pins.update(viewer.levelIndices(state.level));
+  if (state.built) pins.update(viewer.shownIndices());
+  cutMode.viewChanged(); // the eye's height in the mesh and the pixel tolerance depend on it
 });
 $('export-obj').addEventListener('click', () => state.built && exportObj(viewer, state.baseName));
 $('export-glb').addEventListener('click', () => state.built && exportGlb(viewer, state.baseName));

@@ -1,17 +1,121 @@
 // What the browser test (tests/web/demo.test.js) reads from the page, kept apart so that the app's
 // code holds no test logic: how many builds have been shown, where their time went, the CPU
-// time of each level switch, and the error figures the page works from. Published as
-// window.__demo only when the page's URL has ?test (the test opens it so; it is handy in the
-// console too).
+// time of each level switch, the error figures the page works from, the cuts shown in the cut modes,
+// and two drivers: an orbit of the camera that measures frames per second, and a simulated crash of
+// the build worker. Published as window.__demo only when the page's URL has ?test (the test opens it
+// so; it is handy in the console too).
+import * as THREE from 'three';
+
 const enabled = new URLSearchParams(location.search).has('test');
-const hooks = { builds: 0, lastBuild: null, switchTimes: [], maxError: null, martini: null };
+const hooks = {
+  builds: 0, lastBuild: null, levelTriangleCounts: null, switchTimes: [], maxError: null, martini: null,
+  cuts: [], // per cut shown: { mode, triangleCount, vertexCount, maxError, ms (cut.update or extract in the worker), roundTripMs }
+  orbitResult: null,
+};
+let app = null; // { viewer, cutMode, workers }
 if (enabled) window.__demo = hooks;
 
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted.length ? sorted[sorted.length >> 1] : NaN;
+};
+
+/**
+ * Turns the camera about the vertical axis through the orbit target by `degrees` over `ms`, one step
+ * per animation frame (the viewer's own frame loop sees the camera move, draws, and the view mode
+ * asks for a cut). Resolves with { fps, frames, seconds, cuts, medianCutMs, medianRoundTripMs,
+ * triangles: [min, max] }, also kept as orbitResult.
+ */
+hooks.orbit = (ms = 4000, degrees = 90) => new Promise((resolve) => {
+  const { camera, controls } = app.viewer;
+  const axis = new THREE.Vector3(0, 0, 1);
+  const offset = new THREE.Vector3();
+  const firstCut = hooks.cuts.length;
+  let frames = 0, turned = 0;
+  const t0 = performance.now();
+  const step = (now) => {
+    const t = Math.min((now - t0) / ms, 1);
+    const angle = THREE.MathUtils.degToRad(degrees) * t - turned;
+    turned += angle;
+    offset.copy(camera.position).sub(controls.target).applyAxisAngle(axis, angle);
+    camera.position.copy(controls.target).add(offset);
+    camera.lookAt(controls.target);
+    frames++;
+    if (t < 1) { requestAnimationFrame(step); return; }
+    const seconds = (performance.now() - t0) / 1000;
+    const cuts = hooks.cuts.slice(firstCut);
+    const triangles = cuts.map((c) => c.triangleCount);
+    hooks.orbitResult = {
+      fps: frames / seconds, frames, seconds, cuts: cuts.length,
+      medianCutMs: median(cuts.map((c) => c.ms)), medianRoundTripMs: median(cuts.map((c) => c.roundTripMs)),
+      triangles: [Math.min(...triangles), Math.max(...triangles)],
+    };
+    resolve(hooks.orbitResult);
+  };
+  requestAnimationFrame(step);
+});
+
+/** The view mode has answered the newest camera, which has come to rest. */
+hooks.cutSettled = () => Boolean(app?.cutMode.settled);
+
+/** Base64 of a typed array's bytes, to carry large arrays out of the page cheaply. */
+function base64(array) {
+  const bytes = new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+}
+
+/** The mesh on screen for an outside validator: positions (float32), level 0 and shown indices (uint32), base64. */
+hooks.shownMesh = () => {
+  const { viewer } = app;
+  return {
+    positions: base64(viewer.geometry.attributes.position.array),
+    level0: base64(viewer.levelIndices(0)),
+    shown: base64(viewer.shownIndices()),
+  };
+};
+
+/** The camera as a visitor first sees the mesh (the viewer's framing). */
+hooks.frameCamera = () => app.viewer.frame();
+
+/**
+ * Ends the damped glide after a drag at once (the rest of it applied in one step). The damping
+ * decays per frame, and at the frame rate of software GL it would go on for tens of seconds.
+ */
+hooks.stopCamera = () => {
+  const { controls } = app.viewer;
+  controls.enableDamping = false;
+  controls.update();
+  controls.enableDamping = true;
+};
+
+/** The camera's distance to its orbit target, in world units. */
+hooks.cameraDistance = () => app.viewer.camera.position.distanceTo(app.viewer.controls.target);
+
+/**
+ * Ends the build worker as a crash would: terminated, then (unless `silently`) the error event the
+ * browser fires for a worker that failed. Silently, the page is not told: only Cancel can tell it.
+ * False when no build is running.
+ */
+hooks.killBuildWorker = ({ silently = false } = {}) => {
+  const worker = app.workers.builder;
+  if (!worker) return false;
+  worker.terminate();
+  if (!silently) worker.dispatchEvent(new ErrorEvent('error', { message: 'simulated crash', cancelable: true }));
+  return true;
+};
+
 export const testHooks = {
+  /** The page's parts the drivers above use. */
+  attach(parts) {
+    app = parts;
+  },
   /** A build is shown; `timing` says where its time went (build, extraction, hand-over, drawing). */
-  buildShown(timing) {
+  buildShown({ triangleCounts, ...timing }) {
     hooks.builds++;
     hooks.lastBuild = timing;
+    hooks.levelTriangleCounts = [...triangleCounts];
   },
   /** The build's stats arrived: the per-level max errors the page shows and picks levels by. */
   statsShown(stats) {
@@ -24,5 +128,9 @@ export const testHooks = {
   /** A level switch took `ms` of CPU time. */
   levelSwitched(ms) {
     if (enabled) hooks.switchTimes.push(ms);
+  },
+  /** A cut is on screen. */
+  cutShown({ mode, triangleCount, vertexCount, maxError, ms, roundTripMs }) {
+    if (enabled) hooks.cuts.push({ mode, triangleCount, vertexCount, maxError, ms, roundTripMs });
   },
 };

@@ -1,10 +1,15 @@
 // The 3D view: one shared vertex buffer for the whole hierarchy, one prebuilt index BufferAttribute per
-// level, and a level switch that is nothing but geometry.setIndex(). Also lights, camera framing,
-// wireframe overlay, colour by height and the render-on-demand loop.
+// level, and a level switch that is nothing but geometry.setIndex(). A cut (levels mixed, from the
+// worker) has an index attribute of its own, rewritten in place on each camera step, so going back to
+// a level is again just setIndex(). Also lights, camera framing, wireframe overlay, colour by height
+// and the render-on-demand loop.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { heightColours, uniformColours } from './colours.js';
-import { uniqueEdges } from './edges.js';
+import { uniqueEdges, triangleSides } from './edges.js';
+import { GrowableIndex } from './growable-index.js';
+
+const WIRE_OPACITY = 0.45;
 
 export class Viewer {
   constructor(canvas) {
@@ -18,7 +23,11 @@ export class Viewer {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = true;
     this.controls.dampingFactor = 0.12;
-    this.controls.addEventListener('change', () => this.requestRender());
+    this.onCameraChange = []; // called when the camera moves or the viewport changes size
+    this.controls.addEventListener('change', () => {
+      this.requestRender();
+      for (const f of this.onCameraChange) f();
+    });
 
     // Sky/ground hemisphere for soft fill, a low sun from the south-west for relief.
     this.scene.add(new THREE.HemisphereLight(0xcfe3ff, 0x2a2118, 1.3));
@@ -36,7 +45,11 @@ export class Viewer {
       side: THREE.DoubleSide,
       polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1, // wireframe on top without z-fighting
     });
-    this.wireMaterial = new THREE.LineBasicMaterial({ color: 0x0b0d10, transparent: true, opacity: 0.45 });
+    this.wireMaterial = new THREE.LineBasicMaterial({ color: 0x0b0d10, transparent: true, opacity: WIRE_OPACITY });
+    // A cut's wireframe draws every triangle's sides, so interior edges twice (web/edges.js): at this
+    // opacity two passes blend to WIRE_OPACITY, and it looks like the levels' wireframe.
+    this.cutWireMaterial = this.wireMaterial.clone();
+    this.cutWireMaterial.opacity = 1 - Math.sqrt(1 - WIRE_OPACITY);
 
     this.geometry = null;
     this.mesh = null;
@@ -44,6 +57,9 @@ export class Viewer {
     this.levelAttributes = [];
     this.wireAttributes = new Map();
     this.level = 0;
+    this.cutIndex = new GrowableIndex(); // the cut on screen, when cutShown
+    this.cutWireIndex = new GrowableIndex();
+    this.cutShown = false;
     this.exaggeration = 1;
     this.colourByHeight = true;
     this.wireframe = false;
@@ -80,6 +96,7 @@ export class Viewer {
     this.camera.updateProjectionMatrix();
     for (const f of this.onResize) f(w, h);
     this.requestRender();
+    for (const f of this.onCameraChange) f();
   }
 
   /** A new mesh: replaces the vertex buffer. Levels come separately (setLevels). */
@@ -108,6 +125,7 @@ export class Viewer {
     this.wireAttributes.clear();
     if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
     this.level = -1;
+    this.cutShown = false;
   }
 
   get levelCount() { return this.levelAttributes.length; }
@@ -120,9 +138,24 @@ export class Viewer {
    */
   showLevel(i) {
     this.level = i;
+    this.cutShown = false;
     this.geometry.setIndex(this.levelAttributes[i]);
+    this.geometry.setDrawRange(0, Infinity);
     if (this.wireframe) this.updateWire();
   }
+
+  /** Shows a cut (its indices are copied into the cut's own attribute) instead of a level. */
+  showCut(indices) {
+    this.cutShown = true;
+    this.cutIndex.set(indices);
+    this.geometry.setIndex(this.cutIndex.attribute);
+    this.geometry.setDrawRange(0, indices.length);
+    if (this.wireframe) this.updateWire();
+    this.requestRender();
+  }
+
+  /** The triangles on screen: the cut's or the level's. */
+  shownIndices() { return this.cutShown ? this.cutIndex.array : this.levelIndices(this.level); }
 
   setWireframe(on) {
     this.wireframe = on;
@@ -132,13 +165,22 @@ export class Viewer {
   }
 
   updateWire() {
-    if (!this.geometry || this.level < 0) return;
+    if (!this.geometry || (this.level < 0 && !this.cutShown)) return;
     if (!this.wire) {
       const g = new THREE.BufferGeometry();
       g.setAttribute('position', this.geometry.attributes.position); // shared, not copied
       this.wire = new THREE.LineSegments(g, this.wireMaterial);
       this.wire.frustumCulled = false;
       this.terrain.add(this.wire);
+    }
+    if (this.cutShown) {
+      const n = this.cutIndex.count * 2;
+      this.cutWireIndex.write(n, (out) => triangleSides(this.cutIndex.array, out));
+      this.wire.geometry.setIndex(this.cutWireIndex.attribute);
+      this.wire.geometry.setDrawRange(0, n);
+      this.wire.material = this.cutWireMaterial;
+      this.wire.visible = true;
+      return;
     }
     // Edge lists are made on first view of a level and kept, so revisiting stays a pure swap.
     let attr = this.wireAttributes.get(this.level);
@@ -147,6 +189,8 @@ export class Viewer {
       this.wireAttributes.set(this.level, attr);
     }
     this.wire.geometry.setIndex(attr);
+    this.wire.geometry.setDrawRange(0, Infinity);
+    this.wire.material = this.wireMaterial;
     this.wire.visible = true;
   }
 
@@ -209,6 +253,9 @@ export class Viewer {
     if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
     this.wireAttributes.clear();
     this.levelAttributes = [];
+    this.cutIndex = new GrowableIndex(); // the old attributes went with the old mesh
+    this.cutWireIndex = new GrowableIndex();
+    this.cutShown = false;
     this.mesh = null;
     this.geometry = null;
   }

@@ -8,7 +8,9 @@ const repo = fileURLToPath(new URL('..', import.meta.url));
 export default defineConfig({
   root: fileURLToPath(new URL('.', import.meta.url)),
   base: './', // relative URLs: the static build works from any folder of any static server
-  server: { fs: { allow: [repo] } },
+  // The browser test sets DEMO_NO_HMR: files edited while it runs (other work in the repository,
+  // a rebuilt dist/) must not reload the page under it.
+  server: { fs: { allow: [repo] }, hmr: !process.env.DEMO_NO_HMR },
   worker: { format: 'es' }, // the worker is a module worker with imports
   build: {
     outDir: 'dist',

@@ -1,9 +1,16 @@
 // The module worker: everything slow happens here so the page stays responsive - decoding images,
-// parsing mesh files, finding the up axis, and building the hierarchy with the wasm library.
+// parsing mesh files, finding the up axis, building the hierarchy with the wasm library, and then
+// cutting through that hierarchy (web/held-hierarchy.js) for the view-dependent and error-bound modes.
+// The page runs each load or build in a fresh worker (web/build-workers.js): buildHierarchy is
+// synchronous, so a cancel can only be a terminate, and a worker that built the shown mesh keeps
+// its hierarchy for cuts until the next build replaces it.
 //
 // Protocol (main -> worker):
 //   { type: 'load', id, source: { kind: 'sample', name, size } | { kind: 'file', name, buffer }, fujiUrl }
-//   { type: 'build', id, pinned: number[], pinnedEdges: number[] }       rebuild the current mesh
+//   { type: 'build', id, pinned: number[], pinnedEdges: number[], port? }  rebuild a mesh: this
+//                                       worker's own, or the one the previous worker sends on `port`
+//   { type: 'send-mesh', port }         post this worker's mesh on `port` (for a rebuild elsewhere)
+//   { type: 'cut', id, ... }, { type: 'release-cut' }                     see web/held-hierarchy.js
 // (worker -> main):
 //   { type: 'progress', id, text, fraction }
 //   { type: 'built', id, mesh?: { positions, info }, levels: { buffer, offsets, vertexCounts, triangleCounts },
@@ -11,10 +18,12 @@
 //   { type: 'stats', id, stats }                                          right after 'built'
 //   { type: 'martini', id, points: [{ threshold, triangles, maxError }] | null, note }   after 'stats'
 //   { type: 'error', id, message, notHeightField }
+//   { type: 'cut', id, ... }                                              see web/held-hierarchy.js
 import { init } from '../wasm/browser.js';
 import { sampleMesh, fileMesh } from './mesh/sources.js';
 import { boundaryCorners, usedVertexCount, pinPresence } from './mesh/analysis.js';
 import { martiniInput, martiniThresholds, martiniCurve } from './mesh/martini-curve.js';
+import { holdHierarchy, releaseCut, serveCut } from './held-hierarchy.js';
 
 let lodPromise = null;
 let current = null; // { positions, indices, info, n, corners, grid?, martini? }
@@ -112,9 +121,18 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
     // Stats come second: the library computes the per-level vertical errors on first access, which
     // takes about half a build, and the page can show the terrain meanwhile.
     postMessage({ type: 'stats', id, stats: plain(h.stats) ?? {} });
-  } finally {
+  } catch (err) {
     h.delete();
+    throw err;
   }
+  holdHierarchy(h); // the page's cut modes cut through it; the one it replaces is freed
+}
+
+/** The mesh another worker sends for a rebuild (a structured clone: that worker keeps its own). */
+function receiveMesh(port) {
+  return new Promise((resolve) => {
+    port.onmessage = ({ data }) => { port.close(); resolve(data.mesh); };
+  });
 }
 
 /**
@@ -148,11 +166,21 @@ async function postMartini(id, mesh) {
 }
 
 onmessage = async ({ data }) => {
+  // Cut requests and mesh hand-overs are answered at once, between Martini's steps; they are not
+  // loads or builds, so they must not stop a Martini measurement as a newer request would.
+  if (data.type === 'cut') { serveCut(data); return; }
+  if (data.type === 'release-cut') { releaseCut(); return; }
+  if (data.type === 'send-mesh') { data.port.postMessage({ mesh: current }); data.port.close(); return; }
   const { id } = data;
   latestId = id;
   try {
-    if (data.type === 'load') await load(id, data.source, data.fujiUrl);
-    else if (data.type === 'build') await build(id, data.pinned, data.pinnedEdges);
+    if (data.type === 'load') {
+      await load(id, data.source, data.fujiUrl);
+    } else if (data.type === 'build') {
+      const mesh = data.port ? await receiveMesh(data.port) : current;
+      await build(id, data.pinned, data.pinnedEdges, mesh ?? undefined);
+      current = mesh;
+    }
     await postMartini(id, current); // reached only when the build succeeded, so current is its mesh
   } catch (err) {
     postMessage({ type: 'error', id, message: err?.message ?? String(err), notHeightField: Boolean(err?.notHeightField) });

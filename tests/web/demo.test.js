@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { jest } from '@jest/globals';
 import { stlText, plyText } from './mesh-writers.js';
+import { validateLevel } from '../js/validator.js';
 
 const repo = fileURLToPath(new URL('../../', import.meta.url));
 const fixture = (name) => `${repo}fixtures/${name}`;
@@ -54,7 +55,8 @@ async function freePort() {
 async function startVite() {
   const port = await freePort();
   server = spawn(process.execPath, [`${repo}node_modules/vite/bin/vite.js`, 'web', '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
-    { cwd: repo, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, NO_COLOR: '1' } });
+    // DEMO_NO_HMR (web/vite.config.js): a file edited elsewhere in the repository mid-run must not reload the page.
+    { cwd: repo, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, NO_COLOR: '1', DEMO_NO_HMR: '1' } });
   let log = '';
   await new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error(`vite did not start:\n${log}`)), 120_000);
@@ -337,6 +339,233 @@ test('a closed mesh (not a height field) gets a plain message, and the page keep
   await page.waitForFunction(([sel, n]) => document.querySelectorAll(`${sel} circle.ours`).length === n, [chart, levels], { timeout: READY_MS });
   expect(await page.locator(`${chart} path.martini`).count()).toBe(0);
   await shot('7-random-points');
+});
+
+// ---- cuts through the hierarchy: view-dependent and error-bound modes ----
+
+/** Waits for a cut newer than the `after`-th one, answering the camera at rest (web/test-hooks.js). */
+async function waitForCut(after) {
+  await page.waitForFunction((n) => window.__demo.cuts.length > n && window.__demo.cutSettled(), after, { timeout: 60_000, polling: 100 });
+  return page.evaluate(() => window.__demo.cuts.at(-1));
+}
+const cutsShown = () => page.evaluate(() => window.__demo.cuts.length);
+/** Waits until the newest view has been answered and the camera is at rest. */
+const waitForSettled = () => page.waitForFunction(() => window.__demo.cutSettled(), null, { timeout: 60_000, polling: 100 });
+
+/** Wheel notches over the view's centre: negative zooms in. Resolves with the new camera distance. */
+async function zoom(notches) {
+  const box = await page.getByTestId('canvas').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < Math.abs(notches); i++) {
+    await page.mouse.wheel(0, Math.sign(notches) * 200);
+    await page.waitForTimeout(60);
+  }
+  return page.evaluate(() => window.__demo.cameraDistance());
+}
+
+/** The shown triangles checked by the tests' independent validator against level 0 of the shown mesh. */
+async function validateShown() {
+  const { positions, level0, shown } = await page.evaluate(() => window.__demo.shownMesh());
+  const typed = (b64, Type) => { const b = Buffer.from(b64, 'base64'); return new Type(b.buffer, b.byteOffset, b.byteLength / Type.BYTES_PER_ELEMENT); };
+  return validateLevel({ positions: typed(positions, Float32Array), stride: 3, indices: typed(level0, Uint32Array) }, typed(shown, Uint32Array));
+}
+
+test('view-dependent mode: a valid cut that gets finer as the camera comes closer and coarser as it leaves', async () => {
+  const before = await builds();
+  await page.evaluate(() => { window.__demo.maxError = null; });
+  await page.getByTestId('sample-select').selectOption('fuji');
+  await waitForBuild(before);
+  await page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000 });
+  const levels = await page.evaluate(() => window.__demo.levelTriangleCounts);
+  expect(await page.getByTestId('pixel-error').inputValue()).toBe('1'); // the default: 1 px
+  const n = await cutsShown();
+  await page.getByTestId('cut-mode').selectOption('view');
+  const first = await waitForCut(n);
+  expect(first.mode).toBe('view');
+  const start = await count('triangle-count');
+  expect(start).toBe(first.triangleCount);
+  expect(start).toBeGreaterThan(0);
+  expect(levels).not.toContain(start); // levels mixed, not a whole level
+  expect(await text('level-label')).toBe('mixed');
+  expect(await text('cut-time')).toMatch(/^\d+(\.\d)? \/ \d+ ms$/);
+  expect(await page.getByTestId('level-slider').isVisible()).toBe(false);
+  expect(await validateShown()).toBe(''); // a planar triangulation of the same domain
+  await page.getByTestId('wireframe-toggle').check();
+  await shot('8-view-mode-wireframe');
+
+  // Closer: every triangle is nearer, so more of them are needed within a pixel.
+  const d0 = await page.evaluate(() => window.__demo.cameraDistance());
+  let m = await cutsShown();
+  const d1 = await zoom(-6);
+  expect(d1).toBeLessThan(d0 * 0.8);
+  await waitForCut(m);
+  const near = await count('triangle-count');
+  expect(near).toBeGreaterThan(start * 1.2);
+  expect(levels).not.toContain(near);
+  await shot('8b-view-mode-closer-wireframe');
+  // An orbit drag: the cut follows the camera round (a new cut, the detail moved with the eye).
+  m = await cutsShown();
+  const box = await page.getByTestId('canvas').boundingBox();
+  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.4);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.35, box.y + box.height * 0.45, { steps: 8 });
+  await page.mouse.up();
+  await page.evaluate(() => window.__demo.stopCamera()); // no damped glide for a minute at software GL's frame rate
+  await waitForCut(m);
+  expect(await validateShown()).toBe('');
+  await shot('8c-view-mode-orbited-wireframe');
+  // Farther: fewer triangles than at the start.
+  m = await cutsShown();
+  const d2 = await zoom(14);
+  expect(d2).toBeGreaterThan(d0 * 1.5);
+  await waitForCut(m);
+  const far = await count('triangle-count');
+  expect(far).toBeLessThan(start);
+  console.log(`fuji view mode, 1 px: ${start} triangles at the start (distance ${d0.toFixed(0)}), ${near} closer (${d1.toFixed(0)}), ${far} farther (${d2.toFixed(0)})`);
+  await shot('8d-view-mode-farther-wireframe');
+
+  // A coarser tolerance: fewer triangles for the same camera.
+  m = await cutsShown();
+  await page.getByTestId('pixel-error').fill('4');
+  await waitForCut(m);
+  expect(await count('triangle-count')).toBeLessThan(far);
+  await shot('8e-view-mode-farther-4px-wireframe');
+  // Frozen: the cut of a close camera, seen from the first camera - fine near that eye, coarse away from it.
+  m = await cutsShown();
+  await zoom(-30);
+  await waitForCut(m);
+  const close = await count('triangle-count');
+  m = await cutsShown();
+  await page.getByTestId('freeze-cut').check();
+  await page.evaluate(() => window.__demo.frameCamera());
+  await waitForSettled();
+  expect(await cutsShown()).toBe(m + 1); // the freeze itself (the same eye), none for the camera move
+  expect(await count('triangle-count')).toBe(close);
+  await shot('8f-view-mode-frozen-close-cut-from-afar-4px-wireframe');
+  m = await cutsShown();
+  await page.getByTestId('freeze-cut').uncheck();
+  await waitForCut(m);
+  expect(await count('triangle-count')).toBeLessThan(close); // the cut of this farther camera again
+  await page.getByTestId('wireframe-toggle').uncheck();
+  await page.getByTestId('pixel-error').fill('1');
+  // Back to levels: instant, the level on screen again.
+  await page.getByTestId('cut-mode').selectOption('levels');
+  expect(await page.getByTestId('level-slider').isVisible()).toBe(true);
+  expect(await count('triangle-count')).toBe(levels[await shownLevel()]);
+  m = await cutsShown();
+  await page.getByTestId('cut-mode').selectOption('view');
+  await waitForCut(m);
+});
+
+test('view-dependent mode: frames per second while orbiting fuji at 1 px', async () => {
+  // The framing a visitor starts with (where the previous test may have left the camera already).
+  await page.evaluate(() => window.__demo.frameCamera());
+  await waitForSettled();
+  const orbit = await page.evaluate(() => window.__demo.orbit(4000, 90));
+  console.log(`fuji view mode orbit (pixelError 1, software GL): ${orbit.fps.toFixed(1)} fps over ${orbit.frames} frames in ${orbit.seconds.toFixed(1)} s; ` +
+    `${orbit.cuts} cuts shown, cut.update median ${orbit.medianCutMs.toFixed(1)} ms in the worker, round trip median ${orbit.medianRoundTripMs.toFixed(0)} ms; ` +
+    `${orbit.triangles[0]}-${orbit.triangles[1]} triangles`);
+  expect(orbit.frames).toBeGreaterThan(2);
+  expect(orbit.cuts).toBeGreaterThan(1);
+  expect(orbit.medianCutMs).toBeLessThan(orbit.medianRoundTripMs + 1);
+  // The same orbit showing level 0, for comparison: what the cut saves the renderer.
+  await page.getByTestId('cut-mode').selectOption('levels');
+  await page.getByTestId('level-slider').fill('0');
+  const whole = await page.evaluate(() => window.__demo.orbit(4000, 90));
+  console.log(`fuji levels mode orbit at level 0 (${await text('triangle-count')} triangles, software GL): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`);
+});
+
+test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', async () => {
+  const maxError = await page.evaluate(() => window.__demo.maxError);
+  const levels = await page.evaluate(() => window.__demo.levelTriangleCounts);
+  let m = await cutsShown();
+  await page.getByTestId('cut-mode').selectOption('error');
+  const input = page.getByTestId('cut-error-bound');
+  expect(await input.isVisible()).toBe(true);
+  expect(Number(await input.inputValue())).toBeGreaterThan(0); // a first bound is suggested
+  await waitForCut(m);
+  for (const bound of [10, 50, 2.5]) {
+    m = await cutsShown();
+    await input.fill(String(bound));
+    const cut = await waitForCut(m);
+    expect(cut.mode).toBe('error');
+    expect(cut.maxError).toBeLessThanOrEqual(bound);
+    expect(await shownError()).toBeLessThanOrEqual(bound + rounding(bound));
+    const triangles = await count('triangle-count');
+    expect(triangles).toBe(cut.triangleCount);
+    let level = 0; // the coarsest whole level within the bound (levelForError)
+    maxError.forEach((e, i) => { if (e <= bound) level = i; });
+    expect(triangles).toBeLessThanOrEqual(levels[level]);
+    expect(levels).not.toContain(triangles);
+    expect(await text('cut-note')).toMatch(new RegExp(`level ${level}, has ${levels[level].toLocaleString('en-US')} triangles`));
+    console.log(`fuji error-bound cut, ${bound} m: ${triangles} triangles, max error ${cut.maxError.toFixed(2)} m, extract ${cut.ms.toFixed(1)} ms; level ${level} within it: ${levels[level]} triangles`);
+  }
+  expect(await validateShown()).toBe('');
+  await shot('9-error-bound-mode');
+  await page.getByTestId('cut-mode').selectOption('levels');
+});
+
+/** Picks the fractal sample at 2049 x 2049 (about a minute to build here) and waits until it builds. */
+async function startLongBuild() {
+  await page.getByTestId('sample-select').selectOption('fractal');
+  await page.getByTestId('sample-size').selectOption('2049');
+  await page.waitForFunction(() => /^building\.\.\. round [1-9]/.test(document.querySelector('[data-testid=status]').textContent),
+    null, { timeout: READY_MS, polling: 100 });
+  expect(await page.getByTestId('cancel-build').isVisible()).toBe(true);
+}
+
+/** The shown fuji hierarchy still answers: a level, a view-dependent cut, and back. */
+async function expectFujiUsable() {
+  expect(await page.getByTestId('sample-select').inputValue()).toBe('fuji'); // the picker names what is shown
+  await page.getByTestId('level-slider').fill('3');
+  expect(await shownLevel()).toBe(3);
+  const m = await cutsShown();
+  await page.getByTestId('cut-mode').selectOption('view');
+  expect((await waitForCut(m)).triangleCount).toBeGreaterThan(0);
+  await page.getByTestId('cut-mode').selectOption('levels');
+}
+
+test('Cancel ends a long build; the previous hierarchy stays usable and a build after it succeeds', async () => {
+  const vertices = await count('vertex-count');
+  const shown = await builds();
+  await startLongBuild();
+  await shot('10a-long-build-cancel-button');
+  await page.getByTestId('cancel-build').click();
+  expect(await text('status')).toMatch(/^cancelled/);
+  expect(await page.getByTestId('cancel-build').isVisible()).toBe(false);
+  expect(await builds()).toBe(shown);
+  expect(await count('vertex-count')).toBe(vertices);
+  await expectFujiUsable();
+  await shot('10-cancelled');
+  // Pins and a rebuild of the shown mesh, after the cancel.
+  await page.getByTestId('clear-pins').click();
+  const box = await page.getByTestId('canvas').boundingBox();
+  await page.getByTestId('canvas').click({ position: { x: box.width / 2, y: box.height / 2 } });
+  expect(await text('pin-count')).toBe('1');
+  await page.getByTestId('build-button').click();
+  await waitForBuild(shown);
+  expect(await text('pin-check')).toMatch(/all 1 pinned vertices present in all \d+ levels/);
+});
+
+test('a build worker that dies mid-build leaves the page working, and it builds again', async () => {
+  const shown = await builds();
+  // It crashes: the page hears of it (the worker's error event).
+  await startLongBuild();
+  expect(await page.evaluate(() => window.__demo.killBuildWorker())).toBe(true);
+  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent === 'error', null, { timeout: 10_000 });
+  expect(await text('message')).toMatch(/worker failed: simulated crash.*still shown/);
+  expect(await page.getByTestId('cancel-build').isVisible()).toBe(false);
+  await expectFujiUsable();
+  // It ends silently: the page still shows the build running, and Cancel gets it out.
+  await startLongBuild();
+  expect(await page.evaluate(() => window.__demo.killBuildWorker({ silently: true }))).toBe(true);
+  await page.getByTestId('cancel-build').click();
+  expect(await text('status')).toMatch(/^cancelled/);
+  await expectFujiUsable();
+  await page.getByTestId('build-button').click();
+  await waitForBuild(shown);
+  expect(await builds()).toBe(shown + 1);
+  expect(await text('pin-check')).toMatch(/all 1 pinned vertices present/);
 });
 
 test('no console errors or page errors', () => {
