@@ -141,6 +141,9 @@ inline std::vector<std::array<double, 2>> queryPoints(const Expected& e, Bytes& 
   // converted the cell of such a point to int out of range).
   q.push_back({lo[0] - 1, lo[1]});
   q.push_back({1e30, -1e30});
+  // Not finite: outside (finding 1, second part: contains() took orient2d's NaN for inside).
+  q.push_back({NAN, lo[1]});
+  q.push_back({lo[0], INFINITY});
 #endif
   for (int k = 0; k < 8 && !in.empty(); ++k) {
     const double fx = in.byte() / 255.0 * 1.4 - 0.2, fy = in.byte() / 255.0 * 1.4 - 0.2;
@@ -206,7 +209,8 @@ inline void checkLocate(const Hierarchy& h, const Expected& e, int level, const 
     uint32_t corners[3];
     const bool found = h.locate(p[0], p[1], level, corners);
     bool inside = false;
-    for (size_t t = 0; t < indices.size() && !inside; t += 3) inside = containsClosed(e.xy, &indices[t], p[0], p[1]);
+    const bool finite = std::isfinite(p[0]) && std::isfinite(p[1]);  // a non-finite point is nowhere
+    for (size_t t = 0; t < indices.size() && !inside && finite; t += 3) inside = containsClosed(e.xy, &indices[t], p[0], p[1]);
     char what[200];
     std::snprintf(what, sizeof what, "locate(%.17g, %.17g, level %d): found %d, brute force %d", p[0], p[1], level,
                   found, inside);

@@ -31,6 +31,10 @@ void build(const Mesh& m, Hierarchy& h) {
 // static_cast<int>(t) with t = (x - minX) / cellW): undefined behaviour, reported by UBSan as
 // "1e+30 is outside the range of representable values of type 'int'". The JS API reaches it with
 // h.locate(1e30, 0, level) (finite, so the wrapper passes it on).
+// Non-finite coordinates fail even in a plain build: locate(INFINITY, 1) and locate(NAN, 1) return
+// true with some triangle, because Hierarchy::contains (src/hierarchy.cpp:20-26) rejects a point
+// only when orient2d(...) < 0, and orient2d of a NaN or infinite point is NaN. (The JS wrapper
+// returns null for non-finite x, y before it calls in.)
 TEST(FuzzRegressions, LocateFarOutsideTheDomainIsNull) {
   const Mesh m = rlod::testing::grid(5, 5);
   Hierarchy h;
