@@ -1,6 +1,7 @@
-// The build: checks the input, runs the rounds over its triangulation and records them into the
-// Hierarchy. As each star is replaced, the builder appends the contraction's record to the log, tags
-// the new triangles with it and counts the DAG's nodes and parent links.
+// The build: checks the input, runs the rounds over its triangulation (planar mode: rounds.h; surface
+// mode: surface_rounds.h) and records them into the Hierarchy. As each star is replaced, the builder
+// appends the contraction's record to the log, tags the new triangles with it and counts the DAG's
+// nodes and parent links.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "float_bound.h"
 #include "predicates.h"
 #include "rounds.h"
+#include "surface_rounds.h"
 #include "triangulation.h"
 
 namespace rlod {
@@ -18,16 +20,21 @@ class HierarchyBuilder : private StarListener {
  public:
   // `t` is the input, pinned; `inputIndices` what it was built from (the hierarchy keeps them as
   // level 0). `t` ends as the coarsest level and its coordinates move into the hierarchy.
-  HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices);
+  HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices,
+                   const SurfaceRepairs& repairs);
   // `start`: when buildHierarchy() was called, for Hierarchy::buildMs().
   Status run(const Options& options, const Progress& progress, std::chrono::steady_clock::time_point start);
 
  private:
+  template <typename Rounds>
+  Status runRounds(Rounds& rounds, const Options& options, const Progress& progress);
+  // The level's vertices as the caller counts them (copies of a split vertex are one).
+  uint32_t callerVertexCount() const { return t_.vertexCount() - static_cast<uint32_t>(t_.copySources().size()); }
   void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
                       const std::vector<int32_t>& newSlots) override;
   uint64_t countParents(const Star& star, const std::vector<int32_t>& triangles);
   void fanSides(const Star& star, int target);
-  void keepCoarsestLevel(const RoundRunner& runner);
+  void keepCoarsestLevel(const RoundRunner* runner);
   Hierarchy::CutBound cutBound(const Star& star) const;
   void measureCutGrid();
   uint32_t depthBudget() const;
@@ -35,21 +42,33 @@ class HierarchyBuilder : private StarListener {
 
   Hierarchy& h_;
   Triangulation& t_;
-  RoundRunner* runner_ = nullptr;  // during run()
+  RoundRunner* runner_ = nullptr;  // during a planar run()
   bool logFull_ = false;
   std::vector<uint32_t> makers_;   // scratch
   std::vector<int> sideOfChord_;   // scratch for fan contractions
 };
 
-HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices)
+HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArray<uint32_t> inputIndices,
+                                   const SurfaceRepairs& repairs)
     : h_(out), t_(t) {
-  if (t.coordinates().hasHeights()) measureCutGrid();
+  if (t.coordinates().hasHeights() && !t.isSurface()) measureCutGrid();
   h_.inputIndices_ = std::move(inputIndices);
   h_.flippedInput_ = t.flippedInput();
+  h_.surface_ = t.isSurface();
+  h_.repairs_ = repairs;
+  h_.callerVertexCount_ = t.callerVertexCount();
+  h_.copySources_ = t.copySources();
   h_.madeBy_.assign(1, 0);
   h_.nodes_ = t.triangleCount();
-  h_.levelVertices_.assign(1, t.vertexCount());
-  h_.levelTriangles_.assign(1, t.triangleCount());
+  // Level 0 is the caller's buffer as given (in surface mode with any triangles the build left out).
+  uint32_t inputVertices = t.vertexCount();
+  if (t.isSurface()) {
+    std::vector<uint8_t> used(t.callerVertexCount(), 0);
+    for (size_t i = 0; i < h_.inputIndices_.size(); ++i) used[h_.inputIndices_[i]] = 1;
+    inputVertices = static_cast<uint32_t>(std::count(used.begin(), used.end(), 1));
+  }
+  h_.levelVertices_.assign(1, inputVertices);
+  h_.levelTriangles_.assign(1, static_cast<uint32_t>(h_.inputIndices_.size() / 3));
   h_.levelErrors_.assign(1, 0.0);
   t.enableSlotTags();  // every input triangle: made by "contraction 0"
 }
@@ -81,48 +100,73 @@ Options HierarchyBuilder::roundFor(const Options& options, uint32_t levelLimit) 
 
 Status HierarchyBuilder::run(const Options& options, const Progress& progress,
                              std::chrono::steady_clock::time_point start) {
-  RoundRunner runner(t_);
-  runner_ = &runner;
-  const uint32_t levelLimit = std::min(options.maxLevels, depthBudget());
-  while (static_cast<uint32_t>(h_.levelCount()) < levelLimit) {
-    const uint32_t vertices = t_.vertexCount();
-    if (vertices <= options.minVertices) break;
-    const uint32_t chosen = runner.select(roundFor(options, levelLimit));
-    if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
-    RoundStats stats;
-    stats.removed = chosen;
-    h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
-    runner.contract(this, stats.steps);
-    if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
-    h_.rounds_.push_back(std::move(stats));
-    h_.madeBy_.push_back(h_.log_.size());
-    h_.levelVertices_.push_back(t_.vertexCount());
-    h_.levelTriangles_.push_back(t_.triangleCount());
-    if (runner.carriesError()) h_.levelErrors_.push_back(runner.levelMaxError());
-    // A round frees two slots per contraction; giving them back lets the log grow into that memory.
-    if (t_.freeSlotCount() > t_.slotCount() / 8) runner.compact();
-    if (progress && !progress(static_cast<int>(h_.rounds_.size()), t_.vertexCount())) return Status::cancel();
+  Status status;
+  if (t_.isSurface()) {
+    SurfaceRounds rounds(t_, options);
+    status = runRounds(rounds, options, progress);
+    // The rounds bound every level's error (surface_rounds.h); there are no cuts on a surface.
+    h_.errorsReady_ = true;
+  } else {
+    RoundRunner runner(t_);
+    runner_ = &runner;
+    status = runRounds(runner, options, progress);
+    runner_ = nullptr;
+    // Rounds that carried the error measured every level exactly; otherwise levelMaxErrors() measures
+    // them when first asked.
+    h_.errorsReady_ = runner.carriesError();
+    if (!h_.errorsReady_) h_.levelErrors_.clear();
+    // Without a round the input is the coarsest level and every error is 0.
+    h_.supportsCuts_ = t_.coordinates().hasHeights() && options.priority == Priority::kError &&
+                       (runner.carriesError() || h_.rounds_.empty());
+    if (status.ok) keepCoarsestLevel(&runner);
   }
-  runner_ = nullptr;
-  // Rounds that carried the error measured every level exactly; otherwise levelMaxErrors() measures
-  // them when first asked.
-  h_.errorsReady_ = runner.carriesError();
-  if (!h_.errorsReady_) h_.levelErrors_.clear();
-  // Without a round the input is the coarsest level and every error is 0.
-  h_.supportsCuts_ = t_.coordinates().hasHeights() && options.priority == Priority::kError &&
-                     (runner.carriesError() || h_.rounds_.empty());
-  keepCoarsestLevel(runner);
+  if (!status.ok) return status;
+  if (t_.isSurface()) keepCoarsestLevel(nullptr);
   h_.coordinates_ = t_.takeCoordinates();
   h_.buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return Status::success();
 }
 
-void HierarchyBuilder::keepCoarsestLevel(const RoundRunner& runner) {
+template <typename Rounds>
+Status HierarchyBuilder::runRounds(Rounds& rounds, const Options& options, const Progress& progress) {
+  const uint32_t levelLimit = std::min(options.maxLevels, depthBudget());
+  int idleRounds = 0;
+  while (static_cast<uint32_t>(h_.levelCount()) < levelLimit) {
+    const uint32_t vertices = t_.vertexCount();
+    if (callerVertexCount() <= options.minVertices) break;
+    const uint32_t chosen = rounds.select(roundFor(options, levelLimit));
+    if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
+    RoundStats stats;
+    h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
+    rounds.contract(this, stats.steps);
+    if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
+    // In surface mode a chosen contraction whose link condition an earlier one in the round broke
+    // waits (surface_rounds.h); a round left with none is no level, and two in a row end the build.
+    stats.removed = vertices - t_.vertexCount();
+    if (stats.removed == 0) {
+      if (++idleRounds == 2) break;
+      continue;
+    }
+    idleRounds = 0;
+    h_.rounds_.push_back(std::move(stats));
+    h_.madeBy_.push_back(h_.log_.size());
+    h_.levelVertices_.push_back(callerVertexCount());
+    h_.levelTriangles_.push_back(t_.triangleCount());
+    if (rounds.carriesError()) h_.levelErrors_.push_back(rounds.levelMaxError());
+    // A round frees two slots per contraction; giving them back lets the log grow into that memory.
+    if (t_.freeSlotCount() > t_.slotCount() / 8) rounds.compact();
+    if (progress && !progress(static_cast<int>(h_.rounds_.size()), callerVertexCount())) return Status::cancel();
+  }
+  return Status::success();
+}
+
+// `runner`: the planar rounds, whose carried errors cuts read; null in surface mode.
+void HierarchyBuilder::keepCoarsestLevel(const RoundRunner* runner) {
   for (uint32_t s = 0; s < t_.slotCount(); ++s) {
     if (!t_.slotAlive(s)) continue;
     for (int i = 0; i < 3; ++i) h_.finalCorners_.push_back(t_.corner(3 * s + i));
     h_.finalMakers_.push_back(t_.slotTag(s));
-    h_.finalErrors_.push_back(runner.carriesError() ? static_cast<float>(runner.triangleError(s)) : 0.0f);
+    if (runner) h_.finalErrors_.push_back(runner->carriesError() ? static_cast<float>(runner->triangleError(s)) : 0.0f);
   }
 }
 
@@ -175,7 +219,7 @@ void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_
   const int sectors = static_cast<int>(star.slots.size());
   makers_.resize(sectors);
   for (int j = 0; j < sectors; ++j) makers_[j] = t_.slotTag(star.slots[j]);
-  const bool errors = runner_->carriesError();
+  const bool errors = runner_ && runner_->carriesError();
   const uint32_t c = h_.log_.append(star.center, star.closed, star.link, makers_.data(),
                                     errors ? runner_->starErrors().data() : nullptr);
   if (c == 0) logFull_ = true;
@@ -193,6 +237,8 @@ uint64_t HierarchyBuilder::countParents(const Star& star, const std::vector<int3
   const int L = star.size();
   const int sectors = static_cast<int>(star.slots.size());
   const size_t count = triangles.size() / 3;
+  // On a surface, overlap has no meaning: every new triangle links to every old sector.
+  if (t_.isSurface()) return static_cast<uint64_t>(count) * sectors;
   const Coordinates& xy = t_.coordinates();
   const double cx = xy.x(star.center), cy = xy.y(star.center);
   auto px = [&](int p) { return xy.x(star.link[p]); };
@@ -256,14 +302,23 @@ Status buildHierarchy(HierarchyInput input, const Options& options, Hierarchy& o
   Status status = checkOptions(options);
   if (!status.ok) return status;
   Triangulation t;
-  status = t.build(std::move(input.coordinates), input.indices.data(), static_cast<uint32_t>(input.indices.size() / 3));
+  SurfaceRepairs repairs;
+  const uint32_t triangles = static_cast<uint32_t>(input.indices.size() / 3);
+  if (options.mode == Mode::kSurface) {
+    status = t.buildSurface(std::move(input.coordinates), input.indices.data(), triangles, repairs);
+  } else {
+    status = t.tryBuild(input.coordinates, input.indices.data(), triangles);
+    // 'auto': what is not a planar triangulation in x, y is taken as a surface in space.
+    if (!status.ok && options.mode == Mode::kAuto && input.coordinates.hasHeights())
+      status = t.buildSurface(std::move(input.coordinates), input.indices.data(), triangles, repairs);
+  }
   if (status.ok) status = t.pin(input.pinned.data(), input.pinned.size());
   if (status.ok) status = t.pinEdges(input.pinnedEdges.data(), input.pinnedEdges.size() / 2);
   if (!status.ok) return status;
   // The triangulation has its own copy of the pins; these go before the rounds reach their peak.
   std::vector<uint32_t>().swap(input.pinned);
   std::vector<uint32_t>().swap(input.pinnedEdges);
-  HierarchyBuilder builder(out, t, std::move(input.indices));
+  HierarchyBuilder builder(out, t, std::move(input.indices), repairs);
   status = builder.run(options, progress, start);
   if (!status.ok) out.clear();
   return status;

@@ -86,14 +86,28 @@ void ContractionPlanner::oneStepTriangles(const Star& star, int target, std::vec
   }
 }
 
+void ContractionPlanner::loadPoints(double cx, double cy, const std::vector<double>& px, const std::vector<double>& py,
+                                    bool closed) {
+  L_ = static_cast<int>(px.size());
+  closed_ = closed;
+  cx_ = cx;
+  cy_ = cy;
+  px_ = px;
+  py_ = py;
+}
+
 bool ContractionPlanner::plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out) {
+  load(xy, star);
+  return planLoaded(star, maxSteps, out);
+}
+
+bool ContractionPlanner::planLoaded(const Star& star, int maxSteps, ContractionPlan& out) {
   out.k = 0;
   out.target = -1;
   out.oneStepTargets.clear();
   out.flipped.clear();
   out.triangles.clear();
   if (maxSteps < 1 || star.size() < 3) return false;
-  load(xy, star);
 
   // 1-step first: it is the common case and needs no tables.
   for (int t = 0; t < L_; ++t) {

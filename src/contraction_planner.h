@@ -46,6 +46,11 @@ class ContractionPlanner {
 
   // All link positions onto which the centre is 1-step contractible.
   void oneStepTargets(const Coordinates& xy, const Star& star, std::vector<int32_t>& positions);
+  // The same for a star whose points the caller has placed in a plane (surface mode projects a star
+  // in space): loadPoints() with the centre and the link's points in link order, then planLoaded().
+  void loadPoints(double cx, double cy, const std::vector<double>& px, const std::vector<double>& py, bool closed);
+  bool planLoaded(const Star& star, int maxSteps, ContractionPlan& out);
+
   // One at a time: load() the star, then ask whether a fan from link position `target` is valid (a
   // boundary star's target must be one of its two boundary neighbours).
   void load(const Coordinates& xy, const Star& star);

@@ -61,9 +61,29 @@ class Coordinates {
   double x(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v}]) : dxy_[2 * size_t{v}]; }
   double y(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v} + 1]) : dxy_[2 * size_t{v} + 1]; }
   double z(uint32_t v) const { return isFloat_ ? static_cast<double>(fz_[v]) : dz_[v]; }
+  // Appends a copy of each vertex in `sources`, in order: new ids size(), size() + 1, ...
+  void appendCopies(const std::vector<uint32_t>& sources) {
+    if (sources.empty()) return;
+    if (isFloat_) appendTo(fxy_, fz_, sources);
+    else appendTo(dxy_, dz_, sources);
+    vertices_ += static_cast<uint32_t>(sources.size());
+  }
   size_t memoryBytes() const { return dxy_.size() * 8 + dz_.size() * 8 + fxy_.size() * 4 + fz_.size() * 4; }
 
  private:
+  template <typename T>
+  void appendTo(ReallocArray<T>& xy, ReallocArray<T>& z, const std::vector<uint32_t>& sources) const {
+    const size_t n = vertices_, added = sources.size();
+    xy.resize(2 * (n + added));
+    if (!z.empty()) z.resize(n + added);
+    for (size_t i = 0; i < added; ++i) {
+      const uint32_t from = sources[i];
+      xy[2 * (n + i)] = xy[2 * size_t{from}];
+      xy[2 * (n + i) + 1] = xy[2 * size_t{from} + 1];
+      if (!z.empty()) z[n + i] = z[from];
+    }
+  }
+
   bool isFloat_ = false;
   uint32_t vertices_ = 0;
   ReallocArray<double> dxy_, dz_;

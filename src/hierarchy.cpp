@@ -26,7 +26,7 @@ bool Hierarchy::contains(const uint32_t c[3], double x, double y) const {
 }
 
 bool Hierarchy::locate(double x, double y, int level, uint32_t corners[3]) const {
-  if (finalMakers_.empty()) return false;
+  if (finalMakers_.empty() || surface_ || !std::isfinite(x) || !std::isfinite(y)) return false;
   if (!coarsest_) coarsest_ = std::make_unique<TriangleGrid>(coordinates_, finalCorners_);
   uint32_t maker = 0;
   bool found = false;
@@ -83,7 +83,7 @@ size_t Hierarchy::memoryBytes() const {
   return log_.memoryBytes() +
          (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity() + finalErrors_.capacity()) * 4 +
          cutBounds_.memoryBytes() +
-         coordinates_.memoryBytes() + inputIndices_.size() * 4 + (coarsest_ ? coarsest_->memoryBytes() : 0);
+         coordinates_.memoryBytes() + inputIndices_.size() * 4 + copySources_.capacity() * 4 + (coarsest_ ? coarsest_->memoryBytes() : 0);
 }
 
 }  // namespace rlod

@@ -8,7 +8,9 @@
 // coarsest level locates a point in any level (Kirkpatrick's point location).
 //
 // Every triangle indexes the one input vertex buffer: a level's index buffer is all triangles alive at
-// that level. Level 0 is the input's index buffer, which the hierarchy keeps.
+// that level. Level 0 is the input's index buffer, which the hierarchy keeps. In surface mode the
+// build may have split a non-manifold vertex into copies (triangulation.h); the records name the
+// copies, and every index buffer handed out names the caller's vertices again.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -20,6 +22,7 @@
 #include "coordinates.h"
 #include "options.h"
 #include "realloc_array.h"
+#include "triangulation.h"
 #include "status.h"
 #include "triangle_grid.h"
 
@@ -39,6 +42,10 @@ class Hierarchy {
   Hierarchy& operator=(const Hierarchy&) = delete;
 
   int levelCount() const { return static_cast<int>(levelVertices_.size()); }
+  // Whether the input was taken as a surface in space (Options::mode), and what its build worked
+  // round (surface mode only).
+  bool isSurface() const { return surface_; }
+  const SurfaceRepairs& repairs() const { return repairs_; }
   uint32_t levelVertexCount(int level) const { return levelVertices_[level]; }
   uint32_t levelTriangleCount(int level) const { return levelTriangles_[level]; }
   // The level's index buffer, in time proportional to the level's size plus the triangles born later.
@@ -48,16 +55,17 @@ class Hierarchy {
   template <typename Visit>
   void forEachTriangle(int level, Visit visit) const;
   // The triangle of `level` containing (x, y) (closed), via the DAG, into `corners`; false when outside
-  // the domain.
+  // the domain. Planar mode only (false in surface mode).
   bool locate(double x, double y, int level, uint32_t corners[3]) const;
 
   // Triangles ever made (the input's and every contraction's) and parent links between them.
   uint64_t nodeCount() const { return nodes_; }
   uint64_t edgeCount() const { return edges_; }
   const std::vector<RoundStats>& rounds() const { return rounds_; }
-  // Largest |z_input - z_level| over the input vertices, per level (0 at level 0). Measured by the
-  // build when it carried the error (priority kError), else computed on first use
-  // (hierarchy_errors.cpp); empty without heights.
+  // Planar mode: largest |z_input - z_level| over the input vertices, per level (0 at level 0).
+  // Measured by the build when it carried the error (priority kError), else computed on first use
+  // (hierarchy_errors.cpp); empty without heights. Surface mode: a bound on the distance from every
+  // input vertex to the level's surface (surface_rounds.h), for either priority.
   const std::vector<double>& levelMaxErrors() const;
   // The coarsest level whose maximum error is at most e (level 0 when none is coarser); the finest
   // level with at most n triangles (level 0 when none has so few).
@@ -105,8 +113,15 @@ class Hierarchy {
   // madeBy_[r] >= c.
   int roundOf(uint32_t contraction) const;
 
+  // The caller's id of a vertex the records name (a copy's original in surface mode).
+  uint32_t callerId(uint32_t v) const { return v < callerVertexCount_ ? v : copySources_[v - callerVertexCount_]; }
+
   Coordinates coordinates_;
   ReallocArray<uint32_t> inputIndices_;  // level 0
+  bool surface_ = false;
+  SurfaceRepairs repairs_;
+  uint32_t callerVertexCount_ = 0xFFFFFFFFu;  // ids from here on are copies (surface mode)
+  std::vector<uint32_t> copySources_;
   bool flippedInput_ = false;
   ContractionLog log_;
   // madeBy_[i]: contractions made up to level i (madeBy_[0] = 0). A triangle made by c is in level i
@@ -146,11 +161,12 @@ void Hierarchy::forEachTriangle(int level, Visit visit) const {
     for (int j = 0; j < record.sectors(); ++j) {
       if (record.makers[j] > made) continue;
       record.sector(j, corners);
-      visit(corners[0], corners[1], corners[2]);
+      visit(callerId(corners[0]), callerId(corners[1]), callerId(corners[2]));
     }
   }
   for (size_t t = 0; t < finalMakers_.size(); ++t)
-    if (finalMakers_[t] <= made) visit(finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]);
+    if (finalMakers_[t] <= made)
+      visit(callerId(finalCorners_[3 * t]), callerId(finalCorners_[3 * t + 1]), callerId(finalCorners_[3 * t + 2]));
 }
 
 }  // namespace rlod

@@ -13,6 +13,12 @@ struct PriorityName {
 };
 constexpr PriorityName kPriorityNames[] = {{Priority::kIndex, "index"}, {Priority::kError, "error"}};
 
+struct ModeName {
+  Mode value;
+  const char* name;
+};
+constexpr ModeName kModeNames[] = {{Mode::kAuto, "auto"}, {Mode::kPlanar, "planar"}, {Mode::kSurface, "surface"}};
+
 Status outOfRange(const char* name, double value, double min, double max) {
   return Status::error(std::string("option '") + name + "' must be between " + std::to_string(static_cast<int64_t>(min)) +
                        " and " + std::to_string(static_cast<int64_t>(max)) + ", got " +
@@ -30,6 +36,8 @@ Status checkOptions(const Options& o) {
     return Status::error("option 'roundFraction' must be a number in (0, 1], got " + std::to_string(o.roundFraction));
   if (!(o.stopFraction >= 0 && o.stopFraction <= 1))
     return Status::error("option 'stopFraction' must be a number in [0, 1], got " + std::to_string(o.stopFraction));
+  if (!(o.maxNormalTurn > 0 && o.maxNormalTurn <= 3.14159265358979323846))
+    return Status::error("option 'maxNormalTurn' must be an angle in (0, pi] radians, got " + std::to_string(o.maxNormalTurn));
   return Status::success();
 }
 
@@ -49,6 +57,27 @@ bool parsePriority(const std::string& name, Priority& out) {
   for (const PriorityName& p : kPriorityNames)
     if (name == p.name) {
       out = p.value;
+      return true;
+    }
+  return false;
+}
+
+const char* modeName(Mode mode) {
+  for (const ModeName& m : kModeNames)
+    if (m.value == mode) return m.name;
+  return "?";
+}
+
+std::vector<std::string> modeNames() {
+  std::vector<std::string> names;
+  for (const ModeName& m : kModeNames) names.push_back(m.name);
+  return names;
+}
+
+bool parseMode(const std::string& name, Mode& out) {
+  for (const ModeName& m : kModeNames)
+    if (name == m.name) {
+      out = m.value;
       return true;
     }
   return false;

@@ -10,9 +10,16 @@
 
 namespace rlod {
 
+// What the input is taken for (docs/DESIGN.md, "Surface mode").
+enum class Mode : uint8_t {
+  kAuto,     // planar when x, y is a valid planar triangulation of a disk, else surface (needs z)
+  kPlanar,   // x, y a triangulated disk, z (optional) a height
+  kSurface,  // x, y, z a 2-manifold triangle mesh in space, closed or open, any number of components
+};
+
 // The order in which a round considers candidates.
 enum class Priority : uint8_t {
-  kError,  // cheapest vertical error first, using the heights
+  kError,  // cheapest carried error first: vertical error (planar), quadrics (surface)
   kIndex,  // by vertex id: geometry only, deterministic, fastest
 };
 
@@ -25,7 +32,14 @@ struct Options {
   // false: a boundary vertex lying exactly on the straight segment between its two boundary
   // neighbours may contract along the boundary onto one of them; the domain stays the same.
   bool keepBoundary = false;
+  Mode mode = Mode::kAuto;
   Priority priority = Priority::kError;
+  // Surface mode: no triangle a contraction makes turns its normal by more than this (radians)
+  // against the triangle it replaces over the same link edge (against the star's mean normal for a
+  // triangle with no link edge). Measured on scanned and CAD meshes (docs/DESIGN.md): smaller
+  // bounds refuse contractions that the quadrics would price cheaply anyway, larger ones let
+  // thin folds through.
+  double maxNormalTurn = 1.5;
   // Under Priority::kError, a round admits the cheapest contractions until this fraction of its
   // level's vertices is removed, and stops before the expensive ones. Smaller fractions give more,
   // better levels and a deeper hierarchy; near a quarter the independent sets run out and the
@@ -52,5 +66,8 @@ const char* priorityName(Priority priority);
 std::vector<std::string> priorityNames();
 // False (and `out` unchanged) for an unknown name.
 bool parsePriority(const std::string& name, Priority& out);
+const char* modeName(Mode mode);
+std::vector<std::string> modeNames();
+bool parseMode(const std::string& name, Mode& out);
 
 }  // namespace rlod

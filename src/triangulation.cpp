@@ -25,6 +25,10 @@ void Triangulation::clear() {
   boundary_.clear();
   freeHead_ = -1;
   locked_.clear();
+  surface_ = false;
+  callerVertexCount_ = 0;
+  callerOf_.clear();
+  copyGroups_.clear();
   pinnedEdges_.clear();
   aliveVertices_ = 0;
   aliveTriangles_ = 0;
@@ -40,8 +44,13 @@ Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32
 // Each step reads only what the steps before it have checked: indices before coordinates, the corner
 // table before twins, twins before the sweeps around vertices.
 Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount) {
+  return tryBuild(coordinates, indices, triangleCount);
+}
+
+Status Triangulation::tryBuild(Coordinates& coordinates, const uint32_t* indices, uint32_t triangleCount) {
   clear();
   coordinates_ = std::move(coordinates);
+  callerVertexCount_ = coordinates_.size();
   Status status = checkIndices(indices, triangleCount);
   if (status.ok) status = checkFinite(indices, triangleCount);
   if (status.ok) status = storeCounterClockwise(indices, triangleCount);
@@ -53,7 +62,10 @@ Status Triangulation::build(Coordinates coordinates, const uint32_t* indices, ui
     locked_.assign(coordinates_.size(), 0);
     status = checkTopology();
   }
-  if (!status.ok) clear();
+  if (!status.ok) {
+    coordinates = std::move(coordinates_);
+    clear();
+  }
   return status;
 }
 
@@ -387,6 +399,13 @@ void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& tr
   if (listener) listener->onStarReplaced(star, triangles, newSlots);
 }
 
+bool Triangulation::isPinnedEdge(uint32_t a, uint32_t b) const {
+  if (!isAlive(a) || !isAlive(b) || !isLocked(a) || !isLocked(b)) return false;
+  for (size_t i = 0; i < pinnedEdges_.size(); i += 2)
+    if ((pinnedEdges_[i] == a && pinnedEdges_[i + 1] == b) || (pinnedEdges_[i] == b && pinnedEdges_[i + 1] == a)) return true;
+  return false;
+}
+
 int32_t Triangulation::findHalfEdge(uint32_t a, uint32_t b) const {
   if (!isAlive(a) || !isAlive(b)) return -1;
   const uint32_t first = static_cast<uint32_t>(out_[a]);
@@ -401,6 +420,7 @@ int32_t Triangulation::findHalfEdge(uint32_t a, uint32_t b) const {
 }
 
 bool Triangulation::flip(uint32_t a, uint32_t b) {
+  if (isPinnedEdge(a, b)) return false;
   int32_t h = findHalfEdge(a, b);
   if (h < 0) {
     // On the boundary the only half-edge of (a, b) may run b -> a.

@@ -1,4 +1,5 @@
-// A planar triangulation of a disk, stored as a corner table (half-edges in int32 arrays).
+// A planar triangulation of a disk, or (surface mode) a 2-manifold triangle mesh in space, stored as a
+// corner table (half-edges in int32 arrays).
 //
 // Half-edge h lives in triangle slot h / 3 and runs from corner(h) to corner(next(h)); twin(h) is the
 // opposite half-edge in the neighbouring triangle, or -1 on the domain boundary. Slots freed by a
@@ -7,9 +8,18 @@
 //
 // Coordinates are kept in the caller's precision (coordinates.h); every orientation decision uses the
 // exact predicate in predicates.h.
+//
+// Surface mode (buildSurface, surface_build.cpp) takes real meshes as they come. An edge that is not
+// a clean manifold edge (in three or more triangles, or in two with the same direction) is cut: its
+// half-edges get no twins and its endpoints never move. A vertex whose triangles then form several
+// fans gets one id per fan -- the extra ids are copies appended after the caller's vertices, and
+// callerId() names the caller's vertex again. Every question about edges that decides validity
+// (edgeExists) is asked of the caller's vertices, so two copies never make a doubled edge.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "coordinates.h"
@@ -29,6 +39,14 @@ class StarListener {
                               const std::vector<int32_t>& newSlots) = 0;
 };
 
+// What buildSurface() found and worked round in the input.
+struct SurfaceRepairs {
+  uint32_t droppedTriangles = 0;   // triangles naming one vertex twice (left out of every level > 0)
+  uint32_t zeroAreaTriangles = 0;  // exactly collinear corners (kept; their corners never move)
+  uint32_t cutEdges = 0;           // non-manifold or inconsistently oriented edges (kept; never change)
+  uint32_t splitVertices = 0;      // caller vertices with more than one fan (one id per fan)
+};
+
 class Triangulation {
  public:
   // Builds from interleaved x, y coordinates and three indices per triangle, checking that the input is
@@ -38,7 +56,38 @@ class Triangulation {
   // The same, taking over the coordinates (and their heights, if any) instead of copying them.
   Status build(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount);
 
+  // Surface mode: builds from x, y, z (the heights are the third coordinate) without any planar check,
+  // working round non-manifold edges and vertices, zero-area and repeated-vertex triangles (see the
+  // top of this file). Errors only for input that is not a mesh: an index out of range, a non-finite
+  // coordinate, no heights, no triangle.
+  Status buildSurface(Coordinates coordinates, const uint32_t* indices, uint32_t triangleCount,
+                      SurfaceRepairs& repairs);
+  // The planar build(), except that on failure the coordinates go back to the caller (for a second
+  // try in surface mode) instead of being freed.
+  Status tryBuild(Coordinates& coordinates, const uint32_t* indices, uint32_t triangleCount);
+  bool isSurface() const { return surface_; }
+
+  // Ids the triangulation uses: the caller's vertices, then (surface mode) the copies.
   uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
+  // The caller's vertex count, and the caller's id of vertex v (v itself unless v is a copy).
+  uint32_t callerVertexCount() const { return callerVertexCount_; }
+  uint32_t callerId(uint32_t v) const { return v < callerVertexCount_ ? v : callerOf_[v - callerVertexCount_]; }
+  // Per copy (id callerVertexCount() + i), the caller's vertex it copies.
+  const std::vector<uint32_t>& copySources() const { return callerOf_; }
+  // Calls visit(w) for every id w with callerId(w) == callerId(v), v included.
+  template <typename Visit>
+  void forEachCopy(uint32_t v, Visit visit) const {
+    if (!(locked_[v] & kSplit)) {
+      visit(v);
+      return;
+    }
+    const uint32_t caller = callerId(v);
+    auto it = std::lower_bound(copyGroups_.begin(), copyGroups_.end(), std::make_pair(caller, 0u));
+    for (; it != copyGroups_.end() && it->first == caller; ++it) visit(it->second);
+  }
+  bool hasCopies(uint32_t v) const { return (locked_[v] & kSplit) != 0; }
+  // Whether some triangle has an edge between the caller's vertices of a and b.
+  bool edgeExists(uint32_t a, uint32_t b) const;
   uint32_t vertexCount() const { return aliveVertices_; }
   uint32_t triangleCount() const { return aliveTriangles_; }
   // True when build() flipped an all-clockwise input.
@@ -82,7 +131,8 @@ class Triangulation {
   void replaceStar(const Star& star, const std::vector<int32_t>& triangles, StarListener* listener);
 
   // Flips edge (a, b) when the two triangles beside it form a strictly convex quadrilateral.
-  // Returns false (and changes nothing) when (a, b) is not an interior edge or the quad is not convex.
+  // Returns false (and changes nothing) when (a, b) is not an interior edge, is pinned, or the quad
+  // is not convex.
   bool flip(uint32_t a, uint32_t b);
   // The half-edge a -> b, or -1.
   int32_t findHalfEdge(uint32_t a, uint32_t b) const;
@@ -91,7 +141,8 @@ class Triangulation {
   // edges of the current triangulation; they survive because their endpoints do (docs/DESIGN.md, fact 4).
   Status pin(const uint32_t* ids, size_t count);
   Status pinEdges(const uint32_t* pairs, size_t pairCount);
-  bool isLocked(uint32_t v) const { return locked_[v] != 0; }
+  bool isLocked(uint32_t v) const { return (locked_[v] & kLocked) != 0; }
+  bool isPinnedEdge(uint32_t a, uint32_t b) const;
 
   // Full exact consistency and planarity check of the current state, O(n log n).
   Status validate() const;
@@ -120,7 +171,14 @@ class Triangulation {
   static uint32_t prev(uint32_t h) { return h % 3 == 0 ? h + 2 : h - 1; }
 
  private:
+  static constexpr uint8_t kLocked = 1, kSplit = 2;  // bits of locked_
+
   void clear();
+  // The steps of buildSurface(), in order (surface_build.cpp).
+  uint32_t storeSurfaceTriangles(const uint32_t* indices, uint32_t triangleCount);
+  void matchSurfaceTwins(SurfaceRepairs& repairs);
+  void splitFans(SurfaceRepairs& repairs);
+  void lockZeroAreaTriangles(SurfaceRepairs& repairs);
   // The steps of build(), in order.
   Status checkIndices(const uint32_t* indices, uint32_t triangleCount) const;
   Status checkFinite(const uint32_t* indices, uint32_t triangleCount) const;
@@ -144,7 +202,11 @@ class Triangulation {
   std::vector<uint8_t> boundary_; // per vertex
   int32_t freeHead_ = -1;         // first free slot, -1 when none
   std::vector<int32_t> newSlotsScratch_;
-  std::vector<uint8_t> locked_;   // per vertex: pinned, or an endpoint of a pinned edge
+  std::vector<uint8_t> locked_;   // per vertex: kLocked (pinned, or an endpoint of a pinned or cut edge), kSplit
+  bool surface_ = false;
+  uint32_t callerVertexCount_ = 0;
+  std::vector<uint32_t> callerOf_;  // per copy
+  std::vector<std::pair<uint32_t, uint32_t>> copyGroups_;  // (caller id, id), sorted: every id of a split vertex
   std::vector<uint32_t> pinnedEdges_;  // pairs
   uint32_t aliveVertices_ = 0;
   uint32_t aliveTriangles_ = 0;

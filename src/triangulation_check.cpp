@@ -162,7 +162,7 @@ Status Triangulation::validate() const {
   }
   if (alive != aliveVertices_) return Status::error("vertex count is out of date");
   for (uint32_t v = 0; v < vertices; ++v)
-    if (locked_[v] && !isAlive(v)) return Status::error("pinned " + vertexName(v) + " is missing");
+    if (isLocked(v) && !isAlive(v)) return Status::error("pinned " + vertexName(v) + " is missing");
   for (size_t i = 0; i < pinnedEdges_.size(); i += 2)
     if (findHalfEdge(pinnedEdges_[i], pinnedEdges_[i + 1]) < 0 && findHalfEdge(pinnedEdges_[i + 1], pinnedEdges_[i]) < 0)
       return Status::error("pinned edge (" + std::to_string(pinnedEdges_[i]) + ", " +
@@ -170,15 +170,16 @@ Status Triangulation::validate() const {
   return checkTopology();
 }
 
+// Pins name the caller's vertices; pinning one pins all its copies (surface mode).
 Status Triangulation::pin(const uint32_t* ids, size_t count) {
   for (size_t i = 0; i < count; ++i) {
-    if (ids[i] >= inputVertexCount())
+    if (ids[i] >= callerVertexCount())
       return Status::error("pinned vertex " + std::to_string(ids[i]) + " is out of range (there are " +
-                           std::to_string(inputVertexCount()) + " vertices)");
+                           std::to_string(callerVertexCount()) + " vertices)");
     if (!isAlive(ids[i]))
       return Status::error("pinned vertex " + std::to_string(ids[i]) + " is not a vertex of the triangulation");
   }
-  for (size_t i = 0; i < count; ++i) locked_[ids[i]] = 1;
+  for (size_t i = 0; i < count; ++i) forEachCopy(ids[i], [&](uint32_t w) { locked_[w] |= kLocked; });
   return Status::success();
 }
 
@@ -186,14 +187,13 @@ Status Triangulation::pinEdges(const uint32_t* pairs, size_t pairCount) {
   for (size_t i = 0; i < pairCount; ++i) {
     const uint32_t a = pairs[2 * i], b = pairs[2 * i + 1];
     const std::string name = "pinned edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
-    if (a >= inputVertexCount() || b >= inputVertexCount())
-      return Status::error(name + " has a vertex out of range (there are " + std::to_string(inputVertexCount()) +
+    if (a >= callerVertexCount() || b >= callerVertexCount())
+      return Status::error(name + " has a vertex out of range (there are " + std::to_string(callerVertexCount()) +
                            " vertices)");
-    if (findHalfEdge(a, b) < 0 && findHalfEdge(b, a) < 0)
-      return Status::error(name + " is not an edge of the triangulation");
+    if (!edgeExists(a, b)) return Status::error(name + " is not an edge of the triangulation");
   }
   for (size_t i = 0; i < pairCount; ++i) {
-    locked_[pairs[2 * i]] = locked_[pairs[2 * i + 1]] = 1;
+    for (int e = 0; e < 2; ++e) forEachCopy(pairs[2 * i + e], [&](uint32_t w) { locked_[w] |= kLocked; });
     pinnedEdges_.push_back(pairs[2 * i]);
     pinnedEdges_.push_back(pairs[2 * i + 1]);
   }

@@ -8,6 +8,7 @@
 import { createOptionChecks } from './options.js';
 import { NativeHandle, disposable } from './handles.js';
 import { createCutApi } from './cuts.js';
+import { weldByPosition } from './seams.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
@@ -230,9 +231,12 @@ export function createApi(Module) {
       return new cuts.Cut(this.#h, () => this.#native.deleted, checked);
     }
     #requireCuts(where) {
+      if (this.#h.isSurface()) throw new Error(`${where}: cuts are planar only (this hierarchy was built in surface mode)`);
       if (!this.#h.supportsCuts())
         throw new Error(`${where}: needs a hierarchy built with priority 'error' (the default) from positions with heights (stride 3)`);
     }
+    /** 'planar' or 'surface': what the build took the input for (option 'mode'). */
+    get mode() { return this.#h.isSurface() ? 'surface' : 'planar'; }
     levelForError(e) {
       if (typeof e !== 'number' || Number.isNaN(e)) throw new TypeError(`levelForError: error bound must be a number, got ${describe(e)}`);
       return this.#h.levelForError(e);
@@ -242,6 +246,7 @@ export function createApi(Module) {
       return this.#h.levelForTriangles(Math.min(n, Number.MAX_SAFE_INTEGER));
     }
     locate(x, y, level) {
+      if (this.#h.isSurface()) throw new Error('locate: planar only (this hierarchy was built in surface mode)');
       this.#checkLevel(level, 'locate');
       if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y)) return null;
       return this.#h.locate(x, y, level);
@@ -322,6 +327,7 @@ export function createApi(Module) {
   return {
     Triangulation,
     buildHierarchy,
+    weldByPosition,
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).
     memoryBytes: () => Module.HEAPU8.length,
     // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.

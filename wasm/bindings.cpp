@@ -87,6 +87,8 @@ std::string messageOf(const rlod::Status& s) { return s.ok ? std::string() : s.m
 // Infinity.
 std::string getPriority(const rlod::Options& o) { return rlod::priorityName(o.priority); }
 void setPriority(rlod::Options& o, std::string name) { rlod::parsePriority(name, o.priority); }
+std::string getMode(const rlod::Options& o) { return rlod::modeName(o.mode); }
+void setMode(rlod::Options& o, std::string name) { rlod::parseMode(name, o.mode); }
 double getMaxLevels(const rlod::Options& o) {
   return o.maxLevels == rlod::Options::kUnlimited ? std::numeric_limits<double>::infinity() : o.maxLevels;
 }
@@ -102,6 +104,9 @@ val optionChoices() {
   val priority = val::array();
   for (const std::string& name : rlod::priorityNames()) priority.call<void>("push", name);
   choices.set("priority", priority);
+  val mode = val::array();
+  for (const std::string& name : rlod::modeNames()) mode.call<void>("push", name);
+  choices.set("mode", mode);
   return choices;
 }
 
@@ -295,6 +300,16 @@ class HierarchyHandle {
     result.set("dagNodes", static_cast<double>(h_.nodeCount()));
     result.set("dagEdges", static_cast<double>(h_.edgeCount()));
     result.set("memoryBytes", static_cast<double>(h_.memoryBytes()));
+    result.set("mode", std::string(h_.isSurface() ? "surface" : "planar"));
+    if (h_.isSurface()) {
+      const rlod::SurfaceRepairs& r = h_.repairs();
+      val repairs = val::object();
+      repairs.set("droppedTriangles", r.droppedTriangles);
+      repairs.set("zeroAreaTriangles", r.zeroAreaTriangles);
+      repairs.set("cutEdges", r.cutEdges);
+      repairs.set("splitVertices", r.splitVertices);
+      result.set("repairs", repairs);
+    }
     val rounds = val::array();
     for (const rlod::RoundStats& r : h_.rounds()) {
       val round = val::object();
@@ -315,6 +330,7 @@ class HierarchyHandle {
 
   // Cuts need the errors a build with priority 'error' carries.
   bool supportsCuts() const { return h_.supportsCuts(); }
+  bool isSurface() const { return h_.isSurface(); }
   val extractByError(double maxError) const { return extract(rlod::CutCriterion::byError(maxError)); }
   val extractByView(double x, double y, double z, double fovY, double viewportHeight, double pixelError) const {
     const double eye[3] = {x, y, z};
@@ -363,7 +379,9 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .field("maxDegree", &rlod::Options::maxDegree)
       .field("maxSteps", &rlod::Options::maxSteps)
       .field("keepBoundary", &rlod::Options::keepBoundary)
+      .field("mode", &getMode, &setMode)
       .field("priority", &getPriority, &setPriority)
+      .field("maxNormalTurn", &rlod::Options::maxNormalTurn)
       .field("roundFraction", &rlod::Options::roundFraction)
       .field("minVertices", &rlod::Options::minVertices)
       .field("stopFraction", &rlod::Options::stopFraction)
@@ -403,6 +421,7 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("stats", &HierarchyHandle::stats)
       .function("maxErrors", &HierarchyHandle::maxErrors)
       .function("supportsCuts", &HierarchyHandle::supportsCuts)
+      .function("isSurface", &HierarchyHandle::isSurface)
       .function("extractByError", &HierarchyHandle::extractByError)
       .function("extractByView", &HierarchyHandle::extractByView);
   emscripten::class_<CutHandle>("CutHandle")

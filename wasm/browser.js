@@ -3,6 +3,8 @@
 import factory from '../dist/restricted-lod.web.js';
 import { createApi } from './api.js';
 
+export { weldByPosition } from './seams.js';
+
 let instance;
 
 /**

@@ -31,11 +31,45 @@ export interface RestrictedLod {
   memoryBytes(): number;
   /** Top of the allocator's heap in bytes: how much of the wasm memory malloc has used so far. */
   heapTopBytes(): number;
+  /** The same function as the named export weldByPosition. */
+  weldByPosition: typeof weldByPosition;
 }
 
+/**
+ * A mesh whose vertices are split along UV or normal seams, welded by position for the build
+ * (docs/API.md, "Meshes with UV or normal seams").
+ */
+export interface Weld {
+  /** x, y, z per welded vertex, in the input's precision. */
+  positions: Float32Array | Float64Array;
+  /** The triangles as welded ids. */
+  indices: Uint32Array;
+  /** Pairs of welded ids: the seam edges, to pass as pinnedEdges so every seam stays closed. */
+  seamEdges: Uint32Array;
+  /** welded[i]: the welded id of the caller's vertex i (for pins given as caller ids). */
+  welded: Uint32Array;
+  /** A level's (or cut's) index buffer of welded ids as ids of the caller's vertices, chart by chart. */
+  unweld(levelIndices: Uint32Array): Uint32Array;
+}
+
+/** Welds vertices at equal positions; `stride` values per vertex, x, y, z first (default 3). */
+export function weldByPosition(positions: Positions, indices: Uint32Array, options?: { stride?: number }): Weld;
+
 export interface HierarchyOptions {
-  /** 2 (x,y) or 3 (x,y,z); default 3. z is a height used only for the error. */
+  /** 2 (x,y) or 3 (x,y,z); default 3. In planar mode z is a height used only for the error. */
   stride?: 2 | 3;
+  /**
+   * 'planar': x, y a planar triangulation of a disk, z a height. 'surface': a triangle mesh in
+   * space, closed or open, several components, defects worked round (needs stride 3). 'auto'
+   * (default): planar when x, y is a valid planar triangulation, else surface.
+   */
+  mode?: 'auto' | 'planar' | 'surface';
+  /**
+   * Surface mode: no new triangle's normal turns by more than this (radians, 0 < a <= pi) against
+   * the one it replaces; a boundary vertex where the boundary turns by more is a corner and stays.
+   * Default 1.5.
+   */
+  maxNormalTurn?: number;
   /** Vertex ids present in every level. */
   pinned?: VertexIds;
   /** Pairs [a0,b0,a1,b1,...] of existing edges present in every level. */
@@ -44,11 +78,16 @@ export interface HierarchyOptions {
   maxDegree?: number;
   /** k of k-step contractions allowed (integer >= 1); default 2. */
   maxSteps?: number;
-  /** true: no boundary vertex moves; false (default): straight boundary runs may contract. */
+  /**
+   * true: no boundary vertex moves. false (default): planar mode contracts boundary vertices on
+   * straight runs of the boundary; surface mode slides boundary vertices that are not corners
+   * along the boundary (see maxNormalTurn).
+   */
   keepBoundary?: boolean;
   /**
-   * 'error' (default): the rounds carry the true vertical error against the input and remove the
-   * cheapest contractions first; 'index': geometry only, deterministic vertex order, fastest.
+   * 'error' (default): cheapest contractions first -- by the true vertical error against the input
+   * (planar mode) or by error quadrics (surface mode); 'index': geometry only, deterministic vertex
+   * order, fastest.
    */
   priority?: 'index' | 'error';
   /**
@@ -93,15 +132,32 @@ export interface HierarchyStats {
   dagEdges: number;
   /** Native memory held by the hierarchy. */
   memoryBytes: number;
+  /** What the build took the input for. */
+  mode: 'planar' | 'surface';
+  /** Surface mode: what the build worked round in the input (every level keeps these as they are). */
+  repairs?: SurfaceRepairs;
   rounds: RoundStats[];
   /**
-   * Largest vertical error |z_input - z_level| over the input vertices, per level (0 at level 0).
-   * Under priority 'error' the build measures it exactly (floats rounded up, never below the true
-   * value); under 'index' it is computed when first read. Empty without heights (stride 2).
+   * Planar mode: largest vertical error |z_input - z_level| over the input vertices, per level (0 at
+   * level 0). Under priority 'error' the build measures it exactly (floats rounded up, never below
+   * the true value); under 'index' it is computed when first read. Empty without heights (stride 2).
+   * Surface mode: a bound on the distance from every input vertex to the level's surface (one-sided;
+   * computed in floating point).
    */
   maxError: number[];
   levelVertexCounts: number[];
   levelTriangleCounts: number[];
+}
+
+export interface SurfaceRepairs {
+  /** Triangles naming a vertex twice, left out of every level after level 0. */
+  droppedTriangles: number;
+  /** Triangles with exactly collinear corners (kept; their corners never move). */
+  zeroAreaTriangles: number;
+  /** Edges in more than two triangles, or in two with the same direction (kept; never change). */
+  cutEdges: number;
+  /** Vertices whose triangles form more than one fan (one build id per fan; they never move). */
+  splitVertices: number;
 }
 
 /** A mesh cut through the hierarchy: levels mixed where the bound or the view needs it. */
@@ -149,13 +205,15 @@ export interface Cut {
 export interface Hierarchy {
   /** Levels 0 (input) .. levelCount-1 (coarsest). */
   readonly levelCount: number;
+  /** What the build took the input for (option mode). */
+  readonly mode: 'planar' | 'surface';
   /** Throws a RangeError for a level outside 0..levelCount-1. */
   level(i: number): Level;
-  /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. */
+  /** Triangle [a,b,c] of that level containing (x,y), or null outside the domain. Planar mode only. */
   locate(x: number, y: number, level: number): Uint32Array | null;
   /**
    * The coarsest cut whose every triangle has vertical error at most maxError, or a view-dependent
-   * cut. Needs priority 'error' (the default) and heights; throws otherwise.
+   * cut. Needs planar mode, priority 'error' (the default) and heights; throws otherwise.
    */
   extract(bound: ErrorBound | View): CutResult;
   /** An incremental cut for a camera (defaults: 1 px, fovY 1, viewport 1080 px); call update({ eye }). */

@@ -5,6 +5,8 @@ import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { createApi } from './api.js';
 
+export { weldByPosition } from './seams.js';
+
 let instance;
 
 /**

@@ -87,7 +87,7 @@ describe('bad meshes', () => {
   test.each(BAD_MESHES)('%s: buildHierarchy throws an Error naming it', (_, positions, indices, stride, message) => {
     let error;
     try {
-      lod.buildHierarchy(positions, indices, { stride });
+      lod.buildHierarchy(positions, indices, { stride, mode: 'planar' });
     } catch (e) {
       error = e;
     }

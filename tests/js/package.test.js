@@ -91,7 +91,7 @@ describe('npm pack', () => {
       expect(f).not.toMatch(/\.(cpp|h|cmake)$|CMakeLists/);
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|node|browser)\.js|wasm\/index\.d\.ts|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser)\.js|wasm\/index\.d\.ts|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
     expect(extra).toEqual([]);
   });
 
@@ -149,9 +149,9 @@ t.delete();
 console.log(JSON.stringify(shapes));
 `);
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'heapTopBytes', 'memoryBytes'],
+      lod: ['Triangulation', 'buildHierarchy', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
       level: ['indices', 'triangleCount', 'vertexCount'],
-      stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'rounds'],
+      stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'mode', 'rounds'],
       round0: ['removed', 'steps'],
       contractibility: ['flipped', 'flips', 'k', 'target'],
       contract: ['flips', 'k', 'target'],

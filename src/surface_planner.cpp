@@ -1,0 +1,230 @@
+#include "surface_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "predicates.h"
+
+namespace rlod {
+
+bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNormalTurn) {
+  star_ = &star;
+  cosMaxTurn_ = std::cos(maxNormalTurn);
+  const Coordinates& xyz = t.coordinates();
+  const int L = star.size();
+  if (L < 3) return false;
+  centre_ = pointOf(xyz, star.center);
+  points_.resize(L);
+  for (int i = 0; i < L; ++i) points_[i] = pointOf(xyz, star.link[i]);
+  const int sectors = static_cast<int>(star.slots.size());
+  sectorNormals_.resize(sectors);
+  meanNormal_ = Vec3();
+  for (int j = 0; j < sectors; ++j) {
+    sectorNormals_[j] = areaNormal(centre_, points_[j], points_[star.next(j)]);
+    meanNormal_ = meanNormal_ + sectorNormals_[j];
+  }
+  const double len = length(meanNormal_);
+  if (!(len > 0) || !std::isfinite(len)) return false;
+  // A basis of the plane across the mean normal: the first axis crosses the normal with the
+  // coordinate axis it is least aligned with.
+  const Vec3 n = (1 / len) * meanNormal_;
+  const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+  const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0} : ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
+  Vec3 e1 = cross(n, axis);
+  e1 = (1 / length(e1)) * e1;
+  const Vec3 e2 = cross(n, e1);
+  px_.resize(L);
+  py_.resize(L);
+  height_.resize(L);
+  for (int i = 0; i < L; ++i) {
+    const Vec3 d = points_[i] - centre_;
+    px_[i] = dot(d, e1);
+    py_[i] = dot(d, e2);
+    height_[i] = dot(d, n);
+  }
+  for (int j = 0; j < sectors; ++j) {
+    const int k = star.next(j);
+    if (orient2d(0, 0, px_[j], py_[j], px_[k], py_[k]) <= 0) return false;
+  }
+  planar_.loadPoints(0, 0, px_, py_, star.closed);
+  if (stamp_.size() < t.callerVertexCount()) stamp_.assign(t.callerVertexCount(), 0), mark_ = 0;
+  return true;
+}
+
+bool SurfacePlanner::oneStepValid(const Triangulation& t, int target) {
+  if (!planar_.isOneStepTarget(target)) return false;
+  ContractionPlanner::oneStepTriangles(*star_, target, fan_);
+  return geometryValid(t, fan_) && fanLinkConditionHolds(t, target);
+}
+
+// linkConditionHolds() for the fan from `target`: its new edges all end at the target.
+bool SurfacePlanner::fanLinkConditionHolds(const Triangulation& t, int target) {
+  const Star& star = *star_;
+  const int L = star.size();
+  if (star.closed && L == 3) return !triangleExists(t, star.link[0], star.link[1], star.link[2]);
+  markNeighbours(t, star.link[target]);
+  // Closed: chords to every link vertex but the target's two link neighbours. Open (target 0 or
+  // L - 1): chords to all but the target's one link neighbour, the closing edge included.
+  int first, last;
+  if (star.closed) first = target + 2, last = target + L - 2;
+  else if (target == 0) first = 2, last = L - 1;
+  else first = 0, last = L - 3;
+  for (int j = first; j <= last; ++j)
+    if (marked(t, star.link[j % L])) return false;
+  return true;
+}
+
+bool SurfacePlanner::plan(const Triangulation& t, int maxSteps, ContractionPlan& out) {
+  // A projected 1-step fan the caller already refused leaves no room for k >= 2 in this planner
+  // (it returns the smallest k): then there is no plan.
+  if (!planar_.planLoaded(*star_, maxSteps, out) || out.k == 1) return false;
+  return valid(t, out.triangles);
+}
+
+bool SurfacePlanner::valid(const Triangulation& t, const std::vector<int32_t>& triangles) {
+  return geometryValid(t, triangles) && linkConditionHolds(t, triangles);
+}
+
+// cos(angle) >= cosMaxTurn_, without square roots: compared squared, on the side the signs allow.
+bool SurfacePlanner::turnsWithinBound(Vec3 normal, Vec3 reference) const {
+  const double d = dot(normal, reference);
+  const double bound2 = cosMaxTurn_ * cosMaxTurn_ * dot(normal, normal) * dot(reference, reference);
+  if (cosMaxTurn_ >= 0) return d > 0 && d * d >= bound2;
+  return d >= 0 || d * d <= bound2;
+}
+
+bool SurfacePlanner::geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const {
+  const Star& star = *star_;
+  const int sectors = static_cast<int>(star.slots.size());
+  const Coordinates& xyz = t.coordinates();
+  for (size_t i = 0; i < triangles.size(); i += 3) {
+    const int* q = &triangles[i];
+    if (collinear3(xyz, star.link[q[0]], star.link[q[1]], star.link[q[2]])) return false;
+    const Vec3 normal = areaNormal(points_[q[0]], points_[q[1]], points_[q[2]]);
+    bool onLinkEdge = false;
+    for (int e = 0; e < 3; ++e) {
+      const int p = q[e], r = q[(e + 1) % 3];
+      if (r != star.next(p) || p >= sectors) continue;  // not a sector's link edge
+      onLinkEdge = true;
+      if (!turnsWithinBound(normal, sectorNormals_[p])) return false;
+    }
+    if (!onLinkEdge && !turnsWithinBound(normal, meanNormal_)) return false;
+  }
+  return true;
+}
+
+void SurfacePlanner::markNeighbours(const Triangulation& t, uint32_t v) {
+  if (++mark_ == 0) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    mark_ = 1;
+  }
+  t.forEachCopy(v, [&](uint32_t c) { t.forEachNeighbour(c, [&](uint32_t w) { stamp_[t.callerId(w)] = mark_; }); });
+}
+
+bool SurfacePlanner::triangleExists(const Triangulation& t, uint32_t a, uint32_t b, uint32_t c) const {
+  const uint32_t cb = t.callerId(b), cc = t.callerId(c);
+  bool found = false;
+  Star& around = around_;
+  t.forEachCopy(a, [&](uint32_t copy) {
+    if (found) return;
+    t.star(copy, around);
+    for (size_t j = 0; j < around.slots.size() && !found; ++j) {
+      const uint32_t x = t.callerId(around.link[j]), y = t.callerId(around.link[around.next(static_cast<int>(j))]);
+      found = (x == cb && y == cc) || (x == cc && y == cb);
+    }
+  });
+  return found;
+}
+
+bool SurfacePlanner::linkConditionHolds(const Triangulation& t, const std::vector<int32_t>& triangles) {
+  const Star& star = *star_;
+  const int L = star.size();
+  if (star.closed && L == 3) return !triangleExists(t, star.link[0], star.link[1], star.link[2]);
+  // The new edges: chords of the polygon (each in two new triangles; taken once, from its smaller
+  // end), and for a boundary star the edge that closes its polygon. Grouped by their first end so
+  // that a fan marks its target's neighbours once.
+  std::vector<std::pair<int, int>>& edges = edges_;
+  edges.clear();
+  for (size_t i = 0; i < triangles.size(); i += 3)
+    for (int e = 0; e < 3; ++e) {
+      const int p = triangles[i + e], q = triangles[i + (e + 1) % 3];
+      const bool polygonEdge = q == star.next(p) || p == star.next(q);
+      if (!polygonEdge && p < q) edges.push_back({p, q});
+    }
+  if (!star.closed) edges.push_back({0, L - 1});
+  std::sort(edges.begin(), edges.end());
+  int marked = -1;
+  for (const auto& [p, q] : edges) {
+    if (p != marked) {
+      markNeighbours(t, star.link[p]);
+      marked = p;
+    }
+    if (this->marked(t, star.link[q])) return false;
+  }
+  return true;
+}
+
+// A boundary star's new polygon lacks the centre: its closing edge (a, b) = (link[L - 1], link[0])
+// cuts the corner at the centre off, or adds area beyond it. When it cuts it off (the centre lies on
+// or beyond the edge in projection), the new triangles plus the corner triangle T = (a, centre, b)
+// tile the old polygon, and the overlay is measured against them; every point of T lies within
+// dist(centre, segment ab) of the edge, which stays (the distance is convex, and 0 at a and b).
+double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
+  const Star& star = *star_;
+  const int L = star.size();
+  const bool cornerCut = !star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0;
+  // The centre: the new surface's height at the origin, from the new triangle that holds it best
+  // (0 when it is a corner of T).
+  double best = -std::numeric_limits<double>::infinity(), centreHeight = 0;
+  for (size_t i = 0; i < triangles.size(); i += 3) {
+    const int a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
+    const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
+    if (!(area > 0)) continue;
+    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
+    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
+    const double wc = 1 - wa - wb;
+    const double inside = std::min(wa, std::min(wb, wc));
+    if (inside > best) best = inside, centreHeight = wa * height_[a] + wb * height_[b] + wc * height_[c];
+  }
+  double worst = cornerCut ? 0 : std::fabs(centreHeight);
+  // Crossings of old spokes (origin to link point k) with new chords (a, b), the closing edge of a
+  // boundary star's polygon included.
+  auto crossings = [&](int a, int b) {
+      const double dx = px_[b] - px_[a], dy = py_[b] - py_[a];
+      for (int k = 0; k < L; ++k) {
+        if (k == a || k == b) continue;
+        const double denominator = px_[k] * dy - py_[k] * dx;
+        if (denominator == 0) continue;
+        const double s = (px_[a] * dy - py_[a] * dx) / denominator;   // along the spoke
+        const double u = (px_[a] * py_[k] - py_[a] * px_[k]) / denominator;  // along the chord
+        if (!(s > 0 && s < 1 && u > 0 && u < 1)) continue;
+        worst = std::max(worst, std::fabs(s * height_[k] - ((1 - u) * height_[a] + u * height_[b])));
+      }
+  };
+  for (size_t i = 0; i < triangles.size(); i += 3)
+    for (int e = 0; e < 3; ++e) {
+      const int a = triangles[i + e], b = triangles[i + (e + 1) % 3];
+      if (b == star.next(a) || a == star.next(b) || a > b) continue;  // a polygon edge, or the chord's twin
+      crossings(a, b);
+    }
+  if (star.closed) return worst;
+  crossings(0, L - 1);
+  if (!cornerCut) return worst;
+  // dist(centre, segment ab), in space.
+  const Vec3 a = points_[L - 1], ab = points_[0] - a, ac = centre_ - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(ac, ab) / len2, 0.0, 1.0) : 0.0;
+  return worst + length(ac - t * ab);
+}
+
+bool SurfacePlanner::linkRepeatsCallerVertex(const Triangulation& t) const {
+  std::vector<uint32_t>& callers = callers_;
+  callers.clear();
+  for (uint32_t u : star_->link)
+    if (t.hasCopies(u)) callers.push_back(t.callerId(u));
+  std::sort(callers.begin(), callers.end());
+  return std::adjacent_find(callers.begin(), callers.end()) != callers.end();
+}
+
+}  // namespace rlod

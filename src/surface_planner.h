@@ -1,0 +1,81 @@
+// Contractions on a surface in space (surface mode): when may v move, and onto which neighbour.
+//
+// The star of v is projected onto the plane across its mean normal and planned there by the planar
+// planner (contraction_planner.h), so k-step contractions carry over: the flips are flips inside the
+// projected star. What makes the result valid on the surface is checked on its own, for any new
+// triangulation of the link polygon:
+//
+//   - the link condition, on the caller's vertex ids: no edge the contraction makes (a chord of the
+//     link polygon, or the edge that closes a boundary star's polygon) is already an edge, and a
+//     three-vertex link is not already a triangle. Replacing a disk by a disk with the same boundary
+//     and no new simplex equal to an old one keeps the mesh a simplicial 2-manifold with the same
+//     topology: Euler characteristic, boundary loops and components stay as they are;
+//   - no new triangle is zero-area, exactly (space_geometry.h);
+//   - no new triangle's normal turns by more than Options::maxNormalTurn against the triangle it
+//     replaces over the same link edge (the star's mean normal for one with no link edge).
+// The projection only guides the search; it decides nothing about validity. It must not fold,
+// though: a star whose sectors are not all strictly counter-clockwise in it has no plan.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "contraction_planner.h"
+#include "space_geometry.h"
+#include "star.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+class SurfacePlanner {
+ public:
+  // Reads the star's geometry and projects it; false when it has no area or folds in projection.
+  bool load(const Triangulation& t, const Star& star, double maxNormalTurn);
+  // A 1-step contraction onto link position `target` (a fan from it): valid in projection and by
+  // every check above. The link condition marks the target's neighbours; see linkConditionHolds().
+  bool oneStepValid(const Triangulation& t, int target);
+  // The smallest-k plan (k <= maxSteps) the projected planner finds, if it passes the checks above.
+  bool plan(const Triangulation& t, int maxSteps, ContractionPlan& out);
+  // The checks for any new triangulation of the loaded star's link polygon (link positions, three
+  // per triangle); the link condition is the only one that depends on more than the star, so a
+  // plan kept while other stars change is checked again with linkConditionHolds() before it is
+  // carried out.
+  bool valid(const Triangulation& t, const std::vector<int32_t>& triangles);
+  bool linkConditionHolds(const Triangulation& t, const std::vector<int32_t>& triangles);
+  // The same for the 1-step fan from link position `target`; set() names the star when it has not
+  // been load()ed since it was (its geometry checks stand while the star is unchanged).
+  bool fanLinkConditionHolds(const Triangulation& t, int target);
+  void set(const Star& star) { star_ = &star; }
+  // Whether the loaded star's link names one of the caller's vertices twice (two copies of a split
+  // vertex): then no contraction of it is safe.
+  bool linkRepeatsCallerVertex(const Triangulation& t) const;
+
+  // The largest distance, along the star's mean normal, between the star and the new triangles
+  // (link positions, three per triangle, ccw in the projection) over the same polygon: the bound
+  // surface_rounds.h carries. Floating point.
+  double deviation(const std::vector<int32_t>& triangles) const;
+
+ private:
+  bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;
+  bool turnsWithinBound(Vec3 normal, Vec3 reference) const;
+  void markNeighbours(const Triangulation& t, uint32_t v);
+  bool marked(const Triangulation& t, uint32_t v) const { return stamp_[t.callerId(v)] == mark_; }
+  bool triangleExists(const Triangulation& t, uint32_t a, uint32_t b, uint32_t c) const;
+
+  const Star* star_ = nullptr;
+  Vec3 centre_, meanNormal_;
+  std::vector<Vec3> points_;         // the link's points, in link order
+  std::vector<Vec3> sectorNormals_;  // per sector: area normal of (centre, link[j], link[j + 1])
+  double cosMaxTurn_ = 0;
+  std::vector<double> px_, py_;      // the projection (the centre at 0, 0)
+  std::vector<double> height_;       // per link point: its height above the centre along the mean normal
+  ContractionPlanner planar_;
+  std::vector<uint32_t> stamp_;      // per caller vertex: == mark_ when a neighbour of the marked vertex
+  uint32_t mark_ = 0;
+  // Scratch, kept to avoid allocations.
+  std::vector<int32_t> fan_;
+  std::vector<std::pair<int, int>> edges_;
+  mutable std::vector<uint32_t> callers_;
+  mutable Star around_;
+};
+
+}  // namespace rlod

@@ -1,0 +1,186 @@
+// Surface mode in the core: real meshes, random closed meshes and defects; every level passes the
+// independent validator (surface_validator.h) and the error bound holds by brute force.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "build_hierarchy.h"
+#include "obj_loader.h"
+#include "surface_validator.h"
+
+namespace rlod {
+namespace {
+
+using testing::ObjMesh;
+
+std::string fixture(const std::string& name) {
+  const std::string here = __FILE__;
+  return here.substr(0, here.rfind('/')) + "/../../fixtures/" + name;
+}
+
+// A jittered UV sphere (poles as fans), radius about 1 round `centre`.
+ObjMesh sphere(int rows, int columns, uint32_t seed, double cx = 0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  ObjMesh m;
+  m.positions = {cx, 0, 1};
+  for (int r = 1; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const double theta = M_PI * r / rows, phi = 2 * M_PI * c / columns, radius = 1 + jitter(rng);
+      m.positions.insert(m.positions.end(), {cx + radius * std::sin(theta) * std::cos(phi),
+                                             radius * std::sin(theta) * std::sin(phi), radius * std::cos(theta)});
+    }
+  m.positions.insert(m.positions.end(), {cx, 0, -1});
+  auto id = [&](int r, int c) { return static_cast<uint32_t>(1 + (r - 1) * columns + c % columns); };
+  const uint32_t south = 1 + (rows - 1) * columns;
+  for (int c = 0; c < columns; ++c) {
+    m.indices.insert(m.indices.end(), {0, id(1, c), id(1, c + 1), south, id(rows - 1, c + 1), id(rows - 1, c)});
+    for (int r = 1; r + 1 < rows; ++r)
+      m.indices.insert(m.indices.end(), {id(r, c), id(r + 1, c), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r, c + 1)});
+  }
+  return m;
+}
+
+void build(const ObjMesh& m, Options o, Hierarchy& h, Status& status, std::vector<uint32_t> pinned = {},
+           std::vector<uint32_t> pinnedEdges = {}) {
+  HierarchyInput in = HierarchyInput::fromBuffers(m.positions.data(), m.vertexCount(), 3, m.indices.data(),
+                                                  static_cast<uint32_t>(m.indices.size() / 3));
+  in.pinned = pinned;
+  in.pinnedEdges = pinnedEdges;
+  status = buildHierarchy(std::move(in), o, h);
+}
+
+void expectAllLevelsValid(const ObjMesh& m, const Hierarchy& h, const std::vector<uint32_t>& pinned = {},
+                          const std::vector<uint32_t>& pinnedEdges = {}) {
+  const testing::SurfaceSummary input = testing::summarizeSurface(m.positions, m.indices);
+  std::vector<uint32_t> level;
+  for (int i = 1; i < h.levelCount(); ++i) {
+    h.level(i, level);
+    ASSERT_EQ(level.size(), 3u * h.levelTriangleCount(i));
+    const std::string error = testing::checkSurfaceLevel(m.positions, m.indices, input, level, pinned, pinnedEdges);
+    ASSERT_EQ(error, "") << "level " << i;
+  }
+}
+
+TEST(Surface, BunnyEveryLevelValidAndCoarse) {
+  const ObjMesh bunny = testing::readObj(fixture("stanford-bunny.obj"));
+  ASSERT_GT(bunny.indices.size(), 0u);
+  Hierarchy h;
+  Status s;
+  build(bunny, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_TRUE(h.isSurface());
+  expectAllLevelsValid(bunny, h);
+  EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), bunny.indices.size() / 3 / 50);
+}
+
+TEST(Surface, RandomClosedMeshesWithPinsAndKSteps) {
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    const ObjMesh m = sphere(8 + seed, 9 + 2 * seed, seed);
+    std::mt19937 rng(seed);
+    std::vector<uint32_t> pinned = {static_cast<uint32_t>(rng() % m.vertexCount())};
+    std::vector<uint32_t> edge = {m.indices[3 * seed], m.indices[3 * seed + 1]};
+    Options o;
+    o.maxSteps = 1 + seed % 3;
+    o.priority = seed % 2 ? Priority::kError : Priority::kIndex;
+    o.maxDegree = 6 + seed % 4;
+    Hierarchy h;
+    Status s;
+    build(m, o, h, s, pinned, edge);
+    ASSERT_TRUE(s.ok) << s.message;
+    expectAllLevelsValid(m, h, pinned, edge);
+    EXPECT_GT(h.levelCount(), 3) << "seed " << seed;
+  }
+}
+
+// Exactly (up to rounding): the distance to the plane when the foot falls inside, else to the
+// nearest edge.
+double distanceToTriangle(const std::vector<double>& p, uint32_t v, uint32_t a, uint32_t b, uint32_t c) {
+  using V = std::array<double, 3>;
+  auto at = [&](uint32_t i) { return V{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; };
+  auto sub = [](V x, V y) { return V{x[0] - y[0], x[1] - y[1], x[2] - y[2]}; };
+  auto dot = [](V x, V y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  auto cross = [](V x, V y) { return V{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]}; };
+  auto segment = [&](V q, V s, V e) {
+    const V d = sub(e, s);
+    const double t = std::clamp(dot(sub(q, s), d) / dot(d, d), 0.0, 1.0);
+    const V r = sub(q, V{s[0] + t * d[0], s[1] + t * d[1], s[2] + t * d[2]});
+    return std::sqrt(dot(r, r));
+  };
+  const V q = at(v), A = at(a), B = at(b), C = at(c);
+  const V n = cross(sub(B, A), sub(C, A));
+  const bool inside = dot(cross(sub(B, A), sub(q, A)), n) >= 0 && dot(cross(sub(C, B), sub(q, B)), n) >= 0 &&
+                      dot(cross(sub(A, C), sub(q, C)), n) >= 0;
+  if (inside) return std::fabs(dot(sub(q, A), n)) / std::sqrt(dot(n, n));
+  return std::min(segment(q, A, B), std::min(segment(q, B, C), segment(q, C, A)));
+}
+
+TEST(Surface, ErrorBoundHoldsByBruteForce) {
+  const ObjMesh m = sphere(9, 12, 42);
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  const std::vector<double>& bound = h.levelMaxErrors();
+  std::vector<uint32_t> level;
+  for (int i = 1; i < h.levelCount(); i += 2) {
+    h.level(i, level);
+    double worst = 0;
+    for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+      double nearest = INFINITY;
+      for (size_t t = 0; t < level.size(); t += 3)
+        nearest = std::min(nearest, distanceToTriangle(m.positions, v, level[t], level[t + 1], level[t + 2]));
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LE(worst, bound[i] * (1 + 1e-9) + 1e-12) << "level " << i;
+    EXPECT_GT(worst, 0) << "level " << i;
+  }
+}
+
+TEST(Surface, DefectsAreKeptNotAdded) {
+  ObjMesh m = sphere(10, 12, 7);
+  // A fin on an existing edge, a duplicate of a triangle with opposite winding, a repeated-vertex
+  // triangle, and a second sphere sharing the first one's north pole.
+  m.positions.insert(m.positions.end(), {3, 3, 3});
+  const uint32_t fin = m.vertexCount() - 1;
+  m.indices.insert(m.indices.end(), {m.indices[30], m.indices[31], fin});
+  m.indices.insert(m.indices.end(), {m.indices[60], m.indices[62], m.indices[61]});
+  m.indices.insert(m.indices.end(), {4, 4, 9});
+  const ObjMesh other = sphere(8, 10, 8, 2);
+  const uint32_t offset = m.vertexCount();
+  m.positions.insert(m.positions.end(), other.positions.begin(), other.positions.end());
+  for (uint32_t v : other.indices) m.indices.push_back(v == 0 ? 0 : v + offset);
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(h.repairs().droppedTriangles, 1u);
+  EXPECT_GT(h.repairs().cutEdges, 0u);
+  EXPECT_GT(h.repairs().splitVertices, 0u);
+  expectAllLevelsValid(m, h);
+  EXPECT_GT(h.levelCount(), 3);
+}
+
+TEST(Surface, RefusesWhatIsNotAMesh) {
+  ObjMesh m = sphere(6, 6, 1);
+  Options o;
+  o.mode = Mode::kSurface;
+  m.indices[5] = 1000;
+  Hierarchy h;
+  Status s;
+  build(m, o, h, s);
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.message.find("index 1000 in triangle 1 is out of range"), std::string::npos) << s.message;
+  m = sphere(6, 6, 1);
+  m.positions[7] = NAN;
+  build(m, o, h, s);
+  EXPECT_NE(s.message.find("vertex 2 has a non-finite coordinate"), std::string::npos) << s.message;
+  EXPECT_EQ(h.levelCount(), 0);
+}
+
+}  // namespace
+}  // namespace rlod

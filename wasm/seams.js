@@ -1,0 +1,139 @@
+// Attribute seams (docs/API.md, "Meshes with UV or normal seams").
+//
+// glTF and OBJ meshes split a vertex wherever its UV or normal jumps: two vertices at one position,
+// and the surface looks cut open there. weldByPosition() joins them for the build and lists the
+// seam edges, to be pinned, so that each seam stays a closed chain of edges at every level. The
+// seams cut the surface into charts (the input's triangles joined across edges whose two triangles
+// name the same vertices); every level triangle lies in one chart, because seam edges are never
+// crossed, and unweld() names its corners by that chart's copies: index buffers into the caller's
+// own vertex buffer, with every UV, normal or colour exactly as given.
+
+function check(positions, indices, stride) {
+  if (!(positions instanceof Float32Array) && !(positions instanceof Float64Array))
+    throw new TypeError('weldByPosition: positions must be a Float32Array or Float64Array');
+  if (!Number.isInteger(stride) || stride < 3) throw new RangeError(`weldByPosition: stride must be an integer >= 3, got ${stride}`);
+  if (positions.length % stride) throw new RangeError(`weldByPosition: positions length ${positions.length} is not a multiple of stride ${stride}`);
+  if (!(indices instanceof Uint32Array)) throw new TypeError('weldByPosition: indices must be a Uint32Array');
+  if (indices.length % 3) throw new RangeError(`weldByPosition: indices length ${indices.length} is not a multiple of 3`);
+  const n = positions.length / stride;
+  for (let i = 0; i < indices.length; i++)
+    if (indices[i] >= n) throw new RangeError(`weldByPosition: index ${indices[i]} in triangle ${Math.floor(i / 3)} is out of range (there are ${n} vertices)`);
+}
+
+function find(parent, v) {
+  while (parent[v] !== v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+const pairKey = (a, b) => (a < b ? a * 2 ** 26 + b : b * 2 ** 26 + a); // exact below 2^26 vertices
+
+/**
+ * Welds vertices at equal positions. Returns { positions, indices, seamEdges, welded, unweld }:
+ * `positions` (x, y, z per welded vertex) and `indices` to build from, `seamEdges` to pin (pairs of
+ * welded ids), `welded[i]` the welded id of the caller's vertex i, and unweld(levelIndices), the
+ * level's triangles as ids of the caller's vertices.
+ */
+export function weldByPosition(positions, indices, { stride = 3 } = {}) {
+  check(positions, indices, stride);
+  const n = positions.length / stride;
+  if (n >= 2 ** 26) throw new RangeError('weldByPosition: at most 2^26 vertices');
+  const welded = new Uint32Array(n);
+  const byPosition = new Map();
+  const firstOf = [];
+  for (let v = 0; v < n; v++) {
+    const key = `${positions[stride * v]},${positions[stride * v + 1]},${positions[stride * v + 2]}`;
+    let w = byPosition.get(key);
+    if (w === undefined) {
+      w = firstOf.length;
+      byPosition.set(key, w);
+      firstOf.push(v);
+    }
+    welded[v] = w;
+  }
+  const m = firstOf.length;
+  const outPositions = new positions.constructor(3 * m);
+  for (let w = 0; w < m; w++) for (let k = 0; k < 3; k++) outPositions[3 * w + k] = positions[stride * firstOf[w] + k];
+  const triangles = indices.length / 3;
+  const outIndices = new Uint32Array(indices.length);
+  for (let i = 0; i < indices.length; i++) outIndices[i] = welded[indices[i]];
+
+  // Charts: triangles joined across edges that name the same caller vertices.
+  const parent = Int32Array.from({ length: triangles }, (_, t) => t);
+  const byCallerEdge = new Map();
+  // Per welded edge, the caller edges over it: more than one makes it a seam.
+  const callerEdgeOf = new Map();
+  const seamKeys = new Set();
+  for (let t = 0; t < triangles; t++)
+    for (let i = 0; i < 3; i++) {
+      const a = indices[3 * t + i], b = indices[3 * t + ((i + 1) % 3)];
+      const key = pairKey(a, b);
+      const other = byCallerEdge.get(key);
+      if (other === undefined) byCallerEdge.set(key, t);
+      else parent[find(parent, t)] = find(parent, other);
+      const wa = welded[a], wb = welded[b];
+      if (wa === wb) continue;
+      const weldedKey = pairKey(wa, wb);
+      const seen = callerEdgeOf.get(weldedKey);
+      if (seen === undefined) callerEdgeOf.set(weldedKey, key);
+      else if (seen !== key) seamKeys.add(weldedKey);
+    }
+  const chart = new Int32Array(triangles);
+  for (let t = 0; t < triangles; t++) chart[t] = find(parent, t);
+  // Each welded vertex's copies, one per chart it is in; each seam half-edge's chart.
+  const copies = new Map(); // welded id -> Map(chart -> caller id)
+  const halfEdgeChart = new Map(); // `${wa},${wb}` of a seam half-edge -> chart
+  for (let t = 0; t < triangles; t++)
+    for (let i = 0; i < 3; i++) {
+      const v = indices[3 * t + i], w = welded[v];
+      let mine = copies.get(w);
+      if (!mine) copies.set(w, (mine = new Map()));
+      if (!mine.has(chart[t])) mine.set(chart[t], v);
+      const wb = welded[indices[3 * t + ((i + 1) % 3)]];
+      if (seamKeys.has(pairKey(w, wb))) halfEdgeChart.set(`${w},${wb}`, chart[t]);
+    }
+  const seamEdges = new Uint32Array(2 * seamKeys.size);
+  let s = 0;
+  for (const key of seamKeys) {
+    seamEdges[s++] = Math.floor(key / 2 ** 26);
+    seamEdges[s++] = key % 2 ** 26;
+  }
+
+  /** A level's index buffer (welded ids) as ids of the caller's vertices. */
+  function unweld(levelIndices) {
+    const count = levelIndices.length / 3;
+    // Level triangles joined across edges that are not seams lie in one chart.
+    const group = Int32Array.from({ length: count }, (_, t) => t);
+    const byEdge = new Map();
+    for (let t = 0; t < count; t++)
+      for (let i = 0; i < 3; i++) {
+        const key = pairKey(levelIndices[3 * t + i], levelIndices[3 * t + ((i + 1) % 3)]);
+        if (seamKeys.has(key)) continue;
+        const other = byEdge.get(key);
+        if (other === undefined) byEdge.set(key, t);
+        else group[find(group, t)] = find(group, other);
+      }
+    // A group's chart: from a corner in one chart only, or a seam half-edge, which keeps its side.
+    const groupChart = new Map();
+    for (let t = 0; t < count; t++) {
+      const g = find(group, t);
+      if (groupChart.has(g)) continue;
+      for (let i = 0; i < 3 && !groupChart.has(g); i++) {
+        const w = levelIndices[3 * t + i], wb = levelIndices[3 * t + ((i + 1) % 3)];
+        const mine = copies.get(w);
+        if (mine && mine.size === 1) groupChart.set(g, mine.keys().next().value);
+        else if (halfEdgeChart.has(`${w},${wb}`)) groupChart.set(g, halfEdgeChart.get(`${w},${wb}`));
+      }
+    }
+    const out = new Uint32Array(levelIndices.length);
+    for (let t = 0; t < count; t++) {
+      const c = groupChart.get(find(group, t));
+      for (let i = 0; i < 3; i++) {
+        const w = levelIndices[3 * t + i];
+        out[3 * t + i] = copies.get(w)?.get(c) ?? firstOf[w];
+      }
+    }
+    return out;
+  }
+
+  return { positions: outPositions, indices: outIndices, seamEdges, welded, unweld };
+}
