@@ -8,11 +8,8 @@
 //                      hierarchy_adversarial
 //   --keep             keep the scratch directories (the grown corpora) and print where they are
 //   --no-build         use the binaries already built (in build/fuzz, or --build-dir)
-//   --build-dir DIR    where the binaries are (with --no-build), e.g. a build with
-//                      -DCMAKE_CXX_FLAGS=-DRLOD_FUZZ_AVOID_KNOWN_BUGS for long runs
+//   --build-dir DIR    where the binaries are (with --no-build)
 //   --nice             run the fuzzers under `nice -n 19` (for long runs on a shared machine)
-//   --all-checks       build without -DRLOD_FUZZ_AVOID_KNOWN_BUGS (in build/fuzz-all): also feed the
-//                      inputs of the known, unfixed findings (tests/native/fuzz_regressions_test.cpp)
 //   -- ARGS            extra libFuzzer flags, e.g. -- -jobs=2
 //
 // A crash, leak or sanitizer report stops that target; the input is kept in the scratch directory
@@ -26,13 +23,9 @@ import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const FUZZ_TARGETS = ['triangulation_build', 'contract_sequence', 'hierarchy_adversarial'];
-// While findings 1 and 2 of README "Fuzzing and sanitizers" are not fixed in src/, the targets leave
-// their inputs out (their regression tests fail instead), so that a run looks for new ones. Set this
-// to false once they are fixed.
-const AVOID_KNOWN_BUGS = true;
 
 function parseArgs(argv) {
-  const args = { seconds: 60, targets: [], keep: false, build: true, nice: false, extra: [], buildDir: undefined, allChecks: !AVOID_KNOWN_BUGS };
+  const args = { seconds: 60, targets: [], keep: false, build: true, nice: false, extra: [], buildDir: undefined };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '--') {
@@ -45,14 +38,13 @@ function parseArgs(argv) {
     else if (a === '--keep') args.keep = true;
     else if (a === '--no-build') args.build = false;
     else if (a === '--nice') args.nice = true;
-    else if (a === '--all-checks') args.allChecks = true;
     else if (a === '--build-dir') args.buildDir = resolve(argv[++i]);
     else throw new Error(`fuzz: unknown argument ${a}`);
   }
   if (!Number.isFinite(args.seconds) || args.seconds <= 0) throw new Error('fuzz: --seconds needs a positive number');
   for (const t of args.targets) if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t} (known: ${FUZZ_TARGETS.join(', ')})`);
   if (!args.targets.length) args.targets = FUZZ_TARGETS;
-  args.buildDir ??= fuzzBuildDir(args.allChecks);
+  args.buildDir ??= FUZZ_BUILD_DIR;
   return args;
 }
 
@@ -62,15 +54,13 @@ function run(command, args) {
   if (r.status !== 0) throw new Error(`fuzz: ${command} failed`);
 }
 
-function fuzzBuildDir(allChecks) {
-  return join(root, 'build', allChecks ? 'fuzz-all' : 'fuzz');
-}
+const FUZZ_BUILD_DIR = join(root, 'build', 'fuzz');
 
 /** Configures and builds build/fuzz (incremental: cheap when nothing changed); returns the directory. */
-export function buildFuzzers(targets = FUZZ_TARGETS, { allChecks = !AVOID_KNOWN_BUGS } = {}) {
-  const dir = fuzzBuildDir(allChecks);
+export function buildFuzzers(targets = FUZZ_TARGETS) {
+  const dir = FUZZ_BUILD_DIR;
   run('cmake', ['-S', '.', '-B', dir, '-DCMAKE_CXX_COMPILER=clang++', '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
-    '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g', `-DCMAKE_CXX_FLAGS=${allChecks ? '' : '-DRLOD_FUZZ_AVOID_KNOWN_BUGS'}`,
+    '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g', '-DCMAKE_CXX_FLAGS=',
     '-DRLOD_SANITIZE=address,undefined', '-DRLOD_FUZZ=ON']);
   run('cmake', ['--build', dir, '-j', String(Math.max(1, cpus().length)), '--target', ...targets.map((t) => `${t}_fuzz`)]);
   return dir;
@@ -91,7 +81,7 @@ function parseStats(log) {
 }
 
 /** Runs one target for `seconds` from a scratch copy of its corpus; resolves to its result. */
-export function runTarget(target, { seconds, keep = false, nice = false, extra = [], buildDir = fuzzBuildDir(!AVOID_KNOWN_BUGS) }) {
+export function runTarget(target, { seconds, keep = false, nice = false, extra = [], buildDir = FUZZ_BUILD_DIR }) {
   const binary = join(buildDir, `${target}_fuzz`);
   if (!existsSync(binary)) throw new Error(`fuzz: ${binary} is not built`);
   const scratch = mkdtempSync(join(tmpdir(), `rlod-fuzz-${target}-`));
@@ -140,7 +130,7 @@ export function runTarget(target, { seconds, keep = false, nice = false, extra =
 
 async function main() {
   const args = parseArgs(process.argv.slice(2));
-  if (args.build) args.buildDir = buildFuzzers(args.targets, args);
+  if (args.build) args.buildDir = buildFuzzers(args.targets);
   const results = [];
   for (const target of args.targets) results.push(await runTarget(target, args));
   const passed = results.filter((r) => r.ok).length;

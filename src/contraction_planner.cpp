@@ -120,7 +120,7 @@ bool ContractionPlanner::planLoaded(const Star& star, int maxSteps, ContractionP
     oneStepTriangles(star, out.target, out.triangles);
     return true;
   }
-  if (maxSteps < 2) return false;
+  if (maxSteps < 2 || L_ > kMaxKStepLink) return false;
 
   // k >= 2: the exact search described in the header.
   orientCache_.assign(static_cast<size_t>(L_) * L_ * L_, kUnknown);

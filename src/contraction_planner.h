@@ -37,7 +37,12 @@ struct ContractionPlan {
 
 class ContractionPlanner {
  public:
-  // The smallest-k plan with k <= maxSteps, or false. For a boundary star (star.closed == false) the
+  // The longest link a k >= 2 plan is searched for: the search's tables are L^3 bytes (16 MiB here),
+  // and past a few thousand neighbours they outgrow wasm32's memory and its 32-bit sizes. A longer
+  // star (only with an unlimited maxDegree) is planned for 1-step contractions alone.
+  static constexpr int kMaxKStepLink = 256;
+
+  // The smallest-k plan with k <= maxSteps (k = 1 only past kMaxKStepLink), or false. For a boundary star (star.closed == false) the
   // target must be one of the two boundary neighbours; the caller decides whether the centre may move
   // at all (it must lie on the straight segment between them). With several 1-step targets the first
   // in link order is chosen; all of them are listed in out.oneStepTargets for a caller that chooses

@@ -45,6 +45,7 @@ SurfaceRounds::SurfaceRounds(Triangulation& t, const Options& options)
 // maxNormalTurn (the boundary quadrics price how far the boundary then moves).
 bool SurfaceRounds::mayMove(uint32_t v, const Options& options) {
   if (!t_.isAlive(v) || t_.isLocked(v)) return false;
+  loaded_ = kNone;  // star_ is overwritten now; it and the planner are v's only when this returns true
   t_.star(v, star_);
   if (star_.size() > options.maxDegree || star_.size() < 3) return false;
   if (!star_.closed) {
@@ -58,8 +59,9 @@ bool SurfaceRounds::mayMove(uint32_t v, const Options& options) {
       if (!(d > 0 && d * d >= c * c * dot(in, in) * dot(out, out))) return false;
     }
   }
+  if (!planner_.load(t_, star_, options.maxNormalTurn) || planner_.linkRepeatsCallerVertex(t_)) return false;
   loaded_ = v;
-  return planner_.load(t_, star_, options.maxNormalTurn) && !planner_.linkRepeatsCallerVertex(t_);
+  return true;
 }
 
 // The cost of v's cheapest target, valid or not: no more than what evaluate() finds, and cheap (no

@@ -53,7 +53,13 @@ class TriangleGrid {
   size_t memoryBytes() const { return (start_.capacity() + entries_.capacity()) * sizeof(uint32_t); }
 
  private:
-  int clampCell(double t) const { return std::min(side_ - 1, std::max(0, static_cast<int>(t))); }
+  // Clamped before the conversion: a point far outside (or a domain whose extent overflows) gives a
+  // cell coordinate past int's range or NaN, and converting those is undefined.
+  int clampCell(double t) const {
+    if (!(t > 0)) return 0;
+    if (t >= side_ - 1) return side_ - 1;
+    return static_cast<int>(t);
+  }
   size_t cellOf(double x, double y) const {
     const int i = cellW_ > 0 ? clampCell((x - minX_) / cellW_) : 0;
     const int j = cellH_ > 0 ? clampCell((y - minY_) / cellH_) : 0;

@@ -65,6 +65,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   std::vector<uint8_t> pinned(t.inputVertexCount(), 0);
   std::set<std::pair<uint32_t, uint32_t>> pinnedEdges;
+  // A flip must refuse a pinned edge (finding 2, tests/native/fuzz_regressions_test.cpp).
+  auto checkPinnedEdges = [&](const char* what) {
+    for (const auto& e : pinnedEdges)
+      FUZZ_CHECK(t.findHalfEdge(e.first, e.second) >= 0 || t.findHalfEdge(e.second, e.first) >= 0,
+                 std::string(what) + ": a pinned edge is gone");
+  };
   Contractor contractor;
   std::unique_ptr<RoundRunner> runner;  // alive only during a run of consecutive rounds
   for (int step = 1; step <= 200 && !in.empty(); ++step) {
@@ -131,25 +137,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const uint32_t a = pickVertex(t, in);
         if (!t.isAlive(a)) break;
         const uint32_t b = pickNeighbour(t, a, in);
-#ifdef RLOD_FUZZ_AVOID_KNOWN_BUGS
-        if (pinnedEdges.count({std::min(a, b), std::max(a, b)})) break;  // finding 2
-#endif
         if (t.flip(a, b)) {
           FUZZ_CHECK(t.findHalfEdge(a, b) < 0 && t.findHalfEdge(b, a) < 0, "flip: the edge is still there");
         }
         FUZZ_CHECK(t.vertexCount() == vertices && t.triangleCount() == triangles, "flip: counts changed");
         checkValid(t, "flip", step);
+        checkPinnedEdges("flip");
         break;
       }
       case 5: {  // flip any pair (mostly not edges: must be refused)
         const uint32_t a = pickVertex(t, in), b = pickVertex(t, in);
-#ifdef RLOD_FUZZ_AVOID_KNOWN_BUGS
-        // Finding 2 (tests/native/fuzz_regressions_test.cpp): flip() flips a pinned edge away.
-        if (pinnedEdges.count({std::min(a, b), std::max(a, b)})) break;
-#endif
         t.flip(a, b);
         FUZZ_CHECK(t.vertexCount() == vertices && t.triangleCount() == triangles, "flip of a pair: counts changed");
         checkValid(t, "flip of a pair", step);
+        checkPinnedEdges("flip of a pair");
         break;
       }
       case 6: {  // pin a vertex, or an edge at it

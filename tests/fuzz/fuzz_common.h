@@ -4,9 +4,6 @@
 // and by view, from scratch and incremental) valid and within their criterion.
 //
 // A failed check prints what failed and aborts, which libFuzzer reports as a crash with the input.
-//
-// -DRLOD_FUZZ_AVOID_KNOWN_BUGS leaves out the inputs of findings that have a regression test in
-// tests/native/fuzz_regressions_test.cpp and are not fixed yet, so that a long run can look for others.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -24,6 +21,7 @@
 #include "cuts.h"
 #include "hierarchy.h"
 #include "level_validator.h"
+#include "surface_validator.h"
 #include "predicates.h"
 
 namespace rlod::fuzz {
@@ -135,7 +133,6 @@ inline std::vector<std::array<double, 2>> queryPoints(const Expected& e, Bytes& 
   q.push_back({lo[0] - 0.5 * w, lo[1]});
   q.push_back({hi[0] + w, hi[1] + h});
   q.push_back({lo[0], hi[1] + 1e-3 * h});
-#ifndef RLOD_FUZZ_AVOID_KNOWN_BUGS
   q.push_back({lo[0], hi[1] + 1e-300});
   // Far from the domain (finding 1, tests/native/fuzz_regressions_test.cpp: the coarsest level's grid
   // converted the cell of such a point to int out of range).
@@ -144,15 +141,10 @@ inline std::vector<std::array<double, 2>> queryPoints(const Expected& e, Bytes& 
   // Not finite: outside (finding 1, second part: contains() took orient2d's NaN for inside).
   q.push_back({NAN, lo[1]});
   q.push_back({lo[0], INFINITY});
-#endif
   for (int k = 0; k < 8 && !in.empty(); ++k) {
     const double fx = in.byte() / 255.0 * 1.4 - 0.2, fy = in.byte() / 255.0 * 1.4 - 0.2;
     q.push_back({lo[0] + fx * w, lo[1] + fy * h});
   }
-#ifdef RLOD_FUZZ_AVOID_KNOWN_BUGS
-  // (near 2^1023, lo - w/2 or hi + w overflow: such points are far too, finding 1)
-  q.erase(std::remove_if(q.begin(), q.end(), [](const std::array<double, 2>& p) { return !std::isfinite(p[0]) || !std::isfinite(p[1]); }), q.end());
-#endif
   return q;
 }
 
@@ -283,9 +275,53 @@ inline void checkCuts(const Hierarchy& h, const Expected& e, Bytes& in) {
   }
 }
 
+// A surface-mode hierarchy (what mode kAuto makes of a mesh that is not a planar triangulation):
+// level 0 is the input less its triangles with a repeated corner, every level passes the surface
+// validator against level 0 (no new defect, same Euler characteristic, boundary loops, components),
+// the levels are nested, and locate() finds nothing (it is planar only).
+inline void checkSurfaceHierarchy(const Hierarchy& h, const Expected& e) {
+  const size_t n = e.xy.size() / 2;
+  std::vector<double> positions(3 * n);
+  for (size_t v = 0; v < n; ++v) {
+    const Coordinates& c = h.coordinates();
+    positions[3 * v] = c.x(static_cast<uint32_t>(v));
+    positions[3 * v + 1] = c.y(static_cast<uint32_t>(v));
+    positions[3 * v + 2] = c.z(static_cast<uint32_t>(v));
+  }
+  std::vector<uint32_t> level0, previous, current;
+  h.level(0, level0);
+  std::multiset<std::array<uint32_t, 3>> given = triangleSet(e.level0);
+  for (size_t t = 0; t < level0.size(); t += 3) {
+    auto found = given.find(rotated(&level0[t]));
+    FUZZ_CHECK(found != given.end(), "surface level 0: triangle " + std::to_string(t / 3) + " is not an input triangle");
+    given.erase(found);
+  }
+  for (const auto& t : given)
+    FUZZ_CHECK(t[0] == t[1] || t[1] == t[2] || t[0] == t[2], "surface level 0 left out a triangle with three corners");
+  const testing::SurfaceSummary summary = testing::summarizeSurface(positions, level0);
+  previous = level0;
+  for (int i = 1; i < h.levelCount(); ++i) {
+    h.level(i, current);
+    FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)), "surface level " + std::to_string(i) + " triangle count");
+    FUZZ_CHECK(h.levelVertexCount(i) < h.levelVertexCount(i - 1), "surface level " + std::to_string(i) + " removed nothing");
+    const std::string error = testing::checkSurfaceLevel(positions, summary, current, e.pinned, e.pinnedEdges);
+    FUZZ_CHECK(error.empty(), "surface level " + std::to_string(i) + ": " + error);
+    const std::set<uint32_t> before(previous.begin(), previous.end());
+    for (uint32_t v : current)
+      FUZZ_CHECK(before.count(v), "surface level " + std::to_string(i) + ": vertex " + std::to_string(v) + " is not in the previous level");
+    previous.swap(current);
+  }
+  uint32_t corners[3];
+  if (!level0.empty()) FUZZ_CHECK(!h.locate(positions[3 * level0[0]], positions[3 * level0[0] + 1], 0, corners), "locate() in surface mode");
+  const std::vector<double>& errors = h.levelMaxErrors();
+  FUZZ_CHECK(static_cast<int>(errors.size()) == h.levelCount(), "surface: one max error per level");
+  for (double err : errors) FUZZ_CHECK(err >= 0 && !std::isnan(err), "surface: a level's max error is negative or NaN");
+}
+
 // Every level valid and nested, the counts right, locate() right on every level.
 inline void checkHierarchy(const Hierarchy& h, const Expected& e, Bytes& in) {
   FUZZ_CHECK(h.levelCount() >= 1, "no levels");
+  if (h.isSurface()) return checkSurfaceHierarchy(h, e);
   const testing::LevelCheck check{&e.xy, &e.level0, e.pinned, e.pinnedEdges, e.keepBoundary};
   std::vector<uint32_t> previous, current;
   h.level(0, previous);

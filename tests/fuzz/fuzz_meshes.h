@@ -121,12 +121,7 @@ inline Mesh generateMesh(Bytes& in) {
   // (rounding may fold a triangle: then the build refuses the mesh, which is fine too).
   static const int kExponents[] = {0, 100, -100, 99, -99, 1000, -1000, 1023, -1070};
   static const double kFactors[] = {1, 1e30, 1e-30, 3e29, 7e-31};
-#ifdef RLOD_FUZZ_AVOID_KNOWN_BUGS
-  // Finding 1 again: a domain whose extent overflows (2^1023 * 2) makes the grid's cells NaN.
-  const int exponent = std::min(1000, kExponents[in.choice(sizeof kExponents / sizeof *kExponents)]);
-#else
   const int exponent = kExponents[in.choice(sizeof kExponents / sizeof *kExponents)];
-#endif
   const uint32_t factorChoice = in.choice(sizeof kFactors / sizeof *kFactors);
   const double factor = (shape & 4) ? kFactors[factorChoice] : 1;
   for (double& v : m.xy) v = std::ldexp(v, exponent) * factor;

@@ -56,6 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(h.levelCount() == 0, "a failed build left levels behind: " + status.message);
     return 0;
   }
+  if (h.isSurface()) return fuzz::checkSurfaceHierarchy(h, e), 0;
   std::vector<uint32_t> level0;
   h.level(0, level0);
   FUZZ_CHECK(level0.size() == e.level0.size(), "level 0 has the wrong size");

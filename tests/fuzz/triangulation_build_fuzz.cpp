@@ -91,6 +91,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(h.levelCount() == 0, "a failed build left levels behind: " + status.message);
     return 0;
   }
+  if (h.isSurface()) return fuzz::checkSurfaceHierarchy(h, e), 0;
   // Level 0 is the input, each triangle as given or, for an all-clockwise input, reversed.
   std::vector<uint32_t> level0;
   h.level(0, level0);

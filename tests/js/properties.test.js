@@ -10,6 +10,7 @@
 import fc from 'fast-check';
 import { init } from '../../wasm/node.js';
 import { bruteForceLocate, validateLevel } from './validator.js';
+import { checkSurfaceLevel, summarizeSurface } from './surface-validator.js';
 import { createRng } from '../../lib/random.js';
 
 const SEED = Number(process.env.RLOD_PROPERTY_SEED ?? 20261215);
@@ -222,7 +223,9 @@ function runCase(m, options, p) {
   const mesh = breakMesh(makeMesh(m), m.broken, m.at);
   const { pinned, pinnedEdges, expect: pinMessage } = pinsFor(mesh, p);
   const badOption = p.badOption === null ? null : BAD_OPTIONS[p.badOption];
-  const all = { ...options, ...(badOption ? badOption[0] : {}), stride: mesh.stride, pinned, pinnedEdges };
+  // Planar mode: these cases are planar triangulations, valid or broken in the ways the planar build
+  // must name (mode 'auto' would build a broken stride-3 mesh as a surface; see the surface property).
+  const all = { mode: 'planar', ...options, ...(badOption ? badOption[0] : {}), stride: mesh.stride, pinned, pinnedEdges };
   // What must go wrong, if anything: options are checked first, then the mesh, then the pins.
   const expected = badOption ? badOption[1] : BREAKS[m.broken] ?? pinMessage;
   let h;
@@ -290,6 +293,52 @@ test('every build returns valid levels or throws an Error naming the item; the m
   // Both halves of the property were exercised.
   expect(outcomes.ok).toBeGreaterThan(150);
   expect(outcomes.threw).toBeGreaterThan(250);
+  expectModuleWorks();
+});
+
+test('surface mode: broken meshes build unless they are not meshes at all, and no level adds a defect', () => {
+  const outcomes = { ok: 0, threw: 0 };
+  fc.assert(
+    fc.property(meshArbitrary.filter((m) => m.stride === 3), optionsArbitrary, pinsArbitrary, (m, options, p) => {
+      const mesh = breakMesh(makeMesh(m), m.broken, m.at);
+      const { pinned, pinnedEdges } = pinsFor(mesh, { ...p, badPin: false, badEdge: false });
+      // A surface pins edges by the caller's ids and needs them to be edges; a broken mesh's pinned
+      // edge may be one it cut (non-manifold): pin vertices only there.
+      const edges = m.broken === 'none' ? pinnedEdges : [];
+      const all = { ...options, mode: 'surface', stride: 3, pinned, pinnedEdges: edges };
+      let h;
+      try {
+        h = lod.buildHierarchy(mesh.positions, mesh.indices, all);
+      } catch (error) {
+        if (!(error instanceof Error)) throw new Error(`threw a non-Error: ${String(error)}`);
+        // Only what is not a mesh at all is refused.
+        expect(['outOfRange', 'nanCoordinate']).toContain(m.broken);
+        expect(error.message).toMatch(BREAKS[m.broken]);
+        outcomes.threw++;
+        return;
+      }
+      try {
+        expect(['outOfRange', 'nanCoordinate']).not.toContain(m.broken);
+        expect(h.mode).toBe('surface');
+        const level0 = h.level(0).indices;
+        const input = summarizeSurface(mesh.positions, level0);
+        let previous = new Set(level0);
+        for (let i = 1; i < h.levelCount; i++) {
+          const level = h.level(i).indices;
+          const error = checkSurfaceLevel(mesh.positions, input, level, { pinned, pinnedEdges: edges });
+          if (error) throw new Error(`surface level ${i}: ${error}`);
+          for (const v of level) if (!previous.has(v)) throw new Error(`surface level ${i}: vertex ${v} is not in level ${i - 1}`);
+          previous = new Set(level);
+        }
+        expect(() => h.locate(0, 0, 0)).toThrow(/^locate: planar only/);
+        outcomes.ok++;
+      } finally {
+        h.delete();
+      }
+    }),
+    { seed: SEED, numRuns: 300 },
+  );
+  expect(outcomes.ok).toBeGreaterThan(150);
   expectModuleWorks();
 });
 
@@ -394,12 +443,13 @@ test('1,000 builds with random failures do not grow the heap beyond the largest 
     }
     counts.ok++;
     h.level(h.levelCount - 1);
-    if (fault === 3 && mesh.stride === 3 && (all.priority ?? 'error') === 'error') {
+    // (mode 'auto' builds some broken stride-3 meshes as surfaces: cuts and locate are planar only)
+    if (fault === 3 && h.mode === 'planar' && mesh.stride === 3 && (all.priority ?? 'error') === 'error') {
       const cut = h.cut({ pixelError: 2, fovY: 1, viewportHeight: 400 });
       cut.update({ eye: [1, 1, 10] });
       cut.delete();
     }
-    if (fault === 4) h.locate(1, 1, 0);
+    if (fault === 4 && h.mode === 'planar') h.locate(1, 1, 0);
     h.delete();
   }
   const after = lod.heapTopBytes();

@@ -118,8 +118,12 @@ TEST(Cuts, ByErrorBoundValidWithinTheBoundAndNoFinerThanLevels) {
     for (int i = 0; i < b.h.levelCount(); ++i)
       if (levelErrors[i] <= bound) level = i;
     EXPECT_LE(cut.indices.size() / 3, b.h.levelTriangleCount(level)) << what;
-    if (bound == 0) EXPECT_EQ(cut.indices.size(), b.m.indices.size());
-    if (bound == 1e9) EXPECT_EQ(cut.indices.size() / 3, b.h.levelTriangleCount(b.h.levelCount() - 1));
+    if (bound == 0) {
+      EXPECT_EQ(cut.indices.size(), b.m.indices.size());
+    }
+    if (bound == 1e9) {
+      EXPECT_EQ(cut.indices.size() / 3, b.h.levelTriangleCount(b.h.levelCount() - 1));
+    }
   }
 }
 

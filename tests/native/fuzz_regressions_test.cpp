@@ -27,14 +27,14 @@ void build(const Mesh& m, Hierarchy& h) {
 
 // Finding 1 (triangulation_build, hierarchy_adversarial): locate() of a point far outside the
 // domain -- far compared with the cells of the coarsest level's grid -- converts its cell
-// coordinate to int out of range in TriangleGrid::clampCell (src/triangle_grid.h:56,
-// static_cast<int>(t) with t = (x - minX) / cellW): undefined behaviour, reported by UBSan as
-// "1e+30 is outside the range of representable values of type 'int'". The JS API reaches it with
-// h.locate(1e30, 0, level) (finite, so the wrapper passes it on).
-// Non-finite coordinates fail even in a plain build: locate(INFINITY, 1) and locate(NAN, 1) return
-// true with some triangle, because Hierarchy::contains (src/hierarchy.cpp:20-26) rejects a point
-// only when orient2d(...) < 0, and orient2d of a NaN or infinite point is NaN. (The JS wrapper
-// returns null for non-finite x, y before it calls in.)
+// coordinate to int out of range in TriangleGrid::clampCell (static_cast<int>(t) with
+// t = (x - minX) / cellW): undefined behaviour, reported by UBSan as "1e+30 is outside the range of
+// representable values of type 'int'". The JS API reached it with h.locate(1e30, 0, level). Fixed:
+// clampCell clamps in double first (src/triangle_grid.h).
+// Non-finite coordinates failed even in a plain build: locate(INFINITY, 1) and locate(NAN, 1)
+// returned true with some triangle, because Hierarchy::contains rejected a point only when
+// orient2d(...) < 0, and orient2d of a NaN or infinite point is NaN. Fixed: locate() of a
+// non-finite point is false (src/hierarchy.cpp).
 TEST(FuzzRegressions, LocateFarOutsideTheDomainIsNull) {
   const Mesh m = rlod::testing::grid(5, 5);
   Hierarchy h;
@@ -67,11 +67,10 @@ TEST(FuzzRegressions, LocateOnADomainWhoseExtentOverflows) {
   }
 }
 
-// Finding 2 (contract_sequence): Triangulation::flip() flips a pinned edge away
-// (src/triangulation.cpp, Triangulation::flip, about line 403: it checks only that the edge is
-// interior and its quadrilateral strictly convex), after which Triangulation::validate() itself
-// fails with "pinned edge (0, 4) is missing". In JS: t.pinEdges([0, 4]); t.flip(0, 4) returns true
-// and t.validate().ok is false.
+// Finding 2 (contract_sequence): Triangulation::flip() flipped a pinned edge away (it checked only
+// that the edge is interior and its quadrilateral strictly convex), after which
+// Triangulation::validate() itself failed with "pinned edge (0, 4) is missing". In JS:
+// t.pinEdges([0, 4]); t.flip(0, 4) returned true. Fixed: flip() refuses a pinned edge.
 TEST(FuzzRegressions, FlipRefusesAPinnedEdge) {
   const Mesh m = rlod::testing::grid(3, 3);  // cell 0 is triangles (0, 1, 4) and (0, 4, 3)
   rlod::Triangulation t;

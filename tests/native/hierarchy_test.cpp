@@ -289,7 +289,9 @@ TEST(Hierarchy, ErrorPriorityMeasuresEveryLevelExactly) {
     const uint32_t budget = b.h.levelTriangleCount(i);
     EXPECT_EQ(b.h.levelForTriangles(budget), i);
     // One triangle fewer than the finer level holds: this level is the finest that fits.
-    if (i > 0) EXPECT_EQ(b.h.levelForTriangles(b.h.levelTriangleCount(i - 1) - 1), i);
+    if (i > 0) {
+      EXPECT_EQ(b.h.levelForTriangles(b.h.levelTriangleCount(i - 1) - 1), i);
+    }
   }
   EXPECT_EQ(b.h.levelForTriangles(0), 0);  // none has so few: level 0
 }

@@ -61,7 +61,7 @@ void expectAllLevelsValid(const ObjMesh& m, const Hierarchy& h, const std::vecto
   for (int i = 1; i < h.levelCount(); ++i) {
     h.level(i, level);
     ASSERT_EQ(level.size(), 3u * h.levelTriangleCount(i));
-    const std::string error = testing::checkSurfaceLevel(m.positions, m.indices, input, level, pinned, pinnedEdges);
+    const std::string error = testing::checkSurfaceLevel(m.positions, input, level, pinned, pinnedEdges);
     ASSERT_EQ(error, "") << "level " << i;
   }
 }

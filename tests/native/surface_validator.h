@@ -119,9 +119,10 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
   return s;
 }
 
-// "" when `level` is valid against `input` (see the top of this file), else what is wrong.
-inline std::string checkSurfaceLevel(const std::vector<double>& positions, const std::vector<uint32_t>& input,
-                                     const SurfaceSummary& inputSummary, const std::vector<uint32_t>& level,
+// "" when `level` is valid against the input summarized in `inputSummary` (see the top of this
+// file), else what is wrong.
+inline std::string checkSurfaceLevel(const std::vector<double>& positions, const SurfaceSummary& inputSummary,
+                                     const std::vector<uint32_t>& level,
                                      const std::vector<uint32_t>& pinned = {},
                                      const std::vector<uint32_t>& pinnedEdges = {}) {
   const size_t n = positions.size() / 3;
