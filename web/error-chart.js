@@ -41,6 +41,7 @@ export class ErrorChart {
     this.ours = null; // [{ level, triangles, error }]
     this.martini = null; // [{ threshold, triangles, maxError }] or null (hidden)
     this.unit = '';
+    this.title = 'max vertical error'; // what the errors are: surface mode's are bounds in space
     this.current = 0;
     this.cut = null; // { triangles, error } of the cut on screen, or null when a level is shown
     this.scale = null; // { x(v), y(v) } of the last render
@@ -51,9 +52,10 @@ export class ErrorChart {
 
   /**
    * Sets what is drawn. triangles: per level; errors: per level, or null while they are measured;
-   * martini: measured points or null to hide the series; unit: of the errors ('' if none).
+   * martini: measured points or null to hide the series; unit: of the errors ('' if none); title: what they are.
    */
-  set({ triangles, errors, martini, unit }) {
+  set({ triangles, errors, martini, unit, title }) {
+    if (title !== undefined) this.title = title;
     if (triangles !== undefined) {
       this.ours = errors ? triangles.map((t, level) => ({ level, triangles: t, error: errors[level] })) : null;
     }
@@ -113,7 +115,7 @@ export class ErrorChart {
       parts.push(`<text class="tick" x="${left - 4}" y="${zeroY + 3.5}" text-anchor="end">0</text>`);
     }
     parts.push(`<path class="axis" d="M${left} ${top} V${axis} H${right}"/>`);
-    parts.push(`<text class="title" x="2" y="11">max vertical error${unit ? ` (${unit.trim()})` : ''}</text>`);
+    parts.push(`<text class="title" x="2" y="11">${escapeXml(this.title)}${unit ? ` (${unit.trim()})` : ''}</text>`);
     parts.push(`<text class="title" x="${right}" y="${H - 3}" text-anchor="end">triangles</text>`);
     // Legend, top right: Martini only when it is shown.
     const legendY = 11;

@@ -41,9 +41,9 @@ function download(data, filename, type) {
 
 function levelMesh(viewer, withColours) {
   const { geometry } = viewer;
-  const g = compactLevel(geometry.attributes.position.array, withColours ? geometry.attributes.color.array : null,
-    viewer.shownIndices());
-  return new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: withColours, roughness: 0.9 }));
+  const colours = withColours ? geometry.attributes.color?.array ?? null : null; // a surface mesh may have none
+  const g = compactLevel(geometry.attributes.position.array, colours, viewer.shownIndices());
+  return new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: Boolean(colours), roughness: 0.9 }));
 }
 
 const shownName = (viewer) => (viewer.cutShown ? 'cut' : `level${viewer.level}`);
@@ -56,8 +56,9 @@ export function exportObj(viewer, baseName) {
 
 export async function exportGlb(viewer, baseName) {
   const mesh = levelMesh(viewer, true);
-  // glTF is y-up; the mesh is z-up, so turn it to stand the right way in glTF viewers.
-  mesh.rotation.x = -Math.PI / 2;
+  // glTF is y-up; the view is z-up, so turn it to stand the right way in glTF viewers. The view's own
+  // turn of the model comes first: a y-up surface mesh is then written as it was read.
+  mesh.quaternion.setFromAxisAngle(new THREE.Vector3(1, 0, 0), -Math.PI / 2).multiply(viewer.terrain.quaternion);
   const glb = await new GLTFExporter().parseAsync(mesh, { binary: true });
   download(glb, `${baseName}-${shownName(viewer)}.glb`, 'model/gltf-binary');
   mesh.geometry.dispose();

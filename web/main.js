@@ -1,8 +1,14 @@
 // The demo page: wires the controls to the workers (which load meshes, build hierarchies and cut
 // through them; web/build-workers.js) and to the viewer (which shows one level or one cut at a time,
-// web/cut-mode.js), plus pinning and export.
+// web/cut-mode.js), plus pinning and export. Terrains build in planar mode; 3D models (the bunny,
+// Spot, fandisk, any mesh file that is not a height field) in surface mode, with their own look
+// (web/surface-look.js) and a panel without the planar-only parts (web/surface-panel.js).
 import * as THREE from 'three';
+// The samples are files of the repository: Vite serves them (and copies them into a static build).
 import fujiUrl from '../fixtures/fuji.png?url';
+import bunnyUrl from '../fixtures/stanford-bunny.obj?url';
+import spotUrl from '../fixtures/web-spot.obj?url';
+import fandiskUrl from '../fixtures/fandisk.obj?url';
 import { Viewer } from './viewer.js';
 import { Pins } from './pins.js';
 import { BuildWorkers } from './build-workers.js';
@@ -11,6 +17,8 @@ import { exportObj, exportGlb } from './exporters.js';
 import { ErrorChart } from './error-chart.js';
 import { levelForError } from './error-levels.js';
 import { testHooks } from './test-hooks.js';
+import { surfaceLook, gltfMaterials } from './surface-look.js';
+import { setPanelMode, formatBound } from './surface-panel.js';
 import {
   $, fmt, formatError, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
 } from './ui.js';
@@ -28,7 +36,9 @@ const state = {
   baseName: 'mesh',
   level: 0,
   appliedKey: '', // pins of the shown build, to tell "pending" pins apart
-  loading: null, // the source of the last load request: { kind: 'sample', name, size } or { kind: 'file', name }
+  loading: null, // the last load request: { kind: 'sample', name, size } or { kind: 'file', name, materials? }
+  surface: false, // the mesh on screen is a 3D model (surface mode)
+  diagonal: 0, // of its bounding box: surface errors are also shown as a share of it
   shownSource: null, // the source of the mesh on screen, for the pickers after a cancelled load
 };
 
@@ -65,11 +75,15 @@ function setBusy(busy) {
   $('cancel-build').hidden = !busy;
 }
 
-function loadSource(source, transfer = []) {
-  state.loading = { kind: source.kind, name: source.name, size: source.size };
+const sampleUrls = Object.fromEntries(Object.entries({ fuji: fujiUrl, bunny: bunnyUrl, spot: spotUrl, fandisk: fandiskUrl })
+  .map(([name, url]) => [name, new URL(url, location.href).href]));
+
+/** materials: a promise of a glTF file's own materials (web/surface-look.js), or null. */
+function loadSource(source, transfer = [], materials = null) {
+  state.loading = { kind: source.kind, name: source.name, size: source.size, materials };
   showMessage(null);
   setStatus(source.kind === 'file' ? `loading ${source.name}...` : 'loading...', 0);
-  send({ type: 'load', source, fujiUrl: new URL(fujiUrl, location.href).href }, transfer);
+  send({ type: 'load', source, sampleUrls }, transfer);
 }
 
 function build() {
@@ -91,7 +105,7 @@ function onMessage(data, from) {
     workers.promote(); // its worker keeps the hierarchy for cuts; the previous one is ended
     setBusy(false);
     showBuilt(data);
-    cutMode.attach(workers.current);
+    cutMode.attach(state.surface ? null : workers.current); // cuts are planar only: none are asked for
   } else if (data.type === 'stats') {
     if (!state.built) return;
     state.built.stats = data.stats;
@@ -113,7 +127,7 @@ function onMessage(data, from) {
     workers.cancel(); // the builder has nothing to keep; the current worker still holds what is shown
     setBusy(false);
     restorePickers();
-    setStatus(data.notHeightField ? 'error: not a height field' : 'error');
+    setStatus('error');
     const [headline, ...rest] = data.message.split(' Details - ');
     showMessage(`<b>${escapeHtml(headline)}</b>${rest.length ? `<br><small>${escapeHtml(rest.join(' '))}</small>` : ''}` +
       (state.built ? '<br><small>The previous mesh is still shown.</small>' : ''));
@@ -166,14 +180,16 @@ function restorePickers() {
 function showBuilt(data) {
   const received = performance.timeOrigin + performance.now();
   if (data.mesh) {
-    viewer.setMesh(data.mesh.positions);
+    state.surface = data.mesh.info.mode === 'surface';
+    viewer.setMesh(data.mesh.positions, state.surface ? surfaceOf(data.mesh) : null);
+    state.diagonal = viewer.geometry.boundingBox.getSize(new THREE.Vector3()).length();
     pins.clear();
     state.info = data.mesh.info;
     state.baseName = (state.info.name || 'mesh').replace(/\.[^.]+$/, '').replace(/[^\w-]+/g, '-').toLowerCase();
     $('mesh-info').textContent = `${state.info.name} - ${state.info.kind}, ${fmt(data.figures.n)} vertices`;
     state.level = 0;
     // Martini's curve belongs to the mesh: a rebuild with other pins gets it back from the worker's cache.
-    errorChart.set({ martini: null, unit: state.info.unit || '' });
+    errorChart.set({ martini: null, unit: state.info.unit || '', title: setPanelMode(state.surface) });
     $('martini-note').textContent = 'Martini: measuring\u2026';
     $('error-unit').textContent = state.info.unit || '';
     $('cut-error-unit').textContent = state.info.unit || '';
@@ -206,10 +222,28 @@ function showBuilt(data) {
   updatePinText();
   setStatus('ready');
   testHooks.buildShown({
-    triangleCounts: data.levels.triangleCounts,
+    triangleCounts: data.levels.triangleCounts, mode: state.surface ? 'surface' : 'planar', pinned: data.pinned,
     buildMs: data.figures.wallMs, extractMs: data.figures.extractMs, presenceMs: data.figures.presenceMs,
     handOverMs: received - data.postedAt, showMs: performance.timeOrigin + performance.now() - received,
   });
+}
+
+/**
+ * A surface mesh for the viewer: the file's attributes, its up axis, and its look. A glTF file's own
+ * materials are parsed on the page while the worker builds; if they come later than the build, the
+ * model shows with the default look until then.
+ */
+function surfaceOf(mesh) {
+  const look = surfaceLook(mesh);
+  const pending = state.loading?.materials;
+  pending?.then((materials) => {
+    if (materials && state.info === mesh.info) { // still the mesh on screen
+      viewer.setLook(surfaceLook(mesh, materials));
+      testHooks.lookShown(viewer.surface);
+    }
+  });
+  testHooks.lookShown(look);
+  return { attributes: mesh.attributes, up: mesh.info.up, look };
 }
 
 /** Shows level i. timed: false for the first draw after a build (shader compile, buffer upload). */
@@ -234,11 +268,16 @@ function selectLevel(i, timed = true) {
   $('switch-time').textContent = `${ms.toFixed(1)} ms`;
 }
 
-/** The exact max vertical error of level i as the build measured it (stats.maxError), with the unit. */
+/**
+ * Level i's error as the build gave it (stats.maxError): on a terrain the exact max vertical error,
+ * with the unit; on a 3D model a bound on the distance to the input, with its share of the diagonal.
+ */
 function showLevelError(i) {
   const stats = state.built.stats;
-  $('level-error').textContent = stats ? formatError(stats.maxError?.[i], state.info?.unit) : '\u2026';
+  $('level-error').textContent = stats ? levelErrorText(stats.maxError?.[i]) : '\u2026';
 }
+
+const levelErrorText = (e) => (state.surface ? formatBound(e, state.diagonal) : formatError(e, state.info?.unit));
 
 /** Shows level i from a control other than the slider (chart, error bound): the slider follows. */
 function showLevel(i) {
@@ -256,8 +295,7 @@ $('error-bound').addEventListener('input', (e) => {
   const out = $('error-bound-level');
   if (!errors || !Number.isFinite(bound) || bound < 0) { out.textContent = '\u00a0'; return; }
   const level = levelForError(errors, bound);
-  const unit = state.info?.unit;
-  out.textContent = `\u2192 level ${level}: max error ${formatError(errors[level], unit)}, ${fmt(state.built.levels.triangleCounts[level])} triangles` +
+  out.textContent = `\u2192 level ${level}: ${state.surface ? 'error bound' : 'max error'} ${levelErrorText(errors[level])}, ${fmt(state.built.levels.triangleCounts[level])} triangles` +
     (level === errors.length - 1 ? ' (the coarsest)' : '');
   showLevel(level);
 });
@@ -359,7 +397,9 @@ $('sample-size').addEventListener('change', loadSample);
 async function loadFile(file) {
   if (!file) return;
   const buffer = await file.arrayBuffer();
-  loadSource({ kind: 'file', name: file.name, buffer }, [buffer]);
+  // The worker keeps a file's geometry only: the page reads a glTF's materials (textures) itself.
+  const materials = /\.(gltf|glb)$/i.test(file.name) ? gltfMaterials(buffer.slice(0)) : null;
+  loadSource({ kind: 'file', name: file.name, buffer }, [buffer], materials);
 }
 $('file-input').addEventListener('change', (e) => {
   loadFile(e.target.files[0]);
@@ -403,6 +443,9 @@ $('exaggeration').addEventListener('input', (e) => {
 $('export-obj').addEventListener('click', () => state.built && exportObj(viewer, state.baseName));
 $('export-glb').addEventListener('click', () => state.built && exportGlb(viewer, state.baseName));
 
-// ---- start: the embedded default, fuji, built right away ----
-fillSizes('fuji');
+// ---- start: the embedded default, fuji, built right away (or the sample named by ?sample=) ----
+const asked = new URLSearchParams(location.search).get('sample');
+const first = [...$('sample-select').options].some((o) => o.value === asked && !o.disabled) ? asked : 'fuji';
+$('sample-select').value = first;
+fillSizes(first);
 loadSample();

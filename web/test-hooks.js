@@ -1,14 +1,15 @@
 // What the browser test (tests/web/demo.test.js) reads from the page, kept apart so that the app's
 // code holds no test logic: how many builds have been shown, where their time went, the CPU
 // time of each level switch, the error figures the page works from, the cuts shown in the cut modes,
-// and two drivers: an orbit of the camera that measures frames per second, and a simulated crash of
+// the look of a surface-mode mesh and its vertex buffer, and two drivers: an orbit of the camera that measures frames per second, and a simulated crash of
 // the build worker. Published as window.__demo only when the page's URL has ?test (the test opens it
 // so; it is handy in the console too).
 import * as THREE from 'three';
 
 const enabled = new URLSearchParams(location.search).has('test');
 const hooks = {
-  builds: 0, lastBuild: null, levelTriangleCounts: null, switchTimes: [], maxError: null, martini: null,
+  builds: 0, lastBuild: null, pinned: null, levelTriangleCounts: null, switchTimes: [], maxError: null, martini: null,
+  look: null, // a surface mesh's look: { source: 'file' | 'checker' | 'plain', textured }
   cuts: [], // per cut shown: { mode, triangleCount, vertexCount, maxError, ms (cut.update or extract in the worker), roundTripMs }
   orbitResult: null,
 };
@@ -76,6 +77,12 @@ hooks.shownMesh = () => {
   };
 };
 
+/** Level i's index buffer as the page holds it (uint32, base64): ids into the vertex buffer on screen. */
+hooks.levelIndices = (i) => base64(app.viewer.levelIndices(i));
+
+/** The vertex buffer's attributes on screen (float32, base64), by name: position, uv, normal, ... */
+hooks.vertexAttributes = () => Object.fromEntries(Object.entries(app.viewer.geometry.attributes).map(([name, a]) => [name, base64(a.array)]));
+
 /** The camera as a visitor first sees the mesh (the viewer's framing). */
 hooks.frameCamera = () => app.viewer.frame();
 
@@ -111,10 +118,11 @@ export const testHooks = {
   attach(parts) {
     app = parts;
   },
-  /** A build is shown; `timing` says where its time went (build, extraction, hand-over, drawing). */
-  buildShown({ triangleCounts, ...timing }) {
+  /** A build is shown; `timing` says where its time went (build, extraction, hand-over, drawing) and its mode. */
+  buildShown({ triangleCounts, pinned, ...timing }) {
     hooks.builds++;
     hooks.lastBuild = timing;
+    hooks.pinned = [...pinned]; // the vertex ids the build kept, as ids of the vertex buffer on screen
     hooks.levelTriangleCounts = [...triangleCounts];
   },
   /** The build's stats arrived: the per-level max errors the page shows and picks levels by. */
@@ -124,6 +132,10 @@ export const testHooks = {
   /** Martini's measured points arrived (null: not shown for this mesh). */
   martiniShown(points) {
     hooks.martini = points ? points.map((p) => ({ ...p })) : null;
+  },
+  /** A surface mesh's look is on screen (web/surface-look.js). */
+  lookShown({ source, textured }) {
+    hooks.look = { source, textured };
   },
   /** A level switch took `ms` of CPU time. */
   levelSwitched(ms) {

@@ -2,12 +2,15 @@
 // level, and a level switch that is nothing but geometry.setIndex(). A cut (levels mixed, from the
 // worker) has an index attribute of its own, rewritten in place on each camera step, so going back to
 // a level is again just setIndex(). Also lights, camera framing, wireframe overlay, colour by height
-// and the render-on-demand loop.
+// and the render-on-demand loop. A surface-mode mesh (a 3D model, not a terrain) brings its own vertex
+// attributes and materials (web/surface-look.js) and its up axis; it is turned to stand z-up in the
+// scene rather than exaggerated, and several parts draw as one group per part in each level.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { heightColours, uniformColours } from './colours.js';
 import { uniqueEdges, triangleSides } from './edges.js';
 import { GrowableIndex } from './growable-index.js';
+import { KEPT_ATTRIBUTES } from './mesh/mesh-parts.js';
 
 const WIRE_OPACITY = 0.45;
 
@@ -34,7 +37,8 @@ export class Viewer {
     this.sun = new THREE.DirectionalLight(0xfff2e0, 2.2);
     this.scene.add(this.sun, this.sun.target);
 
-    // z-scale lives on this group so heights can be exaggerated without touching the buffer.
+    // z-scale lives on this group so heights can be exaggerated without touching the buffer; for a
+    // surface mesh the group turns the model's up axis to z instead.
     this.terrain = new THREE.Group();
     this.scene.add(this.terrain);
     this.overlay = new THREE.Group(); // pins and pinned edges, in world space (not z-scaled)
@@ -55,6 +59,8 @@ export class Viewer {
     this.mesh = null;
     this.wire = null;
     this.levelAttributes = [];
+    this.levelGroups = null; // per level, [start, count, part] draw groups (a surface mesh of several parts)
+    this.surface = null; // the look of a surface mesh (web/surface-look.js), null for a terrain
     this.wireAttributes = new Map();
     this.level = 0;
     this.cutIndex = new GrowableIndex(); // the cut on screen, when cutShown
@@ -99,24 +105,46 @@ export class Viewer {
     for (const f of this.onCameraChange) f();
   }
 
-  /** A new mesh: replaces the vertex buffer. Levels come separately (setLevels). */
-  setMesh(positions) {
+  /**
+   * A new mesh: replaces the vertex buffer. Levels come separately (setLevels). surface: null for a
+   * terrain, else { attributes: { name: Float32Array }, up: 'y' | 'z', look } for a 3D model.
+   */
+  setMesh(positions, surface = null) {
     this.disposeMesh();
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(positions.length), 3));
+    if (surface) {
+      for (const [name, array] of Object.entries(surface.attributes)) geometry.setAttribute(name, new THREE.BufferAttribute(array, KEPT_ATTRIBUTES[name]));
+    } else {
+      geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(positions.length), 3));
+    }
     geometry.computeBoundingBox();
     geometry.computeBoundingSphere();
     this.geometry = geometry;
-    this.mesh = new THREE.Mesh(geometry, this.material);
+    this.surface = surface?.look ?? null;
+    // A y-up model turns a quarter about x (y to z); a terrain keeps z up and its exaggeration.
+    this.terrain.rotation.set(surface?.up === 'y' ? Math.PI / 2 : 0, 0, 0);
+    this.terrain.scale.set(1, 1, surface ? 1 : this.exaggeration);
+    this.terrain.updateMatrixWorld(true);
+    this.mesh = new THREE.Mesh(geometry, this.surface ? this.surface.material : this.material);
     this.terrain.add(this.mesh);
     this.updateColours();
     this.frame();
   }
 
+  /** A surface mesh's look changes (a glTF file's own materials arrived after the build was shown). */
+  setLook(look) {
+    if (!this.surface) return;
+    this.surface.dispose();
+    this.surface = look;
+    this.mesh.material = look.material;
+    this.requestRender();
+  }
+
   /** Per-level index attributes: views into one buffer sent by the worker, so no copies. */
-  setLevels({ buffer, offsets }) {
+  setLevels({ buffer, offsets, groups = null }) {
     const all = new Uint32Array(buffer);
+    this.levelGroups = groups;
     this.levelAttributes = [];
     for (let i = 0; i + 1 < offsets.length; i++) {
       this.levelAttributes.push(new THREE.BufferAttribute(all.subarray(offsets[i], offsets[i + 1]), 1));
@@ -141,6 +169,8 @@ export class Viewer {
     this.cutShown = false;
     this.geometry.setIndex(this.levelAttributes[i]);
     this.geometry.setDrawRange(0, Infinity);
+    this.geometry.clearGroups();
+    for (const [start, count, part] of this.levelGroups?.[i] ?? []) this.geometry.addGroup(start, count, part);
     if (this.wireframe) this.updateWire();
   }
 
@@ -200,7 +230,7 @@ export class Viewer {
   }
 
   updateColours() {
-    if (!this.geometry) return;
+    if (!this.geometry || this.surface) return; // a surface mesh has its own colours or texture
     const colour = this.geometry.attributes.color;
     const positions = this.geometry.attributes.position.array;
     const { min, max } = this.geometry.boundingBox;
@@ -212,27 +242,30 @@ export class Viewer {
 
   setExaggeration(s) {
     this.exaggeration = s;
+    if (this.surface) return; // kept for the next terrain: a model in space is not exaggerated
     this.terrain.scale.set(1, 1, s);
     this.terrain.updateMatrixWorld(true);
     this.requestRender();
   }
 
-  /** Local (buffer) coordinates of vertex v, in world space. */
+  /** Vertex v in world space (exaggerated, or turned up for a surface mesh). */
   vertexWorld(v, target = new THREE.Vector3()) {
-    const p = this.geometry.attributes.position.array;
-    return target.set(p[3 * v], p[3 * v + 1], p[3 * v + 2] * this.exaggeration);
+    return target.fromArray(this.geometry.attributes.position.array, 3 * v).applyMatrix4(this.terrain.matrixWorld);
   }
 
-  /** Camera from the south-east, about 35 degrees up, the whole bounding box in view. */
+  /**
+   * A terrain: the camera from the south-east, about 35 degrees up. A model: from the front and a
+   * little to the side, 20 degrees up. The whole bounding box in view, the orbit about its centre.
+   */
   frame() {
-    const box = this.geometry.boundingBox.clone();
-    box.min.z *= this.exaggeration; box.max.z *= this.exaggeration;
+    const box = this.geometry.boundingBox.clone().applyMatrix4(this.terrain.matrixWorld);
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3());
     const radius = Math.max(size.length() / 2, 1e-6);
     const fov = THREE.MathUtils.degToRad(this.camera.fov);
-    const distance = radius / Math.sin(fov / 2) * 0.8;
-    const dir = new THREE.Vector3(0.35, -0.8, 0.62).normalize();
+    // A terrain may fill the view (its corners are flat); a model is kept whole, clear of the HUD.
+    const distance = radius / Math.sin(fov / 2) * (this.surface ? 1.1 : 0.8);
+    const dir = (this.surface ? new THREE.Vector3(-0.75, -0.6, 0.35) : new THREE.Vector3(0.35, -0.8, 0.62)).normalize();
     this.camera.position.copy(centre).addScaledVector(dir, distance);
     this.camera.near = distance / 200;
     this.camera.far = distance * 20;
@@ -250,6 +283,9 @@ export class Viewer {
     if (!this.mesh) return;
     this.terrain.remove(this.mesh);
     this.geometry.dispose();
+    this.surface?.dispose();
+    this.surface = null;
+    this.levelGroups = null;
     if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
     this.wireAttributes.clear();
     this.levelAttributes = [];

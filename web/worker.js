@@ -6,27 +6,30 @@
 // its hierarchy for cuts until the next build replaces it.
 //
 // Protocol (main -> worker):
-//   { type: 'load', id, source: { kind: 'sample', name, size } | { kind: 'file', name, buffer }, fujiUrl }
+//   { type: 'load', id, source: { kind: 'sample', name, size } | { kind: 'file', name, buffer }, sampleUrls }
 //   { type: 'build', id, pinned: number[], pinnedEdges: number[], port? }  rebuild a mesh: this
 //                                       worker's own, or the one the previous worker sends on `port`
 //   { type: 'send-mesh', port }         post this worker's mesh on `port` (for a rebuild elsewhere)
 //   { type: 'cut', id, ... }, { type: 'release-cut' }                     see web/held-hierarchy.js
 // (worker -> main):
 //   { type: 'progress', id, text, fraction }
-//   { type: 'built', id, mesh?: { positions, info }, levels: { buffer, offsets, vertexCounts, triangleCounts },
-//     figures, presence, pinned, pinnedEdges }
+//   { type: 'built', id, mesh?: { positions, info, attributes?, partVertices? },
+//     levels: { buffer, offsets, vertexCounts, triangleCounts, groups? }, figures, presence, pinned, pinnedEdges }
+//     (surface mode, info.mode 'surface': positions and attributes are the file's own vertex buffer,
+//     levels name its vertices, groups[i] are level i's draw groups by part; web/mesh/surface-mesh.js)
 //   { type: 'stats', id, stats }                                          right after 'built'
 //   { type: 'martini', id, points: [{ threshold, triangles, maxError }] | null, note }   after 'stats'
-//   { type: 'error', id, message, notHeightField }
+//   { type: 'error', id, message }
 //   { type: 'cut', id, ... }                                              see web/held-hierarchy.js
 import { init } from '../wasm/browser.js';
 import { sampleMesh, fileMesh } from './mesh/sources.js';
 import { boundaryCorners, usedVertexCount, pinPresence } from './mesh/analysis.js';
 import { martiniInput, martiniThresholds, martiniCurve } from './mesh/martini-curve.js';
 import { holdHierarchy, releaseCut, serveCut } from './held-hierarchy.js';
+import { surfaceBuild, groupByPart } from './mesh/surface-mesh.js';
 
 let lodPromise = null;
-let current = null; // { positions, indices, info, n, corners, grid?, martini? }
+let current = null; // { positions, indices, info, n, corners, grid?, martini? }, or a surface mesh (web/mesh/surface-mesh.js)
 let latestId = 0; // the newest request: older background work stops when it sees a newer one
 
 function lod() {
@@ -43,13 +46,14 @@ function plain(value) {
   return value === undefined ? undefined : JSON.parse(JSON.stringify(value));
 }
 
-async function load(id, source, fujiUrl) {
+async function load(id, source, sampleUrls) {
   progress(id, 'loading library...', 0.02);
   const library = await lod();
   progress(id, source.kind === 'file' ? `parsing ${source.name}...` : `making ${source.name}...`, 0.05);
-  const mesh = source.kind === 'file' ? await fileMesh(library, source) : await sampleMesh(source, fujiUrl);
-  const n = usedVertexCount(mesh.indices, mesh.positions.length / 3);
-  const candidate = { ...mesh, n, corners: boundaryCorners(mesh.positions, mesh.indices) };
+  const mesh = source.kind === 'file' ? await fileMesh(library, source) : await sampleMesh(library, source, sampleUrls);
+  // A surface mesh counts its own vertices and seam corners (web/mesh/surface-mesh.js).
+  const candidate = mesh.info.mode === 'surface' ? mesh
+    : { ...mesh, n: usedVertexCount(mesh.indices, mesh.positions.length / 3), corners: boundaryCorners(mesh.positions, mesh.indices) };
   await build(id, [], [], candidate, true);
   // Only a mesh that built becomes current: a failed file leaves the shown one rebuildable.
   current = candidate;
@@ -58,8 +62,14 @@ async function load(id, source, fujiUrl) {
 async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) {
   if (!mesh) throw new Error('nothing loaded yet');
   const library = await lod();
-  const { positions, indices, n } = mesh;
-  const m = Math.max(1, pinned.length || mesh.corners);
+  const { positions, n } = mesh;
+  const surface = mesh.info.mode === 'surface';
+  // Planar: the mesh as it is. Surface: welded for the build, levels named in the file's own vertices.
+  const input = surface ? surfaceBuild(library, mesh, pinned, pinnedEdges)
+    : { positions, indices: mesh.indices, shown: (level) => level,
+      options: { mode: 'planar', pinned: Uint32Array.from(pinned), pinnedEdges: Uint32Array.from(pinnedEdges) } };
+  // m: what the theory's log(n/m) counts as fixed. Seam vertices of a surface mesh are pinned too.
+  const m = Math.max(1, surface ? pinned.length + mesh.corners : pinned.length || mesh.corners);
   // Progress is a guess: the level count is about log(n/m), so measure how far the vertex count
   // has come down on a log scale towards a few times m.
   const target = Math.max(16, 2 * m);
@@ -67,10 +77,9 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
   progress(id, 'building... round 0', 0.08);
   let lastPost = 0;
   const t0 = performance.now();
-  const h = library.buildHierarchy(positions, indices, {
+  const h = library.buildHierarchy(input.positions, input.indices, {
     stride: 3,
-    pinned: Uint32Array.from(pinned),
-    pinnedEdges: Uint32Array.from(pinnedEdges),
+    ...input.options,
     onProgress: (round, vertexCount) => {
       const now = performance.now();
       if (now - lastPost < 30 && round > 1) return; // don't flood the main thread
@@ -85,14 +94,16 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
     progress(id, 'extracting levels...', 0.94);
     const levelCount = h.levelCount;
     const parts = [];
-    const vertexCounts = [], triangleCounts = [];
+    const vertexCounts = [], triangleCounts = [], groups = [];
     let total = 0;
     for (let i = 0; i < levelCount; i++) {
       const level = h.level(i);
-      parts.push(level.indices);
+      const shown = input.shown(level.indices);
+      groups.push(groupByPart(mesh, shown));
+      parts.push(shown);
       vertexCounts.push(level.vertexCount);
       triangleCounts.push(level.triangleCount);
-      total += level.indices.length;
+      total += shown.length;
     }
     // One buffer for all levels: one transfer, and the page makes per-level views of it for free.
     const all = new Uint32Array(total);
@@ -104,9 +115,11 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
     const tPresence = performance.now();
     const presence = pinPresence(parts, positions.length / 3, pinned, pinnedEdges);
     const presenceMs = performance.now() - tPresence;
-    const figures = { n, m, mSource: pinned.length ? 'pins' : 'boundary corners', corners: mesh.corners, levelCount, wallMs, extractMs, presenceMs };
+    const mSource = surface ? (mesh.corners ? (pinned.length ? 'pins and seam vertices' : 'seam vertices') : 'pins')
+      : pinned.length ? 'pins' : 'boundary corners';
+    const figures = { n, m, mSource, corners: mesh.corners, levelCount, wallMs, extractMs, presenceMs };
     const message = {
-      type: 'built', id, levels: { buffer: all.buffer, offsets, vertexCounts, triangleCounts },
+      type: 'built', id, levels: { buffer: all.buffer, offsets, vertexCounts, triangleCounts, groups: groups[0] ? groups : null },
       figures, presence, pinned, pinnedEdges,
     };
     const transfer = [all.buffer];
@@ -115,6 +128,11 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
       const copy = positions.slice();
       message.mesh = { positions: copy, info: mesh.info };
       transfer.push(copy.buffer);
+      if (surface) {
+        message.mesh.attributes = Object.fromEntries(Object.entries(mesh.attributes).map(([name, a]) => [name, a.slice()]));
+        message.mesh.partVertices = mesh.partVertices;
+        transfer.push(...Object.values(message.mesh.attributes).map((a) => a.buffer));
+      }
     }
     message.postedAt = performance.timeOrigin + performance.now(); // for the page's timing of the hand-over
     postMessage(message, transfer);
@@ -145,7 +163,9 @@ function receiveMesh(port) {
 async function postMartini(id, mesh) {
   if (id !== latestId) return; // superseded while it was building
   if (!mesh.martini) {
-    const input = mesh.grid ? martiniInput(mesh.grid) : { reason: 'Martini is not shown: it needs a height grid, and this mesh is not one.' };
+    const input = mesh.grid ? martiniInput(mesh.grid)
+      : { reason: mesh.info.mode === 'surface' ? 'Martini is not shown: it compares on height grids (planar mode) only.'
+        : 'Martini is not shown: it needs a height grid, and this mesh is not one.' };
     if (input.reason) {
       mesh.martini = { points: null, note: input.reason };
     } else {
@@ -175,7 +195,7 @@ onmessage = async ({ data }) => {
   latestId = id;
   try {
     if (data.type === 'load') {
-      await load(id, data.source, data.fujiUrl);
+      await load(id, data.source, data.sampleUrls);
     } else if (data.type === 'build') {
       const mesh = data.port ? await receiveMesh(data.port) : current;
       await build(id, data.pinned, data.pinnedEdges, mesh ?? undefined);
@@ -183,6 +203,6 @@ onmessage = async ({ data }) => {
     }
     await postMartini(id, current); // reached only when the build succeeded, so current is its mesh
   } catch (err) {
-    postMessage({ type: 'error', id, message: err?.message ?? String(err), notHeightField: Boolean(err?.notHeightField) });
+    postMessage({ type: 'error', id, message: err?.message ?? String(err) });
   }
 };

@@ -1,93 +1,34 @@
-// Browser test of the demo page: a real Vite dev server (root web/) and Debian's Chromium driven by
-// playwright-core. Run: node --experimental-vm-modules node_modules/.bin/jest tests/web
-// Set DEMO_URL to test an already running server instead (e.g. a static build of web/dist).
-// Vite runs as a child process: inside Jest's VM-module sandbox its config bundling fails.
-// Screenshots go to test-results/ (gitignored).
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { spawn } from 'node:child_process';
-import { createServer as netServer } from 'node:net';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+// Browser test of the demo page on terrains (planar mode); tests/web/surface-demo.test.js has the 3D
+// models. Run: node --experimental-vm-modules node_modules/.bin/jest tests/web
+// The server, browser and page come from tests/web/page-harness.js (DEMO_URL: test a running server).
+import { readFileSync, writeFileSync } from 'node:fs';
 import { jest } from '@jest/globals';
 import { stlText, plyText } from './mesh-writers.js';
 import { validateLevel } from '../js/validator.js';
+import * as harness from './page-harness.js';
 
-const repo = fileURLToPath(new URL('../../', import.meta.url));
-const fixture = (name) => `${repo}fixtures/${name}`;
-const shots = `${repo}test-results/`;
-const READY_MS = 240_000; // 2 cores: the first visit optimises deps, and fuji builds in the worker
+const { fixture, shots, READY_MS } = harness;
 
-let server = null;
-let browser = null;
+let demo = null;
 let page = null;
-let url = process.env.DEMO_URL;
-const problems = []; // console errors and page errors, asserted empty at the end
+let problems = []; // console errors and page errors, asserted empty at the end
 
 jest.setTimeout(15 * 60_000);
 
 beforeAll(async () => {
-  mkdirSync(shots, { recursive: true });
-  if (!url) url = await startVite();
-  browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
-  });
-  page = await browser.newPage({ viewport: { width: 1400, height: 860 } });
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  demo = await harness.startDemo();
+  ({ page, problems } = demo);
 });
 
 afterAll(async () => {
-  await browser?.close();
-  server?.kill();
+  await demo?.close();
 });
 
-async function freePort() {
-  const probe = netServer().listen(0, '127.0.0.1');
-  await new Promise((resolve) => probe.once('listening', resolve));
-  const { port } = probe.address();
-  await new Promise((resolve) => probe.close(resolve));
-  return port;
-}
-
-/** `vite web` on a free port; resolves with its URL once it listens. */
-async function startVite() {
-  const port = await freePort();
-  server = spawn(process.execPath, [`${repo}node_modules/vite/bin/vite.js`, 'web', '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
-    // DEMO_NO_HMR (web/vite.config.js): a file edited elsewhere in the repository mid-run must not reload the page.
-    { cwd: repo, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, NO_COLOR: '1', DEMO_NO_HMR: '1' } });
-  let log = '';
-  await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`vite did not start:\n${log}`)), 120_000);
-    const onData = (chunk) => {
-      log += chunk;
-      if (log.includes(`:${port}`)) { clearTimeout(timer); resolve(); }
-    };
-    server.stdout.on('data', onData);
-    server.stderr.on('data', onData);
-    server.once('exit', (code) => { clearTimeout(timer); reject(new Error(`vite exited (${code}):\n${log}`)); });
-  });
-  return `http://127.0.0.1:${port}/`;
-}
-
-const text = (id) => page.getByTestId(id).textContent();
-const count = async (id) => Number((await text(id)).replace(/[^\d]/g, ''));
-const builds = () => page.evaluate(() => window.__demo?.builds ?? 0);
-
-/** Waits until a build newer than `after` is shown and the status reads exactly "ready". */
-async function waitForBuild(after) {
-  // Stop early on an error status, so a failure shows its message instead of a timeout.
-  await page.waitForFunction((n) => (window.__demo?.builds ?? 0) > n ||
-    document.querySelector('[data-testid=status]').textContent.startsWith('error'), after, { timeout: READY_MS, polling: 250 });
-  const status = await text('status');
-  if (status !== 'ready') throw new Error(`status "${status}": ${await page.getByTestId('message').textContent()}`);
-}
-
-async function shot(name) {
-  await page.waitForTimeout(300); // let the render loop draw the last change
-  await page.screenshot({ path: `${shots}demo-${name}.png` });
-}
+const text = (id) => harness.text(page, id);
+const count = (id) => harness.count(page, id);
+const builds = () => harness.builds(page);
+const waitForBuild = (after) => harness.waitForBuild(page, after);
+const shot = (name) => harness.shot(page, `demo-${name}`);
 
 const chart = '[data-testid=error-chart]';
 const shownLevel = async () => Number((await text('level-label')).split('/')[0]);
@@ -104,7 +45,7 @@ const waitForMartini = () => page.waitForFunction((sel) => document.querySelecto
   chart, { timeout: READY_MS, polling: 250 });
 
 test('opens on fuji with the hierarchy built', async () => {
-  await page.goto(`${url}?test`); // ?test publishes window.__demo (web/test-hooks.js)
+  await page.goto(`${demo.url}?test`); // ?test publishes window.__demo (web/test-hooks.js)
   await waitForBuild(0);
   expect(await text('status')).toBe('ready');
   expect(await count('triangle-count')).toBeGreaterThan(500_000); // 511 x 511 cells, two triangles each
@@ -320,18 +261,21 @@ test('loads STL (a triangle soup, welded) and PLY meshes, and a dropped file', a
   expect(await count('vertex-count')).toBe(5);
 });
 
-test('a closed mesh (not a height field) gets a plain message, and the page keeps working', async () => {
+test('a closed mesh (not a height field) builds in surface mode; a terrain afterwards gets the planar controls back', async () => {
+  let before = await builds();
   await page.getByTestId('file-input').setInputFiles(fixture('web-spot.obj'));
-  const message = page.getByTestId('message');
-  await message.waitFor({ state: 'visible', timeout: READY_MS });
-  expect(await message.textContent()).toMatch(/not a height field/);
-  expect(await text('status')).toBe('error: not a height field');
-  await shot('6-not-a-height-field');
-  // Not stuck: a sample loads afterwards and clears the message.
-  const before = await builds();
+  await waitForBuild(before);
+  await expect(page.locator('#mesh-info').textContent()).resolves.toMatch(/web-spot\.obj.*surface mode/);
+  expect(await page.evaluate(() => window.__demo.lastBuild.mode)).toBe('surface');
+  expect(await page.getByTestId('cut-mode').isDisabled()).toBe(true); // cuts are planar only
+  await shot('6-surface-mode-file');
+  // A terrain sample afterwards: planar mode, cuts offered again.
+  before = await builds();
   await page.getByTestId('sample-select').selectOption('random');
   await waitForBuild(before);
-  expect(await message.isVisible()).toBe(false);
+  expect(await page.evaluate(() => window.__demo.lastBuild.mode)).toBe('planar');
+  expect(await page.getByTestId('cut-mode').isDisabled()).toBe(false);
+  expect(await page.getByTestId('surface-note').isVisible()).toBe(false);
   // Not a grid: our series only, and a note saying why Martini is missing.
   await page.waitForFunction(() => /Martini is not shown: it needs a height grid/.test(document.querySelector('[data-testid=martini-note]').textContent),
     null, { timeout: READY_MS, polling: 250 });
@@ -366,7 +310,7 @@ async function zoom(notches) {
 /** The shown triangles checked by the tests' independent validator against level 0 of the shown mesh. */
 async function validateShown() {
   const { positions, level0, shown } = await page.evaluate(() => window.__demo.shownMesh());
-  const typed = (b64, Type) => { const b = Buffer.from(b64, 'base64'); return new Type(b.buffer, b.byteOffset, b.byteLength / Type.BYTES_PER_ELEMENT); };
+  const { typed } = harness;
   return validateLevel({ positions: typed(positions, Float32Array), stride: 3, indices: typed(level0, Uint32Array) }, typed(shown, Uint32Array));
 }
 

@@ -7,6 +7,8 @@ import { randomPointMesh } from '../../web/mesh/random-points.js';
 import { boundaryCorners, usedVertexCount, pinPresence } from '../../web/mesh/analysis.js';
 import { parseMeshFile } from '../../web/mesh/mesh-files.js';
 import { findUpAxis, projectUp } from '../../web/mesh/up-axis.js';
+import { fileMesh } from '../../web/mesh/sources.js';
+import { surfaceBuild, groupByPart } from '../../web/mesh/surface-mesh.js';
 import { isGreyscale } from '../../web/mesh/terrain-image.js';
 import { uniqueEdges } from '../../web/edges.js';
 import { init } from '../../wasm/node.js';
@@ -75,15 +77,52 @@ test('pin presence counts pinned vertices and edges per level', () => {
 
 test('up-axis search: a y-up OBJ terrain is found along y; a closed cow is not a height field', async () => {
   const lod = await init();
-  const terrain = await parseMeshFile('obj', readFileSync(fixture('web-terrain.obj')).buffer);
+  const terrain = (await parseMeshFile('obj', readFileSync(fixture('web-terrain.obj')).buffer)).welded();
   expect(usedVertexCount(terrain.indices, terrain.positions.length / 3)).toBe(49 * 49);
   const found = findUpAxis(lod, terrain.positions, terrain.indices);
   expect(found.axis).toBe('y');
   expect(found.positions).toEqual(projectUp(terrain.positions, 'y'));
 
-  const cow = await parseMeshFile('obj', readFileSync(fixture('web-spot.obj')).buffer);
+  const cow = (await parseMeshFile('obj', readFileSync(fixture('web-spot.obj')).buffer)).welded();
   let error = null;
   try { findUpAxis(lod, cow.positions, cow.indices); } catch (e) { error = e; }
   expect(error?.notHeightField).toBe(true);
   expect(error.message).toMatch(/not a height field.*along z: .*along y: .*along x: /s);
+});
+
+test('a mesh file that is no height field is a surface mesh: Spot keeps its UV vertices, welded for the build, seams pinned', async () => {
+  const lod = await init();
+  const buffer = readFileSync(fixture('web-spot.obj'));
+  const mesh = await fileMesh(lod, { name: 'web-spot.obj', buffer: buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) });
+  expect(mesh.info.mode).toBe('surface');
+  expect(mesh.info.up).toBe('y');
+  const total = mesh.positions.length / 3;
+  expect(total).toBe(3225); // one vertex per (v, vt) pair of the file's faces
+  expect(Object.keys(mesh.attributes)).toEqual(['uv']); // the file has no normals: none invented
+  expect(mesh.n).toBe(2930);
+  expect(mesh.build.welded.length).toBe(total);
+  expect(mesh.build.seamEdges.length).toBeGreaterThan(0);
+  // A pin on a seam copy reaches the build as its welded vertex, and stays in every shown level.
+  const seamCopy = mesh.build.welded.findIndex((w, v) => mesh.build.welded.indexOf(w) !== v);
+  const input = surfaceBuild(lod, mesh, [seamCopy], []);
+  expect(Array.from(input.options.pinned)).toEqual([mesh.build.welded[seamCopy]]);
+  const h = lod.buildHierarchy(input.positions, input.indices, { stride: 3, ...input.options });
+  try {
+    expect(h.mode).toBe('surface');
+    for (let i = 0; i < h.levelCount; i++) {
+      const shown = input.shown(h.level(i).indices);
+      expect(Math.max(...shown)).toBeLessThan(total);
+      expect(shown.some((v) => mesh.build.welded[v] === mesh.build.welded[seamCopy])).toBe(true);
+    }
+  } finally {
+    h.delete();
+  }
+});
+
+test('a level of a mesh of several parts is sorted into one draw group per part', () => {
+  const mesh = { partVertices: [3, 4] };
+  const level = Uint32Array.from([3, 4, 5, 0, 1, 2, 4, 5, 6]);
+  expect(groupByPart(mesh, level)).toEqual([[0, 3, 0], [3, 6, 1]]);
+  expect(Array.from(level)).toEqual([0, 1, 2, 3, 4, 5, 4, 5, 6]);
+  expect(groupByPart({ partVertices: [7] }, level)).toBeNull();
 });

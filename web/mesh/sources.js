@@ -1,13 +1,16 @@
-// Turns what the visitor picked (a bundled sample or a dropped file) into a mesh the library can take:
-// { positions: Float32Array (x, y planar, z height), indices: Uint32Array, info, grid? }.
-// Height-grid meshes also keep grid: { width, height, heights } (z = heights, vertex id = row * width
-// + column), so that Martini can be run on the very same samples. Runs in the worker.
+// Turns what the visitor picked (a bundled sample or a dropped file) into a mesh the library can take.
+// A height field: { positions: Float32Array (x, y planar, z height), indices: Uint32Array, info, grid? }
+// for planar mode. Height-grid meshes also keep grid: { width, height, heights } (z = heights, vertex
+// id = row * width + column), so that Martini can be run on the very same samples. A mesh file that
+// is no height field along any axis (the bunny, a cow) is a surface mesh (web/mesh/surface-mesh.js),
+// with info.mode 'surface'. Runs in the worker.
 import { decodeTerrainRGB, gridMesh, imageRowsToGrid } from '../../lib/terrain.js';
 import { decodeImage, isGreyscale, greyscaleHeights } from './terrain-image.js';
 import { diamondSquare } from './fractal.js';
 import { randomPointMesh } from './random-points.js';
 import { parseMeshFile, MESH_EXTENSIONS } from './mesh-files.js';
 import { findUpAxis } from './up-axis.js';
+import { surfaceMesh } from './surface-mesh.js';
 
 // Ground size of one pixel of the fuji tile. It is a 512 px (@2x) Mapbox tile; at zoom 12 and
 // latitude 35.4 deg that is about 15.6 m. Only the look depends on it (the vertical scale).
@@ -33,9 +36,29 @@ const terrainMesh = (heights, width, height, cellSize) => ({
   grid: { width, height, heights },
 });
 
-export async function sampleMesh({ name, size }, fujiUrl) {
+// The 3D samples: OBJ files in fixtures/ (the page passes their URLs), all y-up.
+const SURFACE_SAMPLES = {
+  bunny: { title: 'Stanford bunny', file: 'stanford-bunny.obj' },
+  spot: { title: 'Spot the cow', file: 'web-spot.obj' },
+  fandisk: { title: 'Fandisk', file: 'fandisk.obj' },
+};
+
+async function fetchOk(url) {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`could not fetch ${url}: HTTP ${response.status}`);
+  return response;
+}
+
+export async function sampleMesh(lod, { name, size }, sampleUrls) {
+  if (SURFACE_SAMPLES[name]) {
+    const { title, file } = SURFACE_SAMPLES[name];
+    const buffer = await (await fetchOk(sampleUrls[name])).arrayBuffer();
+    const mesh = await fileMesh(lod, { name: file, buffer }, { surface: true });
+    mesh.info.name = title;
+    return mesh;
+  }
   if (name === 'fuji') {
-    const blob = await (await fetch(fujiUrl)).blob();
+    const blob = await (await fetchOk(sampleUrls.fuji)).blob();
     const mesh = await imageMesh(blob, 'fuji');
     mesh.info.name = 'Mount Fuji';
     return mesh;
@@ -52,15 +75,28 @@ export async function sampleMesh({ name, size }, fujiUrl) {
   throw new Error(`unknown sample "${name}"`);
 }
 
-export async function fileMesh(lod, { name, buffer }) {
+/** options.surface: the mesh is known not to be a height field (skips the up-axis search). */
+export async function fileMesh(lod, { name, buffer }, { surface = false } = {}) {
   const ext = (name.split('.').pop() || '').toLowerCase();
   if (IMAGE_EXTENSIONS.includes(ext)) return imageMesh(new Blob([buffer]), name);
   if (!MESH_EXTENSIONS.includes(ext)) {
     throw new Error(`"${name}": unknown file type. Use a terrain-RGB or grey-scale image (PNG), or an OBJ, PLY, STL, glTF or GLB mesh.`);
   }
-  const { positions, indices } = await parseMeshFile(ext, buffer);
+  const parsed = await parseMeshFile(ext, buffer);
   // glTF is y-up by convention, so try y first there; otherwise z first (GIS, CAD, most terrain tools).
   const order = ext === 'gltf' || ext === 'glb' ? ['y', 'z', 'x'] : ['z', 'y', 'x'];
-  const { axis, positions: projected } = findUpAxis(lod, positions, indices, order);
-  return { positions: projected, indices, info: { name, kind: `${ext.toUpperCase()} mesh, up axis ${axis}`, unit: '', axis } };
+  if (!surface) {
+    const { positions, indices } = parsed.welded();
+    try {
+      const { axis, positions: projected } = findUpAxis(lod, positions, indices, order);
+      return { positions: projected, indices, info: { name, kind: `${ext.toUpperCase()} mesh, up axis ${axis}`, unit: '', axis } };
+    } catch (err) {
+      if (!err?.notHeightField) throw err;
+      // Not a height field along any axis: built in space instead (surface mode).
+    }
+  }
+  // Which way is up is only a matter of looking at it here: STL (3D printing, CAD) is z-up, glTF,
+  // OBJ and PLY usually y-up.
+  const up = ext === 'stl' ? 'z' : 'y';
+  return surfaceMesh(lod, parsed.parts(), { name, kind: `${ext.toUpperCase()} mesh, surface mode (not a height field)`, unit: '', up });
 }
