@@ -26,6 +26,38 @@ function find(parent, v) {
 }
 
 const pairKey = (a, b) => (a < b ? a * 2 ** 26 + b : b * 2 ** 26 + a); // exact below 2^26 vertices
+const directedKey = (a, b) => a * 2 ** 26 + b;
+
+// Triangles by their directed edges (welded ids): the one holding a -> b.
+function triangleByDirectedEdge(tris) {
+  const byEdge = new Map();
+  for (let t = 0; t < tris.length / 3; t++)
+    for (let i = 0; i < 3; i++) {
+      const key = directedKey(tris[3 * t + i], tris[3 * t + ((i + 1) % 3)]);
+      if (!byEdge.has(key)) byEdge.set(key, t);
+    }
+  return byEdge;
+}
+
+// The seam edge that bounds the sector of triangle t at its corner i, walking round the corner's
+// vertex w counter-clockwise (`ccw`) or clockwise across edges that are not seams: `${w},${x},ccw`
+// for the seam edge (w, x) reached, or null when the walk meets the boundary or comes back round.
+// Seams are never crossed, so a level triangle and the input triangles it covers at w lie in the
+// same sector, between the same two seam edges: the sector names which copy of w they use even
+// where one chart meets itself along a seam (a cylinder's, a sphere's meridian).
+function sectorKey(tris, byEdge, seamKeys, t, i, ccw) {
+  const w = tris[3 * t + i];
+  for (let steps = 0, u = t, k = i; steps < 4096; steps++) {
+    // Counter-clockwise the sector continues across (w, previous corner), clockwise across (w, next).
+    const x = tris[3 * u + ((k + (ccw ? 2 : 1)) % 3)];
+    if (seamKeys.has(pairKey(w, x))) return `${w},${x},${ccw ? 'ccw' : 'cw'}`;
+    const next = byEdge.get(ccw ? directedKey(w, x) : directedKey(x, w));
+    if (next === undefined || next === t) return null;
+    u = next;
+    k = tris[3 * u] === w ? 0 : tris[3 * u + 1] === w ? 1 : 2;
+  }
+  return null;
+}
 
 /**
  * Welds vertices at equal positions. Returns { positions, indices, seamEdges, welded, unweld }:
@@ -79,17 +111,33 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
     }
   const chart = new Int32Array(triangles);
   for (let t = 0; t < triangles; t++) chart[t] = find(parent, t);
-  // Each welded vertex's copies, one per chart it is in; each seam half-edge's chart.
-  const copies = new Map(); // welded id -> Map(chart -> caller id)
+  // Each welded vertex's copies per chart it is in (more than one where a chart meets itself along
+  // a seam); each seam half-edge's chart.
+  const copies = new Map(); // welded id -> Map(chart -> [caller ids])
   const halfEdgeChart = new Map(); // `${wa},${wb}` of a seam half-edge -> chart
   for (let t = 0; t < triangles; t++)
     for (let i = 0; i < 3; i++) {
       const v = indices[3 * t + i], w = welded[v];
       let mine = copies.get(w);
       if (!mine) copies.set(w, (mine = new Map()));
-      if (!mine.has(chart[t])) mine.set(chart[t], v);
+      const inChart = mine.get(chart[t]);
+      if (!inChart) mine.set(chart[t], [v]);
+      else if (!inChart.includes(v)) inChart.push(v);
       const wb = welded[indices[3 * t + ((i + 1) % 3)]];
       if (seamKeys.has(pairKey(w, wb))) halfEdgeChart.set(`${w},${wb}`, chart[t]);
+    }
+  // Where a chart holds several copies of a vertex, which copy each sector round it uses.
+  const sectorCopy = new Map(); // sectorKey -> caller id
+  let inputEdges;
+  for (let t = 0; t < triangles; t++)
+    for (let i = 0; i < 3; i++) {
+      const v = indices[3 * t + i];
+      if (copies.get(welded[v]).get(chart[t]).length < 2) continue;
+      inputEdges ??= triangleByDirectedEdge(outIndices);
+      for (const ccw of [true, false]) {
+        const key = sectorKey(outIndices, inputEdges, seamKeys, t, i, ccw);
+        if (key !== null) sectorCopy.set(key, v);
+      }
     }
   const seamEdges = new Uint32Array(2 * seamKeys.size);
   let s = 0;
@@ -125,11 +173,24 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
       }
     }
     const out = new Uint32Array(levelIndices.length);
+    let levelEdges;
     for (let t = 0; t < count; t++) {
       const c = groupChart.get(find(group, t));
       for (let i = 0; i < 3; i++) {
         const w = levelIndices[3 * t + i];
-        out[3 * t + i] = copies.get(w)?.get(c) ?? firstOf[w];
+        const inChart = copies.get(w)?.get(c);
+        let v = inChart ? inChart[0] : firstOf[w];
+        if (inChart && inChart.length > 1) {
+          levelEdges ??= triangleByDirectedEdge(levelIndices);
+          for (const ccw of [true, false]) {
+            const key = sectorKey(levelIndices, levelEdges, seamKeys, t, i, ccw);
+            if (key !== null && sectorCopy.has(key)) {
+              v = sectorCopy.get(key);
+              break;
+            }
+          }
+        }
+        out[3 * t + i] = v;
       }
     }
     return out;

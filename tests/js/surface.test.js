@@ -348,6 +348,49 @@ describe('UV seams: weld by position, pin the seams, unweld into the caller\'s v
     }
   });
 
+  // A latitude-longitude sphere as glTF exporters write it: the meridian at u = 0 and u = 1 is one
+  // seam inside one chart, and each pole triangle has its own copy of the pole (its own u). Each
+  // level's triangles, unwelded, must stay on their side of the seam: no triangle may span the
+  // texture (u from near 0 to near 1).
+  test('a chart that meets itself along a seam (a UV sphere): every triangle keeps its side\'s copies', () => {
+    const rings = 24, segments = 48;
+    const data = [], tris = [];
+    const id = (r, s) => r * (segments + 1) + s;
+    for (let r = 0; r <= rings; r++)
+      for (let s = 0; s <= segments; s++) {
+        const theta = (Math.PI * r) / rings, phi = (2 * Math.PI * (s % segments)) / segments;
+        // The poles' positions exactly equal, whatever the segment (sin(pi) is not exactly 0).
+        const ring = r === 0 || r === rings ? 0 : Math.sin(theta);
+        data.push(ring * Math.cos(phi), ring * Math.sin(phi), r === 0 ? 1 : r === rings ? -1 : Math.cos(theta), s / segments, r / rings);
+      }
+    for (let r = 0; r < rings; r++)
+      for (let s = 0; s < segments; s++) {
+        if (r > 0) tris.push(id(r, s), id(r + 1, s), id(r, s + 1));
+        if (r < rings - 1) tris.push(id(r, s + 1), id(r + 1, s), id(r + 1, s + 1));
+      }
+    const positions = new Float64Array(data), indices = new Uint32Array(tris);
+    const weld = weldByPosition(positions, indices, { stride: 5 });
+    expect(weld.positions.length / 3).toBe((rings - 1) * segments + 2);
+    const key = (t) => [...t].sort((x, y) => x - y).join(',');
+    const asSet = (ix) => { const out = []; for (let t = 0; t < ix.length; t += 3) out.push(key(ix.subarray(t, t + 3))); return out.sort(); };
+    expect(asSet(weld.unweld(weld.indices))).toEqual(asSet(indices)); // level 0 is the input exactly
+    const h = lod.buildHierarchy(weld.positions, weld.indices, { mode: 'surface', pinnedEdges: weld.seamEdges });
+    try {
+      expect(h.levelCount).toBeGreaterThan(3);
+      for (let i = 0; i < h.levelCount; i++) {
+        const welded = h.level(i).indices;
+        const original = weld.unweld(welded);
+        for (let c = 0; c < original.length; c++) expect(weld.welded[original[c]]).toBe(welded[c]);
+        for (let t = 0; t < original.length; t += 3) {
+          const u = [0, 1, 2].map((k) => data[5 * original[t + k] + 3]);
+          if (Math.max(...u) - Math.min(...u) >= 0.5) throw new Error(`level ${i}: triangle ${t / 3} spans u ${Math.min(...u)} to ${Math.max(...u)}`);
+        }
+      }
+    } finally {
+      h.delete();
+    }
+  });
+
   test('weldByPosition checks its input', () => {
     expect(() => weldByPosition([0, 0, 0], new Uint32Array(3))).toThrow(TypeError);
     expect(() => weldByPosition(new Float32Array(9), new Uint32Array([0, 1, 5]))).toThrow(/index 5 in triangle 0 is out of range/);

@@ -276,12 +276,11 @@ test('surface: a textured GLB keeps its own texture and UVs at every level', asy
   await shot('7-textured-glb-coarsest');
 });
 
-// Known library bug (wasm/seams.js): unweld() keeps one copy of a welded vertex per chart, so a
-// chart that meets itself along a seam (a latitude-longitude sphere's wrap-round meridian, its poles'
-// fans of split vertices, a cylinder's wrap) has one side of that seam named by the other side's
-// copies, and those triangles stretch across the texture - at level 0 already. Marked failing:
-// when unweld is fixed this test passes, and Jest says to drop ".failing".
-test.failing('surface: a GLB whose UV chart wraps round (one seam inside one chart) keeps its UVs [known library bug]', async () => {
+// A chart that meets itself along a seam (a latitude-longitude sphere's wrap-round meridian, its
+// poles' fans of split vertices): each side of the seam keeps its own copies (wasm/seams.js names
+// a corner's copy by the sector between seam edges it lies in), so no triangle stretches across
+// the texture.
+test('surface: a GLB whose UV chart wraps round (one seam inside one chart) keeps its UVs', async () => {
   const { uvs } = await dropTexturedGlobe('latlong');
   for (let level = 0; level <= await lastLevel(); level++) {
     const indices = await levelIndices(level);
