@@ -1,15 +1,20 @@
-// Benchmark: our LOD hierarchy against meshoptimizer's LOD chain and Martini on terrain grids.
+// Benchmark: our LOD hierarchy against meshoptimizer's LOD chain and Martini on terrain grids, then
+// surface mode against meshoptimizer on 3D meshes (bench/surface.mjs).
 //
 //   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--json PATH]
+//                        [--no-surface | --surface-only] [--surface-meshes a,b] [--surface-samples N]
+//
+// --runs N sets the timing runs of every terrain and every surface mesh (each has its own default).
 //
 // Every tool gets the same (2^k+1)^2 height grid (Martini needs that size), the two mesh simplifiers
 // the same full triangulation of it. Times are medians over several runs in one process; the
 // quality tables use the true vertical error of every mesh against the input grid. For the default
 // options (priority 'error') every level is compared with Martini, Delatin and meshoptimizer at its
 // own triangle count (bench/quality.mjs), and the comparison is plotted to docs/quality-<name>.svg.
-// Results also go to bench/results.json for the README table.
+// Results also go to bench/results.json for the README table; the surface part goes to its key
+// `surface` and to docs/quality-surface.md. A part that is skipped keeps its earlier results there.
 
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { datasets } from './datasets.mjs';
 import { loadOurs, benchOurs } from './ours.mjs';
@@ -18,6 +23,9 @@ import { benchMartini, martiniThresholds } from './martini.mjs';
 import { compareLevels } from './compare.mjs';
 import { printDataset } from './report.mjs';
 import { compareQuality, hierarchyShape, qualitySvg } from './quality.mjs';
+import { benchSurface } from './surface.mjs';
+import { SURFACE_MESH_NAMES } from './surface-meshes.mjs';
+import { surfaceMarkdown, surfaceDoc } from './surface-report.mjs';
 
 // Our configurations: the defaults of docs/API.md (priority 'error', named so that a change of the
 // default cannot silently change what is measured), and the geometry-only order.
@@ -31,15 +39,28 @@ const QUALITY_VARIANT = 'error';
 const PLOT_DIR = new URL('../docs/', import.meta.url);
 
 function parseArgs(argv) {
-  const args = { large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)) };
+  const args = {
+    large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)),
+    terrain: true, surface: true, surfaceMeshes: [], surfaceSamples: undefined,
+  };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--large') args.large = true;
+    else if (argv[i] === '--no-surface') args.surface = false;
+    else if (argv[i] === '--surface-only') args.terrain = false;
+    else if (argv[i] === '--surface-meshes') args.surfaceMeshes = argv[++i].split(',');
+    else if (argv[i] === '--surface-samples') args.surfaceSamples = Number(argv[++i]);
     else if (argv[i] === '--no-quality') args.quality = false;
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else if (argv[i] === '--priority') args.priority = argv[++i];
     else if (argv[i] === '--json') args.json = argv[++i];
-    else throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --json PATH)`);
+    else {
+      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --json PATH, ` +
+        '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N)');
+    }
   }
+  if (!args.terrain && !args.surface) throw new Error('--no-surface and --surface-only leave nothing to run');
+  for (const name of args.surfaceMeshes) if (!SURFACE_MESH_NAMES.includes(name)) throw new Error(`--surface-meshes: no mesh ${name} (${SURFACE_MESH_NAMES.join(', ')})`);
+  if (args.surfaceSamples !== undefined && !(Number.isInteger(args.surfaceSamples) && args.surfaceSamples > 0)) throw new Error('--surface-samples needs a positive integer');
   if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0)) throw new Error('--runs needs a positive integer');
   if (!['index', 'error', 'both'].includes(args.priority)) throw new Error('--priority must be index, error or both');
   args.variants = args.priority === 'both' ? Object.keys(VARIANTS) : [args.priority];
@@ -67,11 +88,8 @@ function writePlot(result) {
   return path;
 }
 
-async function main() {
-  const args = parseArgs(process.argv.slice(2));
-  const { lod, error: loadError } = await loadOurs();
-  await readyMeshopt();
-
+/** The terrain benchmark: one result per dataset. */
+async function benchTerrains(args, lod, loadError) {
   const results = [];
   for (const dataset of datasets({ large: args.large, runs: args.runs })) {
     const ours = {};
@@ -120,9 +138,35 @@ async function main() {
     if (quality) console.log(`wrote ${writePlot(result)}`);
     results.push(summarize(result));
   }
+  return results;
+}
 
-  const meta = { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}` };
-  writeFileSync(args.json, JSON.stringify({ meta, results }, null, 1));
+/** The surface benchmark: printed, and written to docs/quality-surface.md. */
+async function runSurface(args, lod) {
+  console.log('\n== surface mode against meshoptimizer ==');
+  const surface = await benchSurface(lod, { only: args.surfaceMeshes, runs: args.runs, samples: args.surfaceSamples });
+  console.log(`\n${surfaceMarkdown(surface)}`);
+  const path = fileURLToPath(new URL('quality-surface.md', PLOT_DIR));
+  writeFileSync(path, surfaceDoc(surface));
+  console.log(`wrote ${path}`);
+  return surface;
+}
+
+async function main() {
+  const args = parseArgs(process.argv.slice(2));
+  const { lod, error: loadError } = await loadOurs();
+  await readyMeshopt();
+  // A part not run keeps what the file had.
+  const output = existsSync(args.json) ? JSON.parse(readFileSync(args.json, 'utf8')) : {};
+  if (args.terrain) {
+    output.results = await benchTerrains(args, lod, loadError);
+    output.meta = { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}` };
+  }
+  if (args.surface) {
+    if (!lod) throw new Error(`surface benchmark: ${loadError}`);
+    output.surface = await runSurface(args, lod);
+  }
+  writeFileSync(args.json, JSON.stringify(output, null, 1));
   console.log(`\nwrote ${args.json}`);
 }
 

@@ -11,8 +11,8 @@ export async function readyMeshopt() {
   return MeshoptSimplifier;
 }
 
-/** One chain from the full grid down to `minTriangles` (or until a level stops shrinking). */
-function buildChain(positions, indices, minTriangles) {
+/** One chain from the full mesh down to `minTriangles` (or until a level stops shrinking). */
+export function buildChain(positions, indices, minTriangles) {
   const levels = [{ indices, triangleCount: indices.length / 3, error: 0 }];
   let current = indices;
   while (current.length / 3 > minTriangles) {

@@ -1,13 +1,16 @@
 // `npm run bench`: the native Google Benchmark suites (predicates, contractions, hierarchy time per
-// vertex over n = 10^4 .. 4*10^6), then the Node benchmark against meshoptimizer and Martini.
-// Arguments after `--` go to bench/bench.mjs (e.g. `npm run bench -- --large`).
+// vertex over n = 10^4 .. 4*10^6), then the Node benchmark against meshoptimizer and Martini on
+// terrains and against meshoptimizer on 3D meshes (surface mode). Arguments after `--` go to
+// bench/bench.mjs (e.g. `npm run bench -- --large`, `-- --no-surface`); `--surface-only` also skips
+// the native and contraction benchmarks, `--no-native` the native ones.
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const skipNative = process.argv.includes('--no-native');
+const surfaceOnly = process.argv.includes('--surface-only');
+const skipNative = surfaceOnly || process.argv.includes('--no-native');
 const forward = process.argv.slice(2).filter((a) => a !== '--no-native');
 
 function run(command, args) {
@@ -26,5 +29,5 @@ if (!skipNative) {
     else console.log(`(${name} not built: Google Benchmark missing)`);
   }
 }
-run(process.execPath, ['bench/contraction.mjs']);
+if (!surfaceOnly) run(process.execPath, ['bench/contraction.mjs']);
 run(process.execPath, ['--expose-gc', 'bench/bench.mjs', ...forward]);

@@ -1,0 +1,141 @@
+// Markdown of the surface benchmark (bench/surface.mjs): a summary over the meshes, then per mesh
+// its time, memory and level-by-level table. The same text goes to the console and to
+// docs/quality-surface.md.
+
+import { fmtInt, fmtMs } from './util.mjs';
+import { defectsCell } from './surface-defects.mjs';
+
+/** A distance normalised by the diagonal, as a percentage of it with three significant digits. */
+const pct = (x) => (Number.isFinite(x) ? `${(100 * x).toPrecision(3)}%` : '-');
+const ratio = (x) => (Number.isFinite(x) ? x.toFixed(2) : '-');
+
+function table(head, rows) {
+  const line = (cells) => `| ${cells.join(' | ')} |`;
+  return [line(head), line(head.map(() => '---')), ...rows.map(line)].join('\n');
+}
+
+function medianOf(values) {
+  const s = [...values].sort((a, b) => a - b);
+  return s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : NaN;
+}
+
+const worst = (values) => (values.length ? Math.max(...values) : NaN);
+const levelsWithDefects = (levels, pick) => levels.filter((l) => pick(l).defects.total > 0).length;
+
+function summaryTable(meshes) {
+  const head = ['mesh', 'triangles', 'ours ms', 'meshopt chain ms', 'time ratio', 'peak B/vertex',
+    'levels compared', 'H ratio median / worst', 'RMS ratio median / worst', 'levels with defects: ours / meshopt / chain', 'bound violations'];
+  const rows = meshes.map((m) => {
+    const h = m.levels.map((l) => l.ratio.hausdorff), r = m.levels.map((l) => l.ratio.rms);
+    return [
+      m.name,
+      fmtInt(m.triangles),
+      fmtMs(m.time.oursMs),
+      fmtMs(m.time.meshoptChainMs),
+      ratio(m.time.ratio),
+      m.memory.bytesPerVertex.toFixed(0),
+      m.levels.length,
+      `${ratio(medianOf(h))} / ${ratio(worst(h))}`,
+      `${ratio(medianOf(r))} / ${ratio(worst(r))}`,
+      `${levelsWithDefects(m.levels, (l) => l.ours)} / ${levelsWithDefects(m.levels, (l) => l.meshopt)} / ` +
+        `${m.chain.filter((l) => l.defects.total > 0).length} of ${m.chain.length}`,
+      m.levels.filter((l) => !l.bound.holds).length,
+    ];
+  });
+  return table(head, rows);
+}
+
+function repairsText(repairs) {
+  const found = Object.entries(repairs ?? {}).filter(([, n]) => n);
+  return found.length ? found.map(([k, n]) => `${k} ${fmtInt(n)}`).join(', ') : 'none';
+}
+
+function meshSection(m) {
+  const used = m.usedVertices === m.vertices ? '' : ` (${fmtInt(m.usedVertices)} used)`;
+  const lines = [
+    `### ${m.name}`,
+    '',
+    `${m.note}: ${fmtInt(m.triangles)} triangles, ${fmtInt(m.vertices)} vertices${used}; ` +
+      `our build: mode ${m.stats.mode}, ${m.stats.levelCount} levels, repairs ${repairsText(m.stats.repairs)}. ` +
+      `${fmtInt(m.samples)} samples per surface.`,
+    '',
+    `Time, medians of ${m.runs} interleaved runs: ours ${fmtMs(m.time.oursMs)} ms (stats.buildMs ${fmtMs(m.time.oursCoreMs)}), ` +
+      `meshopt halving chain ${fmtMs(m.time.meshoptChainMs)} ms (${m.time.chainCalls} simplify calls, down to ` +
+      `${fmtInt(m.time.chainCoarsest)} triangles): **ours / meshopt ${ratio(m.time.ratio)}**. ` +
+      `Peak memory of the build: **${m.memory.bytesPerVertex.toFixed(0)} B per input vertex** beyond the input ` +
+      `(heap top +${(m.memory.peakBytes / 1048576).toFixed(1)} MiB).`,
+    '',
+  ];
+  const head = ['level', 'triangles ours / meshopt', 'share', 'H ours', 'H meshopt', 'H ratio', 'RMS ours', 'RMS meshopt',
+    'RMS ratio', 'maxError bound / measured', 'defects ours / meshopt'];
+  const rows = m.levels.map((l) => [
+    l.level,
+    `${fmtInt(l.triangles)} / ${fmtInt(l.meshopt.triangles)}${l.meshopt.reachedCount ? '' : ' (not reached)'}`,
+    `${(100 * l.share).toFixed(1)}%`,
+    pct(l.ours.hausdorff),
+    pct(l.meshopt.hausdorff),
+    ratio(l.ratio.hausdorff),
+    pct(l.ours.rms),
+    pct(l.meshopt.rms),
+    ratio(l.ratio.rms),
+    `${pct(l.bound.maxError)} / ${pct(l.bound.measured)}${l.bound.holds ? '' : ' **VIOLATED**'}`,
+    `${defectsCell(l.ours.defects)} / ${defectsCell(l.meshopt.defects)}`,
+  ]);
+  lines.push(table(head, rows), '');
+  const chain = m.chain.map((l) => `${fmtInt(l.triangles)}: ${defectsCell(l.defects)}`).join('; ');
+  lines.push(`meshopt's halving chain, defects per level (triangles: defects): ${chain}.`, '');
+  return lines.join('\n');
+}
+
+/** The whole report: summary table, then one section per mesh. */
+export function surfaceMarkdown(result) {
+  const { meta, band, meshes } = result;
+  const { commit, sourceModified, moduleBuilt } = meta.build ?? {};
+  const build = commit ? `library at ${commit}${sourceModified ? ' with uncommitted changes in src/ or wasm/' : ''}, ` : '';
+  return [
+    `Run ${meta.date}, Node ${meta.node}, ${meta.platform}; ${build}module built ${moduleBuilt ?? '?'}; ` +
+      `levels holding ${100 * band.min}%–${100 * band.max}% of the input's triangles.`,
+    '',
+    summaryTable(meshes),
+    '',
+    ...meshes.map(meshSection),
+  ].join('\n');
+}
+
+/** docs/quality-surface.md: how the figures are measured, then the report. */
+export function surfaceDoc(result) {
+  return `# Surface mode against meshoptimizer
+
+Generated by \`npm run bench\` (\`bench/surface.mjs\`; \`npm run bench -- --surface-only\` runs this part
+alone). Every mesh is built with the default options in mode \`'surface'\`, and compared with
+[meshoptimizer](https://github.com/zeux/meshoptimizer) 1.3's \`MeshoptSimplifier.simplify\` (no flags):
+
+- **Time**: \`buildHierarchy\` (wall time of the call) against meshoptimizer's halving LOD chain (each
+  level simplifies the previous one to half its triangles, down to our coarsest level's count), in the
+  same process, runs interleaved with the order swapped every run after an untimed warm-up pair;
+  medians. Reading the levels out (\`h.level(i)\`) is not included.
+- **Quality**: each of our levels holding ${100 * result.band.min}%–${100 * result.band.max}% of the input's triangles, against
+  \`simplify\` of the full input to the same triangle count (target error 1, so only the count
+  stops it; its own count is shown). Both are measured the same way: points sampled uniformly by area
+  on both surfaces (seeded, as many on each) plus every input vertex, each point's distance to the
+  other surface (\`bench/closest-point.mjs\`). **H** = symmetric Hausdorff distance: the largest of
+  them, after the farthest samples of each direction (one per triangle, 64) have climbed to the local
+  maximum within their triangle. It is an estimate from below: a narrow spot where a level bridges a
+  crevice of the input can be missed or found depending on the samples (one Fuji level gave 0.17%,
+  0.27%, 0.27%, 0.20% at 20k, 50k, 100k, 200k samples), so single H ratios carry that noise.
+  **RMS** = root mean square over the area samples of both directions. Both as a percentage of the
+  input's bounding-box diagonal. Ratios are ours / meshoptimizer (below 1: ours is closer). **share**: the
+  level's triangles as a share of the input's.
+- **maxError bound / measured**: our \`stats.maxError\` for the level next to the measured largest
+  distance from an input vertex to the level (the quantity it bounds); VIOLATED when the measured
+  value is above it.
+- **Defects** that a level adds to its input, counted by the tests' independent validator
+  (\`tests/js/surface-validator.js\`): E non-manifold edges, V non-manifold vertices, D duplicate
+  triangles, Z zero-area triangles, R triangles naming a vertex twice, each beyond the input's own;
+  χ, loops, comp: change of the Euler characteristic, of the number of boundary loops, of the number
+  of components. 0 = none.
+- **Memory**: growth of the wasm heap top during one build in a fresh module instance, minus the
+  input arrays, per input vertex.
+
+${surfaceMarkdown(result)}`;
+}

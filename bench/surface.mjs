@@ -1,0 +1,209 @@
+// The surface-mode benchmark (issue 11): on each 3D mesh of surface-meshes.mjs, our hierarchy
+// (default options, mode 'surface') against meshoptimizer.
+//
+//   time     buildHierarchy against meshopt's halving LOD chain (buildChain of meshopt.mjs, down to
+//            our coarsest level), runs interleaved in this process (the order swapped every run, one
+//            untimed warm-up pair first), medians;
+//   quality  each of our levels holding 1%..50% of the input's triangles against meshopt simplify
+//            of the full input to the same count (target error 1: unconstrained), both measured by
+//            surface-distance.mjs (Hausdorff and RMS, normalised by the bounding-box diagonal);
+//   defects  what each level adds to the input (surface-defects.mjs), also for the chain's levels;
+//   bound    our stats.maxError next to the measured largest input-vertex-to-level distance;
+//   memory   the build's heap peak beyond the input in a fresh instance (surface-memory.mjs).
+
+import { execFileSync } from 'node:child_process';
+import { statSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { MeshoptSimplifier } from 'meshoptimizer';
+import { buildChain } from './meshopt.mjs';
+import { surfaceMeshes } from './surface-meshes.mjs';
+import { prepareInput, surfaceDistance } from './surface-distance.mjs';
+import { surfaceSummary, levelDefects } from './surface-defects.mjs';
+import { measureSurfaceMemory } from './surface-memory.mjs';
+import { median, nowMs } from './util.mjs';
+
+// The defaults of docs/API.md, with the mode named so that 'auto' cannot take a mesh for planar.
+export const SURFACE_OPTIONS = { mode: 'surface', stride: 3 };
+// Levels compared with meshopt: those holding this share of the input's triangles.
+export const SURFACE_BAND = { min: 0.01, max: 0.5 };
+const MESHOPT_TARGET_ERROR = 1; // relative to the mesh extent: only the count stops it
+// The bound holds when the measured distance is not above it by more than the float noise of
+// evaluating distances on float32 positions.
+const BOUND_SLACK = 1e-5;
+
+function gc() {
+  if (globalThis.gc) globalThis.gc(); // with --expose-gc, keep one run's garbage out of the next
+}
+
+/**
+ * Interleaved timing: each run times one build and one chain, alternating which goes first, after
+ * an untimed warm-up pair (wasm tier-up, the first touch of the heap). Returns the medians, every
+ * run's times, our last hierarchy (not deleted) and meshopt's last chain.
+ */
+function timeBoth(lod, { positions, indices, runs }) {
+  const warm = lod.buildHierarchy(positions, indices, SURFACE_OPTIONS);
+  const coarsest = warm.stats.levelTriangleCounts.at(-1);
+  warm.delete();
+  buildChain(positions, indices, coarsest);
+
+  const oursMs = [], coreMs = [], chainMs = [];
+  let hierarchy, chain;
+  const ours = (keep) => {
+    gc();
+    const t0 = nowMs();
+    const h = lod.buildHierarchy(positions, indices, SURFACE_OPTIONS);
+    oursMs.push(nowMs() - t0);
+    coreMs.push(h.stats.buildMs);
+    if (keep) hierarchy = h;
+    else h.delete();
+  };
+  const meshopt = () => {
+    gc();
+    const t0 = nowMs();
+    chain = buildChain(positions, indices, coarsest);
+    chainMs.push(nowMs() - t0);
+  };
+  for (let r = 0; r < runs; r++) {
+    const last = r === runs - 1;
+    if (r % 2) { meshopt(); ours(last); } else { ours(last); meshopt(); }
+  }
+  return {
+    time: {
+      oursMs: median(oursMs),
+      oursCoreMs: median(coreMs),
+      meshoptChainMs: median(chainMs),
+      oursTimesMs: oursMs,
+      meshoptTimesMs: chainMs,
+      chainCalls: chain.length - 1,
+      chainCoarsest: chain.at(-1).triangleCount,
+    },
+    hierarchy,
+    chain,
+  };
+}
+
+/** A tool's distances, normalised: H and RMS, and H's two sides (input to level, level to input). */
+const normalised = (d, diagonal) => ({
+  hausdorff: d.hausdorff / diagonal,
+  rms: d.rms / diagonal,
+  toLevelMax: d.toLevel.max / diagonal,
+  toInputMax: d.toInput.max / diagonal,
+});
+
+/** Our level against meshopt simplify at its count: distances (normalised), defects, bound. */
+function compareLevel(input, inputSummary, level, triangles, indices, maxError) {
+  const { positions, diagonal } = input;
+  const [simplified, meshoptError] = MeshoptSimplifier.simplify(input.indices, positions, 3, 3 * triangles, MESHOPT_TARGET_ERROR, []);
+  const ours = surfaceDistance(input, indices);
+  const theirs = surfaceDistance(input, simplified);
+  return {
+    level,
+    triangles,
+    share: triangles / (input.indices.length / 3),
+    ours: { ...normalised(ours, diagonal), defects: levelDefects(positions, inputSummary, indices) },
+    meshopt: {
+      triangles: simplified.length / 3,
+      reachedCount: simplified.length <= 3 * triangles,
+      ...normalised(theirs, diagonal),
+      error: meshoptError, // meshopt's own relative error estimate
+      defects: levelDefects(positions, inputSummary, simplified),
+    },
+    ratio: { hausdorff: ours.hausdorff / theirs.hausdorff, rms: ours.rms / theirs.rms },
+    bound: {
+      maxError: maxError / diagonal,
+      measured: ours.vertexMax / diagonal,
+      holds: ours.vertexMax <= maxError + BOUND_SLACK * Math.max(maxError, 1e-9 * diagonal),
+    },
+  };
+}
+
+/** One mesh: timing, then every level in the band, then memory. */
+async function benchMesh(lod, mesh, log) {
+  const { positions, indices } = mesh;
+  const t0 = nowMs();
+  const { time, hierarchy: h, chain } = timeBoth(lod, mesh);
+  time.ratio = time.oursMs / time.meshoptChainMs;
+  log(`${mesh.name}: ours ${time.oursMs.toFixed(0)} ms, meshopt chain ${time.meshoptChainMs.toFixed(0)} ms ` +
+    `(medians of ${mesh.runs}; timing took ${((nowMs() - t0) / 1000).toFixed(1)} s)`);
+
+  const input = prepareInput(positions, indices, mesh.samples);
+  const inputSummary = surfaceSummary(positions, indices);
+  const triangles = indices.length / 3;
+  const levels = [];
+  let stats;
+  try {
+    const { levelTriangleCounts: counts, maxError, repairs, mode } = h.stats;
+    for (let i = 1; i < h.levelCount; i++) {
+      const share = counts[i] / triangles;
+      if (share > SURFACE_BAND.max || share < SURFACE_BAND.min) continue;
+      const level = h.level(i);
+      levels.push(compareLevel(input, inputSummary, i, level.triangleCount, level.indices, maxError[i]));
+    }
+    stats = { mode, repairs, levelCount: h.levelCount, levelTriangleCounts: counts };
+  } finally {
+    h.delete();
+  }
+  // The chain's own levels (its first is the input): what a user of the chain would render.
+  const chainLevels = chain.slice(1).map((l) => ({ triangles: l.triangleCount, defects: levelDefects(positions, inputSummary, l.indices) }));
+  const t1 = nowMs();
+  const memory = await measureSurfaceMemory(positions, indices, SURFACE_OPTIONS);
+  log(`${mesh.name}: ${levels.length} levels compared; memory took ${((nowMs() - t1) / 1000).toFixed(1)} s, ` +
+    `the mesh ${((nowMs() - t0) / 1000).toFixed(1)} s in all`);
+
+  return {
+    name: mesh.name,
+    note: mesh.note,
+    triangles,
+    vertices: positions.length / 3,
+    usedVertices: input.vertices.length,
+    diagonal: input.diagonal,
+    runs: mesh.runs,
+    samples: mesh.samples,
+    input: inputSummary,
+    stats,
+    time,
+    memory,
+    levels,
+    chain: chainLevels,
+  };
+}
+
+/**
+ * Which build was measured: the commit, whether src/ or wasm/ differ from it, and when the module
+ * was built (the figures move with the library, and builds happen while work is in progress).
+ */
+function buildInfo() {
+  const root = fileURLToPath(new URL('..', import.meta.url));
+  // --no-optional-locks: git status would otherwise refresh the index, under others' git commands.
+  const git = (...args) => execFileSync('git', ['--no-optional-locks', ...args], { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+  const info = {};
+  try {
+    info.commit = git('rev-parse', '--short', 'HEAD');
+    info.sourceModified = git('status', '--porcelain', '--', 'src', 'wasm') !== '';
+  } catch {
+    // not a git checkout: the module's date alone
+  }
+  try {
+    info.moduleBuilt = statSync(new URL('../dist/restricted-lod.node.wasm', import.meta.url)).mtime.toISOString();
+  } catch {
+    // no module: the run fails before this matters
+  }
+  return info;
+}
+
+/**
+ * Runs the benchmark on the meshes named in `only` (all when empty); `runs` and `samples`
+ * override each mesh's own. Returns { meta, options, band, meshes }.
+ */
+export async function benchSurface(lod, { only = [], runs, samples, log = console.log } = {}) {
+  await MeshoptSimplifier.ready;
+  const build = buildInfo(); // before the runs: the module in memory is the one built by then
+  const meshes = [];
+  for (const mesh of surfaceMeshes({ only, runs, samples })) meshes.push(await benchMesh(lod, mesh, log));
+  return {
+    meta: { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}`, build },
+    options: SURFACE_OPTIONS,
+    band: SURFACE_BAND,
+    meshes,
+  };
+}
