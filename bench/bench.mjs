@@ -1,8 +1,9 @@
 // Benchmark: our LOD hierarchy against meshoptimizer's LOD chain and Martini on terrain grids, then
 // surface mode against meshoptimizer on 3D meshes (bench/surface.mjs).
 //
-//   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--json PATH]
-//                        [--no-surface | --surface-only] [--surface-meshes a,b] [--surface-samples N]
+//   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--no-cuts]
+//                        [--json PATH] [--no-surface | --surface-only] [--surface-meshes a,b]
+//                        [--surface-samples N]
 //
 // --runs N sets the timing runs of every terrain and every surface mesh (each has its own default).
 //
@@ -10,7 +11,9 @@
 // the same full triangulation of it. Times are medians over several runs in one process; the
 // quality tables use the true vertical error of every mesh against the input grid. For the default
 // options (priority 'error') every level is compared with Martini, Delatin and meshoptimizer at its
-// own triangle count (bench/quality.mjs), and the comparison is plotted to docs/quality-<name>.svg.
+// own triangle count (bench/quality.mjs), and the comparison is plotted to docs/quality-<name>.svg;
+// cuts by error bound are compared with Martini and whole levels, and incremental view-dependent
+// cuts timed along an orbit (bench/cuts.mjs; --no-cuts or --no-quality skips them).
 // Results also go to bench/results.json for the README table; the surface part goes to its key
 // `surface` and to docs/quality-surface.md. A part that is skipped keeps its earlier results there.
 
@@ -23,6 +26,8 @@ import { benchMartini, martiniThresholds } from './martini.mjs';
 import { compareLevels } from './compare.mjs';
 import { printDataset } from './report.mjs';
 import { compareQuality, hierarchyShape, qualitySvg } from './quality.mjs';
+import { compareCuts } from './cuts.mjs';
+import { printCuts } from './cuts-report.mjs';
 import { benchSurface } from './surface.mjs';
 import { SURFACE_MESH_NAMES } from './surface-meshes.mjs';
 import { surfaceMarkdown, surfaceDoc } from './surface-report.mjs';
@@ -41,7 +46,7 @@ const PLOT_DIR = new URL('../docs/', import.meta.url);
 function parseArgs(argv) {
   const args = {
     large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)),
-    terrain: true, surface: true, surfaceMeshes: [], surfaceSamples: undefined,
+    terrain: true, surface: true, cuts: true, surfaceMeshes: [], surfaceSamples: undefined,
   };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--large') args.large = true;
@@ -50,11 +55,12 @@ function parseArgs(argv) {
     else if (argv[i] === '--surface-meshes') args.surfaceMeshes = argv[++i].split(',');
     else if (argv[i] === '--surface-samples') args.surfaceSamples = Number(argv[++i]);
     else if (argv[i] === '--no-quality') args.quality = false;
+    else if (argv[i] === '--no-cuts') args.cuts = false;
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else if (argv[i] === '--priority') args.priority = argv[++i];
     else if (argv[i] === '--json') args.json = argv[++i];
     else {
-      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --json PATH, ` +
+      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, --json PATH, ` +
         '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N)');
     }
   }
@@ -136,6 +142,10 @@ async function benchTerrains(args, lod, loadError) {
     };
     printDataset(result);
     if (quality) console.log(`wrote ${writePlot(result)}`);
+    if (lod && args.quality && args.cuts) {
+      result.cuts = compareCuts(dataset, lod);
+      printCuts(dataset.name, result.cuts);
+    }
     results.push(summarize(result));
   }
   return results;
