@@ -116,8 +116,11 @@ export function runTarget(target, { seconds, keep = false, nice = false, extra =
     child.stderr.on('data', collect);
     child.on('close', (code) => {
       const stats = parseStats(log);
+      // A slow unit is an input that took over 10 s once (under a loaded machine, a nice'd run is
+      // stalled for that long); it is kept to look at, not a failure. Crashes, leaks, timeouts and
+      // out-of-memory inputs are.
       const found = readdirSync(artifacts);
-      const ok = code === 0 && found.length === 0;
+      const ok = code === 0 && found.every((f) => f.startsWith('slow-unit-'));
       const result = { target, ok, code, seconds: (Date.now() - started) / 1000, ...stats, artifacts: found.map((f) => join(artifacts, f)), scratch };
       console.log(`  ${target}: ${ok ? 'ok' : 'FAILED'} in ${result.seconds.toFixed(0)} s, ${stats.execs ?? '?'} executions, cov ${stats.cov ?? '?'}, ft ${stats.ft ?? '?'}, corpus ${stats.corpus ?? '?'} (${stats.corpusSize ?? '?'})`);
       for (const a of result.artifacts) console.log(`  input kept: ${a}`);
