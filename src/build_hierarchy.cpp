@@ -137,7 +137,6 @@ Status HierarchyBuilder::runRounds(Rounds& rounds, const Options& options, const
     const uint32_t chosen = rounds.select(roundFor(options, levelLimit));
     if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
     RoundStats stats;
-    h_.log_.reserve(h_.log_.size() + chosen);  // exactly: doubling would leave up to half of it unused
     rounds.contract(this, stats.steps);
     if (logFull_) return Status::error("the hierarchy outgrew its 4 GiB log");
     // In surface mode a chosen contraction whose link condition an earlier one in the round broke

@@ -55,7 +55,7 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
 
   // A record never straddles two blocks; one larger than a block (a huge degree) gets a block of its
   // own that spans several block numbers. Blocks start small and double up to the full size, so that
-  // many small hierarchies (terrain tiles) do not each hold a megabyte.
+  // many small hierarchies (terrain tiles) do not each hold a full block.
   const uint64_t blockSize = uint64_t{1} << kBlockBits;
   auto blockEnd = [&](uint64_t offset) { return (offset + blockSize - 1) & ~(blockSize - 1); };
   uint64_t at = end_;
@@ -70,13 +70,14 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
   if (block.size() + size > block.capacity())
     block.reserve(std::min<size_t>(blockSize, std::max(2 * block.capacity(), block.size() + size)));
   block.insert(block.end(), scratch_.data(), scratch_.data() + size);
-  start_.push_back(static_cast<uint32_t>(at));
+  if ((records_ & ((1u << kChunkBits) - 1)) == 0) starts_.push_back(std::make_unique<uint32_t[]>(size_t{1} << kChunkBits));
+  start(records_++) = static_cast<uint32_t>(at);
   end_ = spans > 1 ? blockEnd(at + size) : at + size;
   return number;
 }
 
 void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
-  const uint32_t at = start_[contraction - 1];
+  const uint32_t at = start(contraction - 1);
   const uint8_t* p = blocks_[at >> kBlockBits].data() + (at & ((1u << kBlockBits) - 1));
   out.center = static_cast<uint32_t>(getVarint(p));
   const uint64_t header = getVarint(p);
@@ -99,7 +100,8 @@ void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
 }
 
 size_t ContractionLog::memoryBytes() const {
-  size_t bytes = start_.capacity() * sizeof(uint32_t) + blocks_.capacity() * sizeof(blocks_[0]);
+  size_t bytes = starts_.size() * (sizeof(uint32_t) << kChunkBits) + starts_.capacity() * sizeof(starts_[0]) +
+                 blocks_.capacity() * sizeof(blocks_[0]);
   for (const auto& b : blocks_) bytes += b.capacity();
   return bytes;
 }
@@ -108,7 +110,8 @@ void ContractionLog::clear() {
   withErrors_ = false;
   blocks_.clear();
   end_ = 0;
-  start_.clear();
+  starts_.clear();
+  records_ = 0;
 }
 
 }  // namespace rlod

@@ -9,13 +9,16 @@
 //
 // Records are byte-coded (LEB128 varints: link vertices relative to the centre, makers relative to the
 // record's own number), about 30 bytes per contraction on terrains instead of 16 bytes per triangle,
-// and stored in blocks of at most 1 MiB so that the log never copies itself whole while it grows.
+// and stored in blocks of at most 16 KiB so that the log never copies itself whole while it grows,
+// and its blocks fit into the holes the build's shrinking arrays leave behind (1 MiB blocks went on
+// top of the heap, where they were the build's peak in surface mode).
 // A build that measures errors adds each sector triangle's error as a raw float (4 bytes a sector
 // made by a contraction; an input triangle owns no removed vertex, its error is 0): what cuts
 // through the hierarchy report (cuts.h).
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace rlod {
@@ -40,22 +43,25 @@ struct ContractionRecord {
 
 class ContractionLog {
  public:
-  // Room for this many records' offsets (the bytes come block by block).
-  void reserve(uint32_t contractions) { start_.reserve(contractions + 1); }
   // Appends the next record; returns its number, or 0 when the log has reached its 4 GiB limit.
   // `errors` (one per sector) is given for every record or for none.
   uint32_t append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers,
                   const float* errors = nullptr);
   void read(uint32_t contraction, ContractionRecord& out) const;
-  uint32_t size() const { return static_cast<uint32_t>(start_.size()); }  // records
+  uint32_t size() const { return records_; }
   size_t memoryBytes() const;
   void clear();
 
  private:
-  static constexpr uint32_t kBlockBits = 20;  // 1 MiB blocks
+  static constexpr uint32_t kBlockBits = 14;  // 16 KiB blocks
   std::vector<std::vector<uint8_t>> blocks_;  // block b holds virtual offsets [b, b + 1) << kBlockBits
   uint64_t end_ = 0;                // virtual offset where the next record goes
-  std::vector<uint32_t> start_;     // virtual offset of record c at start_[c - 1]
+  // Virtual offset of record c at start(c - 1): in chunks of 1024 (4 KiB), so that they are never
+  // copied while they grow (a vector reserved round by round was) and fit into small holes.
+  static constexpr uint32_t kChunkBits = 10;
+  std::vector<std::unique_ptr<uint32_t[]>> starts_;
+  uint32_t records_ = 0;
+  uint32_t& start(uint32_t i) const { return starts_[i >> kChunkBits][i & ((1u << kChunkBits) - 1)]; }
   std::vector<uint8_t> scratch_;
   bool withErrors_ = false;  // set by the first record
 };
