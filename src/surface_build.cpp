@@ -79,36 +79,42 @@ uint32_t Triangulation::storeSurfaceTriangles(const uint32_t* indices, uint32_t 
 }
 
 // Half-edges grouped by undirected edge: a counting sort on the smaller endpoint, then each bucket
-// sorted on the larger. An edge of one half-edge is a boundary edge; of two opposite ones, an
-// interior edge (twins); anything else is cut.
+// sorted on (larger endpoint, half-edge) keys of its own, a few per vertex (sorting the bucket by
+// reading both endpoints of each half-edge at every comparison took twice as long). An edge of one
+// half-edge is a boundary edge; of two opposite ones, an interior edge (twins); anything else is cut.
+// twin_ is allocated before the sorting arrays, which then go back to the top of the heap, where the
+// rounds' arrays reuse them.
 void Triangulation::matchSurfaceTwins(SurfaceRepairs& repairs) {
   const uint32_t vertexCount = coordinates_.size();
   const uint32_t halfEdges = static_cast<uint32_t>(corner_.size());
+  twin_.assign(halfEdges, -1);
   auto low = [&](uint32_t h) { return static_cast<uint32_t>(std::min(corner_[h], corner_[next(h)])); };
   auto high = [&](uint32_t h) { return static_cast<uint32_t>(std::max(corner_[h], corner_[next(h)])); };
-  std::vector<uint32_t> start(vertexCount + 1, 0);
-  for (uint32_t h = 0; h < halfEdges; ++h) ++start[low(h) + 1];
-  for (uint32_t v = 0; v < vertexCount; ++v) start[v + 1] += start[v];
+  // begin[a] counts a's half-edges, then (prefix sums) ends a's bucket, and the fill walks it back to
+  // the bucket's start; a's bucket ends where a + 1's begins.
+  std::vector<uint32_t> begin(vertexCount + 1, 0);
+  for (uint32_t h = 0; h < halfEdges; ++h) ++begin[low(h)];
+  for (uint32_t v = 1; v <= vertexCount; ++v) begin[v] += begin[v - 1];
   std::vector<uint32_t> bucket(halfEdges);
-  {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t h = 0; h < halfEdges; ++h) bucket[fill[low(h)]++] = h;
-  }
-  twin_.assign(halfEdges, -1);
+  for (uint32_t h = halfEdges; h-- > 0;) bucket[--begin[low(h)]] = h;
+  std::vector<uint64_t> keys;
   for (uint32_t a = 0; a < vertexCount; ++a) {
-    const auto first = bucket.begin() + start[a], last = bucket.begin() + start[a + 1];
-    std::sort(first, last, [&](uint32_t g, uint32_t h) { return high(g) != high(h) ? high(g) < high(h) : g < h; });
-    for (auto group = first; group != last;) {
-      auto end = group + 1;
-      while (end != last && high(*end) == high(*group)) ++end;
-      const size_t count = end - group;
-      if (count == 2 && corner_[group[0]] != corner_[group[1]]) {
-        twin_[group[0]] = static_cast<int32_t>(group[1]);
-        twin_[group[1]] = static_cast<int32_t>(group[0]);
-      } else if (count > 1) {
+    keys.clear();
+    for (uint32_t i = begin[a]; i < begin[a + 1]; ++i) keys.push_back(uint64_t{high(bucket[i])} << 32 | bucket[i]);
+    std::sort(keys.begin(), keys.end());
+    for (size_t group = 0; group < keys.size();) {
+      const uint32_t b = static_cast<uint32_t>(keys[group] >> 32);
+      size_t end = group + 1;
+      while (end < keys.size() && static_cast<uint32_t>(keys[end] >> 32) == b) ++end;
+      const uint32_t g = static_cast<uint32_t>(keys[group]);
+      if (end - group == 2 && corner_[g] != corner_[static_cast<uint32_t>(keys[group + 1])]) {
+        const uint32_t h = static_cast<uint32_t>(keys[group + 1]);
+        twin_[g] = static_cast<int32_t>(h);
+        twin_[h] = static_cast<int32_t>(g);
+      } else if (end - group > 1) {
         ++repairs.cutEdges;
         locked_[a] |= kLocked;
-        locked_[high(*group)] |= kLocked;
+        locked_[b] |= kLocked;
       }
       group = end;
     }
