@@ -65,32 +65,6 @@ export function createApi(Module) {
     bytes: array.byteLength,
     write: (buffer, pointer) => new Uint8Array(buffer, pointer, array.byteLength).set(new Uint8Array(array.buffer, array.byteOffset, array.byteLength)),
   });
-  // Positions go over as the core keeps them (src/coordinates.h): x, y pairs and, for stride 3, a
-  // separate array of heights, in the caller's precision, so that it adopts both without a copy.
-  function positionBlocks(positions, stride) {
-    const Type = positions.constructor;
-    const n = positions.length / stride;
-    const xy = {
-      bytes: 2 * n * Type.BYTES_PER_ELEMENT,
-      write(buffer, pointer) {
-        const out = new Type(buffer, pointer, 2 * n);
-        for (let v = 0; v < n; v++) {
-          out[2 * v] = positions[stride * v];
-          out[2 * v + 1] = positions[stride * v + 1];
-        }
-      },
-    };
-    if (stride === 2) return [xy, null];
-    const z = {
-      bytes: n * Type.BYTES_PER_ELEMENT,
-      write(buffer, pointer) {
-        const out = new Type(buffer, pointer, n);
-        for (let v = 0; v < n; v++) out[v] = positions[stride * v + 2];
-      },
-    };
-    return [xy, z];
-  }
-
   // Allocates and fills each block (null passes a null pointer) and calls fn(...pointers). The
   // bindings free every block they are given; only a failure before the call leaves them to free here.
   function handOver(blocks, fn) {
@@ -141,8 +115,8 @@ export function createApi(Module) {
       const handle = new Module.TriangulationHandle();
       let message;
       try {
-        message = handOver([...positionBlocks(positions, o.stride), copyOf(idx)], (xy, z, i) =>
-          handle.build(xy, z, vertexCount, positions instanceof Float64Array, i, idx.length / 3, o.keepBoundary),
+        message = handOver([copyOf(positions), copyOf(idx)], (p, i) =>
+          handle.build(p, o.stride, vertexCount, positions instanceof Float64Array, i, idx.length / 3, o.keepBoundary),
         );
       } catch (error) {
         handle.delete();
@@ -306,9 +280,10 @@ export function createApi(Module) {
     const handle = new Module.HierarchyHandle();
     let message;
     try {
-      const blocks = [...positionBlocks(positions, o.stride), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)];
-      message = handOver(blocks, (xy, z, i, pin, edges) =>
-        handle.build(xy, z, vertexCount, positions instanceof Float64Array, i, idx.length / 3, pin, pinned.length,
+      // Positions go over as given, in one bulk copy; the bindings split them into what the core keeps.
+      const blocks = [copyOf(positions), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)];
+      message = handOver(blocks, (p, i, pin, edges) =>
+        handle.build(p, o.stride, vertexCount, positions instanceof Float64Array, i, idx.length / 3, pin, pinned.length,
           edges, pinnedEdges.length / 2, o.core, progress),
       );
     } catch (error) {

@@ -56,17 +56,31 @@ class HandedOver {
   void* p_;
 };
 
-// The wrapper hands positions over as the core keeps them: x, y pairs and heights (z may be null).
+// The wrapper hands positions over as the caller passed them, one bulk copy (a JavaScript loop that
+// split them was slow whenever its code was cold, e.g. after a garbage collection); they are split
+// here into what the core keeps, x, y pairs and (stride 3) heights, in place: the heights go to an
+// array of their own, then the pairs move down and the block shrinks to them.
 template <typename T>
-rlod::Coordinates adoptCoordinates(HandedOver& xy, HandedOver& z, uint32_t vertexCount) {
-  const size_t heightCount = z.isNull() ? 0 : vertexCount;
-  rlod::ReallocArray<T> heights = rlod::ReallocArray<T>::adopt(z.release<T>(), heightCount);
-  return rlod::Coordinates::adopt(rlod::ReallocArray<T>::adopt(xy.release<T>(), 2 * static_cast<size_t>(vertexCount)),
-                                  std::move(heights));
+rlod::Coordinates adoptCoordinates(HandedOver& block, int stride, uint32_t vertexCount) {
+  const size_t n = vertexCount;
+  T* p = block.release<T>();
+  rlod::ReallocArray<T> heights;
+  if (stride == 3) {
+    heights.resize(n);
+    for (size_t v = 0; v < n; ++v) heights[v] = p[3 * v + 2];
+    for (size_t v = 0; v < n; ++v) {  // reads stay ahead of writes: 2v + 1 < 3v + 1
+      p[2 * v] = p[3 * v];
+      p[2 * v + 1] = p[3 * v + 1];
+    }
+  }
+  rlod::ReallocArray<T> xy = rlod::ReallocArray<T>::adopt(p, static_cast<size_t>(stride) * n);
+  xy.resize(2 * n);
+  return rlod::Coordinates::adopt(std::move(xy), std::move(heights));
 }
 
-rlod::Coordinates adoptPositions(HandedOver& xy, HandedOver& z, uint32_t vertexCount, bool isDouble) {
-  return isDouble ? adoptCoordinates<double>(xy, z, vertexCount) : adoptCoordinates<float>(xy, z, vertexCount);
+rlod::Coordinates adoptPositions(HandedOver& positions, int stride, uint32_t vertexCount, bool isDouble) {
+  return isDouble ? adoptCoordinates<double>(positions, stride, vertexCount)
+                  : adoptCoordinates<float>(positions, stride, vertexCount);
 }
 
 std::vector<uint32_t> readIds(const HandedOver& ids, size_t count) {
@@ -112,11 +126,11 @@ val optionChoices() {
 
 class TriangulationHandle {
  public:
-  std::string build(uintptr_t xy, uintptr_t z, uint32_t vertexCount, bool isDouble, uintptr_t indices,
+  std::string build(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, bool keepBoundary) {
     keepBoundary_ = keepBoundary;
-    HandedOver pairs(xy), heights(z), i(indices);
-    return messageOf(t_.build(adoptPositions(pairs, heights, vertexCount, isDouble), i.as<uint32_t>(), triangleCount));
+    HandedOver p(positions), i(indices);
+    return messageOf(t_.build(adoptPositions(p, stride, vertexCount, isDouble), i.as<uint32_t>(), triangleCount));
   }
 
   uint32_t inputVertexCount() const { return t_.inputVertexCount(); }
@@ -242,12 +256,12 @@ val cutToJs(const std::vector<uint32_t>& indices, uint32_t vertexCount, double m
 class HierarchyHandle {
  public:
   // Returns "" or the error message; "cancelled" when onProgress returned false.
-  std::string build(uintptr_t xy, uintptr_t z, uint32_t vertexCount, bool isDouble, uintptr_t indices,
+  std::string build(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
                     uint32_t pinnedEdgeCount, const rlod::Options& options, val onProgress) {
-    HandedOver pairs(xy), heights(z), i(indices), pins(pinned), edges(pinnedEdges);
+    HandedOver p(positions), i(indices), pins(pinned), edges(pinnedEdges);
     rlod::HierarchyInput input;
-    input.coordinates = adoptPositions(pairs, heights, vertexCount, isDouble);
+    input.coordinates = adoptPositions(p, stride, vertexCount, isDouble);
     input.indices = rlod::ReallocArray<uint32_t>::adopt(i.release<uint32_t>(), 3 * static_cast<size_t>(triangleCount));
     input.pinned = readIds(pins, pinnedCount);
     input.pinnedEdges = readIds(edges, 2 * static_cast<size_t>(pinnedEdgeCount));
