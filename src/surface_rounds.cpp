@@ -17,6 +17,9 @@ SurfaceRounds::SurfaceRounds(Triangulation& t, const Options& options)
   cost_.assign(n, 0.0f);
   target_.assign(n, kReplan);
   radius_.assign(t.slotCount(), 0);
+  // The line of candidates holds at most every vertex: reserved once, it never grows by doubling
+  // (which copied it on top of the heap in the first round, the build's peak).
+  order_.reserve(n);
   if (!quadrics_) return;
   // Every input triangle's plane, weighted by its area, at each of its corners; and at the ends of
   // each boundary edge, the plane through it square to its triangle, weighted by twice its length
