@@ -12,18 +12,22 @@ export function benchMartini(dataset) {
   return { buildMs: full.medianMs, timesMs: full.timesMs, createTileMs: tileOnly.medianMs, tile: full.last };
 }
 
-/** A Martini mesh as positions (x, y, z per vertex, same layout as lib/terrain.js) and indices. */
-export function martiniMeshPositions(mesh, grid) {
-  const { vertices, triangles } = mesh;
+/** Grid-unit (x = column, y = row) vertex pairs as positions in the layout of lib/terrain.js. */
+export function gridCoordsToPositions(coords, grid) {
   const { width, heights, cellSize } = grid;
-  const positions = new Float32Array((vertices.length / 2) * 3);
-  for (let v = 0; v < vertices.length / 2; v++) {
-    const x = vertices[2 * v], y = vertices[2 * v + 1];
+  const positions = new Float32Array((coords.length / 2) * 3);
+  for (let v = 0; v < coords.length / 2; v++) {
+    const x = coords[2 * v], y = coords[2 * v + 1];
     positions[3 * v] = x * cellSize;
     positions[3 * v + 1] = y * cellSize;
     positions[3 * v + 2] = heights[y * width + x];
   }
-  return { positions, indices: triangles };
+  return positions;
+}
+
+/** A Martini mesh as positions (x, y, z per vertex, same layout as lib/terrain.js) and indices. */
+export function martiniMeshPositions(mesh, grid) {
+  return { positions: gridCoordsToPositions(mesh.vertices, grid), indices: mesh.triangles };
 }
 
 /**

@@ -17,7 +17,7 @@
 import Delatin from 'delatin';
 import { MeshoptSimplifier } from 'meshoptimizer';
 import { verticalErrorStats } from '../lib/mesh-error.js';
-import { martiniMeshPositions, martiniThresholds } from './martini.mjs';
+import { gridCoordsToPositions, martiniMeshPositions, martiniThresholds } from './martini.mjs';
 import { fmtInt, median, nowMs } from './util.mjs';
 import { logLogSvg } from './plot.mjs';
 
@@ -53,19 +53,6 @@ function throttled(log) {
 function measure(grid, positions, indices) {
   const s = verticalErrorStats(grid, positions, indices);
   return { triangles: indices.length / 3, max: s.max, rms: s.rms, uncovered: s.uncovered };
-}
-
-/** Grid-unit (x = column, y = row) vertex pairs as positions in the layout of lib/terrain.js. */
-function gridCoordsToPositions(coords, grid) {
-  const { width, heights, cellSize } = grid;
-  const positions = new Float32Array((coords.length / 2) * 3);
-  for (let v = 0; v < coords.length / 2; v++) {
-    const x = coords[2 * v], y = coords[2 * v + 1];
-    positions[3 * v] = x * cellSize;
-    positions[3 * v + 1] = y * cellSize;
-    positions[3 * v + 2] = heights[y * width + x];
-  }
-  return positions;
 }
 
 /** The index of the largest threshold <= bound: getMesh(bound) is getMesh(thresholds[k]). */
