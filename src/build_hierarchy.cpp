@@ -193,16 +193,15 @@ Hierarchy::CutBound HierarchyBuilder::cutBound(const Star& star) const {
   const Hierarchy::CutGrid& grid = h_.cutGrid_;
   Hierarchy::CutBound b;
   b.error = roundedUp(runner_->contractionError());
-  for (int i = 0; i < 3; ++i) b.lo[i] = 65535, b.hi[i] = 0;
-  auto hold = [&](uint32_t v) {
-    const double p[3] = {xyz.x(v), xyz.y(v), xyz.z(v)};
-    for (int i = 0; i < 3; ++i) {
-      b.lo[i] = std::min(b.lo[i], grid.below(i, p[i]));
-      b.hi[i] = std::max(b.hi[i], grid.above(i, p[i]));
-    }
-  };
-  hold(star.center);
-  for (uint32_t u : star.link) hold(u);
+  // The star's box in coordinates first: below() and above() are monotone, so the grid steps of
+  // its corners are those of the extremes.
+  double lo[3] = {xyz.x(star.center), xyz.y(star.center), xyz.z(star.center)};
+  double hi[3] = {lo[0], lo[1], lo[2]};
+  for (uint32_t u : star.link) {
+    const double p[3] = {xyz.x(u), xyz.y(u), xyz.z(u)};
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  }
+  for (int i = 0; i < 3; ++i) b.lo[i] = grid.below(i, lo[i]), b.hi[i] = grid.above(i, hi[i]);
   for (uint32_t m : makers_) {
     if (m == 0) continue;
     const Hierarchy::CutBound& made = h_.cutBounds_[m - 1];
