@@ -204,7 +204,7 @@ Hierarchy::CutBound HierarchyBuilder::cutBound(const Star& star) const {
   for (int i = 0; i < 3; ++i) b.lo[i] = grid.below(i, lo[i]), b.hi[i] = grid.above(i, hi[i]);
   for (uint32_t m : makers_) {
     if (m == 0) continue;
-    const Hierarchy::CutBound& made = h_.cutBounds_[m - 1];
+    const Hierarchy::CutBound made = h_.cutBound(m);
     b.error = std::max(b.error, made.error);
     for (int i = 0; i < 3; ++i) b.lo[i] = std::min(b.lo[i], made.lo[i]), b.hi[i] = std::max(b.hi[i], made.hi[i]);
   }
@@ -224,7 +224,7 @@ void HierarchyBuilder::onStarReplaced(const Star& star, const std::vector<int32_
   for (int32_t slot : newSlots) t_.setSlotTag(slot, c);
   h_.nodes_ += newSlots.size();
   h_.edges_ += countParents(star, triangles);
-  if (errors) h_.cutBounds_.push_back(cutBound(star));
+  if (errors) h_.appendCutBound(cutBound(star));
 }
 
 // Parent links of the new triangles: each overlaps the old sectors (center, link[j], link[j+1]) that

@@ -17,6 +17,7 @@ uint8_t* putVarint(uint8_t* out, uint64_t value) {
 }
 
 uint64_t getVarint(const uint8_t*& p) {
+  if (*p < 0x80) return *p++;  // most values of a record fit in one byte
   uint64_t value = 0;
   for (int shift = 0;; shift += 7) {
     const uint8_t byte = *p++;
@@ -90,13 +91,16 @@ void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
     const uint32_t d = static_cast<uint32_t>(getVarint(p));
     m = d == 0 ? 0 : contraction - d;
   }
-  out.errors.assign(withErrors_ ? out.makers.size() : 0, 0.0f);
+  out.errors.resize(withErrors_ ? out.makers.size() : 0);
   if (withErrors_)
-    for (size_t j = 0; j < out.makers.size(); ++j)
-      if (out.makers[j] != 0) {
-        std::memcpy(&out.errors[j], p, 4);
-        p += 4;
+    for (size_t j = 0; j < out.makers.size(); ++j) {
+      if (out.makers[j] == 0) {
+        out.errors[j] = 0.0f;  // an input triangle owns no removed vertex
+        continue;
       }
+      std::memcpy(&out.errors[j], p, 4);
+      p += 4;
+    }
 }
 
 size_t ContractionLog::memoryBytes() const {

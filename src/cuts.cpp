@@ -24,13 +24,8 @@ CutCriterion CutCriterion::byView(const double eye[3], double fovY, double viewp
   return c;
 }
 
-// A triangle exactly at the bound is left out: whoever measures it again, in another order of
-// floating-point operations, may find it a hair over (heights in tenths of a metre make errors of
-// exactly 1 m common). The margin is far above any such rounding and far below any error of note.
-constexpr double kMargin = 1 - 1e-9;
-
 bool CutCriterion::accepts(const Hierarchy::CutGrid& grid, const Hierarchy::CutBound& b) const {
-  if (kind == Kind::kError) return b.error <= maxError * kMargin;
+  if (kind == Kind::kError) return acceptsError(b.error);
   // Distance from the eye to the contraction's box. Every step is monotone in the box's bounds
   // (the grid's coordinates, differences, max, squares, sums, square root all round monotonically),
   // so a box holding another is never found farther: acceptance never skips a dependency, even in
@@ -53,31 +48,39 @@ namespace {
 // reached the same way. emit(corners, error, record, sector) for each triangle of the cut, with
 // record 0 for the coarsest level (sector = its index there); expanded[c] ends 1 for each
 // contraction left out.
+// A contraction depends only on earlier ones, so the rejected ones are expanded in decreasing
+// number: the log is read backwards in the order it was written, not wherever a stack would jump.
 template <typename Emit>
 void walkDown(const Hierarchy& h, const CutCriterion& criterion, std::vector<uint8_t>& expanded, Emit emit) {
   const std::vector<uint32_t>& corners = h.coarsestCorners();
   const std::vector<uint32_t>& makers = h.coarsestMakers();
   const std::vector<float>& finalErrors = h.finalErrors();
   expanded.assign(h.log().size() + 1, 0);
-  std::vector<uint32_t> pending;
+  uint32_t highest = 0;
+  size_t outstanding = 0;  // expanded, not yet read
+  auto expand = [&](uint32_t m) {
+    if (expanded[m]) return;
+    expanded[m] = 1;
+    highest = std::max(highest, m);
+    ++outstanding;
+  };
   for (size_t k = 0; k < makers.size(); ++k) {
     if (criterion.accepts(h, makers[k])) emit(&corners[3 * k], finalErrors[k], 0u, static_cast<int>(k));
-    else if (!expanded[makers[k]]) expanded[makers[k]] = 1, pending.push_back(makers[k]);
+    else expand(makers[k]);
   }
   ContractionRecord record;
   uint32_t sector[3];
-  while (!pending.empty()) {
-    const uint32_t c = pending.back();
-    pending.pop_back();
+  for (uint32_t c = highest; outstanding > 0; --c) {
+    if (!expanded[c]) continue;
+    --outstanding;
     h.log().read(c, record);
     for (int j = 0; j < record.sectors(); ++j) {
       const uint32_t m = record.makers[j];
       if (criterion.accepts(h, m)) {
         record.sector(j, sector);
         emit(sector, record.errors[j], c, j);
-      } else if (!expanded[m]) {
-        expanded[m] = 1;
-        pending.push_back(m);
+      } else {
+        expand(m);
       }
     }
   }
@@ -206,8 +209,8 @@ bool IncrementalCut::starAllExposed(uint32_t c) const {
 void IncrementalCut::refreshFronts(uint32_t c) {
   if (c == 0) return;
   const bool undoable = applied_[c] && madeAllExposed(c), applicable = !applied_[c] && starAllExposed(c);
-  if (undoable != undoable_.has(c)) undoable ? undoable_.add(c, h_.cutBounds()[c - 1]) : undoable_.remove(c);
-  if (applicable != applicable_.has(c)) applicable ? applicable_.add(c, h_.cutBounds()[c - 1]) : applicable_.remove(c);
+  if (undoable != undoable_.has(c)) undoable ? undoable_.add(c, h_.cutBound(c)) : undoable_.remove(c);
+  if (applicable != applicable_.has(c)) applicable ? applicable_.add(c, h_.cutBound(c)) : applicable_.remove(c);
 }
 
 void IncrementalCut::exposeMadeBy(uint32_t c) {

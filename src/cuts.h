@@ -31,10 +31,18 @@ struct CutCriterion {
   static CutCriterion byError(double maxError);
   static CutCriterion byView(const double eye[3], double fovY, double viewportHeight, double pixelError);
   // Whether contraction c may be applied (c == 0, the input, always), given its bound.
-  bool accepts(const Hierarchy& h, uint32_t c) const { return c == 0 || accepts(h.cutGrid(), h.cutBounds()[c - 1]); }
+  bool accepts(const Hierarchy& h, uint32_t c) const {
+    if (c == 0) return true;
+    return kind == Kind::kError ? acceptsError(h.cutError(c)) : accepts(h.cutGrid(), h.cutBound(c));
+  }
   bool accepts(const Hierarchy::CutGrid& grid, const Hierarchy::CutBound& b) const;
 
  private:
+  // A triangle exactly at the bound is left out: whoever measures it again, in another order of
+  // floating-point operations, may find it a hair over (heights in tenths of a metre make errors of
+  // exactly 1 m common). The margin is far above any such rounding and far below any error of note.
+  static constexpr double kMargin = 1 - 1e-9;
+  bool acceptsError(float error) const { return error <= maxError * kMargin; }
   double pixelsPerUnit() const { return viewportHeight / (2 * std::tan(fovY / 2)); }
 };
 

@@ -82,7 +82,7 @@ int Hierarchy::levelForTriangles(uint64_t n) const {
 size_t Hierarchy::memoryBytes() const {
   return log_.memoryBytes() +
          (madeBy_.capacity() + finalCorners_.capacity() + finalMakers_.capacity() + finalErrors_.capacity()) * 4 +
-         cutBounds_.memoryBytes() +
+         cutErrors_.memoryBytes() + cutBoxes_.memoryBytes() +
          coordinates_.memoryBytes() + inputIndices_.size() * 4 + copySources_.capacity() * 4 + (coarsest_ ? coarsest_->memoryBytes() : 0);
 }
 

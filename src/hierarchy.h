@@ -87,11 +87,20 @@ class Hierarchy {
     uint16_t above(int i, double v) const;  // the first step at or above v
     double at(int i, uint16_t q) const { return origin[i] + q * step[i]; }
   };
-  const ChunkedArray<CutBound>& cutBounds() const { return cutBounds_; }
+  // Contraction c's bound (c >= 1), and its error alone: errors and boxes are kept apart, so that a
+  // cut by error reads 4 bytes a contraction, not 16.
+  CutBound cutBound(uint32_t c) const {
+    const CutBox& box = cutBoxes_[c - 1];
+    CutBound b;
+    b.error = cutErrors_[c - 1];
+    for (int i = 0; i < 3; ++i) b.lo[i] = box.lo[i], b.hi[i] = box.hi[i];
+    return b;
+  }
+  float cutError(uint32_t c) const { return cutErrors_[c - 1]; }
   const CutGrid& cutGrid() const { return cutGrid_; }
   // Whether the build measured what cuts need (cuts.h): priority kError with heights.
   bool supportsCuts() const { return supportsCuts_; }
-  // The error each coarsest-level triangle carries (in finalCorners_ order), with cutBounds().
+  // The error each coarsest-level triangle carries (in finalCorners_ order), with cutBound().
   const std::vector<float>& finalErrors() const { return finalErrors_; }
   const ContractionLog& log() const { return log_; }
   const Coordinates& coordinates() const { return coordinates_; }
@@ -135,7 +144,15 @@ class Hierarchy {
   double buildMs_ = 0;
   mutable std::vector<double> levelErrors_;
   mutable bool errorsReady_ = false;
-  ChunkedArray<CutBound> cutBounds_;
+  struct CutBox {
+    uint16_t lo[3], hi[3];
+  };
+  ChunkedArray<float> cutErrors_;  // per contraction c, at [c - 1]
+  ChunkedArray<CutBox> cutBoxes_;
+  void appendCutBound(const CutBound& b) {
+    cutErrors_.push_back(b.error);
+    cutBoxes_.push_back({{b.lo[0], b.lo[1], b.lo[2]}, {b.hi[0], b.hi[1], b.hi[2]}});
+  }
   CutGrid cutGrid_;
   bool supportsCuts_ = false;
   std::vector<float> finalErrors_;
