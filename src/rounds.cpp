@@ -174,33 +174,47 @@ uint32_t RoundRunner::selectByError(const Options& options) {
   // Batches of the cheapest, each a lazy priority queue: a changed member is measured again when it
   // comes up, and admitted only when its cost is still the cheapest in the batch and no more than
   // every cost outside it; a dearer one goes back in line, or back to the pool beyond the batch.
-  // Members next to an admitted vertex are passed over unmeasured.
+  // Members next to an admitted vertex are passed over unmeasured. A batch is sorted once and read
+  // in order (cheaper than a heap); only the members measured again wait in a heap, kept in the
+  // batch's already read part (one goes in only after one came out, so it never runs into the unread).
   const auto cheapestFirst = std::greater<std::pair<float, uint32_t>>();
   uint32_t admitted = 0;
   size_t pool = 0;  // heap_[pool..] is still to be considered
   while (admitted < want && pool < heap_.size()) {
     const size_t end = std::min(heap_.size(), pool + 8 * static_cast<size_t>(want - admitted) + 1024);
     const auto first = heap_.begin() + static_cast<std::ptrdiff_t>(pool);
-    auto live = heap_.begin() + static_cast<std::ptrdiff_t>(end);
-    if (end < heap_.size()) std::nth_element(first, live, heap_.end());
-    const float outside = end < heap_.size() ? live->first : std::numeric_limits<float>::infinity();
-    std::make_heap(first, live, cheapestFirst);
+    const auto last = heap_.begin() + static_cast<std::ptrdiff_t>(end);
+    if (end < heap_.size()) std::nth_element(first, last, heap_.end());
+    const float outside = end < heap_.size() ? last->first : std::numeric_limits<float>::infinity();
+    std::sort(first, last);
+    auto next = first;           // [next, last): sorted, unread
+    auto requeuedEnd = first;    // [first, requeuedEnd): the heap of members measured again
+    auto cheapestLeft = [&]() -> std::vector<std::pair<float, uint32_t>>::iterator {
+      if (requeuedEnd != first && (next == last || *first < *next)) return first;
+      return next;  // last when nothing is left
+    };
     deferred_.clear();
-    while (first != live && admitted < want) {
-      std::pop_heap(first, live, cheapestFirst);
-      --live;
-      const uint32_t v = live->second;
+    while (admitted < want) {
+      const auto top = cheapestLeft();
+      if (top == last) break;
+      const uint32_t v = top->second;
+      if (top == next) {
+        ++next;
+      } else {
+        std::pop_heap(first, requeuedEnd, cheapestFirst);
+        --requeuedEnd;
+      }
       if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
       if (state_[v] == kUnknown) {
         if (!evaluate(v, options)) continue;
-        live->first = cost_[v];
         if (cost_[v] > outside) {
-          deferred_.push_back(*live);
+          deferred_.emplace_back(cost_[v], v);
           continue;
         }
-        if (first != live && cost_[v] > first->first) {
-          ++live;
-          std::push_heap(first, live, cheapestFirst);
+        const auto rest = cheapestLeft();
+        if (rest != last && cost_[v] > rest->first) {
+          *requeuedEnd++ = {cost_[v], v};
+          std::push_heap(first, requeuedEnd, cheapestFirst);
           continue;
         }
       }
