@@ -12,8 +12,7 @@ namespace rlod {
 
 CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()) {
   head_.assign(t.slotCount(), kNone);
-  next_.assign(t.inputVertexCount(), kNone);
-  error_.assign(t.inputVertexCount(), 0.0f);
+  points_.assign(t.inputVertexCount(), Point{kNone, 0.0f});
 }
 
 // ---- Planes ----
@@ -180,7 +179,7 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   // Lists of at most one point (the fine levels) need neither sector cones nor spoke bounds.
   bool single = true;
   for (int32_t slot : star.slots)
-    if (head_[slot] != kNone && next_[head_[slot]] != kNone) single = false;
+    if (head_[slot] != kNone && points_[head_[slot]].next != kNone) single = false;
   if (single) {
     double worst = std::fabs(dv);
     for (int32_t slot : star.slots) {
@@ -210,8 +209,8 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
     const int32_t slot = star.slots[j];
     if (head_[slot] == kNone) continue;
     const double shift = std::max(spoke_[j], spoke_[star.next(j)]);
-    const double top = error_[head_[slot]], last = top * kLastBand;
-    for (uint32_t p = next_[head_[slot]]; p != kNone && scanBound(error_[p], top, last) + shift > worst; p = next_[p])
+    const double top = points_[head_[slot]].error, last = top * kLastBand;
+    for (uint32_t p = points_[head_[slot]].next; p != kNone && scanBound(points_[p].error, top, last) + shift > worst; p = points_[p].next)
       worst = std::max(worst, errorAt(j, p));
     if (worst >= bound) return worst;
   }
@@ -280,7 +279,7 @@ double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangle
   };
   double worst = errorAt(star.center);
   for (int32_t slot : star.slots)
-    for (uint32_t p = head_[slot]; p != kNone; p = next_[p]) worst = std::max(worst, errorAt(p));
+    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) worst = std::max(worst, errorAt(p));
   return worst;
 }
 
@@ -319,17 +318,17 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
       e = planes_[at].error(x - base.dx, y - base.dy, z - base.dz);
     }
     const float stored = roundedUp(e);
-    error_[p] = stored;
+    points_[p].error = stored;
     dealtWorst_[at] = std::max(dealtWorst_[at], stored);
     worst = std::max(worst, static_cast<double>(stored));
-    next_[p] = dealtHead_[at];
+    points_[p].next = dealtHead_[at];
     dealtHead_[at] = p;
   };
   place(star.center, kNone);
   for (size_t j = 0; j < star.slots.size(); ++j) {
     const int32_t slot = star.slots[j];
     for (uint32_t p = head_[slot]; p != kNone;) {
-      const uint32_t following = next_[p];
+      const uint32_t following = points_[p].next;
       place(p, static_cast<uint32_t>(j));
       p = following;
     }
@@ -349,13 +348,13 @@ void CarriedError::orderInBands(int32_t slot, uint32_t list, float worst) {
   std::fill(bandHead, bandHead + kBands, kNone);
   uint32_t first = kNone;
   for (uint32_t p = list; p != kNone;) {
-    const uint32_t following = next_[p];
-    if (first == kNone && error_[p] == worst) {
+    const uint32_t following = points_[p].next;
+    if (first == kNone && points_[p].error == worst) {
       first = p;
     } else {
-      const int b = bandOf(error_[p], worst);
+      const int b = bandOf(points_[p].error, worst);
       if (bandHead[b] == kNone) bandTail[b] = p;
-      next_[p] = bandHead[b];
+      points_[p].next = bandHead[b];
       bandHead[b] = p;
     }
     p = following;
@@ -364,10 +363,10 @@ void CarriedError::orderInBands(int32_t slot, uint32_t list, float worst) {
   uint32_t rest = kNone;
   for (int b = kBands - 1; b >= 0; --b) {
     if (bandHead[b] == kNone) continue;
-    next_[bandTail[b]] = rest;
+    points_[bandTail[b]].next = rest;
     rest = bandHead[b];
   }
-  if (first != kNone) next_[first] = rest;
+  if (first != kNone) points_[first].next = rest;
   head_[slot] = first;
 }
 
@@ -380,7 +379,7 @@ int CarriedError::bandOf(float error, float worst) {
 double CarriedError::maxError() const {
   float worst = 0;
   for (uint32_t s = 0; s < t_.slotCount(); ++s)
-    if (t_.slotAlive(s) && head_[s] != kNone) worst = std::max(worst, error_[head_[s]]);
+    if (t_.slotAlive(s) && head_[s] != kNone) worst = std::max(worst, points_[head_[s]].error);
   return worst;
 }
 

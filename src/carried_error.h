@@ -52,10 +52,10 @@ class CarriedError {
   // The largest error of a live triangle: the level's maximum vertical error against the input.
   double maxError() const;
   // A live triangle's stored error and its points (for tests and the hierarchy's cuts).
-  double triangleError(uint32_t slot) const { return head_[slot] == kNone ? 0.0 : error_[head_[slot]]; }
+  double triangleError(uint32_t slot) const { return head_[slot] == kNone ? 0.0 : points_[head_[slot]].error; }
   template <typename Visit>
   void forEachPoint(uint32_t slot, Visit visit) const {
-    for (uint32_t p = head_[slot]; p != kNone; p = next_[p]) visit(p);
+    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) visit(p);
   }
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
@@ -103,8 +103,13 @@ class CarriedError {
   // Per slot: the first point of the triangle's list, kNone when none. The list starts with its
   // worst point, which carries the triangle's error (see link()).
   ReallocArray<uint32_t> head_;
-  std::vector<uint32_t> next_;    // per vertex: the next point of the same triangle
-  std::vector<float> error_;      // per removed vertex: its error in the triangle that owns it
+  // Per vertex, side by side (a list walk reads both): the next point of the same triangle, and
+  // (removed vertices) its error in the triangle that owns it.
+  struct Point {
+    uint32_t next;
+    float error;
+  };
+  std::vector<Point> points_;
   // Scratch.
   mutable std::vector<FanVertex> link_, fan_, planeBase_;
   mutable FanVertex centre_{0, 0, 0, -1};
