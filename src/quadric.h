@@ -26,6 +26,18 @@ struct Quadric {
     weight += static_cast<float>(w);
   }
 
+  // The terms addPlaneThroughVertex() adds, to add the same plane at several vertices with
+  // addPlane(): the same sums, with the plane's terms computed once.
+  static Quadric planeThroughVertex(Vec3 normal, double w) {
+    Quadric plane;
+    plane.addPlaneThroughVertex(normal, w);
+    return plane;
+  }
+  void addPlane(const Quadric& plane) {
+    a00 += plane.a00, a01 += plane.a01, a02 += plane.a02, a11 += plane.a11, a12 += plane.a12, a22 += plane.a22;
+    weight += plane.weight;
+  }
+
   // Q at the vertex's position plus d, unnormalised (area times squared distance).
   double at(Vec3 d) const {
     const double Ad0 = a00 * d.x + a01 * d.y + a02 * d.z;
@@ -36,6 +48,24 @@ struct Quadric {
   }
   // The mean squared distance to the gathered planes at the vertex's position plus d.
   double meanSquaredAt(Vec3 d) const { return weight > 0 ? at(d) / weight : 0; }
+
+  // The quadric widened to double once, for pricing many targets of one vertex: at() widens every
+  // coefficient on each call. The same operations in the same order, so the values are at()'s, bit
+  // for bit (widening a float is exact).
+  struct Wide {
+    double a00, a01, a02, a11, a12, a22, b0, b1, b2, c, weight;
+    double at(Vec3 d) const {
+      const double Ad0 = a00 * d.x + a01 * d.y + a02 * d.z;
+      const double Ad1 = a01 * d.x + a11 * d.y + a12 * d.z;
+      const double Ad2 = a02 * d.x + a12 * d.y + a22 * d.z;
+      const double value = d.x * Ad0 + d.y * Ad1 + d.z * Ad2 + 2 * (b0 * d.x + b1 * d.y + b2 * d.z) + c;
+      return value > 0 ? value : 0;
+    }
+    // meanSquaredAt() of a value of at(): dividing by the weight is monotonic, so the smallest
+    // mean over several targets is the smallest at() divided once.
+    double mean(double value) const { return weight > 0 ? value / weight : 0; }
+  };
+  Wide wide() const { return {a00, a01, a02, a11, a12, a22, b0, b1, b2, c, weight}; }
 
   // Adds `other`, centred at a point `offset` away from this quadric's vertex (other's vertex minus
   // this one's).

@@ -88,20 +88,37 @@ void Triangulation::matchSurfaceTwins(SurfaceRepairs& repairs) {
   const uint32_t vertexCount = coordinates_.size();
   const uint32_t halfEdges = static_cast<uint32_t>(corner_.size());
   twin_.assign(halfEdges, -1);
-  auto low = [&](uint32_t h) { return static_cast<uint32_t>(std::min(corner_[h], corner_[next(h)])); };
+  // Half-edge h runs from corner_[h] to corner_[to(h)]: next(h) without its division by 3 (these
+  // loops run over every half-edge).
+  auto to = [](uint32_t h, int i) { return i == 2 ? h - 2 : h + 1; };
+  auto low = [&](uint32_t h, int i) { return static_cast<uint32_t>(std::min(corner_[h], corner_[to(h, i)])); };
   auto high = [&](uint32_t h) { return static_cast<uint32_t>(std::max(corner_[h], corner_[next(h)])); };
   // begin[a] counts a's half-edges, then (prefix sums) ends a's bucket, and the fill walks it back to
   // the bucket's start; a's bucket ends where a + 1's begins.
   std::vector<uint32_t> begin(vertexCount + 1, 0);
-  for (uint32_t h = 0; h < halfEdges; ++h) ++begin[low(h)];
+  for (uint32_t s = 0; s < halfEdges; s += 3)
+    for (int i = 0; i < 3; ++i) ++begin[low(s + i, i)];
   for (uint32_t v = 1; v <= vertexCount; ++v) begin[v] += begin[v - 1];
   std::vector<uint32_t> bucket(halfEdges);
-  for (uint32_t h = halfEdges; h-- > 0;) bucket[--begin[low(h)]] = h;
+  for (uint32_t s = halfEdges; s > 0;) {
+    s -= 3;
+    for (int i = 3; i-- > 0;) bucket[--begin[low(s + i, i)]] = s + i;
+  }
   std::vector<uint64_t> keys;
   for (uint32_t a = 0; a < vertexCount; ++a) {
     keys.clear();
     for (uint32_t i = begin[a]; i < begin[a + 1]; ++i) keys.push_back(uint64_t{high(bucket[i])} << 32 | bucket[i]);
-    std::sort(keys.begin(), keys.end());
+    // A bucket holds a few keys: sorted by insertion, without std::sort's set-up on each.
+    if (keys.size() > 16) {
+      std::sort(keys.begin(), keys.end());
+    } else {
+      for (size_t i = 1; i < keys.size(); ++i) {
+        const uint64_t key = keys[i];
+        size_t j = i;
+        for (; j > 0 && keys[j - 1] > key; --j) keys[j] = keys[j - 1];
+        keys[j] = key;
+      }
+    }
     for (size_t group = 0; group < keys.size();) {
       const uint32_t b = static_cast<uint32_t>(keys[group] >> 32);
       size_t end = group + 1;

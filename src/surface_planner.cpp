@@ -10,15 +10,16 @@ namespace rlod {
 
 bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNormalTurn) {
   star_ = &star;
-  cosMaxTurn_ = std::cos(maxNormalTurn);
+  if (!(maxNormalTurn == turnOfCos_)) cosMaxTurn_ = std::cos(maxNormalTurn), turnOfCos_ = maxNormalTurn;
   const Coordinates& xyz = t.coordinates();
   const int L = star.size();
   if (L < 3) return false;
   centre_ = pointOf(xyz, star.center);
-  points_.resize(L);
+  // Scratch read by position only: it grows and never shrinks (resizing it to each star's size,
+  // up and down, cost more than filling it).
+  if (points_.size() < static_cast<size_t>(L)) points_.resize(L), sectorNormals_.resize(L), height_.resize(L);
   for (int i = 0; i < L; ++i) points_[i] = pointOf(xyz, star.link[i]);
   const int sectors = static_cast<int>(star.slots.size());
-  sectorNormals_.resize(sectors);
   meanNormal_ = Vec3();
   for (int j = 0; j < sectors; ++j) {
     sectorNormals_[j] = areaNormal(centre_, points_[j], points_[star.next(j)]);
@@ -34,9 +35,8 @@ bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNo
   Vec3 e1 = cross(n, axis);
   e1 = (1 / length(e1)) * e1;
   const Vec3 e2 = cross(n, e1);
-  px_.resize(L);
+  px_.resize(L);  // exactly L: the planar planner takes them by size
   py_.resize(L);
-  height_.resize(L);
   for (int i = 0; i < L; ++i) {
     const Vec3 d = points_[i] - centre_;
     px_[i] = dot(d, e1);
@@ -94,18 +94,22 @@ bool SurfacePlanner::turnsWithinBound(Vec3 normal, Vec3 reference) const {
   return d >= 0 || d * d <= bound2;
 }
 
-bool SurfacePlanner::geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const {
+bool SurfacePlanner::geometryValid(const Triangulation&, const std::vector<int32_t>& triangles) const {
   const Star& star = *star_;
-  const int sectors = static_cast<int>(star.slots.size());
-  const Coordinates& xyz = t.coordinates();
+  const int L = star.size(), sectors = static_cast<int>(star.slots.size());
   for (size_t i = 0; i < triangles.size(); i += 3) {
     const int* q = &triangles[i];
-    if (collinear3(xyz, star.link[q[0]], star.link[q[1]], star.link[q[2]])) return false;
-    const Vec3 normal = areaNormal(points_[q[0]], points_[q[1]], points_[q[2]]);
+    // points_ holds the coordinates as read (widened exactly): collinear3() on them, without reading
+    // them again.
+    const Vec3 &a = points_[q[0]], &b = points_[q[1]], &c = points_[q[2]];
+    if (orient2d(a.x, a.y, b.x, b.y, c.x, c.y) == 0 && orient2d(a.y, a.z, b.y, b.z, c.y, c.z) == 0 &&
+        orient2d(a.z, a.x, b.z, b.x, c.z, c.x) == 0)
+      return false;
+    const Vec3 normal = areaNormal(a, b, c);
     bool onLinkEdge = false;
     for (int e = 0; e < 3; ++e) {
-      const int p = q[e], r = q[(e + 1) % 3];
-      if (r != star.next(p) || p >= sectors) continue;  // not a sector's link edge
+      const int p = q[e], r = q[e == 2 ? 0 : e + 1];
+      if (p >= sectors || r != (p + 1 == L ? 0 : p + 1)) continue;  // not a sector's link edge
       onLinkEdge = true;
       if (!turnsWithinBound(normal, sectorNormals_[p])) return false;
     }
@@ -196,8 +200,15 @@ double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
         if (k == a || k == b) continue;
         const double denominator = px_[k] * dy - py_[k] * dx;
         if (denominator == 0) continue;
-        const double s = (px_[a] * dy - py_[a] * dx) / denominator;   // along the spoke
-        const double u = (px_[a] * py_[k] - py_[a] * px_[k]) / denominator;  // along the chord
+        const double sNumerator = px_[a] * dy - py_[a] * dx, uNumerator = px_[a] * py_[k] - py_[a] * px_[k];
+        // Most spokes miss the chord: a quotient in (0, 1) needs its numerator strictly between 0
+        // and the denominator, and rounding is monotonic, so the spokes skipped here are only ones
+        // the test below refuses -- without its two divisions.
+        const bool inside = denominator > 0 ? sNumerator > 0 && sNumerator < denominator && uNumerator > 0 && uNumerator < denominator
+                                            : sNumerator < 0 && sNumerator > denominator && uNumerator < 0 && uNumerator > denominator;
+        if (!inside) continue;
+        const double s = sNumerator / denominator;  // along the spoke
+        const double u = uNumerator / denominator;  // along the chord
         if (!(s > 0 && s < 1 && u > 0 && u < 1)) continue;
         worst = std::max(worst, std::fabs(s * height_[k] - ((1 - u) * height_[a] + u * height_[b])));
       }

@@ -17,6 +17,7 @@
 // though: a star whose sectors are not all strictly counter-clockwise in it has no plan.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "contraction_planner.h"
@@ -66,6 +67,7 @@ class SurfacePlanner {
   std::vector<Vec3> points_;         // the link's points, in link order
   std::vector<Vec3> sectorNormals_;  // per sector: area normal of (centre, link[j], link[j + 1])
   double cosMaxTurn_ = 0;
+  double turnOfCos_ = std::numeric_limits<double>::quiet_NaN();  // the maxNormalTurn cosMaxTurn_ is of
   std::vector<double> px_, py_;      // the projection (the centre at 0, 0)
   std::vector<double> height_;       // per link point: its height above the centre along the mean normal
   ContractionPlanner planar_;

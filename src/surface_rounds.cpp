@@ -30,14 +30,15 @@ SurfaceRounds::SurfaceRounds(Triangulation& t, const Options& options)
     if (!t.slotAlive(s)) continue;
     const uint32_t a = t.corner(3 * s), b = t.corner(3 * s + 1), c = t.corner(3 * s + 2);
     const Vec3 normal = areaNormal(pointOf(xyz, a), pointOf(xyz, b), pointOf(xyz, c));
-    for (uint32_t v : {a, b, c}) quadric_[v].addPlaneThroughVertex(normal, length(normal) / 2);
+    const Quadric plane = Quadric::planeThroughVertex(normal, length(normal) / 2);
+    for (uint32_t v : {a, b, c}) quadric_[v].addPlane(plane);
     for (int i = 0; i < 3; ++i) {
       if (t.twin(3 * s + i) >= 0) continue;
       const uint32_t from = t.corner(3 * s + i), to = t.corner(Triangulation::next(3 * s + i));
       const Vec3 edge = pointOf(xyz, to) - pointOf(xyz, from);
-      const Vec3 across = cross(edge, normal);
-      quadric_[from].addPlaneThroughVertex(across, 2 * dot(edge, edge));
-      quadric_[to].addPlaneThroughVertex(across, 2 * dot(edge, edge));
+      const Quadric side = Quadric::planeThroughVertex(cross(edge, normal), 2 * dot(edge, edge));
+      quadric_[from].addPlane(side);
+      quadric_[to].addPlane(side);
     }
   }
 }
@@ -74,15 +75,15 @@ bool SurfaceRounds::bound(uint32_t v, const Options& options) {
   if (!t_.isAlive(v) || t_.isLocked(v) || (options.keepBoundary && t_.isBoundary(v))) return false;
   const Coordinates& xyz = t_.coordinates();
   const Vec3 p = pointOf(xyz, v);
-  const Quadric& q = quadric_[v];
-  double best = std::numeric_limits<double>::infinity();
+  const Quadric::Wide q = quadric_[v].wide();
+  double least = std::numeric_limits<double>::infinity();
   int degree = 0;
   t_.forEachNeighbour(v, [&](uint32_t u) {
-    ++degree;
-    best = std::min(best, q.meanSquaredAt(pointOf(xyz, u) - p));
+    // Past maxDegree the vertex is rejected whatever its neighbours cost.
+    if (++degree <= options.maxDegree) least = std::min(least, q.at(pointOf(xyz, u) - p));
   });
   if (degree > options.maxDegree || degree < 3) return false;
-  cost_[v] = static_cast<float>(best);
+  cost_[v] = static_cast<float>(q.mean(least));
   state_[v] = kBounded;
   return true;
 }
@@ -95,13 +96,17 @@ bool SurfaceRounds::evaluate(uint32_t v, const Options& options) {
   // 1-step targets, cheapest first (by id order under kIndex): the first valid one is the plan.
   byCost_.clear();
   const int L = star_.size();
+  const Quadric::Wide quadric = quadrics_ ? quadric_[v].wide() : Quadric::Wide();
   for (int q = 0; q < L; ++q) {
     if (!star_.closed && q != 0 && q != L - 1) continue;
-    const double cost = quadrics_ ? quadric_[v].meanSquaredAt(pointOf(xyz, star_.link[q]) - p) : 0.0;
+    const double cost = quadrics_ ? quadric.mean(quadric.at(pointOf(xyz, star_.link[q]) - p)) : 0.0;
     byCost_.emplace_back(cost, q);
   }
-  if (quadrics_) std::sort(byCost_.begin(), byCost_.end());
-  for (const auto& [cost, q] : byCost_) {
+  // The cheapest is nearly always valid: the rest are sorted only when it is not.
+  std::iter_swap(byCost_.begin(), std::min_element(byCost_.begin(), byCost_.end()));
+  for (size_t i = 0; i < byCost_.size(); ++i) {
+    if (i == 1 && quadrics_) std::sort(byCost_.begin() + 1, byCost_.end());
+    const auto [cost, q] = byCost_[i];
     if (!planner_.oneStepValid(t_, q)) continue;
     cost_[v] = static_cast<float>(cost);
     target_[v] = q < kReplan ? static_cast<uint8_t>(q) : kReplan;
@@ -135,15 +140,15 @@ uint32_t SurfaceRounds::select(const Options& options) {
   // they come up.
   const uint32_t ids = t_.inputVertexCount();
   for (uint32_t v = 0; v < ids; ++v) {
-    if (!t_.isAlive(v) || state_[v] == kRejected) continue;
+    if (state_[v] == kRejected || !t_.isAlive(v)) continue;  // removed vertices are kRejected: tested first
     if (state_[v] == kUnknown && !(quadrics_ ? bound(v, options) : evaluate(v, options))) continue;
-    order_.emplace_back(quadrics_ ? cost_[v] : 0.0f, v);
+    order_.push_back(lineEntry(quadrics_ ? cost_[v] : 0.0f, v));
   }
   const uint32_t n = t_.vertexCount();
   uint32_t want = quadrics_ ? static_cast<uint32_t>(std::ceil(options.roundFraction * n)) : n;
   if (options.minVertices < n) want = std::min(want, n - options.minVertices);
   want = std::max(want, 1u);
-  auto admit = [&](uint32_t v) {
+  auto admit = [&](uint32_t v, bool fresh) {
     // A 1-step plan's error bound is measured now, while its star is loaded (or loaded again, for a
     // plan made in an earlier round): contract() then needs no projection.
     double deviation = 0;
@@ -152,20 +157,20 @@ uint32_t SurfaceRounds::select(const Options& options) {
       ContractionPlanner::oneStepTriangles(star_, target_[v], triangles_);
       deviation = planner_.deviation(triangles_);
     }
-    chosen_.push_back({v, target_[v], deviation});
+    chosen_.push_back({v, target_[v], fresh, deviation});
     blocked_[v] = stamp_;
     t_.forEachNeighbour(v, [&](uint32_t u) { blocked_[u] = stamp_; });
   };
   if (!quadrics_) {
     for (const auto& entry : order_)
-      if (chosen_.size() < want && blocked_[entry.second] != stamp_) admit(entry.second);
+      if (chosen_.size() < want && blocked_[vertexOf(entry)] != stamp_) admit(vertexOf(entry), false);
     return static_cast<uint32_t>(chosen_.size());
   }
   // Cheapest first, lazily: a bounded vertex is planned when it comes up, and admitted only if its
   // cost is still no more than the next in line's (else it goes back in line). The line is order_
   // sorted a batch at a time (a round takes a fraction of it), merged with a heap of those sent
   // back.
-  const auto cheapestFirst = std::greater<std::pair<float, uint32_t>>();
+  const auto cheapestFirst = std::greater<uint64_t>();
   later_.clear();
   size_t next = 0, batchEnd = 0;
   while (chosen_.size() < want) {
@@ -178,7 +183,7 @@ uint32_t SurfaceRounds::select(const Options& options) {
     }
     const bool fromBatch = next < batchEnd && (later_.empty() || order_[next] <= later_.front());
     if (!fromBatch && later_.empty()) break;
-    std::pair<float, uint32_t> entry;
+    uint64_t entry;
     if (fromBatch) {
       entry = order_[next++];
     } else {
@@ -186,19 +191,21 @@ uint32_t SurfaceRounds::select(const Options& options) {
       entry = later_.back();
       later_.pop_back();
     }
-    const uint32_t v = entry.second;
+    const uint32_t v = vertexOf(entry);
     if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
+    bool fresh = false;
     if (state_[v] == kBounded) {
       if (!evaluate(v, options)) continue;
-      const float ahead = std::min(next < batchEnd ? order_[next].first : std::numeric_limits<float>::infinity(),
-                                   later_.empty() ? std::numeric_limits<float>::infinity() : later_.front().first);
+      fresh = true;
+      const float ahead = std::min(next < batchEnd ? costOf(order_[next]) : std::numeric_limits<float>::infinity(),
+                                   later_.empty() ? std::numeric_limits<float>::infinity() : costOf(later_.front()));
       if (cost_[v] > ahead) {
-        later_.emplace_back(cost_[v], v);
+        later_.push_back(lineEntry(cost_[v], v));
         std::push_heap(later_.begin(), later_.end(), cheapestFirst);
         continue;
       }
     }
-    admit(v);
+    admit(v, fresh);
   }
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
   std::sort(chosen_.begin(), chosen_.end(), [](const Chosen& a, const Chosen& b) { return a.vertex < b.vertex; });
@@ -218,8 +225,14 @@ void SurfaceRounds::contract(StarListener* listener, std::vector<uint32_t>& step
       ContractionPlanner::oneStepTriangles(star_, c.target, triangles_);
       mergeTarget_ = c.target;
       deviation_ = c.deviation;
+      // A plan made in this round's select() saw the surface as it is now round its target unless
+      // an earlier contraction of the round gave the target (or a copy of it) new edges: that
+      // contraction had it in its link and made its state kUnknown (after select() no live
+      // vertex's is). Otherwise the link condition is asked again.
+      const uint32_t target = star_.link[c.target];
+      const bool recheck = !c.fresh || t_.hasCopies(target) || state_[target] == kUnknown;
       planner_.set(star_);
-      if (!planner_.fanLinkConditionHolds(t_, c.target)) {
+      if (recheck && !planner_.fanLinkConditionHolds(t_, c.target)) {
         state_[c.vertex] = kUnknown;
         continue;
       }

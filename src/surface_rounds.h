@@ -25,6 +25,7 @@
 // a chain of contractions; the bench measures the true distances both ways.
 #pragma once
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "options.h"
@@ -78,11 +79,27 @@ class SurfaceRounds : private StarListener {
   SurfacePlanner planner_;
   Star star_;
   ContractionPlan plan_;
-  std::vector<std::pair<float, uint32_t>> order_, later_;
+  // The line of candidates: (cost, vertex) as one number, cost in the high half. Costs are never
+  // negative (nor -0), and such floats order as their bits do, so the numbers order as the pairs
+  // would, and sort faster.
+  static uint64_t lineEntry(float cost, uint32_t v) {
+    uint32_t bits;
+    std::memcpy(&bits, &cost, sizeof bits);
+    return uint64_t{bits} << 32 | v;
+  }
+  static float costOf(uint64_t entry) {
+    const uint32_t bits = static_cast<uint32_t>(entry >> 32);
+    float cost;
+    std::memcpy(&cost, &bits, sizeof cost);
+    return cost;
+  }
+  static uint32_t vertexOf(uint64_t entry) { return static_cast<uint32_t>(entry); }
+  std::vector<uint64_t> order_, later_;
   std::vector<std::pair<double, int>> byCost_;
   struct Chosen {
     uint32_t vertex;
     uint8_t target;
+    bool fresh;        // planned in this round's select()
     double deviation;  // a 1-step plan's SurfacePlanner::deviation()
   };
   std::vector<Chosen> chosen_;
