@@ -25,10 +25,15 @@ const median = (values) => {
  * Turns the camera about the vertical axis through the orbit target by `degrees` over `ms`, one step
  * per animation frame (the viewer's own frame loop sees the camera move, draws, and the view mode
  * asks for a cut). Resolves with { fps, frames, seconds, cuts, medianCutMs, medianRoundTripMs,
- * triangles: [min, max] }, also kept as orbitResult.
+ * triangles: [min, max] }, also kept as orbitResult. With meshHidden the mesh is not drawn: the
+ * frame rate of an empty scene on the same canvas and renderer, the ceiling the machine's WebGL
+ * (software GL, headless) puts on any frame rate of the page.
  */
-hooks.orbit = (ms = 4000, degrees = 90) => new Promise((resolve) => {
+hooks.orbit = (ms = 4000, degrees = 90, { meshHidden = false } = {}) => new Promise((resolve) => {
   const { camera, controls } = app.viewer;
+  const terrain = app.viewer.terrain;
+  const wasVisible = terrain.visible;
+  if (meshHidden) terrain.visible = false;
   const axis = new THREE.Vector3(0, 0, 1);
   const offset = new THREE.Vector3();
   const firstCut = hooks.cuts.length;
@@ -44,6 +49,7 @@ hooks.orbit = (ms = 4000, degrees = 90) => new Promise((resolve) => {
     frames++;
     if (t < 1) { requestAnimationFrame(step); return; }
     const seconds = (performance.now() - t0) / 1000;
+    terrain.visible = wasVisible;
     const cuts = hooks.cuts.slice(firstCut);
     const triangles = cuts.map((c) => c.triangleCount);
     hooks.orbitResult = {

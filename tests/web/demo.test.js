@@ -412,6 +412,10 @@ test('view-dependent mode: frames per second while orbiting fuji at 1 px', async
   expect(orbit.frames).toBeGreaterThan(2);
   expect(orbit.cuts).toBeGreaterThan(1);
   expect(orbit.medianCutMs).toBeLessThan(orbit.medianRoundTripMs + 1);
+  // The same orbit with nothing drawn: the ceiling this machine's WebGL puts on the page's frame rate.
+  const empty = await page.evaluate(() => window.__demo.orbit(4000, 90, { meshHidden: true }));
+  console.log(`empty scene orbit (same canvas and renderer, software GL): ${empty.fps.toFixed(1)} fps over ${empty.frames} frames`);
+  expect(empty.frames).toBeGreaterThan(2);
   // The same orbit showing level 0, for comparison: what the cut saves the renderer.
   await page.getByTestId('cut-mode').selectOption('levels');
   await page.getByTestId('level-slider').fill('0');
