@@ -310,7 +310,10 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
     double e;
     if (fan) {
       // Exactly: the sector's cones follow from the exact cone of the centre; exact tests between them.
-      at = sector == kNone ? coneOfExactly(x, y) : coneBetweenExactly(sectorLo_[sector], sectorHi_[sector], x, y);
+      // Most sectors lie within one cone: no test, and no call.
+      if (sector == kNone) at = coneOfExactly(x, y);
+      else if (sectorLo_[sector] == sectorHi_[sector]) at = sectorLo_[sector];
+      else at = coneBetweenExactly(sectorLo_[sector], sectorHi_[sector], x, y);
       e = planes_[at].error(x - tx_, y - ty_, z - tz_);
     } else {
       at = triangleOf(star, triangles, x, y);
