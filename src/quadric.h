@@ -39,21 +39,15 @@ struct Quadric {
   }
 
   // Q at the vertex's position plus d, unnormalised (area times squared distance).
-  double at(Vec3 d) const {
-    const double Ad0 = a00 * d.x + a01 * d.y + a02 * d.z;
-    const double Ad1 = a01 * d.x + a11 * d.y + a12 * d.z;
-    const double Ad2 = a02 * d.x + a12 * d.y + a22 * d.z;
-    const double value = d.x * Ad0 + d.y * Ad1 + d.z * Ad2 + 2 * (b0 * d.x + b1 * d.y + b2 * d.z) + c;
-    return value > 0 ? value : 0;
-  }
+  double at(Vec3 d) const { return wide().at(d); }
   // The mean squared distance to the gathered planes at the vertex's position plus d.
   double meanSquaredAt(Vec3 d) const { return weight > 0 ? at(d) / weight : 0; }
 
-  // The quadric widened to double once, for pricing many targets of one vertex: at() widens every
-  // coefficient on each call. The same operations in the same order, so the values are at()'s, bit
-  // for bit (widening a float is exact).
+  // The quadric widened to double once, for pricing many targets of one vertex (widening a float is
+  // exact, so Quadric::at() is Wide's at(), bit for bit).
   struct Wide {
     double a00, a01, a02, a11, a12, a22, b0, b1, b2, c, weight;
+    // Q at the vertex's position plus d, unnormalised (area times squared distance).
     double at(Vec3 d) const {
       const double Ad0 = a00 * d.x + a01 * d.y + a02 * d.z;
       const double Ad1 = a01 * d.x + a11 * d.y + a12 * d.z;
