@@ -24,6 +24,7 @@ import {
 } from './ui.js';
 
 const viewer = new Viewer($('canvas'));
+$('software-gl-note').hidden = !viewer.softwareRendering;
 const pins = new Pins(viewer);
 const errorChart = new ErrorChart($('error-chart'), { onSelect: (i) => showLevel(i) });
 const workers = new BuildWorkers({ onMessage, onLost });

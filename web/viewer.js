@@ -14,11 +14,23 @@ import { KEPT_ATTRIBUTES } from './mesh/mesh-parts.js';
 
 const WIRE_OPACITY = 0.45;
 
+/**
+ * Whether WebGL is drawn by the CPU (no GPU acceleration: SwiftShader, llvmpipe, Microsoft's basic
+ * renderer). There every frame costs a fraction of a second whatever the page does, and the visitor
+ * is told so. Browsers that hide the renderer's name count as hardware.
+ */
+function isSoftwareRenderer(gl) {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+  return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(String(name));
+}
+
 export class Viewer {
   constructor(canvas) {
     this.canvas = canvas;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.softwareRendering = isSoftwareRenderer(this.renderer.getContext());
     this.scene = new THREE.Scene();
     // No scene background: the canvas is transparent over the page's CSS gradient (see styles.css).
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.1, 1000);

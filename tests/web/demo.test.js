@@ -412,6 +412,8 @@ test('view-dependent mode: frames per second while orbiting fuji at 1 px', async
   expect(orbit.frames).toBeGreaterThan(2);
   expect(orbit.cuts).toBeGreaterThan(1);
   expect(orbit.medianCutMs).toBeLessThan(orbit.medianRoundTripMs + 1);
+  // The tests' Chromium draws with SwiftShader: the page says that frames are slow because of it.
+  expect(await page.getByTestId('software-gl-note').isVisible()).toBe(true);
   // The same orbit with nothing drawn: the ceiling this machine's WebGL puts on the page's frame rate.
   const empty = await page.evaluate(() => window.__demo.orbit(4000, 90, { meshHidden: true }));
   console.log(`empty scene orbit (same canvas and renderer, software GL): ${empty.fps.toFixed(1)} fps over ${empty.frames} frames`);
