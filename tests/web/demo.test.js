@@ -15,20 +15,10 @@ let problems = []; // console errors and page errors, asserted empty at the end
 
 jest.setTimeout(15 * 60_000);
 
-beforeAll(async () => {
-  demo = await harness.startDemo();
-  ({ page, problems } = demo);
+const { text, count, builds, waitForBuild, shot } = harness.pageSession('demo', (started) => {
+  demo = started;
+  ({ page, problems } = started);
 });
-
-afterAll(async () => {
-  await demo?.close();
-});
-
-const text = (id) => harness.text(page, id);
-const count = (id) => harness.count(page, id);
-const builds = () => harness.builds(page);
-const waitForBuild = (after) => harness.waitForBuild(page, after);
-const shot = (name) => harness.shot(page, `demo-${name}`);
 
 const chart = '[data-testid=error-chart]';
 const shownLevel = async () => Number((await text('level-label')).split('/')[0]);

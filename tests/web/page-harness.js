@@ -7,6 +7,7 @@ import { mkdirSync } from 'node:fs';
 import { spawn } from 'node:child_process';
 import { createServer as netServer } from 'node:net';
 import { fileURLToPath } from 'node:url';
+import { afterAll, beforeAll } from '@jest/globals';
 import { chromium } from 'playwright-core';
 
 export const repo = fileURLToPath(new URL('../../', import.meta.url));
@@ -68,6 +69,29 @@ export async function startDemo() {
     await exited;
   };
   return { page, url, problems, close };
+}
+
+/**
+ * One page session per test file: the demo starts before the file's tests (onStart(demo) takes its
+ * page) and closes after them. Returns the page helpers below bound to that page, screenshots
+ * named `${shotPrefix}-name`.
+ */
+export function pageSession(shotPrefix, onStart) {
+  let demo = null;
+  beforeAll(async () => {
+    demo = await startDemo();
+    onStart(demo);
+  });
+  afterAll(async () => {
+    await demo?.close();
+  });
+  return {
+    text: (id) => text(demo.page, id),
+    count: (id) => count(demo.page, id),
+    builds: () => builds(demo.page),
+    waitForBuild: (after) => waitForBuild(demo.page, after),
+    shot: (name) => shot(demo.page, `${shotPrefix}-${name}`),
+  };
 }
 
 export const text = (page, id) => page.getByTestId(id).textContent();

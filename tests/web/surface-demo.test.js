@@ -17,20 +17,10 @@ let problems = [];
 
 jest.setTimeout(10 * 60_000);
 
-beforeAll(async () => {
-  demo = await harness.startDemo();
-  ({ page, problems } = demo);
+const { text, count, builds, waitForBuild, shot } = harness.pageSession('surface', (started) => {
+  demo = started;
+  ({ page, problems } = started);
 });
-
-afterAll(async () => {
-  await demo?.close();
-});
-
-const text = (id) => harness.text(page, id);
-const count = (id) => harness.count(page, id);
-const builds = () => harness.builds(page);
-const waitForBuild = (after) => harness.waitForBuild(page, after);
-const shot = (name) => harness.shot(page, `surface-${name}`);
 const hooks = (f, arg) => page.evaluate(f, arg);
 const lastLevel = async () => Number(await page.getByTestId('level-slider').getAttribute('max'));
 const levelIndices = async (i) => typed(await hooks((k) => window.__demo.levelIndices(k), i), Uint32Array);
