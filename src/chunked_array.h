@@ -1,16 +1,17 @@
 // An array that grows a block at a time: appending never copies what is already stored, so a
 // growing array never holds its old and new storage at once (the build's peak memory).
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <vector>
 
 namespace rlod {
 
-template <typename T>
+template <typename T, size_t BlockBits = 14>  // 16384 elements a block by default
 class ChunkedArray {
  public:
-  static constexpr size_t kBlockBits = 14;  // 16384 elements a block
+  static constexpr size_t kBlockBits = BlockBits;
   static constexpr size_t kBlock = size_t{1} << kBlockBits;
 
   size_t size() const { return size_; }
@@ -37,7 +38,7 @@ class ChunkedArray {
 
  private:
   void growFirstBlock() {
-    const size_t capacity = firstCapacity_ == 0 ? 256 : 2 * firstCapacity_;
+    const size_t capacity = firstCapacity_ == 0 ? std::min<size_t>(256, kBlock) : 2 * firstCapacity_;
     std::unique_ptr<T[]> grown = std::make_unique<T[]>(capacity);
     for (size_t i = 0; i < size_; ++i) grown[i] = blocks_[0][i];
     if (blocks_.empty()) blocks_.push_back(std::move(grown));

@@ -71,14 +71,13 @@ uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<
   if (block.size() + size > block.capacity())
     block.reserve(std::min<size_t>(blockSize, std::max(2 * block.capacity(), block.size() + size)));
   block.insert(block.end(), scratch_.data(), scratch_.data() + size);
-  if ((records_ & ((1u << kChunkBits) - 1)) == 0) starts_.push_back(std::make_unique<uint32_t[]>(size_t{1} << kChunkBits));
-  start(records_++) = static_cast<uint32_t>(at);
+  starts_.push_back(static_cast<uint32_t>(at));
   end_ = spans > 1 ? blockEnd(at + size) : at + size;
   return number;
 }
 
 void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
-  const uint32_t at = start(contraction - 1);
+  const uint32_t at = starts_[contraction - 1];
   const uint8_t* p = blocks_[at >> kBlockBits].data() + (at & ((1u << kBlockBits) - 1));
   out.center = static_cast<uint32_t>(getVarint(p));
   const uint64_t header = getVarint(p);
@@ -104,8 +103,7 @@ void ContractionLog::read(uint32_t contraction, ContractionRecord& out) const {
 }
 
 size_t ContractionLog::memoryBytes() const {
-  size_t bytes = starts_.size() * (sizeof(uint32_t) << kChunkBits) + starts_.capacity() * sizeof(starts_[0]) +
-                 blocks_.capacity() * sizeof(blocks_[0]);
+  size_t bytes = starts_.memoryBytes() + blocks_.capacity() * sizeof(blocks_[0]);
   for (const auto& b : blocks_) bytes += b.capacity();
   return bytes;
 }
@@ -115,7 +113,6 @@ void ContractionLog::clear() {
   blocks_.clear();
   end_ = 0;
   starts_.clear();
-  records_ = 0;
 }
 
 }  // namespace rlod

@@ -18,8 +18,9 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <vector>
+
+#include "chunked_array.h"
 
 namespace rlod {
 
@@ -48,7 +49,7 @@ class ContractionLog {
   uint32_t append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers,
                   const float* errors = nullptr);
   void read(uint32_t contraction, ContractionRecord& out) const;
-  uint32_t size() const { return records_; }
+  uint32_t size() const { return static_cast<uint32_t>(starts_.size()); }
   size_t memoryBytes() const;
   void clear();
 
@@ -56,12 +57,9 @@ class ContractionLog {
   static constexpr uint32_t kBlockBits = 14;  // 16 KiB blocks
   std::vector<std::vector<uint8_t>> blocks_;  // block b holds virtual offsets [b, b + 1) << kBlockBits
   uint64_t end_ = 0;                // virtual offset where the next record goes
-  // Virtual offset of record c at start(c - 1): in chunks of 1024 (4 KiB), so that they are never
+  // Virtual offset of record c at starts_[c - 1]: in chunks of 1024 (4 KiB), so that they are never
   // copied while they grow (a vector reserved round by round was) and fit into small holes.
-  static constexpr uint32_t kChunkBits = 10;
-  std::vector<std::unique_ptr<uint32_t[]>> starts_;
-  uint32_t records_ = 0;
-  uint32_t& start(uint32_t i) const { return starts_[i >> kChunkBits][i & ((1u << kChunkBits) - 1)]; }
+  ChunkedArray<uint32_t, 10> starts_;
   std::vector<uint8_t> scratch_;
   bool withErrors_ = false;  // set by the first record
 };
