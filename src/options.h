@@ -19,7 +19,7 @@ enum class Mode : uint8_t {
 
 // The order in which a round considers candidates.
 enum class Priority : uint8_t {
-  kError,  // cheapest carried error first: vertical error (planar), quadrics (surface)
+  kError,  // cheapest carried error first: vertical error (planar), distance in space (surface)
   kIndex,  // by vertex id: geometry only, deterministic, fastest
 };
 
@@ -37,7 +37,7 @@ struct Options {
   // Surface mode: no triangle a contraction makes turns its normal by more than this (radians)
   // against the triangle it replaces over the same link edge (against the star's mean normal for a
   // triangle with no link edge). Measured on scanned and CAD meshes (docs/DESIGN.md): smaller
-  // bounds refuse contractions that the quadrics would price cheaply anyway, larger ones let
+  // bounds refuse contractions that the carried distance would price cheaply anyway, larger ones let
   // thin folds through.
   double maxNormalTurn = 1.5;
   // Under Priority::kError, a round admits the cheapest contractions until this fraction of its

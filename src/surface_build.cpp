@@ -191,7 +191,7 @@ void Triangulation::splitFans(SurfaceRepairs& repairs) {
   std::sort(copyGroups_.begin(), copyGroups_.end());
 }
 
-// A zero-area triangle has no normal for the normal test to compare and no plane for the quadrics:
+// A zero-area triangle has no normal for the normal test to compare, nor for the projection:
 // its corners stay where they are, so it is never part of a contraction's star.
 void Triangulation::lockZeroAreaTriangles(SurfaceRepairs& repairs) {
   for (uint32_t s = 0; s < slotCount(); ++s) {

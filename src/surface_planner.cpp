@@ -174,6 +174,80 @@ bool SurfacePlanner::linkConditionHolds(const Triangulation& t, const std::vecto
 // or beyond the edge in projection), the new triangles plus the corner triangle T = (a, centre, b)
 // tile the old polygon, and the overlay is measured against them; every point of T lies within
 // dist(centre, segment ab) of the edge, which stays (the distance is convex, and 0 at a and b).
+double SurfacePlanner::centreGap(const std::vector<int32_t>& triangles) const {
+  // deviation()'s first term alone.
+  const Star& star = *star_;
+  const int L = star.size();
+  if (!star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0) return 0;
+  double best = -std::numeric_limits<double>::infinity(), centreHeight = 0;
+  for (size_t i = 0; i < triangles.size(); i += 3) {
+    const int a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
+    const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
+    if (!(area > 0)) continue;
+    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
+    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
+    const double wc = 1 - wa - wb;
+    const double inside = std::min(wa, std::min(wb, wc));
+    if (inside > best) best = inside, centreHeight = wa * height_[a] + wb * height_[b] + wc * height_[c];
+  }
+  return std::fabs(centreHeight);
+}
+
+// The fan from `target` of a closed star: fan vertex s (1 <= s < L) is link position target + s, and
+// fan triangle s (1 <= s <= L - 2) is (target, w_s, w_s+1), ccw in the projection.
+SurfacePlanner::FanCentre SurfacePlanner::fanCentre(int target) const {
+  const int L = star_->size();
+  auto w = [&](int s) { return target + s < L ? target + s : target + s - L; };
+  const double tx = px_[target], ty = py_[target];
+  // orient(target, w_s, centre): >= 0 at s = 1 and < 0 at s = L - 1 (the sectors are ccw), so
+  // the walk always finds a triangle where the sign changes.
+  auto side = [&](int s) { return -(px_[w(s)] - tx) * ty + (py_[w(s)] - ty) * tx; };
+  int cone = L - 2;
+  double left = side(1);
+  for (int s = 1; s < L - 2; ++s) {
+    const double right = side(s + 1);
+    if (left >= 0 && right < 0) {
+      cone = s;
+      break;
+    }
+    left = right;
+  }
+  const int a = target, b = w(cone), c = w(cone + 1);
+  const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
+  double height = 0;
+  if (area > 0) {
+    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
+    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
+    height = wa * height_[a] + wb * height_[b] + (1 - wa - wb) * height_[c];
+  }
+  return {cone, std::fabs(height)};
+}
+
+double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
+  // The spoke to w_k crosses exactly the chords (target, w_m) between the centre's triangle and
+  // w_k (the fan is valid, so its chords are ordered round the target): no other pair is tried.
+  const int L = star_->size();
+  auto w = [&](int s) { return target + s < L ? target + s : target + s - L; };
+  const double tx = px_[target], ty = py_[target], th = height_[target];
+  double worst = centre.gap;
+  for (int k = 1; k < L; ++k) {
+    const int from = k > centre.cone ? centre.cone + 1 : k + 1, to = k > centre.cone ? k - 1 : centre.cone;
+    const int spoke = w(k);
+    const double dx = px_[spoke], dy = py_[spoke];
+    for (int m = from; m <= to; ++m) {
+      const int chord = w(m);
+      const double ex = px_[chord] - tx, ey = py_[chord] - ty;
+      const double cross = dx * ey - dy * ex;
+      if (cross == 0) continue;
+      // centre + s (w_k - centre) = target + u (w_m - target), the centre at the origin.
+      const double s = std::clamp((tx * ey - ty * ex) / cross, 0.0, 1.0);
+      const double u = std::clamp((tx * dy - ty * dx) / cross, 0.0, 1.0);
+      worst = std::max(worst, std::fabs(s * height_[spoke] - ((1 - u) * th + u * height_[chord])));
+    }
+  }
+  return worst;
+}
+
 double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
   const Star& star = *star_;
   const int L = star.size();

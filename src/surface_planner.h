@@ -54,6 +54,17 @@ class SurfacePlanner {
   // (link positions, three per triangle, ccw in the projection) over the same polygon: the bound
   // surface_rounds.h carries. Floating point.
   double deviation(const std::vector<int32_t>& triangles) const;
+  // Its first term: the gap at the centre (0 when a boundary star's new polygon cuts the centre
+  // off), no more than deviation().
+  double centreGap(const std::vector<int32_t>& triangles) const;
+  // The same two for the 1-step fan from link position `target` of a closed star, in O(degree)
+  // and O(crossings): the fan triangle holding the centre, and the gap there.
+  struct FanCentre {
+    int cone;
+    double gap;
+  };
+  FanCentre fanCentre(int target) const;
+  double fanDeviation(int target, FanCentre centre) const;
 
  private:
   bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;

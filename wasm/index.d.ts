@@ -86,12 +86,13 @@ export interface HierarchyOptions {
   keepBoundary?: boolean;
   /**
    * 'error' (default): cheapest contractions first -- by the true vertical error against the input
-   * (planar mode) or by error quadrics (surface mode); 'index': geometry only, deterministic vertex
-   * order, fastest.
+   * (planar mode) or by the carried distance to the input in space (surface mode); 'index':
+   * geometry only, deterministic vertex order, fastest.
    */
   priority?: 'index' | 'error';
   /**
-   * Under priority 'error', the share of a level a round removes (0 < f <= 1); default 0.2.
+   * Under priority 'error', the share of a level a round removes (0 < f <= 1); default 0.2. In
+   * surface mode a round may stop sooner, before contractions dearer than 1.25x the level's error.
    * Smaller gives more, finer-spaced levels; near 0.25 and above quality drops sharply.
    */
   roundFraction?: number;

@@ -138,6 +138,9 @@ TEST(Surface, ErrorBoundHoldsByBruteForce) {
     }
     EXPECT_LE(worst, bound[i] * (1 + 1e-9) + 1e-12) << "level " << i;
     EXPECT_GT(worst, 0) << "level " << i;
+    // The bound is each input vertex's distance to the triangle that holds it, not a sum along
+    // chains of contractions: close to the true distance.
+    EXPECT_GE(worst, 0.75 * bound[i]) << "level " << i;
   }
 }
 

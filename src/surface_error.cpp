@@ -1,0 +1,145 @@
+#include "surface_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "float_bound.h"
+
+namespace rlod {
+
+namespace {
+
+// The squared distance from p to triangle (a, b, c): to the closest point of the feature (corner,
+// edge or face) whose region holds p.
+double squaredDistanceToTriangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  auto squared = [&](Vec3 q) {
+    const Vec3 d = p - q;
+    return dot(d, d);
+  };
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return squared(a);
+  const Vec3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return squared(b);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return squared(a + (d1 / (d1 - d3)) * ab);
+  const Vec3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return squared(c);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return squared(a + (d2 / (d2 - d6)) * ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return squared(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  const double scale = 1 / (va + vb + vc);
+  return squared(a + (vb * scale) * ab + (vc * scale) * ac);
+}
+
+}  // namespace
+
+SurfaceError::SurfaceError(const Triangulation& t) : t_(t) {
+  head_.assign(t.slotCount(), kNone);
+  points_.assign(t.inputVertexCount(), Point{kNone, 0.0f});
+}
+
+float SurfaceError::starWorst(const Star& star) const {
+  float worst = 0;
+  for (int32_t slot : star.slots) worst = std::max(worst, triangleError(slot));
+  return worst;
+}
+
+float SurfaceError::maxError() const {
+  float worst = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s)
+    if (t_.slotAlive(s)) worst = std::max(worst, triangleError(static_cast<int32_t>(s)));
+  return worst;
+}
+
+void SurfaceError::loadTriangles(const Star& star, const std::vector<int32_t>& triangles) {
+  const Coordinates& xyz = t_.coordinates();
+  const size_t count = triangles.size() / 3;
+  triangles_.resize(count);
+  onLinkEdge_.assign(star.size(), 0);
+  for (size_t i = 0; i < count; ++i) {
+    Corners& c = triangles_[i];
+    c.a = pointOf(xyz, star.link[triangles[3 * i]]);
+    c.b = pointOf(xyz, star.link[triangles[3 * i + 1]]);
+    c.c = pointOf(xyz, star.link[triangles[3 * i + 2]]);
+    const Vec3 normal = areaNormal(c.a, c.b, c.c);
+    const double len = length(normal);
+    c.unitNormal = len > 0 ? (1 / len) * normal : Vec3{};
+    for (int e = 0; e < 3; ++e) {
+      const int from = triangles[3 * i + e], to = triangles[3 * i + (e + 1) % 3];
+      if (to == star.next(from)) onLinkEdge_[from] = static_cast<int>(i);
+    }
+  }
+}
+
+std::pair<double, int> SurfaceError::nearest(Vec3 q, int first) const {
+  // A triangle is no nearer than its plane: one whose plane is already farther than the best so
+  // far is passed over.
+  const Corners& f = triangles_[first];
+  double best = squaredDistanceToTriangle(q, f.a, f.b, f.c);
+  int at = first;
+  for (int i = 0; i < static_cast<int>(triangles_.size()); ++i) {
+    if (i == first) continue;
+    const Corners& c = triangles_[i];
+    const double plane = dot(c.unitNormal, q - c.a);
+    if (plane * plane >= best) continue;
+    const double d = squaredDistanceToTriangle(q, c.a, c.b, c.c);
+    if (d < best) best = d, at = i;
+  }
+  return {best, at};
+}
+
+float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
+  if (head_.size() < t_.slotCount()) head_.resize(t_.slotCount(), kNone);
+  // The old lists are taken first: the new triangles may reuse their slots. A point of sector j
+  // tries the new triangle on link edge j first, the centre the first new triangle.
+  std::vector<uint32_t>& dealt = dealt_;
+  dealt.assign(1, star.center);
+  sectorOf_.assign(1, -1);
+  for (size_t j = 0; j < star.slots.size(); ++j) {
+    const int32_t slot = star.slots[j];
+    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) {
+      dealt.push_back(p);
+      sectorOf_.push_back(static_cast<int>(j));
+    }
+    head_[slot] = kNone;
+  }
+  loadTriangles(star, triangles);
+  const size_t count = triangles_.size();
+  dealtHead_.assign(count, kNone);
+  dealtWorst_.assign(count, -1.0f);
+  const Coordinates& xyz = t_.coordinates();
+  float worst = 0;
+  for (size_t k = 0; k < dealt.size(); ++k) {
+    const uint32_t p = dealt[k];
+    const auto [squared, at] = nearest(pointOf(xyz, p), sectorOf_[k] < 0 ? 0 : onLinkEdge_[sectorOf_[k]]);
+    const float distance = roundedUp(std::sqrt(squared));
+    points_[p].distance = distance;
+    // The head stays the worst point: a new worst goes in front, any other right behind it.
+    if (distance > dealtWorst_[at]) {
+      points_[p].next = dealtHead_[at];
+      dealtHead_[at] = p;
+      dealtWorst_[at] = distance;
+    } else {
+      points_[p].next = points_[dealtHead_[at]].next;
+      points_[dealtHead_[at]].next = p;
+    }
+    worst = std::max(worst, distance);
+  }
+  for (size_t i = 0; i < count; ++i) head_[newSlots[i]] = dealtHead_[i];
+  return worst;
+}
+
+void SurfaceError::compactAlongside() {
+  uint32_t to = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s)
+    if (t_.slotAlive(s)) head_[to++] = head_[s];
+  head_.resize(to);
+  head_.shrink_to_fit();
+}
+
+}  // namespace rlod

@@ -1,0 +1,68 @@
+// The distance from the input to a shrinking surface, carried along (surface mode; planar mode's is
+// carried_error.h).
+//
+// Every removed input vertex ("point") belongs to one live triangle and knows its distance to it in
+// space. A contraction only replaces its star, so only the star's points and its removed centre
+// are dealt again: each to the nearest of the new triangles. Each triangle's list starts with its
+// worst point, which carries the triangle's error.
+//
+// Every point lies within its stored distance of its triangle, so the largest stored distance
+// bounds the distance from every input vertex to the level (a one-sided bound, computed in floating
+// point; distances are stored rounded up).
+#pragma once
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "space_geometry.h"
+#include "star.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+class SurfaceError {
+ public:
+  // `t` is read, never changed.
+  explicit SurfaceError(const Triangulation& t);
+
+  // A live triangle's error: the distance of its worst point (0 when it holds none).
+  float triangleError(int32_t slot) const { return head_[slot] == kNone ? 0.0f : points_[head_[slot]].distance; }
+  // The largest error among the star's triangles.
+  float starWorst(const Star& star) const;
+  // The largest error of a live triangle: the level's bound.
+  float maxError() const;
+
+  // Called from StarListener::onStarReplaced (the old slots' lists not yet overwritten): deals the
+  // star's points and its centre to the new triangles (`triangles`, link positions, three per
+  // triangle, whose slots are `newSlots`). Returns the largest distance dealt.
+  float deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots);
+
+  // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
+  // just before that.
+  void compactAlongside();
+
+ private:
+  struct Corners {
+    Vec3 a, b, c, unitNormal;
+  };
+  void loadTriangles(const Star& star, const std::vector<int32_t>& triangles);
+  // The nearest new triangle to q, and the squared distance to it; `first` is tried first.
+  std::pair<double, int> nearest(Vec3 q, int first) const;
+
+  const Triangulation& t_;
+  static constexpr uint32_t kNone = 0xFFFFFFFFu;
+  std::vector<uint32_t> head_;  // per slot: the first (worst) point of its list, kNone when none
+  struct Point {
+    uint32_t next;
+    float distance;  // to the triangle that holds it, rounded up
+  };
+  std::vector<Point> points_;  // per vertex
+  // Scratch of deal().
+  std::vector<Corners> triangles_;
+  std::vector<int> onLinkEdge_;  // per link position j: the new triangle on link edge (j, j + 1)
+  std::vector<uint32_t> dealt_, dealtHead_;
+  std::vector<int> sectorOf_;
+  std::vector<float> dealtWorst_;
+};
+
+}  // namespace rlod
