@@ -175,7 +175,7 @@ bool SurfacePlanner::linkConditionHolds(const Triangulation& t, const std::vecto
 // tile the old polygon, and the overlay is measured against them; every point of T lies within
 // dist(centre, segment ab) of the edge, which stays (the distance is convex, and 0 at a and b).
 double SurfacePlanner::centreGap(const std::vector<int32_t>& triangles) const {
-  // deviation()'s first term alone.
+  // The new surface's height at the origin, from the new triangle that holds it best.
   const Star& star = *star_;
   const int L = star.size();
   if (!star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0) return 0;
@@ -252,20 +252,8 @@ double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
   const Star& star = *star_;
   const int L = star.size();
   const bool cornerCut = !star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0;
-  // The centre: the new surface's height at the origin, from the new triangle that holds it best
-  // (0 when it is a corner of T).
-  double best = -std::numeric_limits<double>::infinity(), centreHeight = 0;
-  for (size_t i = 0; i < triangles.size(); i += 3) {
-    const int a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
-    const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
-    if (!(area > 0)) continue;
-    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
-    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
-    const double wc = 1 - wa - wb;
-    const double inside = std::min(wa, std::min(wb, wc));
-    if (inside > best) best = inside, centreHeight = wa * height_[a] + wb * height_[b] + wc * height_[c];
-  }
-  double worst = cornerCut ? 0 : std::fabs(centreHeight);
+  // The centre: the new surface's height at the origin (0 when it is a corner of T).
+  double worst = centreGap(triangles);
   // Crossings of old spokes (origin to link point k) with new chords (a, b), the closing edge of a
   // boundary star's polygon included.
   auto crossings = [&](int a, int b) {
