@@ -174,21 +174,26 @@ bool SurfacePlanner::linkConditionHolds(const Triangulation& t, const std::vecto
 // or beyond the edge in projection), the new triangles plus the corner triangle T = (a, centre, b)
 // tile the old polygon, and the overlay is measured against them; every point of T lies within
 // dist(centre, segment ab) of the edge, which stays (the distance is convex, and 0 at a and b).
+// The new surface's height at the origin by the projected triangle (a, b, c), and the origin's
+// least barycentric weight in it (negative outside); 0 and -infinity for a triangle of no area.
+std::pair<double, double> SurfacePlanner::heightAtCentre(int a, int b, int c) const {
+  const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
+  if (!(area > 0)) return {0.0, -std::numeric_limits<double>::infinity()};
+  const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
+  const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
+  const double wc = 1 - wa - wb;
+  return {wa * height_[a] + wb * height_[b] + wc * height_[c], std::min(wa, std::min(wb, wc))};
+}
+
 double SurfacePlanner::centreGap(const std::vector<int32_t>& triangles) const {
-  // The new surface's height at the origin, from the new triangle that holds it best.
+  // The height from the new triangle that holds the centre best.
   const Star& star = *star_;
   const int L = star.size();
   if (!star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0) return 0;
   double best = -std::numeric_limits<double>::infinity(), centreHeight = 0;
   for (size_t i = 0; i < triangles.size(); i += 3) {
-    const int a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
-    const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
-    if (!(area > 0)) continue;
-    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
-    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
-    const double wc = 1 - wa - wb;
-    const double inside = std::min(wa, std::min(wb, wc));
-    if (inside > best) best = inside, centreHeight = wa * height_[a] + wb * height_[b] + wc * height_[c];
+    const auto [height, inside] = heightAtCentre(triangles[i], triangles[i + 1], triangles[i + 2]);
+    if (inside > best) best = inside, centreHeight = height;
   }
   return std::fabs(centreHeight);
 }
@@ -212,15 +217,7 @@ SurfacePlanner::FanCentre SurfacePlanner::fanCentre(int target) const {
     }
     left = right;
   }
-  const int a = target, b = w(cone), c = w(cone + 1);
-  const double area = (px_[b] - px_[a]) * (py_[c] - py_[a]) - (py_[b] - py_[a]) * (px_[c] - px_[a]);
-  double height = 0;
-  if (area > 0) {
-    const double wa = (px_[b] * py_[c] - py_[b] * px_[c]) / area;
-    const double wb = (px_[c] * py_[a] - py_[c] * px_[a]) / area;
-    height = wa * height_[a] + wb * height_[b] + (1 - wa - wb) * height_[c];
-  }
-  return {cone, std::fabs(height)};
+  return {cone, std::fabs(heightAtCentre(target, w(cone), w(cone + 1)).first)};
 }
 
 double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {

@@ -18,6 +18,7 @@
 #pragma once
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "contraction_planner.h"
@@ -68,6 +69,7 @@ class SurfacePlanner {
 
  private:
   bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;
+  std::pair<double, double> heightAtCentre(int a, int b, int c) const;
   bool turnsWithinBound(Vec3 normal, Vec3 reference) const;
   void markNeighbours(const Triangulation& t, uint32_t v);
   bool marked(const Triangulation& t, uint32_t v) const { return stamp_[t.callerId(v)] == mark_; }
