@@ -13,7 +13,7 @@ SurfaceRounds::SurfaceRounds(Triangulation& t, const Options& options)
   state_.assign(n, kUnknown);
   blocked_.assign(n, 0);
   cost_.assign(n, -1.0f);
-  deviation_.assign(n, 0.0f);
+  if (byError_) deviation_.assign(n, 0.0f);  // read only when pricing
   target_.assign(n, kReplan);
   // The line of candidates holds at most every vertex: reserved once, it never grows by doubling
   // (which copied it on top of the heap in the first round, the build's peak).

@@ -92,7 +92,7 @@ class SurfaceRounds : private StarListener {
   const double fraction_;   // the caller's roundFraction: a round given more is pressed for depth
   SurfaceError error_;
   std::vector<float> cost_;       // per vertex: its price (see State), -1 before the first
-  std::vector<float> deviation_;  // per vertex: its price's D, for the guesses
+  std::vector<float> deviation_;  // per vertex under kError: its price's D, for the guesses
   std::vector<uint8_t> target_;   // per vertex: that target's link position, or kReplan
   std::vector<uint8_t> state_;
   std::vector<uint8_t> blocked_;  // == stamp_: chosen, or next to a chosen vertex, this round
