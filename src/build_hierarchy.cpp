@@ -37,8 +37,9 @@ class HierarchyBuilder : private StarListener {
   void keepCoarsestLevel(const RoundRunner* runner);
   Hierarchy::CutBound cutBound(const Star& star) const;
   void measureCutGrid();
-  uint32_t depthBudget() const;
-  Options roundFor(const Options& options, uint32_t levelLimit) const;
+  uint32_t fixedVertexCount() const;
+  uint32_t depthBudget(uint32_t fixed) const;
+  Options roundFor(const Options& options, uint32_t levelLimit, double goal) const;
 
   Hierarchy& h_;
   Triangulation& t_;
@@ -77,22 +78,26 @@ HierarchyBuilder::HierarchyBuilder(Hierarchy& out, Triangulation& t, ReallocArra
 // (pinned, or ends of pinned edges) and b the boundary vertices. Rounds that remove the cheapest
 // fifth of a level stay well inside it on terrains; a mesh made mostly of boundary reaches it, and
 // then its rounds take more (see roundFor) and its coarsest level keeps more vertices.
-uint32_t HierarchyBuilder::depthBudget() const {
-  uint64_t fixed = 0;
+uint32_t HierarchyBuilder::fixedVertexCount() const {
+  uint32_t fixed = 0;
   for (uint32_t v = 0; v < t_.inputVertexCount(); ++v)
     if (t_.isAlive(v) && (t_.isLocked(v) || t_.isBoundary(v))) ++fixed;
+  return fixed;
+}
+
+uint32_t HierarchyBuilder::depthBudget(uint32_t fixed) const {
   const double n = t_.vertexCount();
   const double levels = 8 * std::log2(n / std::max<double>(1, fixed)) + 8;
   return static_cast<uint32_t>(std::max(2.0, std::floor(levels)));
 }
 
 // The round's options: under priority kError the share of the level a round removes grows, when
-// the depth budget runs short, to what reaches a handful of vertices in the levels left.
-Options HierarchyBuilder::roundFor(const Options& options, uint32_t levelLimit) const {
+// the depth budget runs short, to what reaches `goal` vertices in the levels left.
+Options HierarchyBuilder::roundFor(const Options& options, uint32_t levelLimit, double goal) const {
   Options round = options;
   if (options.priority != Priority::kError) return round;
   const double left = static_cast<double>(levelLimit) - h_.levelCount();
-  const double goal = 4, vertices = t_.vertexCount();
+  const double vertices = t_.vertexCount();
   if (left >= 1 && vertices > goal)
     round.roundFraction = std::max(options.roundFraction, 1 - std::pow(goal / vertices, 1 / left));
   return round;
@@ -129,12 +134,18 @@ Status HierarchyBuilder::run(const Options& options, const Progress& progress,
 
 template <typename Rounds>
 Status HierarchyBuilder::runRounds(Rounds& rounds, const Options& options, const Progress& progress) {
-  const uint32_t levelLimit = std::min(options.maxLevels, depthBudget());
+  const uint32_t fixed = fixedVertexCount();
+  const uint32_t levelLimit = std::min(options.maxLevels, depthBudget(fixed));
+  // Planar rounds press on towards a handful of vertices. Surface rounds stop early where
+  // contractions get dear (surface_rounds.h), and pressing switches that off: they press only
+  // towards the m + b vertices the budget is measured against, so that a boundary-heavy surface
+  // keeps its early stops until the budget is really short.
+  const double goal = t_.isSurface() ? std::max(4.0, static_cast<double>(fixed)) : 4.0;
   int idleRounds = 0;
   while (static_cast<uint32_t>(h_.levelCount()) < levelLimit) {
     const uint32_t vertices = t_.vertexCount();
     if (callerVertexCount() <= options.minVertices) break;
-    const uint32_t chosen = rounds.select(roundFor(options, levelLimit));
+    const uint32_t chosen = rounds.select(roundFor(options, levelLimit, goal));
     if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
     RoundStats stats;
     rounds.contract(this, stats.steps);
