@@ -51,7 +51,10 @@ bool RoundRunner::evaluate(uint32_t v, const Options& options) {
   byCentre_.clear();
   for (int p = 0; p < star.size(); ++p)
     if (star.closed || p == 0 || p == star.size() - 1) byCentre_.emplace_back(errors_->centreError(star, p), p);
-  std::sort(byCentre_.begin(), byCentre_.end());
+  // A handful of targets: sorted by insertion, without std::sort's set-up (the order is the same,
+  // as no two entries are equal).
+  for (size_t i = 1; i < byCentre_.size(); ++i)
+    for (size_t j = i; j > 0 && byCentre_[j] < byCentre_[j - 1]; --j) std::swap(byCentre_[j], byCentre_[j - 1]);
   double best = std::numeric_limits<double>::infinity();
   int bestTarget = -1;
   // A star that owns no points costs its centre's error: the first valid target is the best.
