@@ -6,8 +6,6 @@
 #include <limits>
 #include <utility>
 
-#include "radix_sort.h"
-
 namespace rlod {
 
 RoundRunner::RoundRunner(Triangulation& t) : t_(t), heights_(t.coordinates().hasHeights()) {
@@ -191,12 +189,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
     const auto last = heap_.begin() + static_cast<std::ptrdiff_t>(end);
     if (end < heap_.size()) std::nth_element(first, last, heap_.end());
     const float outside = end < heap_.size() ? last->first : std::numeric_limits<float>::infinity();
-    {
-      std::vector<std::pair<float, uint32_t>> scratch;
-      radixSort(&*first, &*first + (last - first), scratch, [](const std::pair<float, uint32_t>& e) {
-        return static_cast<uint64_t>(orderedBits(e.first)) << 32 | e.second;  // std::pair's order
-      });
-    }
+    std::sort(first, last);
     auto next = first;           // [next, last): sorted, unread
     auto requeuedEnd = first;    // [first, requeuedEnd): the heap of members measured again
     auto cheapestLeft = [&]() -> std::vector<std::pair<float, uint32_t>>::iterator {
@@ -238,8 +231,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
     std::copy(deferred_.begin(), deferred_.end(), heap_.begin() + static_cast<std::ptrdiff_t>(pool));
   }
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
-  std::vector<KeptPlan> scratch;
-  radixSort(kept_.data(), kept_.data() + kept_.size(), scratch, [](const KeptPlan& p) { return uint64_t{p.vertex}; });
+  std::sort(kept_.begin(), kept_.end(), [](const KeptPlan& a, const KeptPlan& b) { return a.vertex < b.vertex; });
   return static_cast<uint32_t>(kept_.size());
 }
 
