@@ -23,8 +23,8 @@
 //   - levels of fewer than kCoarseVertices vertices allow degrees up to kCoarseDegree: there the
 //     few candidates left are what limits quality, and planning a handful of stars is cheap.
 //
-// A changed vertex keeps its stale price, raised by what the neighbouring contraction left, as a
-// guess, and is priced again when it comes up (a dearer one goes back in line).
+// A changed vertex keeps its stale price, raised halfway to what the neighbouring contraction left,
+// as a guess, and is priced again when it comes up (a dearer one goes back in line).
 //
 // Unlike the planar checks, the link condition reads beyond the star: two contractions in one round
 // with disjoint stars could each make the same edge (their links can share two vertices). So each
