@@ -144,6 +144,40 @@ TEST(Surface, ErrorBoundHoldsByBruteForce) {
   }
 }
 
+// A height field taken as a surface is mostly boundary (b = 252 of 4,096 vertices here). Its rounds
+// stop early where contractions get dear, and the depth budget (8 log2(n / b) + 8 levels) must
+// not press them into taking a full roundFraction while the level is still far above b: pressing
+// towards a handful of vertices did, and fuji as a surface then reached 2.2x meshoptimizer's
+// Hausdorff distance at 1% of its triangles.
+TEST(Surface, BoundaryHeavySurfaceKeepsItsEarlyStops) {
+  ObjMesh m;
+  const int side = 64;
+  for (int r = 0; r < side; ++r)
+    for (int c = 0; c < side; ++c)
+      m.positions.insert(m.positions.end(), {c * 1.0, r * 1.0, 4 * std::sin(c * 0.21) * std::cos(r * 0.17) + 0.3 * std::sin(c * r * 0.05)});
+  for (int r = 0; r + 1 < side; ++r)
+    for (int c = 0; c + 1 < side; ++c) {
+      const uint32_t a = r * side + c, b = a + 1, d = a + side, e = d + 1;
+      m.indices.insert(m.indices.end(), {a, b, e, a, e, d});
+    }
+  Options o;
+  o.mode = Mode::kSurface;
+  Hierarchy h;
+  Status s;
+  build(m, o, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, h);
+  const uint32_t boundary = 4 * (side - 1);
+  int early = 0;
+  for (size_t i = 0; i < h.rounds().size(); ++i) {
+    const uint32_t before = h.levelVertexCount(static_cast<int>(i));
+    if (before <= 2 * boundary) break;
+    EXPECT_LE(h.rounds()[i].removed, std::ceil(o.roundFraction * before)) << "round " << i << " of a level of " << before;
+    if (h.rounds()[i].removed < o.roundFraction * before / 2) ++early;
+  }
+  EXPECT_GT(early, 0);  // the early stops are there to keep
+}
+
 TEST(Surface, DefectsAreKeptNotAdded) {
   ObjMesh m = sphere(10, 12, 7);
   // A fin on an existing edge, a duplicate of a triangle with opposite winding, a repeated-vertex
