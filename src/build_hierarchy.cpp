@@ -162,7 +162,13 @@ Status HierarchyBuilder::runRounds(Rounds& rounds, const Options& options, const
     h_.madeBy_.push_back(h_.log_.size());
     h_.levelVertices_.push_back(callerVertexCount());
     h_.levelTriangles_.push_back(t_.triangleCount());
-    if (rounds.carriesError()) h_.levelErrors_.push_back(rounds.levelMaxError());
+    if (rounds.carriesError()) {
+      // On a surface a re-dealt vertex may come nearer the surface, so a level's own bound can
+      // fall below the previous level's: the bound reported is never below the previous one (still
+      // a bound, and levels read by error stay in order). Planar errors are exact as measured.
+      const double error = rounds.levelMaxError();
+      h_.levelErrors_.push_back(t_.isSurface() ? std::max(error, h_.levelErrors_.back()) : error);
+    }
     // A round frees two slots per contraction; giving them back lets the log grow into that memory.
     if (t_.freeSlotCount() > t_.slotCount() / 8) rounds.compact();
     if (progress && !progress(static_cast<int>(h_.rounds_.size()), callerVertexCount())) return Status::cancel();

@@ -143,7 +143,7 @@ export interface HierarchyStats {
    * level 0). Under priority 'error' the build measures it exactly (floats rounded up, never below
    * the true value); under 'index' it is computed when first read. Empty without heights (stride 2).
    * Surface mode: a bound on the distance from every input vertex to the level's surface (one-sided;
-   * computed in floating point).
+   * computed in floating point; never below the previous level's).
    */
   maxError: number[];
   levelVertexCounts: number[];
