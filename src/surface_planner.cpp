@@ -187,9 +187,7 @@ std::pair<double, double> SurfacePlanner::heightAtCentre(int a, int b, int c) co
 
 double SurfacePlanner::centreGap(const std::vector<int32_t>& triangles) const {
   // The height from the new triangle that holds the centre best.
-  const Star& star = *star_;
-  const int L = star.size();
-  if (!star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0) return 0;
+  if (closingEdgeCutsCentre()) return 0;
   double best = -std::numeric_limits<double>::infinity(), centreHeight = 0;
   for (size_t i = 0; i < triangles.size(); i += 3) {
     const auto [height, inside] = heightAtCentre(triangles[i], triangles[i + 1], triangles[i + 2]);
@@ -248,7 +246,6 @@ double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
 double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
   const Star& star = *star_;
   const int L = star.size();
-  const bool cornerCut = !star.closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0;
   // The centre: the new surface's height at the origin (0 when it is a corner of T).
   double worst = centreGap(triangles);
   // Crossings of old spokes (origin to link point k) with new chords (a, b), the closing edge of a
@@ -280,12 +277,22 @@ double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
     }
   if (star.closed) return worst;
   crossings(0, L - 1);
-  if (!cornerCut) return worst;
-  // dist(centre, segment ab), in space.
+  if (!closingEdgeCutsCentre()) return worst;
+  return worst + centreToClosingEdge();
+}
+
+bool SurfacePlanner::closingEdgeCutsCentre() const {
+  const int L = star_->size();
+  return !star_->closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0;
+}
+
+double SurfacePlanner::centreToClosingEdge() const {
+  // dist(centre, segment ab), in space, a = link[L - 1] and b = link[0].
+  const int L = star_->size();
   const Vec3 a = points_[L - 1], ab = points_[0] - a, ac = centre_ - a;
   const double len2 = dot(ab, ab);
   const double t = len2 > 0 ? std::clamp(dot(ac, ab) / len2, 0.0, 1.0) : 0.0;
-  return worst + length(ac - t * ab);
+  return length(ac - t * ab);
 }
 
 bool SurfacePlanner::linkRepeatsCallerVertex(const Triangulation& t) const {

@@ -66,10 +66,15 @@ class SurfacePlanner {
   };
   FanCentre fanCentre(int target) const;
   double fanDeviation(int target, FanCentre centre) const;
+  // A boundary star's centre's distance in space from the edge (link[L - 1], link[0]) that closes
+  // its new polygon.
+  double centreToClosingEdge() const;
 
  private:
   bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;
   std::pair<double, double> heightAtCentre(int a, int b, int c) const;
+  // A boundary star whose closing edge passes through or beyond the centre in projection.
+  bool closingEdgeCutsCentre() const;
   bool turnsWithinBound(Vec3 normal, Vec3 reference) const;
   void markNeighbours(const Triangulation& t, uint32_t v);
   bool marked(const Triangulation& t, uint32_t v) const { return stamp_[t.callerId(v)] == mark_; }

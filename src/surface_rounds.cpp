@@ -56,15 +56,7 @@ bool SurfaceRounds::guess(uint32_t v, const Options& options) {
 
 // For a boundary star: how far the centre lies from the edge that closes the new polygon (the
 // stretch of boundary the contraction cuts off, or takes in).
-double SurfaceRounds::boundaryTerm() const {
-  if (star_.closed) return 0;
-  const Coordinates& xyz = t_.coordinates();
-  const Vec3 c = pointOf(xyz, star_.center), a = pointOf(xyz, star_.link.back());
-  const Vec3 ab = pointOf(xyz, star_.link.front()) - a;
-  const double len2 = dot(ab, ab);
-  const double s = len2 > 0 ? std::clamp(dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return length(c - (a + s * ab));
-}
+double SurfaceRounds::boundaryTerm() const { return star_.closed ? 0 : planner_.centreToClosingEdge(); }
 
 bool SurfaceRounds::priceOneStep(uint32_t v) {
   // Every target's price is at least the star's worst point plus the gap at the centre: targets
