@@ -32,8 +32,9 @@
 // fails waits for a later round.
 //
 // The levels' bound (stats.maxError): the largest distance any removed input vertex has to its
-// triangle, under either priority (the builder keeps it from falling below the previous level's). It bounds the distance from every input vertex to the level's
-// surface, one-sided and in floating point; the bench measures the true distances both ways.
+// triangle, under either priority (the builder keeps it from falling below the previous level's).
+// It bounds the distance from every input vertex to the level's surface, one-sided and in floating
+// point; the bench measures the true distances both ways.
 #pragma once
 #include <cstdint>
 #include <cstring>
