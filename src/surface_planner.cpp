@@ -8,6 +8,32 @@
 
 namespace rlod {
 
+// The direction a star is seen along: its mean normal, unless a sector faces away from that (a
+// crumpled star, common at the coarse levels of noisy scans), when the sectors facing away are
+// given more say: their unit normals are added, a few times at most (a perceptron's steps, which
+// find a direction every sector faces whenever there is one and the steps suffice). Only a guide:
+// the projection's exact orientation test below decides.
+Vec3 SurfacePlanner::viewDirection(Vec3 mean, int sectors) const {
+  Vec3 d = mean;
+  for (int step = 0; step < kViewSteps; ++step) {
+    Vec3 push;
+    bool away = false;
+    for (int j = 0; j < sectors; ++j) {
+      const Vec3& m = sectorNormals_[j];
+      if (dot(m, d) > 0) continue;
+      const double l = length(m);
+      if (l > 0) push = push + (1 / l) * m;
+      away = true;
+    }
+    if (!away) break;
+    d = d + push;
+    const double l = length(d);
+    if (!(l > 0) || !std::isfinite(l)) return mean;
+    d = (1 / l) * d;
+  }
+  return d;
+}
+
 bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNormalTurn) {
   star_ = &star;
   if (!(maxNormalTurn == turnOfCos_)) cosMaxTurn_ = std::cos(maxNormalTurn), turnOfCos_ = maxNormalTurn;
@@ -27,9 +53,9 @@ bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNo
   }
   const double len = length(meanNormal_);
   if (!(len > 0) || !std::isfinite(len)) return false;
-  // A basis of the plane across the mean normal: the first axis crosses the normal with the
-  // coordinate axis it is least aligned with.
-  const Vec3 n = (1 / len) * meanNormal_;
+  const Vec3 n = viewDirection((1 / len) * meanNormal_, sectors);
+  // A basis of the plane across that direction: the first axis crosses it with the coordinate axis
+  // it is least aligned with.
   const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
   const Vec3 axis = ax <= ay && ax <= az ? Vec3{1, 0, 0} : ay <= az ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
   Vec3 e1 = cross(n, axis);

@@ -71,6 +71,8 @@ class SurfacePlanner {
   double centreToClosingEdge() const;
 
  private:
+  static constexpr int kViewSteps = 8;
+  Vec3 viewDirection(Vec3 mean, int sectors) const;
   bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;
   std::pair<double, double> heightAtCentre(int a, int b, int c) const;
   // A boundary star whose closing edge passes through or beyond the centre in projection.
