@@ -9,6 +9,14 @@ import { parseObj } from '../lib/obj.js';
 import { loadFujiGrid } from '../lib/png-node.js';
 import { gridMesh } from '../lib/terrain.js';
 import { loopSubdivide } from './subdivide.mjs';
+import { createRng } from '../lib/random.js';
+
+// Uniform noise of ±amplitude on every coordinate, the same for every run (seeded).
+function withNoise({ positions, indices }, amplitude, seed) {
+  const random = createRng(seed);
+  const noisy = Float32Array.from(positions, (p) => p + amplitude * (2 * random() - 1));
+  return { positions: noisy, indices };
+}
 
 const fixture = (name) => parseObj(readFileSync(new URL(`../fixtures/${name}`, import.meta.url), 'utf8'));
 
@@ -22,6 +30,12 @@ const MESHES = [
   { name: 'spot', note: 'closed, genus 0', load: () => fixture('web-spot.obj'), ...SMALL },
   { name: 'fandisk', note: 'CAD, sharp features', load: () => fixture('fandisk.obj'), ...SMALL },
   { name: 'bunny', note: 'Stanford bunny, holes in its base, unused vertices', load: () => fixture('stanford-bunny.obj'), ...MEDIUM },
+  {
+    name: 'bunny-noisy',
+    note: 'the bunny with uniform noise of up to 0.16% of its diagonal on every coordinate, like a raw scan',
+    load: () => withNoise(fixture('stanford-bunny.obj'), 4e-4, 3),
+    ...MEDIUM,
+  },
   {
     name: 'bunny-loop',
     note: 'the bunny after one Loop subdivision step (midpoints, then Loop smoothing)',

@@ -1,7 +1,8 @@
 // Contractions on a surface in space (surface mode): when may v move, and onto which neighbour.
 //
-// The star of v is projected onto the plane across its mean normal and planned there by the planar
-// planner (contraction_planner.h), so k-step contractions carry over: the flips are flips inside the
+// The star of v is projected onto the plane across its mean normal (or, for a crumpled star, across
+// a direction every sector faces: viewDirection()) and planned there by the planar planner
+// (contraction_planner.h), so k-step contractions carry over: the flips are flips inside the
 // projected star. What makes the result valid on the surface is checked on its own, for any new
 // triangulation of the link polygon:
 //
@@ -51,9 +52,9 @@ class SurfacePlanner {
   // vertex): then no contraction of it is safe.
   bool linkRepeatsCallerVertex(const Triangulation& t) const;
 
-  // The largest distance, along the star's mean normal, between the star and the new triangles
-  // (link positions, three per triangle, ccw in the projection) over the same polygon: the bound
-  // surface_rounds.h carries. Floating point.
+  // The largest distance, along the direction the star is seen along, between the star and the new
+  // triangles (link positions, three per triangle, ccw in the projection) over the same polygon: the
+  // bound surface_rounds.h carries. Floating point.
   double deviation(const std::vector<int32_t>& triangles) const;
   // Its first term: the gap at the centre (0 when a boundary star's new polygon cuts the centre
   // off), no more than deviation().

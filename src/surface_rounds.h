@@ -8,7 +8,8 @@
 //
 //   - the error is carried: every removed input vertex belongs to one triangle and knows its
 //     distance to it (surface_error.h). A contraction replaces its star by new triangles over the
-//     same polygon; seen along the star's mean normal both are height fields over it (the
+//     same polygon; seen along the star's view direction (its mean normal, or for a crumpled star
+//     a direction every sector faces: surface_planner.h) both are height fields over it (the
 //     projection folds for neither), so each point of the old star lies within their largest
 //     height difference D of the new surface -- D is linear on each cell of the two
 //     triangulations' overlay, so it is largest at a vertex of it: the centre, or a crossing of an
