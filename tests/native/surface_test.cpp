@@ -78,15 +78,15 @@ TEST(Surface, BunnyEveryLevelValidAndCoarse) {
   EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), bunny.indices.size() / 3 / 50);
 }
 
-// A scan's noise crumples the coarse levels: stars whose sectors face more than a half-space round
-// their mean normal. Seen along a direction every sector faces, they still contract, and the
+// A scan's noise crumples the coarse levels: stars with sectors that face away from their mean
+// normal. Seen along a direction every sector faces, they still contract, and the
 // hierarchy gets as coarse as the clean bunny's (seen only along the mean normal, it stopped at
 // 1.4% of the triangles, its last levels at about twice meshoptimizer's error).
 TEST(Surface, NoisyScanGetsAsCoarseAsACleanOne) {
   ObjMesh bunny = testing::readObj(fixture("stanford-bunny.obj"));
   ASSERT_GT(bunny.indices.size(), 0u);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> noise(-0.0004, 0.0004);  // about 0.2% of the diagonal
+  std::uniform_real_distribution<double> noise(-0.0004, 0.0004);  // 0.16% of the diagonal
   for (double& p : bunny.positions) p += noise(rng);
   Hierarchy h;
   Status s;
