@@ -12,7 +12,7 @@ namespace {
 
 // The squared distance from p to triangle (a, b, c): to the closest point of the feature (corner,
 // edge or face) whose region holds p.
-double squaredDistanceToTriangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+double squaredDistanceInRange(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   auto squared = [&](Vec3 q) {
     const Vec3 d = p - q;
     return dot(d, d);
@@ -34,6 +34,14 @@ double squaredDistanceToTriangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
   if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return squared(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
   const double scale = 1 / (va + vb + vc);
   return squared(a + (vb * scale) * ab + (vc * scale) * ac);
+}
+
+// With coordinates beyond about 1e77 the products of four coordinates above overflow, and inf - inf
+// makes the distance NaN, which every comparison of dealing fails (it linked a point into a list
+// that did not exist). Such a distance is infinite: it still bounds, and it ranks last.
+double squaredDistanceToTriangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  const double d = squaredDistanceInRange(p, a, b, c);
+  return std::isnan(d) ? std::numeric_limits<double>::infinity() : d;
 }
 
 }  // namespace

@@ -83,3 +83,41 @@ TEST(FuzzRegressions, FlipRefusesAPinnedEdge) {
   EXPECT_TRUE(s.ok) << s.message;
   EXPECT_TRUE(t.flip(1, 5));  // the diagonal of cell 1, not pinned, still flips
 }
+
+// Finding 4 (triangulation_build): a 4 x 4 grid whose x, y are not a planar triangulation (so mode
+// 'auto' builds a surface), one corner at z = -6.4e106 and another at 1.9e39. The products of
+// four coordinates in a point-triangle distance overflowed, inf - inf made the distance NaN, and
+// SurfaceError::deal, whose comparisons NaN fails, linked the point behind the head of a list that
+// did not exist: a crash in a plain build too. Fixed: such a distance is infinite
+// (src/surface_error.cpp), still a bound.
+TEST(FuzzRegressions, SurfaceDistancesThatOverflowAreInfiniteNotNaN) {
+  Mesh m;
+  const double p[16][3] = {{0, 9.2008411248884854e-315, 0},
+                           {1, 0, -6.4217961247722002e+106},
+                           {2.0000000000000009, 0, 3},
+                           {3, 0, 10},
+                           {0, 1, 6},
+                           {1, 1.52587890625e-05, 3},
+                           {3.0000038146972656, 2, 3},
+                           {10.000000007450581, 3, 3},
+                           {1.8715530180651615e+39, 2.1219957909652723e-314, 2.4703282292062327e-323},
+                           {8.4879831663314175e-314, 4.2439915824246103e-314, 2.1219957939296662e-314},
+                           {1.0609978957790755e-313, 6.3659873738839482e-314, 4},
+                           {3, 2.0000015199184418, 0},
+                           {0, 2.0732733610572066e-317, 7},
+                           {1, 3, 3.0000038146972656},
+                           {2, 3, 10.000000007450581},
+                           {3, 3, 1.8715530180651615e+39}};
+  for (const auto& v : p) m.xy.insert(m.xy.end(), {v[0], v[1]}), m.z.push_back(v[2]);
+  // The grid's cells, rows of 4, two triangles each.
+  for (uint32_t row = 0; row < 3; ++row)
+    for (uint32_t col = 0; col < 3; ++col) {
+      const uint32_t a = 4 * row + col;
+      m.indices.insert(m.indices.end(), {a, a + 1, a + 5, a, a + 5, a + 4});
+    }
+  Hierarchy h;
+  build(m, h);
+  EXPECT_TRUE(h.isSurface());
+  ASSERT_GT(h.levelCount(), 1);
+  for (double e : h.levelMaxErrors()) EXPECT_FALSE(std::isnan(e));
+}
