@@ -172,7 +172,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
   forEachAlive([&](uint32_t v) {
     if (state_[v] == kRejected) return;
     if (state_[v] == kUnknown && cost_[v] < 0 && !evaluate(v, options)) return;
-    heap_.emplace_back(cost_[v], v);
+    heap_.push_back(lineEntry(cost_[v], v));
   });
   // Batches of the cheapest, each a lazy priority queue: a changed member is measured again when it
   // comes up, and admitted only when its cost is still the cheapest in the batch and no more than
@@ -180,27 +180,27 @@ uint32_t RoundRunner::selectByError(const Options& options) {
   // Members next to an admitted vertex are passed over unmeasured. A batch is sorted once and read
   // in order (cheaper than a heap); only the members measured again wait in a heap, kept in the
   // batch's already read part (one goes in only after one came out, so it never runs into the unread).
-  const auto cheapestFirst = std::greater<std::pair<float, uint32_t>>();
+  const auto cheapestFirst = std::greater<uint64_t>();
   uint32_t admitted = 0;
   size_t pool = 0;  // heap_[pool..] is still to be considered
   while (admitted < want && pool < heap_.size()) {
     const size_t end = std::min(heap_.size(), pool + 8 * static_cast<size_t>(want - admitted) + 1024);
-    const auto first = heap_.begin() + static_cast<std::ptrdiff_t>(pool);
-    const auto last = heap_.begin() + static_cast<std::ptrdiff_t>(end);
-    if (end < heap_.size()) std::nth_element(first, last, heap_.end());
-    const float outside = end < heap_.size() ? last->first : std::numeric_limits<float>::infinity();
-    std::sort(first, last);
-    auto next = first;           // [next, last): sorted, unread
-    auto requeuedEnd = first;    // [first, requeuedEnd): the heap of members measured again
-    auto cheapestLeft = [&]() -> std::vector<std::pair<float, uint32_t>>::iterator {
+    uint64_t* const first = heap_.data() + pool;
+    uint64_t* const last = heap_.data() + end;
+    if (end < heap_.size()) std::nth_element(first, last, heap_.data() + heap_.size());
+    const float outside = end < heap_.size() ? costOf(*last) : std::numeric_limits<float>::infinity();
+    sortLine(first, last);
+    uint64_t* next = first;         // [next, last): sorted, unread
+    uint64_t* requeuedEnd = first;  // [first, requeuedEnd): the heap of members measured again
+    auto cheapestLeft = [&]() -> uint64_t* {
       if (requeuedEnd != first && (next == last || *first < *next)) return first;
       return next;  // last when nothing is left
     };
     deferred_.clear();
     while (admitted < want) {
-      const auto top = cheapestLeft();
+      uint64_t* const top = cheapestLeft();
       if (top == last) break;
-      const uint32_t v = top->second;
+      const uint32_t v = vertexOf(*top);
       if (top == next) {
         ++next;
       } else {
@@ -211,12 +211,12 @@ uint32_t RoundRunner::selectByError(const Options& options) {
       if (state_[v] == kUnknown) {
         if (!evaluate(v, options)) continue;
         if (cost_[v] > outside) {
-          deferred_.emplace_back(cost_[v], v);
+          deferred_.push_back(lineEntry(cost_[v], v));
           continue;
         }
-        const auto rest = cheapestLeft();
-        if (rest != last && cost_[v] > rest->first) {
-          *requeuedEnd++ = {cost_[v], v};
+        const uint64_t* const rest = cheapestLeft();
+        if (rest != last && cost_[v] > costOf(*rest)) {
+          *requeuedEnd++ = lineEntry(cost_[v], v);
           std::push_heap(first, requeuedEnd, cheapestFirst);
           continue;
         }

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "candidate_line.h"
 #include "carried_error.h"
 #include "contraction.h"
 #include "options.h"
@@ -101,7 +102,7 @@ class RoundRunner : private StarListener {
   std::unique_ptr<CarriedError> errors_;
   std::vector<float> cost_;
   std::vector<uint8_t> target_;
-  std::vector<std::pair<float, uint32_t>> heap_, deferred_;
+  std::vector<uint64_t> heap_, deferred_;  // line entries (candidate_line.h)
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of evaluate()
   StarListener* forward_ = nullptr;  // the caller's listener, told after the error is dealt
   double contractionError_ = 0;

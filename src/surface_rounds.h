@@ -38,9 +38,9 @@
 // point; the bench measures the true distances both ways.
 #pragma once
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
+#include "candidate_line.h"
 #include "options.h"
 #include "surface_error.h"
 #include "surface_planner.h"
@@ -108,21 +108,7 @@ class SurfaceRounds : private StarListener {
   ContractionPlan plan_;
   std::vector<std::pair<double, int>> byPrice_;
   std::vector<SurfacePlanner::FanCentre> fanCentres_;
-  // The line of candidates: (cost, vertex) as one number, cost in the high half. Costs are never
-  // negative (nor -0), and such floats order as their bits do, so the numbers order as the pairs
-  // would, and sort faster.
-  static uint64_t lineEntry(float cost, uint32_t v) {
-    uint32_t bits;
-    std::memcpy(&bits, &cost, sizeof bits);
-    return uint64_t{bits} << 32 | v;
-  }
-  static float costOf(uint64_t entry) {
-    const uint32_t bits = static_cast<uint32_t>(entry >> 32);
-    float cost;
-    std::memcpy(&cost, &bits, sizeof cost);
-    return cost;
-  }
-  static uint32_t vertexOf(uint64_t entry) { return static_cast<uint32_t>(entry); }
+  // The line of candidates (candidate_line.h).
   std::vector<uint64_t> order_, later_;
   std::vector<uint32_t> alive_;  // live vertex ids in increasing order, after the first round
   bool aliveListed_ = false;
