@@ -45,6 +45,14 @@ void CarriedError::load(const Star& star) const {
     link_[p] = {xyz_.x(u), xyz_.y(u), xyz_.z(u), p};
   }
   centre_ = {xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center), -1};
+  // Read once here, not per target: each head is a likely cache miss.
+  ownsNothing_ = singles_ = true;
+  for (int32_t slot : star.slots) {
+    const uint32_t head = head_[slot];
+    if (head == kNone) continue;
+    ownsNothing_ = false;
+    if (points_[head].next != kNone) singles_ = false;
+  }
 }
 
 void CarriedError::loadFan(const Star& star, int target) const {
@@ -177,10 +185,7 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   const int centreCone = coneOf(vx, vy);
   const double dv = vz - planes_[centreCone].value(vx, vy);
   // Lists of at most one point (the fine levels) need neither sector cones nor spoke bounds.
-  bool single = true;
-  for (int32_t slot : star.slots)
-    if (head_[slot] != kNone && points_[head_[slot]].next != kNone) single = false;
-  if (single) {
+  if (singles_) {
     double worst = std::fabs(dv);
     for (int32_t slot : star.slots) {
       const uint32_t p = head_[slot];

@@ -29,7 +29,8 @@ class CarriedError {
   // `t` must have heights; it is read, never changed.
   explicit CarriedError(const Triangulation& t);
 
-  // Reads the star's coordinates: fanCost and centreError measure the star loaded last.
+  // Reads the star's coordinates and the sizes of its lists: fanCost, centreError and ownsNothing
+  // measure the star loaded last.
   void load(const Star& star) const;
   // The cost of the 1-step contraction of star.center onto link position `target` (a fan from it).
   // Once the cost reaches `bound` the scan stops and some value >= bound is returned.
@@ -37,11 +38,7 @@ class CarriedError {
   // The centre's own error under that fan: a lower bound of fanCost, in O(degree), and equal to it
   // when the star owns no points.
   double centreError(const Star& star, int target) const;
-  bool ownsNothing(const Star& star) const {
-    for (int32_t slot : star.slots)
-      if (head_[slot] != kNone) return false;
-    return true;
-  }
+  bool ownsNothing() const { return ownsNothing_; }
   // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
   double cost(const Star& star, const std::vector<int32_t>& triangles) const;
 
@@ -117,6 +114,8 @@ class CarriedError {
   mutable std::vector<double> spoke_;
   mutable std::vector<int> fanIndex_, sectorLo_, sectorHi_;
   mutable double tx_ = 0, ty_ = 0, tz_ = 0;
+  // Of the star loaded last: no list has a point; no list has more than one.
+  mutable bool ownsNothing_ = true, singles_ = true;
   std::vector<uint32_t> dealtHead_;  // per new triangle while dealing
   std::vector<float> dealtWorst_;
   // The order of a triangle's list (link()): the worst point, then bands of halving error.

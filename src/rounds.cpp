@@ -56,7 +56,7 @@ bool RoundRunner::evaluate(uint32_t v, const Options& options) {
   double best = std::numeric_limits<double>::infinity();
   int bestTarget = -1;
   // A star that owns no points costs its centre's error: the first valid target is the best.
-  const bool empty = errors_->ownsNothing(star);
+  const bool empty = errors_->ownsNothing();
   for (const auto& [centre, candidate] : byCentre_) {
     if (centre >= best) break;
     if (!planner.isOneStepTarget(candidate)) continue;
