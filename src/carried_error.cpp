@@ -352,6 +352,23 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
 // costs a pass over the list, where a full sort would cost a log factor on the long lists of the
 // coarse levels.
 void CarriedError::orderInBands(int32_t slot, uint32_t list, float worst) {
+  // Lists of up to two points (most, at the fine levels) need only their worst in front; the loop
+  // below would order them the same way.
+  if (list == kNone || points_[list].next == kNone) {
+    head_[slot] = list;
+    return;
+  }
+  const uint32_t second = points_[list].next;
+  if (points_[second].next == kNone) {
+    if (points_[list].error == worst) {
+      head_[slot] = list;
+    } else {
+      points_[second].next = list;
+      points_[list].next = kNone;
+      head_[slot] = second;
+    }
+    return;
+  }
   uint32_t bandHead[kBands], bandTail[kBands];
   std::fill(bandHead, bandHead + kBands, kNone);
   uint32_t first = kNone;

@@ -313,10 +313,21 @@ RLOD_NOINLINE double wideOrient(double ax, double ay, double bx, double by, doub
   return scaleKeepingSign(positive ? approx : -approx, 32 * lowLimb + minExp);
 }
 
+// An integer below 2^25 in magnitude.
+inline bool smallInteger(double v) {
+  return std::fabs(v) < 0x1p25 && static_cast<double>(static_cast<int32_t>(v)) == v;
+}
+
 }  // namespace
 
 // Everything the filter (predicates.h) could not decide.
 double detail::orient2dExact(double ax, double ay, double bx, double by, double cx, double cy) {
+  // Grid coordinates, the common case here (exactly collinear points of a terrain grid): for
+  // integers below 2^25 the differences (below 2^26), the products (below 2^52) and their
+  // difference (below 2^53) are all exact, so the plain determinant is the determinant.
+  if (smallInteger(ax) && smallInteger(ay) && smallInteger(bx) && smallInteger(by) && smallInteger(cx) &&
+      smallInteger(cy))
+    return (ax - cx) * (by - cy) - (ay - cy) * (bx - cx);
   const double c[6] = {ax, ay, bx, by, cx, cy};
   double maxAbs = 0.0, minAbs = std::numeric_limits<double>::infinity();
   for (double v : c) {

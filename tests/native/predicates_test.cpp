@@ -399,6 +399,65 @@ TEST(Orient2dTest, ExactlyCollinearIntegers) {
   EXPECT_GT(zeros, 100000);
 }
 
+// Grid coordinates: integers up to just under 2^25 (the exact fallback's fast path for them) and
+// past it (where products would round), exactly collinear and one unit off, with non-integers mixed in.
+TEST(Orient2dTest, GridIntegersNearTheFastPathLimit) {
+  std::mt19937_64 rng(77);
+  Checker ch;
+  long zeros = 0;
+  const int64_t limits[] = {1 << 13, 1 << 24, (1 << 25) - 1, 1 << 25, int64_t{1} << 26, int64_t{1} << 28, int64_t{1} << 31};
+  for (int n = 0; n < 280000; ++n) {
+    const int64_t limit = limits[n % 7];
+    auto coordinate = [&](int64_t base, int64_t step, int64_t k) {
+      const int64_t v = base + k * step;
+      return static_cast<double>(std::max(-limit + 1, std::min(limit - 1, v)));
+    };
+    const int64_t x0 = static_cast<int64_t>(rng() % static_cast<uint64_t>(limit)) - limit / 2;
+    const int64_t y0 = static_cast<int64_t>(rng() % static_cast<uint64_t>(limit)) - limit / 2;
+    // Steps up to limit / 2048, so that the points spread over the whole range.
+    const uint64_t span = static_cast<uint64_t>(std::max<int64_t>(64, limit / 1024));
+    const int64_t dx = static_cast<int64_t>(rng() % span) - static_cast<int64_t>(span / 2);
+    const int64_t dy = static_cast<int64_t>(rng() % span) - static_cast<int64_t>(span / 2);
+    const int64_t k = static_cast<int64_t>(rng() % 4096) - 2048, m = static_cast<int64_t>(rng() % 4096) - 2048;
+    double ax = coordinate(x0, dx, k), ay = coordinate(y0, dy, k);
+    const double bx = coordinate(x0, dx, 0), by = coordinate(y0, dy, 0);
+    double cx = coordinate(x0, dx, m), cy = coordinate(y0, dy, m);
+    if (n % 7 == 1) cx += 1;
+    if (n % 7 == 2) cy -= 1;
+    if (n % 11 == 3) ax += 0.5;  // not an integer: the general path
+    if (n % 13 == 4) ay = -ay;
+    ch.check(ax, ay, bx, by, cx, cy);
+    zeros += rlod::orient2d(ax, ay, bx, by, cx, cy) == 0.0;
+  }
+  // Determinant +-1 with products far above it: (p, q) and (r, s) with p s - q r = 1 (extended
+  // Euclid), spread over the whole range, so that a product that rounded would flip or zero it.
+  for (int n = 0; n < 40000; ++n) {
+    const int64_t limit = limits[n % 7];
+    int64_t p = static_cast<int64_t>(rng() % static_cast<uint64_t>(limit / 2)) + 1;
+    int64_t q = static_cast<int64_t>(rng() % static_cast<uint64_t>(limit / 2)) + 1;
+    // Extended Euclid on (p, q): x p + y q = g; divide by g to make them coprime.
+    int64_t a0 = p, b0 = q, x0 = 1, x1 = 0, y0 = 0, y1 = 1;
+    while (b0 != 0) {
+      const int64_t t = a0 / b0;
+      int64_t r = a0 - t * b0;
+      a0 = b0, b0 = r;
+      r = x0 - t * x1, x0 = x1, x1 = r;
+      r = y0 - t * y1, y0 = y1, y1 = r;
+    }
+    p /= a0, q /= a0;  // now x0 p + y0 q = 1, so p * x0 - q * (-y0) = 1: (r, s) = (-y0, x0)
+    const int64_t r = -y0, sv = x0;
+    const double ax = 0, ay = 0, bx = static_cast<double>(p), by = static_cast<double>(q);
+    const double cx = static_cast<double>(r), cy = static_cast<double>(sv);
+    if (std::fabs(cx) >= static_cast<double>(limit) || std::fabs(cy) >= static_cast<double>(limit)) continue;
+    ch.check(ax, ay, bx, by, cx, cy);
+    // Shifted by an integer: the same determinant, every coordinate nonzero.
+    const double shift = static_cast<double>(limit / 4);
+    ch.check(ax + shift, ay - shift, bx + shift, by - shift, cx + shift, cy - shift);
+  }
+  EXPECT_EQ(ch.failures, 0);
+  EXPECT_GT(zeros, 30000);  // many cases are exactly collinear: the fallback is exercised
+}
+
 TEST(Orient2dTest, RandomPoints) {
   std::mt19937_64 rng(5);
   Checker ch;
