@@ -29,6 +29,14 @@ CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double 
   return p;
 }
 
+double CarriedError::Plane::errorThrough(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2,
+                                         double dx, double dy, double dz) {
+  const double inverse = 1.0 / (dx1 * dy2 - dx2 * dy1);
+  const double gx = (dz1 * dy2 - dz2 * dy1) * inverse, gy = (dx1 * dz2 - dx2 * dz1) * inverse;
+  if (std::isfinite(inverse) && std::isfinite(gx) && std::isfinite(gy)) return std::fabs(dz - gx * dx - gy * dy);
+  return through(dx1, dy1, dz1, dx2, dy2, dz2).error(dx, dy, dz);
+}
+
 double CarriedError::Plane::value(double dx, double dy) const { return flat ? 0.5 * (zMin + zMax) : gx * dx + gy * dy; }
 
 double CarriedError::Plane::error(double dx, double dy, double dz) const {
@@ -39,10 +47,12 @@ double CarriedError::Plane::error(double dx, double dy, double dz) const {
 // ---- The fan from one target ----
 
 void CarriedError::load(const Star& star) const {
-  link_.resize(star.size());
-  for (int p = 0; p < star.size(); ++p) {
+  // Twice round (link_[p + L] == link_[p]): a closed star's fan from any target is then one run.
+  const int L = star.size();
+  link_.resize(2 * static_cast<size_t>(L));
+  for (int p = 0; p < L; ++p) {
     const uint32_t u = star.link[p];
-    link_[p] = {xyz_.x(u), xyz_.y(u), xyz_.z(u), p};
+    link_[p] = link_[p + L] = {xyz_.x(u), xyz_.y(u), xyz_.z(u), p};
   }
   centre_ = {xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center), -1};
   // Read once here, not per target: each head is a likely cache miss.
@@ -61,10 +71,9 @@ void CarriedError::loadFan(const Star& star, int target) const {
   tx_ = T.dx, ty_ = T.dy, tz_ = T.dz;
   fan_.resize(L - 1);
   FanVertex* out = fan_.data();
-  auto add = [&](int p) { *out++ = {link_[p].dx - tx_, link_[p].dy - ty_, link_[p].dz - tz_, p}; };
+  auto add = [&](int p) { *out++ = {link_[p].dx - tx_, link_[p].dy - ty_, link_[p].dz - tz_, link_[p].position}; };
   if (star.closed) {
-    for (int p = target + 1; p < L; ++p) add(p);
-    for (int p = 0; p < target; ++p) add(p);
+    for (int p = target + 1; p < target + L; ++p) add(p);
   } else {
     for (int p = 0; p < L; ++p)
       if (p != target) add(p);
@@ -155,16 +164,14 @@ double CarriedError::centreError(const Star& star, int target) const {
   const int L = star.size();
   const FanVertex& T = link_[target];
   const double vx = centre_.dx - T.dx, vy = centre_.dy - T.dy;
-  auto at = [&](int i) -> const FanVertex& {  // fan vertex i
-    if (!star.closed) return link_[i < target ? i : i + 1];
-    const int p = target + 1 + i;
-    return link_[p < L ? p : p - L];
-  };
+  // Fan vertex i is fan[i]: closed, the link from the target on; open (target 0 or L - 1), the
+  // link without the target.
+  const FanVertex* fan = &link_[star.closed ? target + 1 : target == 0 ? 1 : 0];
   const int last = L - 3;  // fan triangles 0..last
   int cone = last;
-  double left = (at(0).dx - T.dx) * vy - (at(0).dy - T.dy) * vx;
+  double left = (fan[0].dx - T.dx) * vy - (fan[0].dy - T.dy) * vx;
   for (int i = 0; i < last; ++i) {
-    const FanVertex& w = at(i + 1);
+    const FanVertex& w = fan[i + 1];
     const double right = (w.dx - T.dx) * vy - (w.dy - T.dy) * vx;
     if (left >= 0 && right < 0) {
       cone = i;
@@ -172,9 +179,9 @@ double CarriedError::centreError(const Star& star, int target) const {
     }
     left = right;
   }
-  const FanVertex &a = at(cone), &b = at(cone + 1);
-  return Plane::through(a.dx - T.dx, a.dy - T.dy, a.dz - T.dz, b.dx - T.dx, b.dy - T.dy, b.dz - T.dz)
-      .error(vx, vy, centre_.dz - T.dz);
+  const FanVertex &a = fan[cone], &b = fan[cone + 1];
+  return Plane::errorThrough(a.dx - T.dx, a.dy - T.dy, a.dz - T.dz, b.dx - T.dx, b.dy - T.dy, b.dz - T.dz, vx, vy,
+                             centre_.dz - T.dz);
 }
 
 double CarriedError::fanCost(const Star& star, int target, double bound) const {

@@ -65,6 +65,9 @@ class CarriedError {
     bool flat;
     double zMin, zMax;  // of the corners relative to the base, for the flat case
     static Plane through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2);
+    // through(...).error(dx, dy, dz), the same value, without keeping the plane.
+    static double errorThrough(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2, double dx,
+                               double dy, double dz);
     double value(double dx, double dy) const;
     double error(double dx, double dy, double dz) const;
   };
