@@ -70,6 +70,8 @@ void CarriedError::loadFan(const Star& star, int target) const {
   const FanVertex& T = link_[target];
   tx_ = T.dx, ty_ = T.dy, tz_ = T.dz;
   fan_.resize(L - 1);
+  // Fan vertex i is also link_[fanStart_ + i] (the link twice round; open, the target is an end).
+  fanStart_ = star.closed ? target + 1 : target == 0 ? 1 : 0;
   FanVertex* out = fan_.data();
   auto add = [&](int p) { *out++ = {link_[p].dx - tx_, link_[p].dy - ty_, link_[p].dz - tz_, link_[p].position}; };
   if (star.closed) {
@@ -78,13 +80,13 @@ void CarriedError::loadFan(const Star& star, int target) const {
     for (int p = 0; p < L; ++p)
       if (p != target) add(p);
   }
-  planes_.clear();
 }
 
 void CarriedError::loadPlanes() const {
+  planes_.resize(fan_.size() - 1);
   for (size_t i = 0; i + 1 < fan_.size(); ++i) {
     const FanVertex &a = fan_[i], &b = fan_[i + 1];
-    planes_.push_back(Plane::through(a.dx, a.dy, a.dz, b.dx, b.dy, b.dz));
+    planes_[i] = Plane::through(a.dx, a.dy, a.dz, b.dx, b.dy, b.dz);
   }
 }
 
@@ -108,11 +110,10 @@ int CarriedError::coneBetween(int lo, int hi, double dx, double dy) const {
   return hi;
 }
 
-int CarriedError::coneBetweenExactly(int lo, int hi, double x, double y) const {
-  for (int i = lo; i < hi; ++i) {
-    const FanVertex& u = link_[fan_[i + 1].position];
-    if (orient2d(tx_, ty_, u.dx, u.dy, x, y) < 0) return i;
-  }
+inline int CarriedError::coneBetweenExactly(int lo, int hi, double x, double y) const {
+  const FanVertex* fan = &link_[fanStart_];  // absolute coordinates
+  for (int i = lo; i < hi; ++i)
+    if (orient2d(tx_, ty_, fan[i + 1].dx, fan[i + 1].dy, x, y) < 0) return i;
   return hi;
 }
 

@@ -117,6 +117,7 @@ class CarriedError {
   mutable std::vector<double> spoke_;
   mutable std::vector<int> fanIndex_, sectorLo_, sectorHi_;
   mutable double tx_ = 0, ty_ = 0, tz_ = 0;
+  mutable int fanStart_ = 0;  // fan_[i] is link_[fanStart_ + i] relative to the target
   // Of the star loaded last: no list has a point; no list has more than one.
   mutable bool ownsNothing_ = true, singles_ = true;
   std::vector<uint32_t> dealtHead_;  // per new triangle while dealing
