@@ -29,14 +29,6 @@ CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double 
   return p;
 }
 
-double CarriedError::Plane::errorThrough(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2,
-                                         double dx, double dy, double dz) {
-  const double inverse = 1.0 / (dx1 * dy2 - dx2 * dy1);
-  const double gx = (dz1 * dy2 - dz2 * dy1) * inverse, gy = (dx1 * dz2 - dx2 * dz1) * inverse;
-  if (std::isfinite(inverse) && std::isfinite(gx) && std::isfinite(gy)) return std::fabs(dz - gx * dx - gy * dy);
-  return through(dx1, dy1, dz1, dx2, dy2, dz2).error(dx, dy, dz);
-}
-
 double CarriedError::Plane::value(double dx, double dy) const { return flat ? 0.5 * (zMin + zMax) : gx * dx + gy * dy; }
 
 double CarriedError::Plane::error(double dx, double dy, double dz) const {
@@ -304,11 +296,13 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   const size_t count = triangles.size() / 3;
   bool fan = true;
   for (size_t i = 0; fan && i < count; ++i) fan = triangles[3 * i] == triangles[0];
+  int centreCone = -1;
   if (fan) {
     load(star);
     loadFan(star, triangles[0]);
     loadPlanes();
-    sectorCones(star, triangles[0], coneOfExactly(centre_.dx, centre_.dy));
+    centreCone = coneOfExactly(centre_.dx, centre_.dy);
+    sectorCones(star, triangles[0], centreCone);
   } else {
     loadPlanPlanes(star, triangles);
   }
@@ -317,22 +311,7 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   dealtHead_.assign(count, kNone);
   dealtWorst_.assign(count, -1.0f);
   double worst = 0;
-  auto place = [&](uint32_t p, uint32_t sector) {
-    const double x = xyz_.x(p), y = xyz_.y(p), z = xyz_.z(p);
-    int at;
-    double e;
-    if (fan) {
-      // Exactly: the sector's cones follow from the exact cone of the centre; exact tests between them.
-      // Most sectors lie within one cone: no test, and no call.
-      if (sector == kNone) at = coneOfExactly(x, y);
-      else if (sectorLo_[sector] == sectorHi_[sector]) at = sectorLo_[sector];
-      else at = coneBetweenExactly(sectorLo_[sector], sectorHi_[sector], x, y);
-      e = planes_[at].error(x - tx_, y - ty_, z - tz_);
-    } else {
-      at = triangleOf(star, triangles, x, y);
-      const FanVertex& base = planeBase_[at];
-      e = planes_[at].error(x - base.dx, y - base.dy, z - base.dz);
-    }
+  auto keep = [&](uint32_t p, int at, double e) {
     const float stored = roundedUp(e);
     points_[p].error = stored;
     dealtWorst_[at] = std::max(dealtWorst_[at], stored);
@@ -340,15 +319,40 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
     points_[p].next = dealtHead_[at];
     dealtHead_[at] = p;
   };
-  place(star.center, kNone);
-  for (size_t j = 0; j < star.slots.size(); ++j) {
-    const int32_t slot = star.slots[j];
+  // Each list is taken whole before its points are moved (they are linked anew as they go).
+  auto forEachOf = [&](int32_t slot, auto visit) {
     for (uint32_t p = head_[slot]; p != kNone;) {
       const uint32_t following = points_[p].next;
-      place(p, static_cast<uint32_t>(j));
+      visit(p, xyz_.x(p), xyz_.y(p), xyz_.z(p));
       p = following;
     }
     head_[slot] = kNone;
+  };
+  const int sectors = static_cast<int>(star.slots.size());
+  if (fan) {
+    // Exactly: the centre's cone by the exact predicate, and each sector's cones from it (see
+    // sectorCones), with exact tests between them. Most sectors lie within one cone: no test.
+    keep(star.center, centreCone, planes_[centreCone].error(centre_.dx - tx_, centre_.dy - ty_, centre_.dz - tz_));
+    for (int j = 0; j < sectors; ++j) {
+      const int lo = sectorLo_[j], hi = sectorHi_[j];
+      if (lo == hi) {
+        const Plane& plane = planes_[lo];
+        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) { keep(p, lo, plane.error(x - tx_, y - ty_, z - tz_)); });
+      } else {
+        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) {
+          const int at = coneBetweenExactly(lo, hi, x, y);
+          keep(p, at, planes_[at].error(x - tx_, y - ty_, z - tz_));
+        });
+      }
+    }
+  } else {
+    auto place = [&](uint32_t p, double x, double y, double z) {
+      const int at = triangleOf(star, triangles, x, y);
+      const FanVertex& base = planeBase_[at];
+      keep(p, at, planes_[at].error(x - base.dx, y - base.dy, z - base.dz));
+    };
+    place(star.center, xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center));
+    for (int j = 0; j < sectors; ++j) forEachOf(star.slots[j], place);
   }
   for (size_t i = 0; i < count; ++i) orderInBands(newSlots[i], dealtHead_[i], dealtWorst_[i]);
   return worst;

@@ -65,9 +65,15 @@ class CarriedError {
     bool flat;
     double zMin, zMax;  // of the corners relative to the base, for the flat case
     static Plane through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2);
-    // through(...).error(dx, dy, dz), the same value, without keeping the plane.
+    // through(...).error(dx, dy, dz), the same value, without keeping the plane (inline: it runs
+    // for every target of every candidate).
     static double errorThrough(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2, double dx,
-                               double dy, double dz);
+                               double dy, double dz) {
+      const double inverse = 1.0 / (dx1 * dy2 - dx2 * dy1);
+      const double gx = (dz1 * dy2 - dz2 * dy1) * inverse, gy = (dx1 * dz2 - dx2 * dz1) * inverse;
+      if (std::isfinite(inverse) && std::isfinite(gx) && std::isfinite(gy)) return std::fabs(dz - gx * dx - gy * dy);
+      return through(dx1, dy1, dz1, dx2, dy2, dz2).error(dx, dy, dz);
+    }
     double value(double dx, double dy) const;
     double error(double dx, double dy, double dz) const;
   };
