@@ -231,7 +231,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
     std::copy(deferred_.begin(), deferred_.end(), heap_.begin() + static_cast<std::ptrdiff_t>(pool));
   }
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
-  std::sort(kept_.begin(), kept_.end(), [](const KeptPlan& a, const KeptPlan& b) { return a.vertex < b.vertex; });
+  radixSort(kept_.data(), kept_.data() + kept_.size(), [](const KeptPlan& k) { return k.vertex; }, 4);
   return static_cast<uint32_t>(kept_.size());
 }
 

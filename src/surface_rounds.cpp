@@ -227,7 +227,7 @@ uint32_t SurfaceRounds::select(const Options& given) {
     admit(v, fresh);
   }
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
-  std::sort(chosen_.begin(), chosen_.end(), [](const Chosen& a, const Chosen& b) { return a.vertex < b.vertex; });
+  radixSort(chosen_.data(), chosen_.data() + chosen_.size(), [](const Chosen& c) { return c.vertex; }, 4);
   return static_cast<uint32_t>(chosen_.size());
 }
 
