@@ -29,38 +29,44 @@ void radixSortFrom(T* first, T* last, Key key, int byte) {
     }
     const int shift = 8 * byte;
     auto digit = [&](const T& e) { return static_cast<int>((key(e) >> shift) & 0xFF); };
-    size_t count[256] = {};
+    uint32_t count[256] = {};  // n < 2^32: ids are 32-bit
     for (const T* p = first; p < last; ++p) ++count[digit(*p)];
     // All keys share this byte (common in the high bytes): nothing to move, go one byte down.
-    if (count[digit(*first)] == static_cast<size_t>(n)) {
+    if (count[digit(*first)] == static_cast<uint32_t>(n)) {
       if (byte == 0) return;
       --byte;
       continue;
     }
-    T* start[256];
+    // Each element goes to its bucket's next unfilled place, swapping that place's element out in
+    // a cycle that ends with one belonging where the cycle started. (Two arrays of 256 per level
+    // of recursion, at most one level per key byte: the stack stays small.)
     T* fill[256];
     T* at = first;
-    for (int b = 0; b < 256; ++b) start[b] = fill[b] = at, at += count[b];
-    // Each element goes to its bucket's next unfilled place, swapping that place's element out in
-    // a cycle that ends with one belonging where the cycle started.
+    for (int b = 0; b < 256; ++b) fill[b] = at, at += count[b];
+    T* bucket = first;
     for (int b = 0; b < 256; ++b) {
-      T* const end = start[b] + count[b];
+      T* const end = bucket + count[b];
       while (fill[b] < end) {
         T e = std::move(*fill[b]);
         for (int d = digit(e); d != b; d = digit(e)) std::swap(e, *fill[d]++);
         *fill[b]++ = std::move(e);
       }
+      bucket = end;
     }
     if (byte == 0) return;
-    for (int b = 0; b < 256; ++b)
-      if (count[b] > 1) radixSortFrom(start[b], start[b] + count[b], key, byte - 1);
+    bucket = first;
+    for (int b = 0; b < 256; ++b) {
+      if (count[b] > 1) radixSortFrom(bucket, bucket + count[b], key, byte - 1);
+      bucket += count[b];
+    }
     return;
   }
 }
 
 }  // namespace detail
 
-// Sorts [first, last) by key(element), an unsigned integer of `bytes` bytes (8 for uint64_t).
+// Sorts [first, last), fewer than 2^32 elements, by key(element), an unsigned integer of `bytes`
+// bytes (8 for uint64_t).
 template <typename T, typename Key>
 void radixSort(T* first, T* last, Key key, int bytes) {
   if (last - first > 1) detail::radixSortFrom(first, last, key, bytes - 1);
