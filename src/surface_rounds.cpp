@@ -196,7 +196,7 @@ uint32_t SurfaceRounds::select(const Options& given) {
       const auto first = order_.begin() + static_cast<std::ptrdiff_t>(next);
       const auto last = order_.begin() + static_cast<std::ptrdiff_t>(batchEnd);
       if (batchEnd < order_.size()) std::nth_element(first, last, order_.end());
-      sortLine(&*first, &*first + (last - first));
+      sortLine(order_.data() + next, order_.data() + batchEnd);
     }
     const bool fromBatch = next < batchEnd && (later_.empty() || order_[next] <= later_.front());
     if (!fromBatch && later_.empty()) break;
