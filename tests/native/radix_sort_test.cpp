@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -30,7 +29,9 @@ TEST(RadixSort, SortsRecordsByTheirKey) {
       // The same records: compared in full, after ordering both the same way.
       std::sort(records.begin(), records.end());
       std::sort(sorted.begin(), sorted.end());
-      EXPECT_EQ(0, std::memcmp(records.data(), sorted.data(), records.size() * sizeof(Record))) << "size " << size;
+      EXPECT_TRUE(std::equal(records.begin(), records.end(), sorted.begin(), sorted.end(),
+                             [](const Record& a, const Record& b) { return a.key == b.key && a.payload == b.payload; }))
+          << "size " << size;
     }
   }
 }
