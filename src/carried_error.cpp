@@ -62,15 +62,10 @@ void CarriedError::loadFan(const Star& star, int target) const {
   const FanVertex& T = link_[target];
   tx_ = T.dx, ty_ = T.dy, tz_ = T.dz;
   fan_.resize(L - 1);
-  // Fan vertex i is also link_[fanStart_ + i] (the link twice round; open, the target is an end).
-  fanStart_ = star.closed ? target + 1 : target == 0 ? 1 : 0;
-  FanVertex* out = fan_.data();
-  auto add = [&](int p) { *out++ = {link_[p].dx - tx_, link_[p].dy - ty_, link_[p].dz - tz_, link_[p].position}; };
-  if (star.closed) {
-    for (int p = target + 1; p < target + L; ++p) add(p);
-  } else {
-    for (int p = 0; p < L; ++p)
-      if (p != target) add(p);
+  fanStart_ = fanStart(star, target);
+  for (int i = 0; i < L - 1; ++i) {
+    const FanVertex& w = link_[fanStart_ + i];
+    fan_[i] = {w.dx - tx_, w.dy - ty_, w.dz - tz_, w.position};
   }
 }
 
@@ -157,9 +152,7 @@ double CarriedError::centreError(const Star& star, int target) const {
   const int L = star.size();
   const FanVertex& T = link_[target];
   const double vx = centre_.dx - T.dx, vy = centre_.dy - T.dy;
-  // Fan vertex i is fan[i]: closed, the link from the target on; open (target 0 or L - 1), the
-  // link without the target.
-  const FanVertex* fan = &link_[star.closed ? target + 1 : target == 0 ? 1 : 0];
+  const FanVertex* fan = &link_[fanStart(star, target)];
   const int last = L - 3;  // fan triangles 0..last
   int cone = last;
   double left = (fan[0].dx - T.dx) * vy - (fan[0].dy - T.dy) * vx;

@@ -123,6 +123,9 @@ class CarriedError {
   mutable std::vector<double> spoke_;
   mutable std::vector<int> fanIndex_, sectorLo_, sectorHi_;
   mutable double tx_ = 0, ty_ = 0, tz_ = 0;
+  // Where the fan from `target` starts in link_ (kept twice round): closed, the link from the
+  // target on; open (target 0 or L - 1), the link without the target. Either way one run of L - 1.
+  static int fanStart(const Star& star, int target) { return star.closed ? target + 1 : target == 0 ? 1 : 0; }
   mutable int fanStart_ = 0;  // fan_[i] is link_[fanStart_ + i] relative to the target
   // Of the star loaded last: no list has a point; no list has more than one.
   mutable bool ownsNothing_ = true, singles_ = true;
