@@ -289,6 +289,9 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   const size_t count = triangles.size() / 3;
   bool fan = true;
   for (size_t i = 0; fan && i < count; ++i) fan = triangles[3 * i] == triangles[0];
+  // The fan path reads the fan as one run of the link (fanStart): an open star's target is an end.
+  // (The planners only move boundary vertices onto an end; anything else goes by its triangles.)
+  if (fan && !star.closed && triangles[0] != 0 && triangles[0] != star.size() - 1) fan = false;
   int centreCone = -1;
   if (fan) {
     load(star);
