@@ -39,6 +39,11 @@ class CarriedError {
   // when the star owns no points.
   double centreError(const Star& star, int target) const;
   bool ownsNothing() const { return ownsNothing_; }
+  // Reads the slot's list head and its first point (see Triangulation::touch); the value means nothing.
+  int32_t touch(uint32_t slot) const {
+    const uint32_t head = head_[slot];
+    return head == kNone ? 0 : static_cast<int32_t>(points_[head].next);
+  }
   // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
   double cost(const Star& star, const std::vector<int32_t>& triangles) const;
 

@@ -203,6 +203,7 @@ uint32_t RoundRunner::selectByError(const Options& options) {
       const uint32_t v = vertexOf(*top);
       if (top == next) {
         ++next;
+        if (last - next > kAhead) touch(vertexOf(next[kAhead]));
       } else {
         std::pop_heap(first, requeuedEnd, cheapestFirst);
         --requeuedEnd;

@@ -103,6 +103,15 @@ class RoundRunner : private StarListener {
   std::vector<float> cost_;
   std::vector<uint8_t> target_;
   std::vector<uint64_t> heap_, deferred_;  // line entries (candidate_line.h)
+  // Vertices further along the line are touched (Triangulation::touch) this many entries ahead: the
+  // line runs in cost order, all over the mesh, so the next star's data is seldom in cache.
+  static constexpr ptrdiff_t kAhead = 4;
+  void touch(uint32_t v) {
+    touched_ ^= state_[v] ^ blocked_[v];
+    const int32_t h = t_.touch(v, touched_);
+    if (h >= 0 && errors_) touched_ ^= errors_->touch(static_cast<uint32_t>(h) / 3);
+  }
+  int32_t touched_ = 0;
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of evaluate()
   StarListener* forward_ = nullptr;  // the caller's listener, told after the error is dealt
   double contractionError_ = 0;

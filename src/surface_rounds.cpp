@@ -203,6 +203,7 @@ uint32_t SurfaceRounds::select(const Options& given) {
     uint64_t entry;
     if (fromBatch) {
       entry = order_[next++];
+      if (batchEnd - next > kAhead) touch(vertexOf(order_[next + kAhead]));
     } else {
       std::pop_heap(later_.begin(), later_.end(), cheapestFirst);
       entry = later_.back();

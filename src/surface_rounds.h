@@ -99,6 +99,13 @@ class SurfaceRounds : private StarListener {
   std::vector<uint8_t> state_;
   std::vector<uint8_t> blocked_;  // == stamp_: chosen, or next to a chosen vertex, this round
   uint8_t stamp_ = 0;
+  // Vertices further along the line are touched (Triangulation::touch) this many entries ahead.
+  static constexpr size_t kAhead = 4;
+  void touch(uint32_t v) {
+    touched_ ^= state_[v] ^ blocked_[v];
+    t_.touch(v, touched_);
+  }
+  int32_t touched_ = 0;
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   Options cachedFor_;

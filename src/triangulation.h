@@ -97,6 +97,15 @@ class Triangulation {
   bool isBoundary(uint32_t v) const { return isAlive(v) && boundary_[v] != 0; }
   // Number of neighbours; 0 for a removed or unused vertex.
   int degree(uint32_t v) const;
+  // Reads v's first triangle and x, for a caller that will ask for v's star soon: the loads that miss
+  // the cache then overlap with its other work. Returns v's outgoing half-edge (-1 if v is gone),
+  // for the caller's own data on that triangle; `sink` takes what was read (it means nothing).
+  int32_t touch(uint32_t v, int32_t& sink) const {
+    const int32_t h = out_[v];
+    if (h < 0) return h;
+    sink ^= corner_[h] ^ twin_[h] ^ static_cast<int32_t>(coordinates_.x(v) != 0);
+    return h;
+  }
   // Fills `star` (link in counter-clockwise order). Precondition: isAlive(v).
   void star(uint32_t v, Star& star) const;
   // Calls visit(u) for each neighbour u of v, counter-clockwise. Precondition: isAlive(v).
