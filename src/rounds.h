@@ -111,7 +111,7 @@ class RoundRunner : private StarListener {
     const int32_t h = t_.touch(v, touched_);
     if (h >= 0 && errors_) touched_ ^= errors_->touch(static_cast<uint32_t>(h) / 3);
   }
-  int32_t touched_ = 0;
+  int32_t touched_ = 0;  // what touch() read, kept so that the reads are not optimised away
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of evaluate()
   StarListener* forward_ = nullptr;  // the caller's listener, told after the error is dealt
   double contractionError_ = 0;

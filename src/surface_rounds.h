@@ -105,7 +105,7 @@ class SurfaceRounds : private StarListener {
     touched_ ^= state_[v] ^ blocked_[v];
     t_.touch(v, touched_);
   }
-  int32_t touched_ = 0;
+  int32_t touched_ = 0;  // what touch() read, kept so that the reads are not optimised away
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   Options cachedFor_;
