@@ -10,10 +10,7 @@
 
 namespace rlod {
 
-CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()) {
-  head_.assign(t.slotCount(), kNone);
-  points_.assign(t.inputVertexCount(), Point{kNone, 0.0f});
-}
+CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()), lists_(t) {}
 
 // ---- Planes ----
 
@@ -50,10 +47,10 @@ void CarriedError::load(const Star& star) const {
   // Read once here, not per target: each head is a likely cache miss.
   ownsNothing_ = singles_ = true;
   for (int32_t slot : star.slots) {
-    const uint32_t head = head_[slot];
+    const uint32_t head = lists_.head(slot);
     if (head == kNone) continue;
     ownsNothing_ = false;
-    if (points_[head].next != kNone) singles_ = false;
+    if (lists_.next(head) != kNone) singles_ = false;
   }
 }
 
@@ -181,7 +178,7 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   if (singles_) {
     double worst = std::fabs(dv);
     for (int32_t slot : star.slots) {
-      const uint32_t p = head_[slot];
+      const uint32_t p = lists_.head(slot);
       if (p == kNone) continue;
       const double dx = xyz_.x(p) - tx_, dy = xyz_.y(p) - ty_;
       worst = std::max(worst, planes_[coneOf(dx, dy)].error(dx, dy, xyz_.z(p) - tz_));
@@ -197,7 +194,7 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   double worst = std::fabs(dv);
   const int sectors = static_cast<int>(star.slots.size());
   for (int j = 0; j < sectors; ++j)
-    if (head_[star.slots[j]] != kNone) worst = std::max(worst, errorAt(j, head_[star.slots[j]]));
+    if (lists_.head(star.slots[j]) != kNone) worst = std::max(worst, errorAt(j, lists_.head(star.slots[j])));
   if (worst >= bound) return worst;
   spokeBounds(star, centreCone, vx, vy, vz, dv);
   // A point lies within its error of its triangle's plane, and that plane within the spokes' bound
@@ -205,10 +202,12 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
   // cannot reach `worst`, the scan of that list stops.
   for (int j = 0; j < sectors; ++j) {
     const int32_t slot = star.slots[j];
-    if (head_[slot] == kNone) continue;
+    const uint32_t head = lists_.head(slot);
+    if (head == kNone) continue;
     const double shift = std::max(spoke_[j], spoke_[star.next(j)]);
-    const double top = points_[head_[slot]].error, last = top * kLastBand;
-    for (uint32_t p = points_[head_[slot]].next; p != kNone && scanBound(points_[p].error, top, last) + shift > worst; p = points_[p].next)
+    const double top = lists_.error(head), last = PointLists::lastBand(top);
+    for (uint32_t p = lists_.next(head); p != kNone && PointLists::scanBound(lists_.error(p), top, last) + shift > worst;
+         p = lists_.next(p))
       worst = std::max(worst, errorAt(j, p));
     if (worst >= bound) return worst;
   }
@@ -277,14 +276,13 @@ double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangle
   };
   double worst = errorAt(star.center);
   for (int32_t slot : star.slots)
-    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) worst = std::max(worst, errorAt(p));
+    lists_.forEachPoint(slot, [&](uint32_t p) { worst = std::max(worst, errorAt(p)); });
   return worst;
 }
 
 // ---- Dealing ----
 
 double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
-  if (t_.slotCount() > head_.size()) head_.resize(t_.slotCount(), kNone);  // not reached by contractions
   // A fan (every 1-step contraction) is located by its chords; other plans triangle by triangle.
   const size_t count = triangles.size() / 3;
   bool fan = true;
@@ -302,42 +300,25 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   } else {
     loadPlanPlanes(star, triangles);
   }
-  // Lists are moved, not copied (a star of a coarse level may own most of the points): each point
-  // goes to the front of its new triangle's list, which is then put in band order.
-  dealtHead_.assign(count, kNone);
-  dealtWorst_.assign(count, -1.0f);
-  double worst = 0;
-  auto keep = [&](uint32_t p, int at, double e) {
-    const float stored = roundedUp(e);
-    points_[p].error = stored;
-    dealtWorst_[at] = std::max(dealtWorst_[at], stored);
-    worst = std::max(worst, static_cast<double>(stored));
-    points_[p].next = dealtHead_[at];
-    dealtHead_[at] = p;
-  };
-  // Each list is taken whole before its points are moved (they are linked anew as they go).
+  // Lists are moved, not copied (a star of a coarse level may own most of the points).
+  lists_.beginDeal(count, t_.slotCount());
   auto forEachOf = [&](int32_t slot, auto visit) {
-    for (uint32_t p = head_[slot]; p != kNone;) {
-      const uint32_t following = points_[p].next;
-      visit(p, xyz_.x(p), xyz_.y(p), xyz_.z(p));
-      p = following;
-    }
-    head_[slot] = kNone;
+    lists_.takeList(slot, [&](uint32_t p) { visit(p, xyz_.x(p), xyz_.y(p), xyz_.z(p)); });
   };
   const int sectors = static_cast<int>(star.slots.size());
   if (fan) {
     // Exactly: the centre's cone by the exact predicate, and each sector's cones from it (see
     // sectorCones), with exact tests between them. Most sectors lie within one cone: no test.
-    keep(star.center, centreCone, planes_[centreCone].error(centre_.dx - tx_, centre_.dy - ty_, centre_.dz - tz_));
+    lists_.keep(star.center, centreCone, planes_[centreCone].error(centre_.dx - tx_, centre_.dy - ty_, centre_.dz - tz_));
     for (int j = 0; j < sectors; ++j) {
       const int lo = sectorLo_[j], hi = sectorHi_[j];
       if (lo == hi) {
         const Plane& plane = planes_[lo];
-        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) { keep(p, lo, plane.error(x - tx_, y - ty_, z - tz_)); });
+        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) { lists_.keep(p, lo, plane.error(x - tx_, y - ty_, z - tz_)); });
       } else {
         forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) {
           const int at = coneBetweenExactly(lo, hi, x, y);
-          keep(p, at, planes_[at].error(x - tx_, y - ty_, z - tz_));
+          lists_.keep(p, at, planes_[at].error(x - tx_, y - ty_, z - tz_));
         });
       }
     }
@@ -345,82 +326,12 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
     auto place = [&](uint32_t p, double x, double y, double z) {
       const int at = triangleOf(star, triangles, x, y);
       const FanVertex& base = planeBase_[at];
-      keep(p, at, planes_[at].error(x - base.dx, y - base.dy, z - base.dz));
+      lists_.keep(p, at, planes_[at].error(x - base.dx, y - base.dy, z - base.dz));
     };
     place(star.center, xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center));
     for (int j = 0; j < sectors; ++j) forEachOf(star.slots[j], place);
   }
-  for (size_t i = 0; i < count; ++i) orderInBands(newSlots[i], dealtHead_[i], dealtWorst_[i]);
-  return worst;
-}
-
-// A triangle's list starts with its worst point; the others follow in bands of halving error: band b
-// holds errors in (worst / 2^(b+1), worst / 2^b], the last band everything smaller. So every point
-// after one of error e, outside the last band, has error at most 2e (see scanBound). Band order
-// costs a pass over the list, where a full sort would cost a log factor on the long lists of the
-// coarse levels.
-void CarriedError::orderInBands(int32_t slot, uint32_t list, float worst) {
-  // Lists of up to two points (most, at the fine levels) need only their worst in front; the loop
-  // below would order them the same way.
-  if (list == kNone || points_[list].next == kNone) {
-    head_[slot] = list;
-    return;
-  }
-  const uint32_t second = points_[list].next;
-  if (points_[second].next == kNone) {
-    if (points_[list].error == worst) {
-      head_[slot] = list;
-    } else {
-      points_[second].next = list;
-      points_[list].next = kNone;
-      head_[slot] = second;
-    }
-    return;
-  }
-  uint32_t bandHead[kBands], bandTail[kBands];
-  std::fill(bandHead, bandHead + kBands, kNone);
-  uint32_t first = kNone;
-  for (uint32_t p = list; p != kNone;) {
-    const uint32_t following = points_[p].next;
-    if (first == kNone && points_[p].error == worst) {
-      first = p;
-    } else {
-      const int b = bandOf(points_[p].error, worst);
-      if (bandHead[b] == kNone) bandTail[b] = p;
-      points_[p].next = bandHead[b];
-      bandHead[b] = p;
-    }
-    p = following;
-  }
-  // Concatenated from the last band to the first, behind the worst point.
-  uint32_t rest = kNone;
-  for (int b = kBands - 1; b >= 0; --b) {
-    if (bandHead[b] == kNone) continue;
-    points_[bandTail[b]].next = rest;
-    rest = bandHead[b];
-  }
-  if (first != kNone) points_[first].next = rest;
-  head_[slot] = first;
-}
-
-int CarriedError::bandOf(float error, float worst) {
-  int band = 0;
-  for (float limit = worst * 0.5f; band < kBands - 1 && error <= limit; limit *= 0.5f) ++band;
-  return band;
-}
-
-double CarriedError::maxError() const {
-  float worst = 0;
-  for (uint32_t s = 0; s < t_.slotCount(); ++s)
-    if (t_.slotAlive(s) && head_[s] != kNone) worst = std::max(worst, points_[head_[s]].error);
-  return worst;
-}
-
-void CarriedError::compactAlongside() {
-  uint32_t to = 0;
-  for (uint32_t s = 0; s < t_.slotCount(); ++s)
-    if (t_.slotAlive(s)) head_[to++] = head_[s];
-  head_.resize(to);
+  return lists_.endDeal(newSlots);
 }
 
 }  // namespace rlod

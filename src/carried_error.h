@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "realloc_array.h"
+#include "point_lists.h"
 #include "star.h"
 #include "triangulation.h"
 
@@ -40,10 +40,7 @@ class CarriedError {
   double centreError(const Star& star, int target) const;
   bool ownsNothing() const { return ownsNothing_; }
   // Reads the slot's list head and its first point (see Triangulation::touch); the value means nothing.
-  int32_t touch(uint32_t slot) const {
-    const uint32_t head = head_[slot];
-    return head == kNone ? 0 : static_cast<int32_t>(points_[head].next);
-  }
+  int32_t touch(uint32_t slot) const { return lists_.touch(slot); }
   // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
   double cost(const Star& star, const std::vector<int32_t>& triangles) const;
 
@@ -52,16 +49,16 @@ class CarriedError {
   double deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots);
 
   // The largest error of a live triangle: the level's maximum vertical error against the input.
-  double maxError() const;
+  double maxError() const { return lists_.maxError(t_); }
   // A live triangle's stored error and its points (for tests and the hierarchy's cuts).
-  double triangleError(uint32_t slot) const { return head_[slot] == kNone ? 0.0 : points_[head_[slot]].error; }
+  double triangleError(uint32_t slot) const { return lists_.triangleError(static_cast<int32_t>(slot)); }
   template <typename Visit>
   void forEachPoint(uint32_t slot, Visit visit) const {
-    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) visit(p);
+    lists_.forEachPoint(static_cast<int32_t>(slot), visit);
   }
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
-  void compactAlongside();
+  void compactAlongside() { lists_.compactAlongside(t_); }
 
  private:
   // z = gx dx + gy dy relative to a base corner; flat when rounding left the triangle no area.
@@ -110,17 +107,8 @@ class CarriedError {
 
   const Triangulation& t_;
   const Coordinates& xyz_;
-  static constexpr uint32_t kNone = 0xFFFFFFFFu;
-  // Per slot: the first point of the triangle's list, kNone when none. The list starts with its
-  // worst point, which carries the triangle's error (see link()).
-  ReallocArray<uint32_t> head_;
-  // Per vertex, side by side (a list walk reads both): the next point of the same triangle, and
-  // (removed vertices) its error in the triangle that owns it.
-  struct Point {
-    uint32_t next;
-    float error;
-  };
-  std::vector<Point> points_;
+  static constexpr uint32_t kNone = PointLists::kNone;
+  PointLists lists_;
   // Scratch.
   mutable std::vector<FanVertex> link_, fan_, planeBase_;
   mutable FanVertex centre_{0, 0, 0, -1};
@@ -134,16 +122,6 @@ class CarriedError {
   mutable int fanStart_ = 0;  // fan_[i] is link_[fanStart_ + i] relative to the target
   // Of the star loaded last: no list has a point; no list has more than one.
   mutable bool ownsNothing_ = true, singles_ = true;
-  std::vector<uint32_t> dealtHead_;  // per new triangle while dealing
-  std::vector<float> dealtWorst_;
-  // The order of a triangle's list (link()): the worst point, then bands of halving error.
-  static constexpr int kBands = 12;
-  void orderInBands(int32_t slot, uint32_t list, float worst);
-  static int bandOf(float error, float worst);
-  // An upper bound of the errors of the points from one of error `e` on, in a list whose worst is
-  // `top` and whose last band starts below `last` = top / 2^(kBands - 1).
-  static double scanBound(float e, double top, double last) { return e > last ? std::min(top, 2.0 * e) : last; }
-  static constexpr double kLastBand = 1.0 / (1 << (kBands - 1));
 };
 
 }  // namespace rlod

@@ -46,21 +46,11 @@ double squaredDistanceToTriangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 
 }  // namespace
 
-SurfaceError::SurfaceError(const Triangulation& t) : t_(t) {
-  head_.assign(t.slotCount(), kNone);
-  points_.assign(t.inputVertexCount(), Point{kNone, 0.0f});
-}
+SurfaceError::SurfaceError(const Triangulation& t) : t_(t), lists_(t) {}
 
 float SurfaceError::starWorst(const Star& star) const {
   float worst = 0;
   for (int32_t slot : star.slots) worst = std::max(worst, triangleError(slot));
-  return worst;
-}
-
-float SurfaceError::maxError() const {
-  float worst = 0;
-  for (uint32_t s = 0; s < t_.slotCount(); ++s)
-    if (t_.slotAlive(s)) worst = std::max(worst, triangleError(static_cast<int32_t>(s)));
   return worst;
 }
 
@@ -102,52 +92,18 @@ std::pair<double, int> SurfaceError::nearest(Vec3 q, int first) const {
 }
 
 float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
-  if (head_.size() < t_.slotCount()) head_.resize(t_.slotCount(), kNone);
-  // The old lists are taken first: the new triangles may reuse their slots. A point of sector j
-  // tries the new triangle on link edge j first, the centre the first new triangle.
-  std::vector<uint32_t>& dealt = dealt_;
-  dealt.assign(1, star.center);
-  sectorOf_.assign(1, -1);
-  for (size_t j = 0; j < star.slots.size(); ++j) {
-    const int32_t slot = star.slots[j];
-    for (uint32_t p = head_[slot]; p != kNone; p = points_[p].next) {
-      dealt.push_back(p);
-      sectorOf_.push_back(static_cast<int>(j));
-    }
-    head_[slot] = kNone;
-  }
+  // Each point goes to its nearest new triangle: a point of sector j tries the new triangle on link
+  // edge j first, the centre the first new triangle.
   loadTriangles(star, triangles);
-  const size_t count = triangles_.size();
-  dealtHead_.assign(count, kNone);
-  dealtWorst_.assign(count, -1.0f);
+  lists_.beginDeal(triangles_.size(), t_.slotCount());
   const Coordinates& xyz = t_.coordinates();
-  float worst = 0;
-  for (size_t k = 0; k < dealt.size(); ++k) {
-    const uint32_t p = dealt[k];
-    const auto [squared, at] = nearest(pointOf(xyz, p), sectorOf_[k] < 0 ? 0 : onLinkEdge_[sectorOf_[k]]);
-    const float distance = roundedUp(std::sqrt(squared));
-    points_[p].distance = distance;
-    // The head stays the worst point: a new worst goes in front, any other right behind it.
-    if (distance > dealtWorst_[at]) {
-      points_[p].next = dealtHead_[at];
-      dealtHead_[at] = p;
-      dealtWorst_[at] = distance;
-    } else {
-      points_[p].next = points_[dealtHead_[at]].next;
-      points_[dealtHead_[at]].next = p;
-    }
-    worst = std::max(worst, distance);
-  }
-  for (size_t i = 0; i < count; ++i) head_[newSlots[i]] = dealtHead_[i];
-  return worst;
-}
-
-void SurfaceError::compactAlongside() {
-  uint32_t to = 0;
-  for (uint32_t s = 0; s < t_.slotCount(); ++s)
-    if (t_.slotAlive(s)) head_[to++] = head_[s];
-  head_.resize(to);
-  head_.shrink_to_fit();
+  auto dealTo = [&](uint32_t p, int first) {
+    const auto [squared, at] = nearest(pointOf(xyz, p), first);
+    lists_.keep(p, at, std::sqrt(squared));
+  };
+  dealTo(star.center, 0);
+  for (size_t j = 0; j < star.slots.size(); ++j) lists_.takeList(star.slots[j], [&](uint32_t p) { dealTo(p, onLinkEdge_[j]); });
+  return lists_.endDeal(newSlots);
 }
 
 }  // namespace rlod

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "point_lists.h"
 #include "space_geometry.h"
 #include "star.h"
 #include "triangulation.h"
@@ -26,11 +27,11 @@ class SurfaceError {
   explicit SurfaceError(const Triangulation& t);
 
   // A live triangle's error: the distance of its worst point (0 when it holds none).
-  float triangleError(int32_t slot) const { return head_[slot] == kNone ? 0.0f : points_[head_[slot]].distance; }
+  float triangleError(int32_t slot) const { return lists_.triangleError(slot); }
   // The largest error among the star's triangles.
   float starWorst(const Star& star) const;
   // The largest error of a live triangle: the level's bound.
-  float maxError() const;
+  float maxError() const { return lists_.maxError(t_); }
 
   // Called from StarListener::onStarReplaced (the old slots' lists not yet overwritten): deals the
   // star's points and its centre to the new triangles (`triangles`, link positions, three per
@@ -39,7 +40,7 @@ class SurfaceError {
 
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
-  void compactAlongside();
+  void compactAlongside() { lists_.compactAlongside(t_); }
 
  private:
   struct Corners {
@@ -50,19 +51,10 @@ class SurfaceError {
   std::pair<double, int> nearest(Vec3 q, int first) const;
 
   const Triangulation& t_;
-  static constexpr uint32_t kNone = 0xFFFFFFFFu;
-  std::vector<uint32_t> head_;  // per slot: the first (worst) point of its list, kNone when none
-  struct Point {
-    uint32_t next;
-    float distance;  // to the triangle that holds it, rounded up
-  };
-  std::vector<Point> points_;  // per vertex
+  PointLists lists_;  // errors: distances to the owning triangle
   // Scratch of deal().
   std::vector<Corners> triangles_;
   std::vector<int> onLinkEdge_;  // per link position j: the new triangle on link edge (j, j + 1)
-  std::vector<uint32_t> dealt_, dealtHead_;
-  std::vector<int> sectorOf_;
-  std::vector<float> dealtWorst_;
 };
 
 }  // namespace rlod
