@@ -20,6 +20,7 @@
 #include "chunked_array.h"
 #include "contraction_log.h"
 #include "coordinates.h"
+#include "cut_bounds.h"
 #include "options.h"
 #include "realloc_array.h"
 #include "triangulation.h"
@@ -33,21 +34,49 @@ struct RoundStats {
   std::vector<uint32_t> steps;  // steps[k]: contractions that took k steps (index 0 unused)
 };
 
-// Made by buildHierarchy() (build_hierarchy.h), which fills it through HierarchyBuilder; it owns
-// everything it reads afterwards (coordinates, the input's index buffer, the contraction log).
+// Everything a hierarchy holds, as its build records it (hierarchy_recorder.h).
+struct HierarchyParts {
+  Coordinates coordinates;
+  ReallocArray<uint32_t> inputIndices;  // level 0, as the caller gave it
+  bool flippedInput = false;            // the input was all clockwise (planar mode)
+  bool surface = false;
+  SurfaceRepairs repairs;
+  uint32_t callerVertexCount = 0xFFFFFFFFu;  // ids from here on are copies (surface mode)
+  std::vector<uint32_t> copySources;         // per copy, the caller's vertex
+  ContractionLog log;
+  // madeBy[i]: contractions made up to level i (madeBy[0] = 0). A triangle made by c is in level i
+  // when c <= madeBy[i] and its record (if any) is later than madeBy[i].
+  std::vector<uint32_t> madeBy;
+  std::vector<uint32_t> coarsestCorners, coarsestMakers;  // triangles of the coarsest level
+  std::vector<uint32_t> levelVertices, levelTriangles;
+  std::vector<RoundStats> rounds;
+  uint64_t nodes = 0;  // triangles ever made, the input's included
+  double buildMs = 0;
+  // Per level, as the build measured it; empty when it did not (then measured when first asked).
+  std::vector<double> levelErrors;
+  // What cuts need, when the build measured it (priority kError with heights, planar mode).
+  bool supportsCuts = false;
+  CutBounds cuts;
+};
+
+// Made by buildHierarchy() (build_hierarchy.h); it owns everything it reads afterwards
+// (coordinates, the input's index buffer, the contraction log).
 class Hierarchy {
  public:
   Hierarchy() = default;
+  explicit Hierarchy(HierarchyParts parts);
   Hierarchy(const Hierarchy&) = delete;
   Hierarchy& operator=(const Hierarchy&) = delete;
+  Hierarchy(Hierarchy&&) = default;
+  Hierarchy& operator=(Hierarchy&&) = default;
 
-  int levelCount() const { return static_cast<int>(levelVertices_.size()); }
+  int levelCount() const { return static_cast<int>(p_.levelVertices.size()); }
   // Whether the input was taken as a surface in space (Options::mode), and what its build worked
   // round (surface mode only).
-  bool isSurface() const { return surface_; }
-  const SurfaceRepairs& repairs() const { return repairs_; }
-  uint32_t levelVertexCount(int level) const { return levelVertices_[level]; }
-  uint32_t levelTriangleCount(int level) const { return levelTriangles_[level]; }
+  bool isSurface() const { return p_.surface; }
+  const SurfaceRepairs& repairs() const { return p_.repairs; }
+  uint32_t levelVertexCount(int level) const { return p_.levelVertices[level]; }
+  uint32_t levelTriangleCount(int level) const { return p_.levelTriangles[level]; }
   // The level's index buffer, in time proportional to the level's size plus the triangles born later.
   // Level 0 is the input's triangles in input order (counter-clockwise if the input was flipped).
   void level(int level, std::vector<uint32_t>& indices) const;
@@ -58,132 +87,87 @@ class Hierarchy {
   // the domain. Planar mode only (false in surface mode).
   bool locate(double x, double y, int level, uint32_t corners[3]) const;
 
-  // Triangles ever made (the input's and every contraction's) and parent links between them.
-  uint64_t nodeCount() const { return nodes_; }
-  uint64_t edgeCount() const { return edges_; }
-  const std::vector<RoundStats>& rounds() const { return rounds_; }
+  // Triangles ever made (the input's and every contraction's), and parent links between them: a
+  // made triangle links to each sector of its maker's star it overlaps with positive area (in
+  // surface mode, where overlap has no meaning, to every sector). The links are counted from the
+  // log when first asked.
+  uint64_t nodeCount() const { return p_.nodes; }
+  uint64_t edgeCount() const;
+  const std::vector<RoundStats>& rounds() const { return p_.rounds; }
   // Planar mode: largest |z_input - z_level| over the input vertices, per level (0 at level 0).
   // Measured by the build when it carried the error (priority kError), else computed on first use
   // (hierarchy_errors.cpp); empty without heights. Surface mode: a bound on the distance from every
-  // input vertex to the level's surface (surface_rounds.h), for either priority.
+  // input vertex to the level's surface (surface_mode.h), for either priority.
   const std::vector<double>& levelMaxErrors() const;
   // The coarsest level whose maximum error is at most e (level 0 when none is coarser); the finest
   // level with at most n triangles (level 0 when none has so few).
   int levelForError(double e) const;
   int levelForTriangles(uint64_t n) const;
-  // What cuts need of each contraction c (1-based, [c - 1]), when the build carried the error (else
-  // empty): the largest error of a triangle it or any contraction it depends on made, and a box
-  // holding every such triangle, in steps of a grid over the input's bounding box (CutGrid). Both
-  // are made by max and min alone, so they never shrink along dependencies, exactly: a distance to
-  // a box computed in floating point never grows along them either (cuts.h relies on it).
-  struct CutBound {
-    float error;  // rounded up
-    uint16_t lo[3], hi[3];
-  };
-  // The grid boxes are measured in: coordinate i of step q is origin[i] + q * step[i].
-  struct CutGrid {
-    double origin[3] = {0, 0, 0}, step[3] = {1, 1, 1};
-    uint16_t below(int i, double v) const;  // the last step at or below v
-    uint16_t above(int i, double v) const;  // the first step at or above v
-    double at(int i, uint16_t q) const { return origin[i] + q * step[i]; }
-  };
-  // Contraction c's bound (c >= 1), and its error alone: errors and boxes are kept apart, so that a
-  // cut by error reads 4 bytes a contraction, not 16.
-  CutBound cutBound(uint32_t c) const {
-    const CutBox& box = cutBoxes_[c - 1];
-    CutBound b;
-    b.error = cutErrors_[c - 1];
-    for (int i = 0; i < 3; ++i) b.lo[i] = box.lo[i], b.hi[i] = box.hi[i];
-    return b;
-  }
-  float cutError(uint32_t c) const { return cutErrors_[c - 1]; }
-  const CutGrid& cutGrid() const { return cutGrid_; }
-  // Whether the build measured what cuts need (cuts.h): priority kError with heights.
-  bool supportsCuts() const { return supportsCuts_; }
-  // The error each coarsest-level triangle carries (in finalCorners_ order), with cutBound().
-  const std::vector<float>& finalErrors() const { return finalErrors_; }
-  const ContractionLog& log() const { return log_; }
-  const Coordinates& coordinates() const { return coordinates_; }
+  // What cuts read (cut_bounds.h), when supportsCuts().
+  using CutBound = rlod::CutBound;
+  using CutGrid = rlod::CutGrid;
+  CutBound cutBound(uint32_t c) const { return p_.cuts.bound(c); }
+  float cutError(uint32_t c) const { return p_.cuts.error(c); }
+  const CutGrid& cutGrid() const { return p_.cuts.grid(); }
+  bool supportsCuts() const { return p_.supportsCuts; }
+  // The error each coarsest-level triangle carries (in coarsestCorners() order), with cutBound().
+  const std::vector<float>& finalErrors() const { return p_.cuts.coarsestErrors(); }
+  const ContractionLog& log() const { return p_.log; }
+  const Coordinates& coordinates() const { return p_.coordinates; }
   // Triangles of the coarsest level (three corners each) and the contraction that made each.
-  const std::vector<uint32_t>& coarsestCorners() const { return finalCorners_; }
-  const std::vector<uint32_t>& coarsestMakers() const { return finalMakers_; }
+  const std::vector<uint32_t>& coarsestCorners() const { return p_.coarsestCorners; }
+  const std::vector<uint32_t>& coarsestMakers() const { return p_.coarsestMakers; }
   size_t memoryBytes() const;
   // Wall time of buildHierarchy(), input checks included.
-  double buildMs() const { return buildMs_; }
+  double buildMs() const { return p_.buildMs; }
   // Frees everything: no levels.
   void clear() { *this = Hierarchy(); }
 
  private:
-  friend class HierarchyBuilder;
-  Hierarchy(Hierarchy&&) = default;
-  Hierarchy& operator=(Hierarchy&&) = default;
   bool contains(const uint32_t corners[3], double x, double y) const;
+  // The caller's id of a vertex the records name (a copy's original in surface mode).
+  uint32_t callerId(uint32_t v) const {
+    return v < p_.callerVertexCount ? v : p_.copySources[v - p_.callerVertexCount];
+  }
+  uint64_t countParentLinks() const;
   // The round whose contractions made level r: contraction c belongs to the smallest r with
-  // madeBy_[r] >= c.
+  // madeBy[r] >= c.
   int roundOf(uint32_t contraction) const;
 
-  // The caller's id of a vertex the records name (a copy's original in surface mode).
-  uint32_t callerId(uint32_t v) const { return v < callerVertexCount_ ? v : copySources_[v - callerVertexCount_]; }
-
-  Coordinates coordinates_;
-  ReallocArray<uint32_t> inputIndices_;  // level 0
-  bool surface_ = false;
-  SurfaceRepairs repairs_;
-  uint32_t callerVertexCount_ = 0xFFFFFFFFu;  // ids from here on are copies (surface mode)
-  std::vector<uint32_t> copySources_;
-  bool flippedInput_ = false;
-  ContractionLog log_;
-  // madeBy_[i]: contractions made up to level i (madeBy_[0] = 0). A triangle made by c is in level i
-  // when c <= madeBy_[i] and its record (if any) is later than madeBy_[i].
-  std::vector<uint32_t> madeBy_;
-  std::vector<uint32_t> finalCorners_, finalMakers_;  // triangles of the coarsest level
-  mutable std::unique_ptr<TriangleGrid> coarsest_;      // over them, made by the first locate()
-  std::vector<uint32_t> levelVertices_, levelTriangles_;
-  std::vector<RoundStats> rounds_;
-  uint64_t nodes_ = 0, edges_ = 0;
-  double buildMs_ = 0;
-  mutable std::vector<double> levelErrors_;
+  HierarchyParts p_;
+  mutable std::unique_ptr<TriangleGrid> coarsest_;  // over the coarsest level, made by the first locate()
+  mutable std::vector<double> levelErrors_;          // levelMaxErrors(), measured when first asked
   mutable bool errorsReady_ = false;
-  struct CutBox {
-    uint16_t lo[3], hi[3];
-  };
-  ChunkedArray<float> cutErrors_;  // per contraction c, at [c - 1]
-  ChunkedArray<CutBox> cutBoxes_;
-  void appendCutBound(const CutBound& b) {
-    cutErrors_.push_back(b.error);
-    cutBoxes_.push_back({{b.lo[0], b.lo[1], b.lo[2]}, {b.hi[0], b.hi[1], b.hi[2]}});
-  }
-  CutGrid cutGrid_;
-  bool supportsCuts_ = false;
-  std::vector<float> finalErrors_;
+  mutable int64_t edges_ = -1;                       // edgeCount(), -1 until asked
 };
 
 template <typename Visit>
 void Hierarchy::forEachTriangle(int level, Visit visit) const {
   if (level == 0) {
     // The input triangles, in input order (counter-clockwise if the input was flipped).
-    for (size_t t = 0; 3 * t < inputIndices_.size(); ++t) {
-      const uint32_t* c = &inputIndices_[3 * t];
-      if (flippedInput_) visit(c[0], c[2], c[1]);
+    for (size_t t = 0; 3 * t < p_.inputIndices.size(); ++t) {
+      const uint32_t* c = &p_.inputIndices[3 * t];
+      if (p_.flippedInput) visit(c[0], c[2], c[1]);
       else visit(c[0], c[1], c[2]);
     }
     return;
   }
   // Alive at `level`: made by then, and removed by a later contraction or never.
-  const uint32_t made = madeBy_[level];
+  const uint32_t made = p_.madeBy[level];
   ContractionRecord record;
   uint32_t corners[3];
-  for (uint32_t c = log_.size(); c > made; --c) {
-    log_.read(c, record);
+  for (uint32_t c = p_.log.size(); c > made; --c) {
+    p_.log.read(c, record);
     for (int j = 0; j < record.sectors(); ++j) {
       if (record.makers[j] > made) continue;
       record.sector(j, corners);
       visit(callerId(corners[0]), callerId(corners[1]), callerId(corners[2]));
     }
   }
-  for (size_t t = 0; t < finalMakers_.size(); ++t)
-    if (finalMakers_[t] <= made)
-      visit(callerId(finalCorners_[3 * t]), callerId(finalCorners_[3 * t + 1]), callerId(finalCorners_[3 * t + 2]));
+  const std::vector<uint32_t>& corners3 = p_.coarsestCorners;
+  for (size_t t = 0; t < p_.coarsestMakers.size(); ++t)
+    if (p_.coarsestMakers[t] <= made)
+      visit(callerId(corners3[3 * t]), callerId(corners3[3 * t + 1]), callerId(corners3[3 * t + 2]));
 }
 
 }  // namespace rlod

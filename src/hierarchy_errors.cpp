@@ -72,7 +72,7 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   if (errorsReady_) return levelErrors_;
   errorsReady_ = true;
   levelErrors_.clear();
-  if (!coordinates_.hasHeights() || finalMakers_.empty()) return levelErrors_;
+  if (!p_.coordinates.hasHeights() || p_.coarsestMakers.empty()) return levelErrors_;
   const int levels = levelCount();
   levelErrors_.assign(levels, 0.0);
 
@@ -84,27 +84,27 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     uint32_t bucket;
   };
   std::vector<Point> points;
-  points.reserve(log_.size());
+  points.reserve(p_.log.size());
   std::vector<uint32_t> end;  // bucket ends after a sort
   {
-    const TriangleGrid coarsest(coordinates_, finalCorners_);
+    const TriangleGrid coarsest(p_.coordinates, p_.coarsestCorners);
     ContractionRecord removed;
     double w[3];
-    for (uint32_t c = 1; c <= log_.size(); ++c) {
-      log_.read(c, removed);
+    for (uint32_t c = 1; c <= p_.log.size(); ++c) {
+      p_.log.read(c, removed);
       const uint32_t u = removed.center;
       // The coarsest triangle u lies deepest in (always one: the coarsest level covers the domain).
-      const double x = coordinates_.x(u), y = coordinates_.y(u);
+      const double x = p_.coordinates.x(u), y = p_.coordinates.y(u);
       int64_t t = -1;
       double deepest = -std::numeric_limits<double>::infinity();
       coarsest.forEachNear(x, y, [&](uint32_t candidate) {
-        const double inside = barycentric(coordinates_, &finalCorners_[3 * candidate], x, y, w);
+        const double inside = barycentric(p_.coordinates, &p_.coarsestCorners[3 * candidate], x, y, w);
         if (inside > deepest) deepest = inside, t = candidate;
       });
       if (t >= 0) points.push_back({u, roundOf(c), static_cast<uint32_t>(t)});
     }
   }
-  sortByBucket(points, 0, static_cast<uint32_t>(points.size()), static_cast<uint32_t>(finalMakers_.size()), end);
+  sortByBucket(points, 0, static_cast<uint32_t>(points.size()), static_cast<uint32_t>(p_.coarsestMakers.size()), end);
 
   // Down the DAG, a triangle at a time: each triangle's points take its error on the levels it is
   // alive on, and those removed before it was made go on to the sectors of its maker's record,
@@ -116,9 +116,9 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     uint32_t begin, end;  // its points
   };
   std::vector<Node> stack;
-  for (size_t t = 0, from = 0; t < finalMakers_.size(); from = end[t++]) {
+  for (size_t t = 0, from = 0; t < p_.coarsestMakers.size(); from = end[t++]) {
     if (from == end[t]) continue;
-    stack.push_back({{finalCorners_[3 * t], finalCorners_[3 * t + 1], finalCorners_[3 * t + 2]}, finalMakers_[t], levels,
+    stack.push_back({{p_.coarsestCorners[3 * t], p_.coarsestCorners[3 * t + 1], p_.coarsestCorners[3 * t + 2]}, p_.coarsestMakers[t], levels,
                      static_cast<uint32_t>(from), end[t]});
   }
   ContractionRecord record;
@@ -133,19 +133,19 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
       double w[3];
       // A triangle that rounding makes flat (it is exactly valid) cannot weigh the point: its
       // levels go without this point's measure rather than take a meaningless one.
-      if (barycentric(coordinates_, node.corners, coordinates_.x(u), coordinates_.y(u), w) > -std::numeric_limits<double>::infinity()) {
-        const double z = w[0] * coordinates_.z(node.corners[0]) + w[1] * coordinates_.z(node.corners[1]) + w[2] * coordinates_.z(node.corners[2]);
-        const double error = std::fabs(z - coordinates_.z(u));
+      if (barycentric(p_.coordinates, node.corners, p_.coordinates.x(u), p_.coordinates.y(u), w) > -std::numeric_limits<double>::infinity()) {
+        const double z = w[0] * p_.coordinates.z(node.corners[0]) + w[1] * p_.coordinates.z(node.corners[1]) + w[2] * p_.coordinates.z(node.corners[2]);
+        const double error = std::fabs(z - p_.coordinates.z(u));
         for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
           levelErrors_[level] = std::max(levelErrors_[level], error);
       }
       if (point.removedAt < born) std::swap(points[onward++], points[p]);
     }
     if (onward == node.begin) continue;
-    log_.read(node.maker, record);
+    p_.log.read(node.maker, record);
     for (uint32_t p = node.begin; p < onward; ++p) {
       const uint32_t u = points[p].vertex;
-      points[p].bucket = static_cast<uint32_t>(sectorOf(coordinates_, record, coordinates_.x(u), coordinates_.y(u)));
+      points[p].bucket = static_cast<uint32_t>(sectorOf(p_.coordinates, record, p_.coordinates.x(u), p_.coordinates.y(u)));
     }
     const int sectors = record.sectors();
     sortByBucket(points, node.begin, onward, static_cast<uint32_t>(sectors), end);

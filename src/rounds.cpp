@@ -4,18 +4,24 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <utility>
+
+#include "candidate_line.h"
+#include "planar_mode.h"
+#include "surface_mode.h"
 
 namespace rlod {
 
-RoundRunner::RoundRunner(Triangulation& t) : t_(t), heights_(t.coordinates().hasHeights()) {
+template <typename Mode>
+Rounds<Mode>::Rounds(Triangulation& t, const Options& options) : t_(t), mode_(t, options) {
   const uint32_t n = t.inputVertexCount();
   state_.assign(n, kUnknown);
   blocked_.assign(n, 0);
+  target_.assign(n, ChosenVertex::kReplan);
 }
 
+template <typename Mode>
 template <typename Visit>
-void RoundRunner::forEachAlive(Visit visit) {
+void Rounds<Mode>::forEachAlive(Visit visit) {
   if (aliveListed_) {
     for (uint32_t v : alive_) visit(v);
     return;
@@ -25,113 +31,43 @@ void RoundRunner::forEachAlive(Visit visit) {
     if (t_.isAlive(v)) visit(v);
 }
 
-bool RoundRunner::mayMove(uint32_t v, const Options& options) const {
-  return !t_.isLocked(v) && (!t_.isBoundary(v) || !options.keepBoundary);
-}
-
-bool RoundRunner::isCandidate(uint32_t v, const Options& options) {
-  if (state_[v] != kUnknown) return state_[v] == kCandidate;
-  const bool ok = mayMove(v, options) && contractor_.plan(t_, v, ContractionRules::of(options)) == Immovable::kMovable;
-  state_[v] = ok ? kCandidate : kRejected;
-  return ok;
-}
-
-bool RoundRunner::evaluate(uint32_t v, const Options& options) {
+template <typename Mode>
+bool Rounds<Mode>::evaluate(uint32_t v, bool byError) {
   state_[v] = kRejected;
-  if (!mayMove(v, options) || contractor_.check(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
-  const Star& star = contractor_.star();
-  // 1-step targets, those whose centre alone errs least first: a target whose centre error cannot
-  // beat the best cost so far is not even validated, and a measuring scan stops once it cannot beat
-  // it. Targets are validated (exactly) only when they come up.
-  errors_->load(star);
-  ContractionPlanner& planner = contractor_.planner();
-  planner.load(t_.coordinates(), star);
-  byCentre_.clear();
-  for (int p = 0; p < star.size(); ++p)
-    if (star.closed || p == 0 || p == star.size() - 1) byCentre_.emplace_back(errors_->centreError(star, p), p);
-  // A handful of targets: sorted by insertion, without std::sort's set-up (the order is the same,
-  // as no two entries are equal).
-  for (size_t i = 1; i < byCentre_.size(); ++i)
-    for (size_t j = i; j > 0 && byCentre_[j] < byCentre_[j - 1]; --j) std::swap(byCentre_[j], byCentre_[j - 1]);
-  double best = std::numeric_limits<double>::infinity();
-  int bestTarget = -1;
-  // A star that owns no points costs its centre's error: the first valid target is the best.
-  const bool empty = errors_->ownsNothing();
-  for (const auto& [centre, candidate] : byCentre_) {
-    if (centre >= best) break;
-    if (!planner.isOneStepTarget(candidate)) continue;
-    const double c = empty ? centre : errors_->fanCost(star, candidate, best);
-    if (c < best || bestTarget < 0) best = c, bestTarget = candidate;
-    if (empty) break;
-  }
-  uint8_t target = kReplan;
-  if (bestTarget >= 0) {
-    target = bestTarget < kReplan ? static_cast<uint8_t>(bestTarget) : kReplan;
-    if (target == kReplan) contractor_.setOneStepPlan(bestTarget);  // kept by keepPlan()
-  } else {
-    // No 1-step target: the smallest-k plan, measured over its triangles.
-    if (contractor_.plan(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
-    best = errors_->cost(contractor_.star(), contractor_.plan().triangles);
-  }
-  cost_[v] = static_cast<float>(best);
+  float cost;
+  uint8_t target;
+  if (!mode_.evaluate(v, cachedFor_, byError, cost, target)) return false;
+  if (byError) cost_[v] = cost;
   target_[v] = target;
   state_[v] = kCandidate;
   return true;
 }
 
-void RoundRunner::blockNeighbours(uint32_t v) {
+template <typename Mode>
+void Rounds<Mode>::admit(uint32_t v, bool fresh) {
+  chosen_.push_back({v, target_[v], fresh});
+  blocked_[v] = stamp_;
   t_.forEachNeighbour(v, [&](uint32_t u) { blocked_[u] = stamp_; });
 }
 
-void RoundRunner::keepPlan(uint32_t v, bool justPlanned) {
-  // The contractor holds v's plan only when isCandidate(v) has just made it.
-  if (!justPlanned) contractor_.plan(t_, v, ContractionRules::of(cachedFor_));
-  const ContractionPlan& plan = contractor_.plan();
-  kept_.push_back({v, static_cast<uint32_t>(plan.target), static_cast<uint16_t>(plan.k),
-                   static_cast<uint16_t>(plan.flipped.size()), static_cast<uint32_t>(keptTriangles_.size())});
-  if (plan.k != 1) keptTriangles_.insert(keptTriangles_.end(), plan.triangles.begin(), plan.triangles.end());
-}
-
-void RoundRunner::keepChosenTarget(uint32_t v) {
-  // A measured 1-step plan needs only its target: v's star has not changed since (it would be
-  // kUnknown otherwise), so the fan is valid and the same.
-  if (target_[v] != kReplan) {
-    kept_.push_back({v, target_[v], 1, 0, 0});
-    return;
-  }
-  // A k-step plan (or a 1-step one at degree >= 255): plan again, the same way, and keep it.
-  evaluate(v, cachedFor_);
-  if (target_[v] != kReplan) {
-    kept_.push_back({v, target_[v], 1, 0, 0});
-    return;
-  }
-  keepPlan(v, true);
-}
-
-void RoundRunner::select(const Options& options, std::vector<uint32_t>& chosen) {
-  select(options);
-  chosen.clear();
-  for (const KeptPlan& plan : kept_) chosen.push_back(plan.vertex);
-}
-
-uint32_t RoundRunner::select(const Options& options) {
+template <typename Mode>
+uint32_t Rounds<Mode>::select(const Options& given) {
   if (contracted_ && !aliveListed_) {
     alive_.reserve(t_.vertexCount());
     forEachAlive([&](uint32_t v) { alive_.push_back(v); });
     aliveListed_ = true;
   }
-  kept_.clear();
-  keptTriangles_.clear();
+  const uint32_t n = t_.vertexCount();
+  const Options options = mode_.adjust(given, n);
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
-                           cachedFor_.maxSteps == options.maxSteps &&
-                           cachedFor_.keepBoundary == options.keepBoundary && cachedFor_.priority == options.priority;
+                           cachedFor_.maxSteps == options.maxSteps && cachedFor_.keepBoundary == options.keepBoundary &&
+                           cachedFor_.priority == options.priority && cachedFor_.maxNormalTurn == options.maxNormalTurn;
   if (!sameOptions) std::fill(state_.begin(), state_.end(), kUnknown);
-  const bool byError = options.priority == Priority::kError && heights_;
-  if (byError && !errors_) {
-    errors_ = std::make_unique<CarriedError>(t_);
+  byError_ = options.priority == Priority::kError && mode_.canCarryError();
+  if (byError_ && cost_.empty()) {
+    mode_.startErrors();
     cost_.assign(state_.size(), -1.0f);
-    target_.assign(state_.size(), kReplan);
-    std::fill(state_.begin(), state_.end(), kUnknown);  // their costs were never measured
+    std::fill(state_.begin(), state_.end(), kUnknown);  // their prices were never measured
   }
   cachedFor_ = options;
   cacheValid_ = true;
@@ -139,161 +75,152 @@ uint32_t RoundRunner::select(const Options& options) {
     std::fill(blocked_.begin(), blocked_.end(), 0);
     stamp_ = 1;
   }
-  return byError ? selectByError(options) : selectByIndex(options);
-}
-
-uint32_t RoundRunner::selectByIndex(const Options& options) {
-  // Rounds choose about a quarter of the vertices; growing from there avoids most copies.
-  if (kept_.capacity() == 0) kept_.reserve(t_.vertexCount() / 4);
-  forEachAlive([&](uint32_t v) {
-    if (blocked_[v] == stamp_) return;
-    const bool planning = state_[v] == kUnknown;
-    if (!isCandidate(v, options)) return;
-    keepPlan(v, planning);
-    blocked_[v] = stamp_;
-    blockNeighbours(v);
-  });
-  return static_cast<uint32_t>(kept_.size());
-}
-
-uint32_t RoundRunner::selectByError(const Options& options) {
-  const uint32_t n = t_.vertexCount();
-  uint32_t want = static_cast<uint32_t>(std::ceil(options.roundFraction * n));
+  chosen_.clear();
+  uint32_t want = byError_ ? static_cast<uint32_t>(std::ceil(options.roundFraction * n)) : n;
   if (options.minVertices < n) want = std::min(want, n - options.minVertices);
   want = std::max(want, 1u);
-  if (kept_.capacity() < want) kept_.reserve(want);
-  // Every candidate with its cost; never measured vertices are measured now, in id order (the
-  // triangulation is walked coherently). Changed ones keep their stale cost for the moment.
-  // At most one entry per vertex: reserved (growing by doubling would peak at 3x), and given back as
-  // the levels shrink, so that it does not hold the first level's size to the end.
-  heap_.clear();
-  if (heap_.capacity() > 2 * static_cast<size_t>(n)) heap_.shrink_to_fit();
-  heap_.reserve(n);
+  return byError_ ? selectByError(want, n) : selectByIndex(want);
+}
+
+template <typename Mode>
+uint32_t Rounds<Mode>::selectByIndex(uint32_t want) {
+  // Rounds choose about a quarter of the vertices; growing from there avoids most copies.
+  if (chosen_.capacity() == 0) chosen_.reserve(t_.vertexCount() / 4);
+  forEachAlive([&](uint32_t v) {
+    if (chosen_.size() >= want || blocked_[v] == stamp_ || state_[v] == kRejected) return;
+    const bool planning = state_[v] != kCandidate;
+    if (planning && !evaluate(v, false)) return;
+    admit(v, planning);
+  });
+  return static_cast<uint32_t>(chosen_.size());
+}
+
+template <typename Mode>
+uint32_t Rounds<Mode>::selectByError(uint32_t want, uint32_t n) {
+  const Options& options = cachedFor_;
+  if (chosen_.capacity() < want) chosen_.reserve(want);
+  // Every candidate with its price: never priced vertices are priced now, in id order (the
+  // triangulation is walked coherently); changed ones keep their stale price as a guess, unless the
+  // mode's cheap refusals turn them down. At most one entry per vertex: reserved (growing by
+  // doubling would peak at 3x), and given back as the levels shrink.
+  order_.clear();
+  if (order_.capacity() > 2 * static_cast<size_t>(n)) order_.shrink_to_fit();
+  order_.reserve(n);
   forEachAlive([&](uint32_t v) {
     if (state_[v] == kRejected) return;
-    if (state_[v] == kUnknown && cost_[v] < 0 && !evaluate(v, options)) return;
-    heap_.push_back(lineEntry(cost_[v], v));
-  });
-  // Batches of the cheapest, each a lazy priority queue: a changed member is measured again when it
-  // comes up, and admitted only when its cost is still the cheapest in the batch and no more than
-  // every cost outside it; a dearer one goes back in line, or back to the pool beyond the batch.
-  // Members next to an admitted vertex are passed over unmeasured. A batch is sorted once and read
-  // in order (cheaper than a heap); only the members measured again wait in a heap, kept in the
-  // batch's already read part (one goes in only after one came out, so it never runs into the unread).
-  const auto cheapestFirst = std::greater<uint64_t>();
-  uint32_t admitted = 0;
-  size_t pool = 0;  // heap_[pool..] is still to be considered
-  while (admitted < want && pool < heap_.size()) {
-    const size_t end = std::min(heap_.size(), pool + 8 * static_cast<size_t>(want - admitted) + 1024);
-    uint64_t* const first = heap_.data() + pool;
-    uint64_t* const last = heap_.data() + end;
-    if (end < heap_.size()) std::nth_element(first, last, heap_.data() + heap_.size());
-    const float outside = end < heap_.size() ? costOf(*last) : std::numeric_limits<float>::infinity();
-    sortLine(first, last);
-    uint64_t* next = first;         // [next, last): sorted, unread
-    uint64_t* requeuedEnd = first;  // [first, requeuedEnd): the heap of members measured again
-    auto cheapestLeft = [&]() -> uint64_t* {
-      if (requeuedEnd != first && (next == last || *first < *next)) return first;
-      return next;  // last when nothing is left
-    };
-    deferred_.clear();
-    while (admitted < want) {
-      uint64_t* const top = cheapestLeft();
-      if (top == last) break;
-      const uint32_t v = vertexOf(*top);
-      if (top == next) {
-        ++next;
-        if (last - next > kAhead) touch(vertexOf(next[kAhead]));
-      } else {
-        std::pop_heap(first, requeuedEnd, cheapestFirst);
-        --requeuedEnd;
-      }
-      if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
-      if (state_[v] == kUnknown) {
-        if (!evaluate(v, options)) continue;
-        if (cost_[v] > outside) {
-          deferred_.push_back(lineEntry(cost_[v], v));
-          continue;
+    if (state_[v] == kUnknown) {
+      if (cost_[v] >= 0) {
+        if (!mode_.guess(v, options)) {
+          state_[v] = kRejected;
+          return;
         }
-        const uint64_t* const rest = cheapestLeft();
-        if (rest != last && cost_[v] > costOf(*rest)) {
-          *requeuedEnd++ = lineEntry(cost_[v], v);
-          std::push_heap(first, requeuedEnd, cheapestFirst);
-          continue;
-        }
+        state_[v] = kGuessed;
+      } else if (!evaluate(v, true)) {
+        return;
       }
-      keepChosenTarget(v);
-      blocked_[v] = stamp_;
-      blockNeighbours(v);
-      ++admitted;
     }
-    // The members measured dearer than the pool go back to it, in the places of finished ones.
-    pool = end - deferred_.size();
-    std::copy(deferred_.begin(), deferred_.end(), heap_.begin() + static_cast<std::ptrdiff_t>(pool));
+    order_.push_back(lineEntry(cost_[v], v));
+  });
+  // Cheapest first, lazily: a guessed vertex is priced when it comes up, and admitted only if its
+  // price is still no more than the next in line's (else it goes back in line, into later_). The
+  // line is order_ sorted a batch at a time (a round takes a fraction of it), merged with the heap
+  // of those sent back. Past the fewest a round may remove, a mode that stops early takes nothing
+  // dearer than mode.dearest().
+  const size_t fewest = static_cast<size_t>(std::ceil(options.stopFraction * n)) + 1;
+  const double dearest = mode_.dearest(options, n);
+  const auto cheapestFirst = std::greater<uint64_t>();
+  later_.clear();
+  size_t next = 0, batchEnd = 0;
+  size_t batch = mode_.firstBatch(fewest);
+  while (chosen_.size() < want) {
+    if (next == batchEnd && next < order_.size()) {
+      const size_t wanted = Mode::kBatchPerWanted * static_cast<size_t>(want - chosen_.size());
+      batchEnd = std::min(order_.size(), next + std::min(batch, wanted) + 1024);
+      if (batch <= std::numeric_limits<size_t>::max() / 2) batch *= 2;
+      const auto first = order_.begin() + static_cast<std::ptrdiff_t>(next);
+      const auto last = order_.begin() + static_cast<std::ptrdiff_t>(batchEnd);
+      if (batchEnd < order_.size()) std::nth_element(first, last, order_.end());
+      sortLine(order_.data() + next, order_.data() + batchEnd);
+    }
+    const bool fromBatch = next < batchEnd && (later_.empty() || order_[next] <= later_.front());
+    if (!fromBatch && later_.empty()) break;
+    uint64_t entry;
+    if (fromBatch) {
+      entry = order_[next++];
+      if (batchEnd - next > kAhead) touch(vertexOf(order_[next + kAhead]));
+    } else {
+      std::pop_heap(later_.begin(), later_.end(), cheapestFirst);
+      entry = later_.back();
+      later_.pop_back();
+    }
+    const uint32_t v = vertexOf(entry);
+    if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
+    bool fresh = false;
+    if (state_[v] == kGuessed) {
+      if (!evaluate(v, true)) continue;
+      fresh = true;
+      // Next in line: in the batch, or past it (nth_element left the least of the rest at batchEnd).
+      const float inLine = next < order_.size() ? costOf(order_[next]) : std::numeric_limits<float>::infinity();
+      const float ahead = std::min(inLine, later_.empty() ? std::numeric_limits<float>::infinity() : costOf(later_.front()));
+      if (cost_[v] > ahead) {
+        later_.push_back(lineEntry(cost_[v], v));
+        std::push_heap(later_.begin(), later_.end(), cheapestFirst);
+        continue;
+      }
+    }
+    if (chosen_.size() >= fewest && cost_[v] > dearest) break;
+    admit(v, fresh);
   }
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
-  radixSort(kept_.data(), kept_.data() + kept_.size(), [](const KeptPlan& k) { return k.vertex; }, 4);
-  return static_cast<uint32_t>(kept_.size());
+  radixSort(chosen_.data(), chosen_.data() + chosen_.size(), [](const ChosenVertex& c) { return c.vertex; }, 4);
+  return static_cast<uint32_t>(chosen_.size());
 }
 
-void RoundRunner::contract(std::vector<Contraction>& done, StarListener* listener) {
-  done.clear();
-  contractKept(listener, [&](const Contraction& c) { done.push_back(c); });
-}
-
-void RoundRunner::contract(StarListener* listener, std::vector<uint32_t>& steps) {
+template <typename Mode>
+void Rounds<Mode>::contract(ContractionRecorder* recorder, std::vector<uint32_t>& steps, std::vector<Contraction>* done) {
   steps.clear();
-  contractKept(listener, [&](const Contraction& c) {
-    if (steps.size() <= static_cast<size_t>(c.k)) steps.resize(c.k + 1, 0);
-    ++steps[c.k];
-  });
-}
-
-void RoundRunner::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
-                                 const std::vector<int32_t>& newSlots) {
-  // The star's triangles are about to give their points away: their errors first.
-  starErrors_.resize(star.slots.size());
-  for (size_t j = 0; j < star.slots.size(); ++j) starErrors_[j] = static_cast<float>(errors_->triangleError(star.slots[j]));
-  contractionError_ = errors_->deal(star, triangles, newSlots);
-  if (forward_) forward_->onStarReplaced(star, triangles, newSlots);
-}
-
-template <typename Report>
-void RoundRunner::contractKept(StarListener* listener, Report report) {
-  forward_ = listener;
-  StarListener* told = errors_ ? this : listener;
-  for (const KeptPlan& plan : kept_) {
+  if (done) done->clear();
+  mode_.beginContract();
+  recorder_ = recorder;
+  for (const ChosenVertex& c : chosen_) {
     // The star is read again for its outer half-edges, which neighbouring contractions may have
     // renewed; its link order is unchanged.
-    t_.star(plan.vertex, star_);
-    if (plan.k == 1) {
-      ContractionPlanner::oneStepTriangles(star_, plan.target, triangles_);
-    } else {
-      // The link polygon of L vertices becomes L - 2 triangles.
-      const size_t count = 3 * (star_.link.size() - 2);
-      triangles_.assign(keptTriangles_.begin() + plan.triangles, keptTriangles_.begin() + plan.triangles + count);
+    t_.star(c.vertex, star_);
+    const bool targetChanged = c.target != ChosenVertex::kReplan && state_[star_.link[c.target]] == kUnknown;
+    const CarriedOut r = mode_.carryOut(c, star_, cachedFor_, byError_, targetChanged, triangles_);
+    if (!r.done) {
+      state_[c.vertex] = kUnknown;
+      continue;
     }
-    const uint32_t target = star_.link[plan.target];
     for (uint32_t u : star_.link) state_[u] = kUnknown;
-    t_.replaceStar(star_, triangles_, told);
-    state_[plan.vertex] = kRejected;
-    // The link vertices' stars now hold the new triangles, whose points a contraction of theirs must
-    // deal again: their stale costs rise to that error, a likelier guess of what a new measure gives.
-    if (errors_)
-      for (uint32_t u : star_.link) cost_[u] = std::max(cost_[u], static_cast<float>(contractionError_));
-    report(Contraction{plan.vertex, target, plan.k, plan.flips});
+    state_[c.vertex] = kRejected;
+    t_.replaceStar(star_, triangles_, this);
+    mode_.raiseStale(star_, cost_);
+    if (steps.size() <= static_cast<size_t>(r.k)) steps.resize(r.k + 1, 0);
+    ++steps[r.k];
+    if (done) done->push_back({c.vertex, star_.link[r.target], r.k, r.flips});
   }
-  kept_.clear();
-  forward_ = nullptr;
+  chosen_.clear();
+  recorder_ = nullptr;
   if (aliveListed_)
-    alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }),
-                 alive_.end());
+    alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }), alive_.end());
   contracted_ = true;
 }
 
-void RoundRunner::compact() {
-  if (errors_) errors_->compactAlongside();
+template <typename Mode>
+void Rounds<Mode>::onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
+                                  const std::vector<int32_t>& newSlots) {
+  const typename Mode::Dealt dealt = mode_.deal(star, triangles, newSlots);
+  if (recorder_) recorder_->recordContraction({star, triangles, newSlots, dealt.starErrors, dealt.error});
+}
+
+template <typename Mode>
+void Rounds<Mode>::compact() {
+  mode_.compactAlongside();
   t_.compact();
 }
+
+template class Rounds<PlanarMode>;
+template class Rounds<SurfaceMode>;
 
 }  // namespace rlod

@@ -233,11 +233,16 @@ export function createApi(Module) {
         s.levelVertexCounts = Array.from({ length: levels }, (_, i) => this.#h.levelVertexCount(i));
         s.levelTriangleCounts = Array.from({ length: levels }, (_, i) => this.#h.levelTriangleCount(i));
         // Measured by the build under priority 'error'; otherwise a walk of every removed vertex
-        // through the DAG, done when first read.
-        let maxError;
+        // through the DAG, done when first read. The DAG's parent links are counted from the log
+        // when first read, too.
+        let maxError, dagEdges;
         Object.defineProperty(s, 'maxError', {
           enumerable: true,
           get: () => (maxError ??= Array.from(this.#h.maxErrors())),
+        });
+        Object.defineProperty(s, 'dagEdges', {
+          enumerable: true,
+          get: () => (dagEdges ??= this.#h.dagEdges()),
         });
         this.#stats = s;
       }

@@ -18,12 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "build_hierarchy.h"
-#include "contraction.h"
-#include "cuts.h"
-#include "options.h"
-#include "rounds.h"
-#include "triangulation.h"
+#include "restricted_lod.h"
 
 using emscripten::val;
 
@@ -208,11 +203,10 @@ class TriangulationHandle {
   val round(rlod::Options options) {
     options.keepBoundary = keepBoundary_;
     options.priority = rlod::Priority::kIndex;
-    rlod::RoundRunner runner(t_);
-    std::vector<uint32_t> chosen;
+    rlod::TriangulationRounds rounds(t_);
     std::vector<rlod::Contraction> done;
-    runner.select(options, chosen);
-    runner.contract(done, nullptr);
+    rounds.select(options);
+    rounds.contract(done);
     std::vector<uint32_t> contracted, targets, steps;
     for (const rlod::Contraction& c : done) {
       contracted.push_back(c.vertex);
@@ -312,7 +306,6 @@ class HierarchyHandle {
     val result = val::object();
     result.set("buildMs", h_.buildMs());
     result.set("dagNodes", static_cast<double>(h_.nodeCount()));
-    result.set("dagEdges", static_cast<double>(h_.edgeCount()));
     result.set("memoryBytes", static_cast<double>(h_.memoryBytes()));
     result.set("mode", std::string(h_.isSurface() ? "surface" : "planar"));
     if (h_.isSurface()) {
@@ -337,6 +330,9 @@ class HierarchyHandle {
     result.set("rounds", rounds);
     return result;
   }
+
+  // The DAG's parent links, counted from the log: the wrapper asks only when stats.dagEdges is read.
+  double dagEdges() const { return static_cast<double>(h_.edgeCount()); }
 
   // Per-level maximum vertical error: measured by the build under priority 'error', else a walk
   // through the DAG, so the wrapper asks for it only when it is read.
@@ -434,6 +430,7 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .function("locate", &HierarchyHandle::locate)
       .function("stats", &HierarchyHandle::stats)
       .function("maxErrors", &HierarchyHandle::maxErrors)
+      .function("dagEdges", &HierarchyHandle::dagEdges)
       .function("supportsCuts", &HierarchyHandle::supportsCuts)
       .function("isSurface", &HierarchyHandle::isSurface)
       .function("extractByError", &HierarchyHandle::extractByError)

@@ -10,8 +10,7 @@
 #include <malloc.h>
 #endif
 
-#include "contraction.h"
-#include "build_hierarchy.h"
+#include "restricted_lod.h"
 #include "../../tests/native/test_meshes.h"
 
 using rlod::testing::Mesh;

@@ -7,8 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "predicates.h"
-#include "simple_polygon.h"
+#include "restricted_lod.h"
 
 namespace {
 

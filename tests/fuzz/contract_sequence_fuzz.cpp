@@ -2,9 +2,9 @@
 // (fuzz_meshes.h), with Triangulation::validate() after every step:
 //   contract  Contractor::plan with ContractionRules::unlimited, then apply (the step-by-step API)
 //   flip      Triangulation::flip of an edge at a vertex (or of any pair)
-//   round     RoundRunner select + contract with priority index or error and options from the bytes;
+//   round     TriangulationRounds select + contract with priority index or error and options from the bytes;
 //             consecutive rounds share one runner, as a build's do
-//   compact   Triangulation::compact (or RoundRunner::compact inside a run of rounds)
+//   compact   Triangulation::compact (or TriangulationRounds::compact inside a run of rounds)
 //   pin       Triangulation::pin / pinEdges
 // Each operation's own promises are checked too: a contraction removes exactly the vertex and
 // deg - 2 triangles (deg - 1 on the boundary), a flip keeps the counts, a round's chosen set is
@@ -18,11 +18,9 @@
 #include <set>
 #include <vector>
 
-#include "contraction.h"
 #include "fuzz_common.h"
 #include "fuzz_meshes.h"
-#include "rounds.h"
-#include "triangulation.h"
+#include "restricted_lod.h"
 
 using namespace rlod;
 using rlod::fuzz::Bytes;
@@ -72,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                  std::string(what) + ": a pinned edge is gone");
   };
   Contractor contractor;
-  std::unique_ptr<RoundRunner> runner;  // alive only during a run of consecutive rounds
+  std::unique_ptr<TriangulationRounds> runner;  // alive only during a run of consecutive rounds
   for (int step = 1; step <= 200 && !in.empty(); ++step) {
     const uint8_t op = in.byte() % 8;
     if (op != 2 && op != 3) runner.reset();
@@ -107,9 +105,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         o.maxSteps = kSteps[in.choice(5)];
         o.roundFraction = kFractions[in.choice(4)];
         o.minVertices = in.flag() ? in.byte() : 0;
-        if (!runner) runner = std::make_unique<RoundRunner>(t);
+        if (!runner) runner = std::make_unique<TriangulationRounds>(t);
         std::vector<uint32_t> chosen;
-        runner->select(o, chosen);
+        runner->select(o, &chosen);
         std::set<uint32_t> set(chosen.begin(), chosen.end());
         FUZZ_CHECK(set.size() == chosen.size(), "round: a vertex chosen twice");
         for (uint32_t v : chosen) {
@@ -119,7 +117,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           t.forEachNeighbour(v, [&](uint32_t u) { FUZZ_CHECK(!set.count(u), "round: two chosen vertices are adjacent"); });
         }
         std::vector<Contraction> done;
-        runner->contract(done, nullptr);
+        runner->contract(done);
         FUZZ_CHECK(done.size() == chosen.size(), "round: not every chosen vertex was contracted");
         for (const Contraction& c : done) {
           FUZZ_CHECK(!t.isAlive(c.vertex) && t.isAlive(c.target), "round: a contracted vertex is still there");

@@ -17,12 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "build_hierarchy.h"
-#include "cuts.h"
-#include "hierarchy.h"
 #include "level_validator.h"
+#include "restricted_lod.h"
 #include "surface_validator.h"
-#include "predicates.h"
 
 namespace rlod::fuzz {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fuzz_common.h"
-#include "predicates.h"
+#include "restricted_lod.h"
 #include "test_meshes.h"
 
 namespace rlod::fuzz {

@@ -12,6 +12,7 @@
 #include "carried_error.h"
 #include "contraction_planner.h"
 #include "predicates.h"
+#include "planar_mode.h"
 #include "rounds.h"
 #include "test_meshes.h"
 
@@ -50,9 +51,9 @@ bool contains(const Mesh& m, uint32_t a, uint32_t b, uint32_t c, uint32_t p) {
 }
 
 // Rounds under priority 'error' that hand each contraction to a check before the next one.
-struct Checked : rlod::StarListener {
+struct Checked : rlod::ContractionRecorder {
   int contractions = 0;
-  void onStarReplaced(const Star&, const std::vector<int32_t>&, const std::vector<int32_t>&) override { ++contractions; }
+  void recordContraction(const rlod::ContractionReport&) override { ++contractions; }
 };
 
 void checkOwnership(const Mesh& m, const Triangulation& t, const CarriedError& errors) {
@@ -140,9 +141,9 @@ TEST(CarriedError, RoundsByErrorKeepEveryLevelValidAndItsErrorExact) {
   const Mesh m = noisyTerrain(5);
   Triangulation t;
   ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
-  rlod::RoundRunner runner(t);
   Options o;
   o.priority = rlod::Priority::kError;
+  rlod::Rounds<rlod::PlanarMode> runner(t, o);
   std::vector<uint32_t> steps;
   Checked listener;
   for (int round = 0; round < 200; ++round) {

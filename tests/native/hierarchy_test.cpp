@@ -7,7 +7,7 @@
 #include <random>
 
 #include "build_hierarchy.h"
-#include "rounds.h"
+#include "restricted_lod.h"
 #include "level_validator.h"
 #include "test_meshes.h"
 
@@ -214,16 +214,16 @@ TEST(Rounds, EveryRoundValidForBothPrioritiesOnANoisyTerrain) {
   for (auto priority : {rlod::Priority::kIndex, rlod::Priority::kError}) {
     Triangulation t;
     ASSERT_TRUE(t.build(rlod::Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
-    rlod::RoundRunner runner(t);
+    rlod::TriangulationRounds runner(t);
     Options o;
     o.priority = priority;
     std::vector<uint32_t> chosen;
     std::vector<rlod::Contraction> done;
     for (int round = 0; round < 200; ++round) {
-      runner.select(o, chosen);
+      runner.select(o, &chosen);
       if (chosen.empty()) break;
       const uint32_t before = t.vertexCount();
-      runner.contract(done, nullptr);
+      runner.contract(done);
       ASSERT_EQ(done.size(), chosen.size());
       ASSERT_EQ(t.vertexCount(), before - chosen.size());
       const rlod::Status s = t.validate();

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "predicates.h"
+#include "restricted_lod.h"
 
 namespace rlod::testing {
 

@@ -6,8 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "predicates.h"
-#include "triangulation.h"
+#include "restricted_lod.h"
 
 namespace rlod::testing {
 

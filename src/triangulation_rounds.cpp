@@ -1,0 +1,26 @@
+#include "planar_mode.h"
+#include "restricted_lod.h"
+#include "rounds.h"
+
+namespace rlod {
+
+TriangulationRounds::TriangulationRounds(Triangulation& t) : rounds_(std::make_unique<Rounds<PlanarMode>>(t, Options{})) {}
+
+TriangulationRounds::~TriangulationRounds() = default;
+
+uint32_t TriangulationRounds::select(const Options& options, std::vector<uint32_t>* chosen) {
+  const uint32_t count = rounds_->select(options);
+  if (chosen) {
+    chosen->clear();
+    for (const ChosenVertex& c : rounds_->chosen()) chosen->push_back(c.vertex);
+  }
+  return count;
+}
+
+void TriangulationRounds::contract(std::vector<Contraction>& done) { rounds_->contract(nullptr, steps_, &done); }
+
+double TriangulationRounds::levelMaxError() const { return rounds_->levelMaxError(); }
+
+void TriangulationRounds::compact() { rounds_->compact(); }
+
+}  // namespace rlod
