@@ -5,7 +5,6 @@
 // terminates the builder instead, which also hands all of its memory back at once, and the current
 // worker - the shown mesh, its hierarchy, its cut - is untouched. A builder that fails or dies is
 // dropped the same way. When a build is shown, its worker becomes current and the old one is ended.
-const WORKER_URL = new URL('./worker.js', import.meta.url);
 
 export class BuildWorkers {
   /**
@@ -57,7 +56,9 @@ export class BuildWorkers {
   }
 
   #spawn() {
-    const worker = new Worker(WORKER_URL, { type: 'module' });
+    // One expression, as bundlers need it to bundle the worker with its imports (Vite, webpack):
+    // a URL kept in a variable ships web/worker.js as a raw copy whose imports do not resolve.
+    const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
     const role = () => (worker === this.builder ? 'builder' : worker === this.current ? 'current' : null);
     worker.onmessage = ({ data }) => {
       const from = role();
