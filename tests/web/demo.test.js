@@ -4,51 +4,30 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { jest } from '@jest/globals';
 import { stlText, plyText } from './mesh-writers.js';
-import { validateLevel } from '../js/validator.js';
 import * as harness from './page-harness.js';
+import * as checks from './demo-checks.js';
 
 const { fixture, shots, READY_MS } = harness;
 
-let demo = null;
 let page = null;
 let problems = []; // console errors and page errors, asserted empty at the end
 
 jest.setTimeout(15 * 60_000);
 
-const { text, count, builds, waitForBuild, shot } = harness.pageSession('demo', (started) => {
-  demo = started;
+const session = harness.pageSession('demo', (started) => {
   ({ page, problems } = started);
 });
+const { text, count, builds, waitForBuild, shot } = session;
 
 const chart = '[data-testid=error-chart]';
-const shownLevel = async () => Number((await text('level-label')).split('/')[0]);
-/** The HUD's error figure as a number; it must read "<digits> m" (thousands separated). */
-async function shownError() {
-  const shown = await text('level-error');
-  expect(shown).toMatch(/^\d{1,3}(,\d{3})*(\.\d+)? m$/);
-  return Number(shown.replace(/[, m]/g, ''));
-}
-/** The page shows three significant digits, whole numbers from 1000: the rounding allowed. */
-const rounding = (e) => (e >= 1000 ? 0.5 : 0.005 * e);
+const shownLevel = () => checks.shownLevel(session);
+const shownError = () => checks.shownError(session);
+const { rounding } = checks;
 /** Waits for Martini's measured series (it follows the stats, measured in the worker). */
 const waitForMartini = () => page.waitForFunction((sel) => document.querySelectorAll(`${sel} path.martini`).length > 3,
   chart, { timeout: READY_MS, polling: 250 });
 
-test('opens on fuji with the hierarchy built', async () => {
-  await page.goto(`${demo.url}?test`); // ?test publishes window.__demo (web/test-hooks.js)
-  await waitForBuild(0);
-  expect(await text('status')).toBe('ready');
-  expect(await count('triangle-count')).toBeGreaterThan(500_000); // 511 x 511 cells, two triangles each
-  expect(await count('vertex-count')).toBe(512 * 512);
-  expect(Number(await page.getByTestId('level-slider').getAttribute('max'))).toBeGreaterThan(2);
-  await expect(page.getByTestId('canvas').isVisible()).resolves.toBe(true);
-  // The theory panel and the level error fill in once the stats arrive (right after the levels).
-  await page.waitForFunction(() => document.getElementById('fig-nodes').textContent !== '-', null, { timeout: 60_000 });
-  expect(Number(await page.locator('#fig-nodes').textContent())).toBeGreaterThan(1); // DAG nodes / n
-  expect(Number(await page.locator('#fig-levels').textContent())).toBe(Number(await page.getByTestId('level-slider').getAttribute('max')) + 1);
-  await expect(page.getByTestId('level-error').textContent()).resolves.toMatch(/^0(\.0+)? m$/); // level 0 is the input
-  await shot('1-fuji');
-});
+test('opens on fuji with the hierarchy built', () => checks.opensOnFuji(session));
 
 test('the level error is the build\'s measured figure, with its unit, at every level', async () => {
   const maxError = await page.evaluate(() => window.__demo.maxError);
@@ -118,31 +97,7 @@ test('an error bound shows the coarsest level within it', async () => {
   await input.fill('');
 });
 
-test('scrubbing to the coarsest level drops the triangle count, quickly', async () => {
-  const fine = await count('triangle-count');
-  const slider = page.getByTestId('level-slider');
-  const last = Number(await slider.getAttribute('max'));
-  // Step through every level with the keyboard (the page's arrow keys), then back, to time switches.
-  await page.evaluate(() => { window.__demo.switchTimes.length = 0; document.activeElement?.blur(); });
-  for (let i = 0; i < last; i++) await page.keyboard.press('ArrowRight');
-  expect(await text('level-label')).toMatch(new RegExp(`^${last}\\b`));
-  for (let i = 0; i < last; i++) await page.keyboard.press('ArrowLeft');
-  const times = await page.evaluate(() => window.__demo.switchTimes.slice());
-  const sorted = [...times].sort((a, b) => a - b);
-  const median = sorted[sorted.length >> 1];
-  const revisits = times.slice(last).sort((a, b) => a - b); // second pass: index buffers already on the GPU
-  console.log(`fuji level switch (CPU side, software GL): median ${median.toFixed(2)} ms, max ${sorted.at(-1).toFixed(2)} ms ` +
-    `over ${times.length} switches; revisits max ${revisits.at(-1).toFixed(2)} ms`);
-  expect(median).toBeLessThan(16); // the goal is <= 16 ms per switch on fuji
-  // The slider itself, as a user drags it.
-  await slider.focus();
-  await page.keyboard.press('End');
-  expect(Number(await slider.inputValue())).toBe(last);
-  const coarse = await count('triangle-count');
-  expect(coarse).toBeLessThan(fine / 10);
-  expect(await text('level-label')).toMatch(new RegExp(`^${last}\\b`));
-  await shot('2-fuji-coarsest');
-});
+test('scrubbing to the coarsest level drops the triangle count, quickly', () => checks.scrubsToCoarsest(session));
 
 test('click pins, shift-click unpins, alt-click pins an edge; a rebuild keeps them at every level', async () => {
   const slider = page.getByTestId('level-slider');
@@ -277,119 +232,11 @@ test('a closed mesh (not a height field) builds in surface mode; a terrain after
 
 // ---- cuts through the hierarchy: view-dependent and error-bound modes ----
 
-/** Waits for a cut newer than the `after`-th one, answering the camera at rest (web/test-hooks.js). */
-async function waitForCut(after) {
-  await page.waitForFunction((n) => window.__demo.cuts.length > n && window.__demo.cutSettled(), after, { timeout: 60_000, polling: 100 });
-  return page.evaluate(() => window.__demo.cuts.at(-1));
-}
-const cutsShown = () => page.evaluate(() => window.__demo.cuts.length);
-/** Waits until the newest view has been answered and the camera is at rest. */
-const waitForSettled = () => page.waitForFunction(() => window.__demo.cutSettled(), null, { timeout: 60_000, polling: 100 });
+const waitForCut = (after) => checks.waitForCut(page, after);
+const cutsShown = () => checks.cutsShown(page);
+const waitForSettled = () => checks.waitForSettled(page);
 
-/** Wheel notches over the view's centre: negative zooms in. Resolves with the new camera distance. */
-async function zoom(notches) {
-  const box = await page.getByTestId('canvas').boundingBox();
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  for (let i = 0; i < Math.abs(notches); i++) {
-    await page.mouse.wheel(0, Math.sign(notches) * 200);
-    await page.waitForTimeout(60);
-  }
-  return page.evaluate(() => window.__demo.cameraDistance());
-}
-
-/** The shown triangles checked by the tests' independent validator against level 0 of the shown mesh. */
-async function validateShown() {
-  const { positions, level0, shown } = await page.evaluate(() => window.__demo.shownMesh());
-  const { typed } = harness;
-  return validateLevel({ positions: typed(positions, Float32Array), stride: 3, indices: typed(level0, Uint32Array) }, typed(shown, Uint32Array));
-}
-
-test('view-dependent mode: a valid cut that gets finer as the camera comes closer and coarser as it leaves', async () => {
-  const before = await builds();
-  await page.evaluate(() => { window.__demo.maxError = null; });
-  await page.getByTestId('sample-select').selectOption('fuji');
-  await waitForBuild(before);
-  await page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000 });
-  const levels = await page.evaluate(() => window.__demo.levelTriangleCounts);
-  expect(await page.getByTestId('pixel-error').inputValue()).toBe('1'); // the default: 1 px
-  const n = await cutsShown();
-  await page.getByTestId('cut-mode').selectOption('view');
-  const first = await waitForCut(n);
-  expect(first.mode).toBe('view');
-  const start = await count('triangle-count');
-  expect(start).toBe(first.triangleCount);
-  expect(start).toBeGreaterThan(0);
-  expect(levels).not.toContain(start); // levels mixed, not a whole level
-  expect(await text('level-label')).toBe('mixed');
-  expect(await text('cut-time')).toMatch(/^\d+(\.\d)? \/ \d+ ms$/);
-  expect(await page.getByTestId('level-slider').isVisible()).toBe(false);
-  expect(await validateShown()).toBe(''); // a planar triangulation of the same domain
-  await page.getByTestId('wireframe-toggle').check();
-  await shot('8-view-mode-wireframe');
-
-  // Closer: every triangle is nearer, so more of them are needed within a pixel.
-  const d0 = await page.evaluate(() => window.__demo.cameraDistance());
-  let m = await cutsShown();
-  const d1 = await zoom(-6);
-  expect(d1).toBeLessThan(d0 * 0.8);
-  await waitForCut(m);
-  const near = await count('triangle-count');
-  expect(near).toBeGreaterThan(start * 1.2);
-  expect(levels).not.toContain(near);
-  await shot('8b-view-mode-closer-wireframe');
-  // An orbit drag: the cut follows the camera round (a new cut, the detail moved with the eye).
-  m = await cutsShown();
-  const box = await page.getByTestId('canvas').boundingBox();
-  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.4);
-  await page.mouse.down();
-  await page.mouse.move(box.x + box.width * 0.35, box.y + box.height * 0.45, { steps: 8 });
-  await page.mouse.up();
-  await page.evaluate(() => window.__demo.stopCamera()); // no damped glide for a minute at software GL's frame rate
-  await waitForCut(m);
-  expect(await validateShown()).toBe('');
-  await shot('8c-view-mode-orbited-wireframe');
-  // Farther: fewer triangles than at the start.
-  m = await cutsShown();
-  const d2 = await zoom(14);
-  expect(d2).toBeGreaterThan(d0 * 1.5);
-  await waitForCut(m);
-  const far = await count('triangle-count');
-  expect(far).toBeLessThan(start);
-  console.log(`fuji view mode, 1 px: ${start} triangles at the start (distance ${d0.toFixed(0)}), ${near} closer (${d1.toFixed(0)}), ${far} farther (${d2.toFixed(0)})`);
-  await shot('8d-view-mode-farther-wireframe');
-
-  // A coarser tolerance: fewer triangles for the same camera.
-  m = await cutsShown();
-  await page.getByTestId('pixel-error').fill('4');
-  await waitForCut(m);
-  expect(await count('triangle-count')).toBeLessThan(far);
-  await shot('8e-view-mode-farther-4px-wireframe');
-  // Frozen: the cut of a close camera, seen from the first camera - fine near that eye, coarse away from it.
-  m = await cutsShown();
-  await zoom(-30);
-  await waitForCut(m);
-  const close = await count('triangle-count');
-  m = await cutsShown();
-  await page.getByTestId('freeze-cut').check();
-  await page.evaluate(() => window.__demo.frameCamera());
-  await waitForSettled();
-  expect(await cutsShown()).toBe(m + 1); // the freeze itself (the same eye), none for the camera move
-  expect(await count('triangle-count')).toBe(close);
-  await shot('8f-view-mode-frozen-close-cut-from-afar-4px-wireframe');
-  m = await cutsShown();
-  await page.getByTestId('freeze-cut').uncheck();
-  await waitForCut(m);
-  expect(await count('triangle-count')).toBeLessThan(close); // the cut of this farther camera again
-  await page.getByTestId('wireframe-toggle').uncheck();
-  await page.getByTestId('pixel-error').fill('1');
-  // Back to levels: instant, the level on screen again.
-  await page.getByTestId('cut-mode').selectOption('levels');
-  expect(await page.getByTestId('level-slider').isVisible()).toBe(true);
-  expect(await count('triangle-count')).toBe(levels[await shownLevel()]);
-  m = await cutsShown();
-  await page.getByTestId('cut-mode').selectOption('view');
-  await waitForCut(m);
-});
+test('view-dependent mode: a valid cut that gets finer as the camera comes closer and coarser as it leaves', () => checks.viewDependentCut(session));
 
 test('view-dependent mode: frames per second while orbiting fuji at 1 px', async () => {
   // The framing a visitor starts with (where the previous test may have left the camera already).
@@ -415,35 +262,7 @@ test('view-dependent mode: frames per second while orbiting fuji at 1 px', async
   console.log(`fuji levels mode orbit at level 0 (${await text('triangle-count')} triangles, software GL): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`);
 });
 
-test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', async () => {
-  const maxError = await page.evaluate(() => window.__demo.maxError);
-  const levels = await page.evaluate(() => window.__demo.levelTriangleCounts);
-  let m = await cutsShown();
-  await page.getByTestId('cut-mode').selectOption('error');
-  const input = page.getByTestId('cut-error-bound');
-  expect(await input.isVisible()).toBe(true);
-  expect(Number(await input.inputValue())).toBeGreaterThan(0); // a first bound is suggested
-  await waitForCut(m);
-  for (const bound of [10, 50, 2.5]) {
-    m = await cutsShown();
-    await input.fill(String(bound));
-    const cut = await waitForCut(m);
-    expect(cut.mode).toBe('error');
-    expect(cut.maxError).toBeLessThanOrEqual(bound);
-    expect(await shownError()).toBeLessThanOrEqual(bound + rounding(bound));
-    const triangles = await count('triangle-count');
-    expect(triangles).toBe(cut.triangleCount);
-    let level = 0; // the coarsest whole level within the bound (levelForError)
-    maxError.forEach((e, i) => { if (e <= bound) level = i; });
-    expect(triangles).toBeLessThanOrEqual(levels[level]);
-    expect(levels).not.toContain(triangles);
-    expect(await text('cut-note')).toMatch(new RegExp(`level ${level}, has ${levels[level].toLocaleString('en-US')} triangles`));
-    console.log(`fuji error-bound cut, ${bound} m: ${triangles} triangles, max error ${cut.maxError.toFixed(2)} m, extract ${cut.ms.toFixed(1)} ms; level ${level} within it: ${levels[level]} triangles`);
-  }
-  expect(await validateShown()).toBe('');
-  await shot('9-error-bound-mode');
-  await page.getByTestId('cut-mode').selectOption('levels');
-});
+test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', () => checks.errorBoundCut(session));
 
 /** Picks the fractal sample at 2049 x 2049 (about a minute to build here) and waits until it builds. */
 async function startLongBuild() {

@@ -1,8 +1,9 @@
 // The browser tests' harness (tests/web/*.test.js): a real Vite dev server (root web/) and Debian's
 // Chromium driven by playwright-core, one page per test file, and helpers that read the page's
-// data-testid contract. Set DEMO_URL to test an already running server instead (e.g. a static
-// build of web/dist). Vite runs as a child process: inside Jest's VM-module sandbox its config
-// bundling fails. Screenshots go to test-results/ (gitignored).
+// data-testid contract. Set DEMO_URL to test an already running server instead; a test file can
+// also bring its own server (tests/web/built-demo.test.js serves the static build). Vite runs as a
+// child process: inside Jest's VM-module sandbox its config bundling fails. Screenshots go to
+// test-results/ (gitignored).
 import { mkdirSync } from 'node:fs';
 import { spawn } from 'node:child_process';
 import { createServer as netServer } from 'node:net';
@@ -44,13 +45,17 @@ async function startVite() {
 }
 
 /**
- * Starts the server (unless DEMO_URL is set) and a browser page. Returns { page, url, problems,
- * close() }; problems collects console errors and page errors, for a test to assert empty.
+ * Starts the server and a browser page. The server: `serve()` when given (it resolves with
+ * { url, close() }), else DEMO_URL when set, else the Vite dev server. Returns { page, url,
+ * problems, failedRequests, close() }: problems collects console errors and page errors,
+ * failedRequests every request of the page and its workers that failed or was answered with a
+ * status of 400 or more, for a test to assert empty.
  */
-export async function startDemo() {
+export async function startDemo({ serve } = {}) {
   mkdirSync(shots, { recursive: true });
-  let server = null, url = process.env.DEMO_URL;
-  if (!url) ({ server, url } = await startVite());
+  let server = null, served = null, url = process.env.DEMO_URL;
+  if (serve) ({ url } = served = await serve());
+  else if (!url) ({ server, url } = await startVite());
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking',
@@ -60,6 +65,11 @@ export async function startDemo() {
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  // The context hears the page's workers' requests too, but Chromium need not report every import
+  // of a worker script that fails to load: a test that owns the server reads its log as well.
+  const failedRequests = [];
+  page.context().on('requestfailed', (r) => failedRequests.push(`${r.failure()?.errorText} ${r.url()}`));
+  page.context().on('response', (r) => { if (r.status() >= 400) failedRequests.push(`${r.status()} ${r.url()}`); });
   // Vite allows one dev server per project at a time: the next test file's may start only once
   // this one has exited.
   const exited = server ? new Promise((resolve) => server.once('exit', resolve)) : null;
@@ -67,25 +77,28 @@ export async function startDemo() {
     await browser.close();
     server?.kill();
     await exited;
+    await served?.close();
   };
-  return { page, url, problems, close };
+  return { page, url, problems, failedRequests, close };
 }
 
 /**
  * One page session per test file: the demo starts before the file's tests (onStart(demo) takes its
- * page) and closes after them. Returns the page helpers below bound to that page, screenshots
- * named `${shotPrefix}-name`.
+ * page; options go to startDemo) and closes after them. Returns the page helpers below bound to
+ * that page, screenshots named `${shotPrefix}-name`, and the session's page and url.
  */
-export function pageSession(shotPrefix, onStart) {
+export function pageSession(shotPrefix, onStart, options = {}) {
   let demo = null;
   beforeAll(async () => {
-    demo = await startDemo();
+    demo = await startDemo(options);
     onStart(demo);
   });
   afterAll(async () => {
     await demo?.close();
   });
   return {
+    get page() { return demo.page; },
+    get url() { return demo.url; },
     text: (id) => text(demo.page, id),
     count: (id) => count(demo.page, id),
     builds: () => builds(demo.page),

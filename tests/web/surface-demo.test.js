@@ -8,23 +8,23 @@ import { jest } from '@jest/globals';
 import { PNG } from 'pngjs';
 import { sphereObj, uvSphere, texturedGlb } from './mesh-writers.js';
 import * as harness from './page-harness.js';
+import * as checks from './demo-checks.js';
 
 const { fixture, shots, typed } = harness;
 
-let demo = null;
 let page = null;
 let problems = [];
 
 jest.setTimeout(10 * 60_000);
 
-const { text, count, builds, waitForBuild, shot } = harness.pageSession('surface', (started) => {
-  demo = started;
+const session = harness.pageSession('surface', (started) => {
   ({ page, problems } = started);
 });
+const { text, count, builds, waitForBuild, shot } = session;
 const hooks = (f, arg) => page.evaluate(f, arg);
-const lastLevel = async () => Number(await page.getByTestId('level-slider').getAttribute('max'));
+const lastLevel = () => checks.lastLevel(page);
 const levelIndices = async (i) => typed(await hooks((k) => window.__demo.levelIndices(k), i), Uint32Array);
-const waitForStats = () => page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000, polling: 100 });
+const waitForStats = () => checks.waitForStats(page);
 
 async function loadSample(name) {
   const before = await builds();
@@ -106,26 +106,7 @@ async function checkUnwelded(positions, vertexTotal) {
 }
 let hierarchyVertexCounts = [];
 
-test('surface: the bunny sample builds in surface mode, with the planar-only parts off', async () => {
-  await page.goto(`${demo.url}?test&sample=bunny`); // ?sample= opens on a sample other than fuji
-  await waitForBuild(0);
-  await waitForStats();
-  expect(await page.evaluate(() => window.__demo.lastBuild.mode)).toBe('surface');
-  const { buildMs, extractMs } = await page.evaluate(() => window.__demo.lastBuild);
-  console.log(`bunny in the page's worker: build ${buildMs.toFixed(0)} ms, levels extracted in ${extractMs.toFixed(0)} ms`);
-  await expect(page.locator('#mesh-info').textContent()).resolves.toMatch(/Stanford bunny.*surface mode/);
-  expect(await count('vertex-count')).toBe(34_834); // the vertices its triangles use
-  expect(await count('triangle-count')).toBe(69_451);
-  expect(await lastLevel()).toBeGreaterThan(10);
-  expect(await page.getByTestId('cut-mode').isDisabled()).toBe(true);
-  expect(await page.getByTestId('surface-note').isVisible()).toBe(true);
-  expect(await page.locator('#exaggeration').isDisabled()).toBe(true);
-  await expect(page.locator('#level-error-label').textContent()).resolves.toMatch(/error bound/);
-  await page.waitForFunction(() => /planar mode/.test(document.querySelector('[data-testid=martini-note]').textContent), null, { timeout: 60_000 });
-  expect(await page.locator('[data-testid=error-chart] path.martini').count()).toBe(0);
-  expect(await hooks(() => window.__demo.look)).toEqual({ source: 'plain', textured: false });
-  await shot('1-bunny');
-});
+test('surface: the bunny sample builds in surface mode, with the planar-only parts off', () => checks.bunnyInSurfaceMode(session));
 
 test('surface: scrubbing the bunny\'s levels lowers the triangle count; the panel shows each level\'s error bound', async () => {
   const triangles = await hooks(() => window.__demo.levelTriangleCounts);
