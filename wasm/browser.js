@@ -1,5 +1,6 @@
 // Browser, worker and bundler entry: the ES module build, with the .wasm resolved relative to this
-// file (bundlers such as Vite and webpack see the `new URL(..., import.meta.url)` and ship the file).
+// file (Vite and webpack see the `new URL(..., import.meta.url)` and ship the file; esbuild leaves it
+// to the app, which passes init({ wasmUrl }): docs/deploy.md).
 import factory from '../dist/restricted-lod.web.js';
 import { createApi } from './api.js';
 
@@ -14,7 +15,12 @@ let instance;
 export function init(options = {}) {
   if (!instance) {
     const wasmUrl = options.wasmUrl ?? new URL('../dist/restricted-lod.web.wasm', import.meta.url);
-    instance = factory({ locateFile: () => String(wasmUrl) }).then(createApi);
+    // Emscripten's own message ("both async and sync fetching of the wasm failed") names no URL.
+    const failed = (err) => {
+      throw new Error(`init: could not load the WebAssembly module from ${wasmUrl} (${err?.message ?? err}); ` +
+        'a bundler that does not ship the .wasm, such as esbuild, needs it copied from the package\'s dist/ and passed as init({ wasmUrl })', { cause: err });
+    };
+    instance = factory({ locateFile: () => String(wasmUrl) }).then(createApi, failed);
     instance.catch(() => {
       instance = undefined;
     });
