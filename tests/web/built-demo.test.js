@@ -6,7 +6,7 @@
 // The page checks are the dev-server tests' own (tests/web/demo-checks.js).
 import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
-import { dirname, join, relative } from 'node:path';
+import { dirname, join } from 'node:path';
 import { jest } from '@jest/globals';
 import * as harness from './page-harness.js';
 import * as checks from './demo-checks.js';
@@ -37,9 +37,6 @@ const session = harness.pageSession('built', (started) => {
   },
 });
 
-const files = (dir) => readdirSync(dir, { recursive: true, withFileTypes: true })
-  .filter((e) => e.isFile()).map((e) => relative(built, join(e.parentPath, e.name)));
-
 /** The relative URLs a built JavaScript file asks for: static and dynamic imports, new URL(..., import.meta.url). */
 function relativeUrls(source) {
   const found = [];
@@ -49,7 +46,7 @@ function relativeUrls(source) {
 }
 
 test('web/dist has the worker bundled with its imports, the .wasm and the samples', () => {
-  const emitted = files(built);
+  const emitted = readdirSync(built, { recursive: true }); // paths relative to web/dist, folders too
   const js = emitted.filter((f) => f.endsWith('.js'));
   // Every relative URL of every chunk names a file of the build (a raw copy of web/worker.js asks
   // for ../wasm/browser.js, ./mesh/sources.js, ...).
