@@ -308,6 +308,8 @@ export function createApi(Module) {
     Triangulation,
     buildHierarchy,
     weldByPosition,
+    // The defaults of buildHierarchy's options, as the core states them (src/options.h).
+    defaultOptions: () => ({ ...options.defaults, stride: 3 }),
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).
     memoryBytes: () => Module.HEAPU8.length,
     // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.

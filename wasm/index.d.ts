@@ -33,7 +33,14 @@ export interface RestrictedLod {
   heapTopBytes(): number;
   /** The same function as the named export weldByPosition. */
   weldByPosition: typeof weldByPosition;
+  /** The default of every buildHierarchy option that has one (a fresh copy). */
+  defaultOptions(): Required<Pick<HierarchyOptions, DefaultedOption>>;
 }
+
+/** The options of buildHierarchy that have a default. */
+export type DefaultedOption =
+  | 'stride' | 'mode' | 'maxNormalTurn' | 'maxDegree' | 'maxSteps' | 'keepBoundary' | 'priority'
+  | 'roundFraction' | 'minVertices' | 'stopFraction' | 'maxLevels';
 
 /**
  * A mesh whose vertices are split along UV or normal seams, welded by position for the build
@@ -56,54 +63,74 @@ export interface Weld {
 export function weldByPosition(positions: Positions, indices: Uint32Array, options?: { stride?: number }): Weld;
 
 export interface HierarchyOptions {
-  /** 2 (x,y) or 3 (x,y,z); default 3. In planar mode z is a height used only for the error. */
+  /**
+   * 2 (x,y) or 3 (x,y,z). In planar mode z is a height used only for the error.
+   * @default 3
+   */
   stride?: 2 | 3;
   /**
    * 'planar': x, y a planar triangulation of a disk, z a height. 'surface': a triangle mesh in
-   * space, closed or open, several components, defects worked round (needs stride 3). 'auto'
-   * (default): planar when x, y is a valid planar triangulation, else surface.
+   * space, closed or open, several components, defects worked round (needs stride 3). 'auto':
+   * planar when x, y is a valid planar triangulation, else surface.
+   * @default 'auto'
    */
   mode?: 'auto' | 'planar' | 'surface';
   /**
    * Surface mode: no new triangle's normal turns by more than this (radians, 0 < a <= pi) against
    * the one it replaces; a boundary vertex where the boundary turns by more is a corner and stays.
-   * Default 1.5.
+   * @default 1.5
    */
   maxNormalTurn?: number;
   /** Vertex ids present in every level. */
   pinned?: VertexIds;
   /** Pairs [a0,b0,a1,b1,...] of existing edges present in every level. */
   pinnedEdges?: VertexIds;
-  /** Candidates have at most this degree (integer >= 3); default 6. */
+  /**
+   * Candidates have at most this degree (integer >= 3).
+   * @default 6
+   */
   maxDegree?: number;
-  /** k of k-step contractions allowed (integer >= 1); default 2. */
+  /**
+   * k of k-step contractions allowed (integer >= 1).
+   * @default 2
+   */
   maxSteps?: number;
   /**
-   * true: no boundary vertex moves. false (default): planar mode contracts boundary vertices on
-   * straight runs of the boundary; surface mode slides boundary vertices that are not corners
-   * along the boundary (see maxNormalTurn).
+   * true: no boundary vertex moves. false: planar mode contracts boundary vertices on straight
+   * runs of the boundary; surface mode slides boundary vertices that are not corners along the
+   * boundary (see maxNormalTurn).
+   * @default false
    */
   keepBoundary?: boolean;
   /**
-   * 'error' (default): cheapest contractions first -- by the true vertical error against the input
-   * (planar mode) or by the carried distance to the input in space (surface mode); 'index':
-   * geometry only, deterministic vertex order, fastest.
+   * 'error': cheapest contractions first -- by the true vertical error against the input (planar
+   * mode) or by the carried distance to the input in space (surface mode); 'index': geometry only,
+   * deterministic vertex order, fastest.
+   * @default 'error'
    */
   priority?: 'index' | 'error';
   /**
-   * Under priority 'error', the share of a level a round removes (0 < f <= 1); default 0.2. In
-   * surface mode a round may stop sooner, before contractions dearer than 1.25x the level's error.
-   * Smaller gives more, finer-spaced levels; near 0.25 and above quality drops sharply.
+   * Under priority 'error', the share of a level a round removes (0 < f <= 1). In surface mode a
+   * round may stop sooner, before contractions dearer than 1.25x the level's error. Smaller gives
+   * more, finer-spaced levels; near 0.25 and above quality drops sharply.
+   * @default 0.2
    */
   roundFraction?: number;
-  /** Stop when a level has no more than this many vertices; default 0. */
+  /**
+   * Stop when a level has no more than this many vertices.
+   * @default 0
+   */
   minVertices?: number;
   /**
-   * Stop when a round would remove less than this fraction (0..1) of its level; default 1/28. The
-   * depth also never exceeds 8 log2(n / (m + b)) + 8 levels (m pinned, b boundary vertices).
+   * Stop when a round would remove less than this fraction (0..1) of its level. The depth also
+   * never exceeds 8 log2(n / (m + b)) + 8 levels (m pinned, b boundary vertices).
+   * @default 1 / 28
    */
   stopFraction?: number;
-  /** Integer >= 1 or Infinity (default). */
+  /**
+   * The most levels, the input's included: an integer >= 1, or Infinity.
+   * @default Infinity
+   */
   maxLevels?: number;
   /** Called after each round with the round number and the new level's vertex count. */
   onProgress?: (round: number, vertexCount: number) => void;

@@ -149,7 +149,7 @@ t.delete();
 console.log(JSON.stringify(shapes));
 `);
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
+      lod: ['Triangulation', 'buildHierarchy', 'defaultOptions', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
       level: ['indices', 'triangleCount', 'vertexCount'],
       stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'mode', 'rounds'],
       round0: ['removed', 'steps'],

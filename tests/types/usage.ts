@@ -23,6 +23,11 @@ void cdnOptions;
 
 async function main(): Promise<number> {
   const lod: RestrictedLod = await init();
+  const defaults = lod.defaultOptions();
+  const roundShare: number = defaults.roundFraction;
+  const order: 'index' | 'error' = defaults.priority;
+  void roundShare;
+  void order;
   const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]);
   const indices = new Uint32Array([0, 1, 2, 0, 2, 3]);
 

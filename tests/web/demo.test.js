@@ -249,17 +249,29 @@ test('view-dependent mode: frames per second while orbiting fuji at 1 px', async
   expect(orbit.frames).toBeGreaterThan(2);
   expect(orbit.cuts).toBeGreaterThan(1);
   expect(orbit.medianCutMs).toBeLessThan(orbit.medianRoundTripMs + 1);
-  // The tests' Chromium draws with SwiftShader: the page says that frames are slow because of it.
-  expect(await page.getByTestId('software-gl-note').isVisible()).toBe(true);
+  // The page tells a visitor whose WebGL runs on the CPU that frames are slow because of it, and
+  // only then: the renderer is read here from a WebGL context of the test's own.
+  const renderer = await page.evaluate(() => {
+    const gl = document.createElement('canvas').getContext('webgl');
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    return gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : 'none';
+  });
+  const software = /swiftshader|llvmpipe|softpipe|software|basic render/i.test(renderer);
+  console.log(`WebGL renderer: ${renderer} (${software ? 'software' : 'hardware'})`);
+  expect(await page.getByTestId('software-gl-note').isVisible()).toBe(software);
   // The same orbit with nothing drawn: the ceiling this machine's WebGL puts on the page's frame rate.
   const empty = await page.evaluate(() => window.__demo.orbit(4000, 90, { meshHidden: true }));
-  console.log(`empty scene orbit (same canvas and renderer, software GL): ${empty.fps.toFixed(1)} fps over ${empty.frames} frames`);
+  console.log(`empty scene orbit (same canvas and renderer): ${empty.fps.toFixed(1)} fps over ${empty.frames} frames`);
   expect(empty.frames).toBeGreaterThan(2);
-  // The same orbit showing level 0, for comparison: what the cut saves the renderer.
+  // The same orbit showing level 0: the cut draws a fraction of its triangles, so on any machine it
+  // orbits at least about as fast (on a GPU both may be held at the display's rate).
   await page.getByTestId('cut-mode').selectOption('levels');
   await page.getByTestId('level-slider').fill('0');
+  const levelTriangles = await count('triangle-count');
   const whole = await page.evaluate(() => window.__demo.orbit(4000, 90));
-  console.log(`fuji levels mode orbit at level 0 (${await text('triangle-count')} triangles, software GL): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`);
+  console.log(`fuji levels mode orbit at level 0 (${levelTriangles} triangles): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`);
+  expect(orbit.triangles[1]).toBeLessThan(levelTriangles / 4);
+  expect(orbit.fps).toBeGreaterThan(0.8 * whole.fps);
 });
 
 test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', () => checks.errorBoundCut(session));
