@@ -1,9 +1,9 @@
-// A round's line of candidates, cheapest first (rounds.cpp, surface_rounds.cpp).
+// A round's line of candidates, cheapest first (rounds.cpp).
 //
 // An entry is (cost, vertex) as one 64-bit number, the cost's bits in the high half. Costs are never
 // negative (nor -0), and such floats order as their bits do, so entries order as the pairs would.
 //
-// A round sorts all of its level's candidates, by radix (radix_sort.h).
+// A round sorts its level's candidates a batch at a time, by radix (radix_sort.h).
 #pragma once
 #include <cstdint>
 #include <cstring>

@@ -43,8 +43,7 @@ struct Options {
   // Under Priority::kError, a round admits the cheapest contractions until this fraction of its
   // level's vertices is removed, and stops before the expensive ones. Smaller fractions give more,
   // better levels and a deeper hierarchy; near a quarter the independent sets run out and the
-  // rounds must take expensive contractions (measured on terrains: 0.16 to 0.2 are alike, 0.25
-  // several times worse).
+  // rounds must take expensive contractions (docs/DESIGN.md, "Error-driven levels").
   double roundFraction = 0.2;
   // Stop when a level has no more than this many vertices.
   uint32_t minVertices = 0;

@@ -2,9 +2,9 @@
 // permuted in place by swaps (the "American flag" sort), small buckets left to std::sort.
 //
 // The rounds sort hundreds of thousands of candidates, and then their chosen plans by vertex, every
-// round; std::sort took a tenth of a terrain's build. Keys that differ in few high bytes (a float's
-// exponent and first mantissa bits, vertex ids of one mesh) need a few passes where a comparison
-// sort needs about log2(n) and mispredicts at each. No buffer beside the data: the rounds' memory
+// round. Keys that differ in few high bytes (a float's exponent and first mantissa bits, vertex ids
+// of one mesh) need a few passes where a comparison sort needs about log2(n) and mispredicts at
+// each. No buffer beside the data: the rounds' memory
 // peak stays where it is. Elements with equal keys come out in no particular order.
 #pragma once
 #include <algorithm>

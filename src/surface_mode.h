@@ -23,7 +23,7 @@ namespace rlod {
 
 class SurfaceMode {
  public:
-  // Measured on eight meshes, scans, CAD and messy ones among them (docs/DESIGN.md).
+  // Chosen by measurement on scans, CAD parts and messy meshes (docs/DESIGN.md, "Surface mode").
   static constexpr double kEarlyStop = 1.25;
   static constexpr uint32_t kCoarseVertices = 400;
   static constexpr int kCoarseDegree = 9;

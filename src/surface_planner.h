@@ -54,7 +54,7 @@ class SurfacePlanner {
 
   // The largest distance, along the direction the star is seen along, between the star and the new
   // triangles (link positions, three per triangle, ccw in the projection) over the same polygon: the
-  // bound surface_rounds.h carries. Floating point.
+  // bound surface_mode.h prices by. Floating point.
   double deviation(const std::vector<int32_t>& triangles) const;
   // Its first term: the gap at the centre (0 when a boundary star's new polygon cuts the centre
   // off), no more than deviation().
