@@ -9,6 +9,7 @@ import { createOptionChecks } from './options.js';
 import { NativeHandle, disposable } from './handles.js';
 import { createCutApi } from './cuts.js';
 import { weldByPosition } from './seams.js';
+import { buildTiles } from '../tiles/build-tiles.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
@@ -303,6 +304,7 @@ export function createApi(Module) {
     Triangulation,
     buildHierarchy,
     weldByPosition,
+    buildTiles, // terrain tilesets: docs/tiles.md
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).
     memoryBytes: () => Module.HEAPU8.length,
     // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.

@@ -2,8 +2,10 @@
 // file (bundlers such as Vite and webpack see the `new URL(..., import.meta.url)` and ship the file).
 import factory from '../dist/restricted-lod.web.js';
 import { createApi } from './api.js';
+import { setWorkerEnvironment, defaultWorkerCount } from './worker-pool.js';
 
 export { weldByPosition } from './seams.js';
+export { writeTileset } from '../tiles/write-tileset.js';
 
 let instance;
 
@@ -21,3 +23,31 @@ export function init(options = {}) {
   }
   return instance;
 }
+
+// A pool worker (wasm/worker-pool.js) as a module Web Worker. The Worker and its URL are one
+// expression so that bundlers (Vite, webpack) follow it and ship wasm/worker-web.js with its imports.
+function spawnWebWorker() {
+  const worker = new Worker(new URL('./worker-web.js', import.meta.url), { type: 'module' });
+  let onExit = () => {};
+  worker.onerror = (event) => {
+    event.preventDefault?.();
+    onExit(event.message || 'the worker failed to load or threw');
+  };
+  return {
+    worker,
+    post: (message, transfer) => worker.postMessage(message, transfer),
+    terminate: () => worker.terminate(),
+    onMessage: (cb) => {
+      worker.onmessage = (event) => cb(event.data);
+    },
+    onExit: (cb) => {
+      onExit = cb;
+    },
+  };
+}
+
+setWorkerEnvironment({
+  spawn: spawnWebWorker,
+  workerCount: () => defaultWorkerCount(globalThis.navigator?.hardwareConcurrency ?? 1),
+  init,
+});

@@ -4,8 +4,11 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { createApi } from './api.js';
+import { setWorkerEnvironment } from './worker-pool.js';
+import { spawnNodeWorker, nodeWorkerCount } from './node-workers.js';
 
 export { weldByPosition } from './seams.js';
+export { writeTileset } from '../tiles/write-tileset.js';
 
 let instance;
 
@@ -28,3 +31,6 @@ export function init(options = {}) {
   }
   return instance;
 }
+
+// Tiles (lod.buildTiles) and region builds run on worker_threads workers; workers: 1 runs in this thread.
+setWorkerEnvironment({ spawn: spawnNodeWorker, workerCount: nodeWorkerCount, init });

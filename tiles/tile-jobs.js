@@ -1,0 +1,256 @@
+// The worker jobs of a tile build (run by wasm/worker-jobs.js): 'tiles.open' opens the DEM in this
+// worker, 'tiles.finest' builds a finest-level tile from its window of samples, 'tiles.parent' a
+// coarser tile from its children's vertices, 'tiles.close' lets the DEM go. Each tile's content
+// depends only on its inputs, never on which worker builds it or when.
+
+import { openDescribed } from './dem-source.js';
+import { simplifyEdge, joinHalves } from './edge-rule.js';
+import { fillNoData } from './nodata.js';
+import { measureError, roundErrorUp } from './measure.js';
+import { refineToTarget } from './refine.js';
+import { buildWindow, compactTile } from './tile-mesh.js';
+
+export const SIDES = ['west', 'south', 'east', 'north'];
+
+// Sample ids along a side of a window, in order of increasing id (north to south, west to east).
+function sideSample(side, win, width) {
+  if (side === 'north') return (p) => win.row0 * width + win.col0 + p;
+  if (side === 'south') return (p) => win.row1 * width + win.col0 + p;
+  if (side === 'west') return (p) => (win.row0 + p) * width + win.col0;
+  return (p) => (win.row0 + p) * width + win.col1;
+}
+
+function sideLength(side, win) {
+  return side === 'north' || side === 'south' ? win.col1 - win.col0 : win.row1 - win.row0;
+}
+
+function pinsOnSide(side, win, width, pins) {
+  const keep = new Set();
+  const sampleAt = sideSample(side, win, width);
+  const n = sideLength(side, win);
+  const first = sampleAt(0);
+  const step = n > 0 ? sampleAt(1) - first : 1;
+  for (const s of pins) {
+    const p = (s - first) / step;
+    if (Number.isInteger(p) && p >= 0 && p <= n && sampleAt(p) === s) keep.add(p);
+  }
+  return keep;
+}
+
+async function source(state, id) {
+  const entry = state.get(`dem:${id}`);
+  if (!entry) throw new Error(`tiles: DEM ${id} is not open in this worker`);
+  return entry;
+}
+
+// The edge rule on one side: { kept positions, their samples, error }.
+function decideSide(side, win, width, profile, candidates, pins, budget) {
+  const { positions, error } = simplifyEdge(profile.z, profile.valid, candidates, pinsOnSide(side, win, width, pins), budget);
+  const sampleAt = sideSample(side, win, width);
+  return { kept: positions, samples: Array.from(positions, sampleAt), error };
+}
+
+// The cut of a tile's hierarchy at its bound, measured exactly against the DEM; a coarse tile's cut
+// (bounded against its children's vertices only) is refined by DEM samples until it is within the
+// budget (tiles/refine.js).
+async function finishTile(p, built, dem, local, measureRead, { refine }) {
+  const { win, width } = p;
+  const bound = p.budget * (p.cutRatio ?? 1);
+  let cut;
+  try {
+    cut = built.hierarchy.extract({ maxError: bound });
+  } finally {
+    built.hierarchy.delete();
+  }
+  const isValid = (v) => dem.isValid(v);
+  let indices = cut.indices;
+  let refinement = { inserted: 0, passes: 0 };
+  if (refine) {
+    const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
+    const readSample = async (c, r) => (await dem.read({ col0: c, col1: c, row0: r, row1: r }))[0];
+    refinement = await refineToTarget(mesh, indices, { win, width, read: measureRead, readSample, isValid, target: p.budget });
+    indices = refinement.indices;
+  }
+  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices, edgeSamples: local.edgeSamples });
+  const cols = new Int32Array(tile.samples.length);
+  const rows = new Int32Array(tile.samples.length);
+  tile.samples.forEach((s, i) => {
+    cols[i] = s % width;
+    rows[i] = (s - cols[i]) / width;
+  });
+  const { error, worst } = await measureError({ cols, rows, z: tile.heights, indices: tile.indices, win, read: measureRead, isValid });
+  if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
+  tile.geometricError = roundErrorUp(error);
+  tile.error = error;
+  tile.kept = local.kept;
+  tile.profiles = local.profiles;
+  tile.stats = {
+    cutError: cut.maxError,
+    edgeError: Math.max(...SIDES.map((s) => local.edgeErrors[s])),
+    inserted: refinement.inserted,
+    refinePasses: refinement.passes,
+    overBudget: error > p.budget,
+    worst,
+    triangles: tile.indices.length / 3,
+  };
+  return tile;
+}
+
+function transferOf(tile) {
+  const list = [tile.samples.buffer, tile.heights.buffer, tile.indices.buffer];
+  for (const s of SIDES) {
+    list.push(tile.edges[s].buffer, tile.kept[s].buffer, tile.profiles[s].z.buffer);
+    if (tile.profiles[s].valid) list.push(tile.profiles[s].valid.buffer);
+  }
+  return list;
+}
+
+async function finest(p, { lod, state }) {
+  const dem = await source(state, p.source);
+  const { win, width } = p;
+  const w = win.col1 - win.col0 + 1;
+  const h = win.row1 - win.row0 + 1;
+  const z = await dem.read(win);
+  const valid = new Uint8Array(z.length);
+  let invalid = 0;
+  for (let i = 0; i < z.length; i++) if (!(valid[i] = dem.isValid(z[i]) ? 1 : 0)) invalid++;
+  if (invalid) await fillNoData(z, valid, win, dem, p.tileSize, p.fill);
+
+  const local = { sample: new Float64Array(w * h), z, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
+  const cols = new Int32Array(w * h);
+  const rows = new Int32Array(w * h);
+  for (let r = 0, k = 0; r < h; r++)
+    for (let c = 0; c < w; c++, k++) {
+      cols[k] = win.col0 + c;
+      rows[k] = win.row0 + r;
+      local.sample[k] = rows[k] * width + cols[k];
+    }
+  const localOfSide = {
+    north: (q) => q,
+    south: (q) => (h - 1) * w + q,
+    west: (q) => q * w,
+    east: (q) => q * w + w - 1,
+  };
+  const onBorder = new Uint8Array(w * h);
+  const keep = new Uint8Array(w * h);
+  for (const side of SIDES) {
+    const n = sideLength(side, win);
+    const at = localOfSide[side];
+    const profile = { z: new Float64Array(n + 1), valid: invalid ? new Uint8Array(n + 1) : null };
+    for (let q = 0; q <= n; q++) {
+      profile.z[q] = z[at(q)];
+      if (profile.valid) profile.valid[q] = valid[at(q)];
+      onBorder[at(q)] = 1;
+    }
+    const all = Array.from({ length: n + 1 }, (_, q) => q);
+    const d = decideSide(side, win, width, profile, all, p.pins, p.budget * p.edgeShare);
+    for (const q of d.kept) keep[at(q)] = 1;
+    local.kept[side] = d.kept;
+    local.profiles[side] = profile;
+    local.edgeSamples[side] = d.samples;
+    local.edgeErrors[side] = d.error;
+  }
+  const drop = [];
+  for (let k = 0; k < w * h; k++) if (onBorder[k] && !keep[k]) drop.push(k);
+  const pinned = p.pins.map((s) => (Math.floor(s / width) - win.row0) * w + (s % width) - win.col0);
+  // The window's regular grid, each cell cut along the same diagonal, counter-clockwise with y north.
+  const indices = new Uint32Array((w - 1) * (h - 1) * 6);
+  for (let r = 0, k = 0; r < h - 1; r++)
+    for (let c = 0; c < w - 1; c++) {
+      const a = r * w + c, b = a + 1, cc = a + w, d = cc + 1;
+      indices[k++] = a; indices[k++] = cc; indices[k++] = d;
+      indices[k++] = a; indices[k++] = d; indices[k++] = b;
+    }
+  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win });
+  const read = async (r0, r1) => z.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
+  const tile = await finishTile(p, built, dem, local, read, { refine: false });
+  return { result: tile, transfer: transferOf(tile) };
+}
+
+// The children on one side of the parent, in order along it.
+function childrenOnSide(side, win, children) {
+  const on = children.filter((c) =>
+    side === 'west' ? c.window.col0 === win.col0 : side === 'east' ? c.window.col1 === win.col1 : side === 'north' ? c.window.row0 === win.row0 : c.window.row1 === win.row1,
+  );
+  const along = side === 'west' || side === 'east' ? (c) => c.window.row0 : (c) => c.window.col0;
+  return on.sort((a, b) => along(a) - along(b));
+}
+
+async function parent(p, { lod, state }) {
+  const dem = await source(state, p.source);
+  const { win, width, children } = p;
+  // The union of the children's vertices and triangles: they share their inner edges' vertices
+  // exactly (the edge rule), so this is a triangulation of the parent's window.
+  const localOf = new Map();
+  const sample = [];
+  const zs = [];
+  for (const c of children)
+    c.samples.forEach((s, i) => {
+      if (!localOf.has(s)) {
+        localOf.set(s, sample.length);
+        sample.push(s);
+        zs.push(c.heights[i]);
+      }
+    });
+  const n = sample.length;
+  const cols = sample.map((s) => s % width);
+  const rows = sample.map((s, i) => (s - cols[i]) / width);
+  let count = 0;
+  for (const c of children) count += c.indices.length;
+  const indices = new Uint32Array(count);
+  let k = 0;
+  for (const c of children) for (const v of c.indices) indices[k++] = localOf.get(c.samples[v]);
+
+  const local = { sample, z: zs, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
+  const dropped = new Uint8Array(n);
+  const kept = [];
+  for (const side of SIDES) {
+    const parts = childrenOnSide(side, win, children);
+    let z = [];
+    let valid = parts.some((c) => c.profiles[side].valid) ? [] : null;
+    let candidates = [];
+    for (const c of parts) {
+      const pz = c.profiles[side].z;
+      const pv = c.profiles[side].valid;
+      const offset = z.length ? z.length - 1 : 0;
+      candidates = offset ? joinHalves(candidates, c.kept[side], offset) : Array.from(c.kept[side]);
+      const start = offset ? 1 : 0;
+      for (let q = start; q < pz.length; q++) {
+        z.push(pz[q]);
+        if (valid) valid.push(pv ? pv[q] : 1);
+      }
+    }
+    const profile = { z: Float64Array.from(z), valid: valid ? Uint8Array.from(valid) : null };
+    const d = decideSide(side, win, width, profile, candidates, p.pins, p.budget * p.edgeShare);
+    const keptSet = new Set(d.kept);
+    const sampleAt = sideSample(side, win, width);
+    for (const q of candidates) if (!keptSet.has(q)) dropped[localOf.get(sampleAt(q))] = 1;
+    for (const q of d.kept) kept.push(localOf.get(sampleAt(q)));
+    local.kept[side] = d.kept;
+    local.profiles[side] = profile;
+    local.edgeSamples[side] = d.samples;
+    local.edgeErrors[side] = d.error;
+  }
+  const pinned = p.pins.filter((s) => localOf.has(s)).map((s) => localOf.get(s));
+  for (const v of kept) dropped[v] = 0; // a parent's corner is on two sides, kept by both
+  const drop = [];
+  for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
+  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win });
+  const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
+  const tile = await finishTile(p, built, dem, local, read, { refine: true });
+  return { result: tile, transfer: transferOf(tile) };
+}
+
+export const tileJobs = {
+  'tiles.open': async ({ id, described }, { state }) => {
+    if (!state.has(`dem:${id}`)) state.set(`dem:${id}`, await openDescribed(described));
+    return { result: true };
+  },
+  'tiles.close': async ({ id }, { state }) => {
+    state.get(`dem:${id}`)?.close();
+    state.delete(`dem:${id}`);
+    return { result: true };
+  },
+  'tiles.finest': finest,
+  'tiles.parent': parent,
+};

@@ -1,0 +1,1 @@
+export async function writeTileset() { throw new Error('not yet'); }
