@@ -39,7 +39,7 @@ function rowSpan(xs, ys, y) {
  * z: each vertex's height; indices: triangles; read(row0, row1) -> Promise<Float64Array> of the
  * window's rows row0..row1 (all its columns); isValid(v). Returns { error, measured (the number of
  * sample visits; samples on shared edges count more than once), worst: [col, row] of the max, and
- * with perTriangle each triangle's max (triError) and where it is (triWorst: col, row pairs) }.
+ * with perTriangle each triangle's max (triError) and where it is (triWorst: col, row, height triples) }.
  */
 export async function measureError({ cols, rows, z, indices, win, read, isValid, perTriangle = false, stripSamples = 1 << 21 }) {
   const w = win.col1 - win.col0 + 1;
@@ -58,7 +58,7 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
     byStart.get(s).push(t);
   }
   const triError = perTriangle ? new Float64Array(triangleCount) : null;
-  const triWorst = perTriangle ? new Float64Array(triangleCount * 2) : null;
+  const triWorst = perTriangle ? new Float64Array(triangleCount * 3) : null;
   let active = [];
   let error = 0;
   let measured = 0;
@@ -92,8 +92,9 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
           const d = Math.abs(v - (zy + gx * (x - xs[0])));
           if (triError && d > triError[t]) {
             triError[t] = d;
-            triWorst[2 * t] = x;
-            triWorst[2 * t + 1] = y;
+            triWorst[3 * t] = x;
+            triWorst[3 * t + 1] = y;
+            triWorst[3 * t + 2] = v;
           }
           if (d > error) {
             error = d;

@@ -7,7 +7,9 @@
 //     corner) samples;
 //   - an interior sample: linear along its row, within the tile, between its nearest valid samples
 //     (or the filled west and east edges).
-// Coarser tiles take their vertices' heights from their children, so the fill happens once.
+// Coarser tiles take their vertices' heights from their children, so the fill happens once. Fills
+// are rounded to float32, the precision of tile.heights, so that the heights handed out are the
+// ones the errors were measured with.
 
 /** The finest-level edge segments' ends along one axis: [start, end] containing position p toward dir. */
 function segmentEnd(p, dir, last, tileSize) {
@@ -28,7 +30,7 @@ export async function fillNoData(z, valid, win, source, tileSize, fill) {
   for (const [c, r] of [[win.col0, win.row0], [win.col1, win.row0], [win.col0, win.row1], [win.col1, win.row1]]) {
     const k = at(c, r);
     if (valid[k]) continue;
-    z[k] = await cornerFill(c, r, source, tileSize, fill);
+    z[k] = Math.fround(await cornerFill(c, r, source, tileSize, fill));
   }
   const fillLine = (first, step, count) => {
     // positions first + i*step, i in 0..count-1; ends are valid or already filled
@@ -39,7 +41,7 @@ export async function fillNoData(z, valid, win, source, tileSize, fill) {
       if (i - lastGood > 1) {
         const za = z[first + lastGood * step];
         const zb = z[k];
-        for (let j = lastGood + 1; j < i; j++) z[first + j * step] = za + ((zb - za) * (j - lastGood)) / (i - lastGood);
+        for (let j = lastGood + 1; j < i; j++) z[first + j * step] = Math.fround(za + ((zb - za) * (j - lastGood)) / (i - lastGood));
       }
       lastGood = i;
     }

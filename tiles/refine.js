@@ -15,7 +15,7 @@ const orient = (ax, ay, bx, by, cx, cy) => (bx - ax) * (cy - ay) - (by - ay) * (
  * clockwise in (col, -row)). Returns { indices, inserted, passes, error } with the error measured in
  * the last pass.
  */
-export async function refineToTarget(mesh, indices, { win, width, read, readSample, isValid, target, maxPasses = 40 }) {
+export async function refineToTarget(mesh, indices, { win, width, read, isValid, target, maxPasses = 40 }) {
   let tris = Array.from(indices);
   let inserted = 0;
   let passes = 0;
@@ -46,15 +46,14 @@ export async function refineToTarget(mesh, indices, { win, width, read, readSamp
     let added = 0;
     for (const t of order) {
       if (touched[t]) continue;
-      const col = m.triWorst[2 * t];
-      const row = m.triWorst[2 * t + 1];
+      const col = m.triWorst[3 * t];
+      const row = m.triWorst[3 * t + 1];
+      const value = m.triWorst[3 * t + 2];
       const [a, b, c] = [tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]];
       const px = col, py = -row;
       const o = [orient(X(a), Y(a), X(b), Y(b), px, py), orient(X(b), Y(b), X(c), Y(c), px, py), orient(X(c), Y(c), X(a), Y(a), px, py)];
       const zeros = o.filter((v) => v === 0).length;
       if (zeros > 1 || o.some((v) => v < 0)) continue;
-      const value = await readSample(col, row);
-      if (!isValid(value)) continue;
       const p = mesh.cols.length;
       const addVertex = () => {
         mesh.cols.push(col);

@@ -67,8 +67,7 @@ async function finishTile(p, built, dem, local, measureRead, { refine }) {
   let refinement = { inserted: 0, passes: 0 };
   if (refine) {
     const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
-    const readSample = async (c, r) => (await dem.read({ col0: c, col1: c, row0: r, row1: r }))[0];
-    refinement = await refineToTarget(mesh, indices, { win, width, read: measureRead, readSample, isValid, target: p.budget });
+    refinement = await refineToTarget(mesh, indices, { win, width, read: measureRead, isValid, target: p.budget });
     indices = refinement.indices;
   }
   const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices, edgeSamples: local.edgeSamples });
