@@ -33,7 +33,117 @@ export interface RestrictedLod {
   heapTopBytes(): number;
   /** The same function as the named export weldByPosition. */
   weldByPosition: typeof weldByPosition;
+  /** A terrain tileset, streamed: docs/tiles.md. Bad input rejects the first next() with an Error. */
+  buildTiles(dem: DemInput, options?: TileOptions): TileIterable;
 }
+
+/** A height grid in memory (row-major, row 0 north), or a GeoTIFF / PNG file's bytes, Blob or path. */
+export type DemInput =
+  | {
+      width: number;
+      height: number;
+      heights: Float32Array | Float64Array | Int16Array | Uint16Array | Int32Array | Uint32Array | Uint8Array | Int8Array;
+      cellSize?: number | [number, number];
+      noData?: number | null;
+      georeference?: Georeference | null;
+    }
+  | ArrayBuffer
+  | Uint8Array
+  | Blob
+  | string;
+
+/** Where sample (col, row) is: origin + (col, row) * resolution, in the CRS `epsg`. */
+export interface Georeference {
+  epsg: number | null;
+  geographic: boolean;
+  origin: [number, number];
+  resolution: [number, number];
+}
+
+export interface TileOptions {
+  /** Cells along a finest tile's edge (default 256). */
+  tileSize?: number;
+  /** The finest tiles' error bound in height units (default 1); level l's is maxError * 2^(L - l). */
+  maxError?: number;
+  /** Workers (default: the machine's parallelism, at most 8); 1 builds in this thread. */
+  workers?: number;
+  /** Sample ids (row * width + column) kept at every level in the tiles that hold them. */
+  pinned?: Uint32Array | number[];
+  onProgress?: (progress: { done: number; total: number; level: number; x: number; y: number }) => void;
+  /** Terminates the workers; the iteration rejects with the signal's reason. */
+  signal?: AbortSignal;
+  /** Overrides the file's nodata value. */
+  noData?: number | null;
+  /** The height of a nodata corner with no valid sample along its edges (default 0). */
+  noDataFill?: number;
+  /** Sample spacing for the local frame of a DEM without georeference. */
+  cellSize?: number | [number, number];
+  /** The share of a level's budget its edges may use (default 0.5). */
+  edgeShare?: number;
+  /** A coarse tile's first cut, relative to its budget (default 1). */
+  cutRatio?: number;
+  /** Only these levels [first, last]; the level below `last` must already be in `resume`. */
+  levels?: [number, number];
+  /** Only the subtrees under level levels[0]'s tiles numbered i modulo N: [i, N]. */
+  shard?: [number, number];
+  /** Tiles already built (writeTileset's tileState(dir)): skipped, and loaded when a parent needs them. */
+  resume?: { has(level: number, x: number, y: number): boolean | Promise<boolean>; load(level: number, x: number, y: number): Tile | null | Promise<Tile | null> };
+}
+
+export interface Tile {
+  level: number;
+  x: number;
+  y: number;
+  /** The exact max vertical error against every valid DEM sample of the window, rounded up to float32. */
+  geometricError: number;
+  /** The same error unrounded. */
+  error: number;
+  /** DEM sample id (row * width + column) of each vertex, increasing. */
+  samples: Uint32Array;
+  /** Height of each vertex (nodata vertices filled: docs/tiles.md). */
+  heights: Float32Array;
+  /** Triangles over the vertices, counter-clockwise seen from above (north up). */
+  indices: Uint32Array;
+  /** Positions in `samples` of each side's vertices, north to south (west, east) or west to east (north, south). */
+  edges: { west: Uint32Array; south: Uint32Array; east: Uint32Array; north: Uint32Array };
+  /** The tile's samples, inclusive. */
+  window: { col0: number; col1: number; row0: number; row1: number };
+  width: number;
+  stats: Record<string, unknown>;
+}
+
+export interface TileInfo {
+  width: number;
+  height: number;
+  cellSize: [number, number];
+  tileSize: number;
+  levels: number;
+  finestLevel: number;
+  maxError: number;
+  edgeShare: number;
+  noData: number | null;
+  dataType: string;
+  georeference: Georeference | null;
+  levelRange: [number, number];
+  shard?: [number, number];
+}
+
+export interface TileIterable extends AsyncIterable<Tile> {
+  /** Known once the DEM is open (after the first next()); `ready` resolves to it. */
+  readonly info: TileInfo | null;
+  readonly ready: Promise<TileInfo>;
+}
+
+export interface TilesetSummary {
+  written: number;
+  tiles: number;
+  triangles: number;
+  complete: boolean;
+  levels: Record<string, { tiles: number; triangles: number; maxError: number }>;
+}
+
+/** Writes a tileset directory (Node only): docs/tiles.md. */
+export function writeTileset(tiles: TileIterable | AsyncIterable<Tile>, dir: string, options?: { format?: '3d-tiles' | 'quantized-mesh'; info?: TileInfo }): Promise<TilesetSummary>;
 
 /**
  * A mesh whose vertices are split along UV or normal seams, welded by position for the build

@@ -67,7 +67,8 @@ beforeAll(() => {
   consumer = join(work, 'consumer');
   mkdirSync(consumer);
   writeFileSync(join(consumer, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
-  // The package has no dependencies, so installing its tarball needs no network.
+  // The package's dependencies (geotiff, fast-png) are in npm's cache after npm ci, so installing
+  // its tarball needs no network.
   execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', join(work, packed.filename)], {
     cwd: consumer,
     stdio: ['ignore', 'pipe', 'pipe'],
@@ -91,7 +92,8 @@ describe('npm pack', () => {
       expect(f).not.toMatch(/\.(cpp|h|cmake)$|CMakeLists/);
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser)\.js|wasm\/index\.d\.ts|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    // The terrain tiles (docs/tiles.md) add their worker pool, the tile modules and the command line.
+    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
     expect(extra).toEqual([]);
   });
 
@@ -149,7 +151,7 @@ t.delete();
 console.log(JSON.stringify(shapes));
 `);
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
+      lod: ['Triangulation', 'buildHierarchy', 'buildTiles', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
       level: ['indices', 'triangleCount', 'vertexCount'],
       stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'mode', 'rounds'],
       round0: ['removed', 'steps'],

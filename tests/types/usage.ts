@@ -1,6 +1,6 @@
 // A typed tour of the whole public API. It must type-check under `strict` (tests/js/package.test.js
 // runs tsc on it); each @ts-expect-error line must be an error, so types that were `any` would fail.
-import { init } from 'restricted-lod';
+import { init, writeTileset } from 'restricted-lod';
 import type {
   Contractibility,
   Cut,
@@ -13,6 +13,9 @@ import type {
   Level,
   RestrictedLod,
   RoundResult,
+  Tile,
+  TileInfo,
+  TileOptions,
   Triangulation,
 } from 'restricted-lod';
 
@@ -114,4 +117,23 @@ async function main(): Promise<number> {
     lod.heapTopBytes();
 }
 
+async function tiles(): Promise<number> {
+  const lod = await init();
+  const options: TileOptions = { tileSize: 256, maxError: 1, workers: 2, pinned: new Uint32Array([5]), onProgress: (p) => void p.done, signal: new AbortController().signal };
+  const iterable = lod.buildTiles({ width: 3, height: 3, heights: new Float32Array(9), cellSize: [10, 10], noData: -9999 }, options);
+  let triangles = 0;
+  for await (const tile of iterable) {
+    const t: Tile = tile;
+    triangles += t.indices.length / 3 + t.samples.length + t.edges.west.length + t.level + t.x + t.y + t.geometricError + t.heights[0];
+  }
+  const info: TileInfo = await iterable.ready;
+  const summary = await writeTileset(lod.buildTiles('dem.tif'), 'out', { format: '3d-tiles' });
+  // @ts-expect-error the formats are '3d-tiles' and 'quantized-mesh'
+  await writeTileset(iterable, 'out', { format: 'obj' });
+  // @ts-expect-error tileSize is a number
+  lod.buildTiles('dem.tif', { tileSize: '256' });
+  return triangles + info.levels + summary.written;
+}
+
 void main();
+void tiles();

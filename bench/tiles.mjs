@@ -1,0 +1,103 @@
+// Terrain tiles: build time and memory on a generated DEM, and triangles at the finest level
+// against Martini (@mapbox/martini) on the same windows at equal or lower measured error, both
+// measured with the same exact metric (tiles/measure.js). Not part of the test suite.
+//   node bench/tiles.mjs [--size 4097] [--workers 2] [--tile-size 256] [--max-error 1] [--martini fuji|generated|none]
+import { readFileSync } from 'node:fs';
+import Martini from '@mapbox/martini';
+import { decode } from 'fast-png';
+import { init } from '../wasm/node.js';
+import { syntheticTerrain } from '../lib/terrain.js';
+import { measureError } from '../tiles/measure.js';
+
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 ? process.argv[i + 1] : fallback;
+};
+const size = Number(arg('size', 1025));
+const workers = Number(arg('workers', 2));
+const tileSize = Number(arg('tile-size', 256));
+const maxError = Number(arg('max-error', 1));
+const martiniOn = arg('martini', 'generated');
+
+function peakRssMiB() {
+  try {
+    const m = /VmHWM:\s+(\d+) kB/.exec(readFileSync('/proc/self/status', 'utf8'));
+    return m ? Number(m[1]) / 1024 : NaN;
+  } catch {
+    return NaN;
+  }
+}
+
+function fuji() {
+  const png = decode(readFileSync(new URL('../fixtures/fuji.png', import.meta.url)));
+  const heights = new Float32Array(png.width * png.height);
+  for (let i = 0; i < heights.length; i++) {
+    const k = i * png.channels;
+    heights[i] = -10000 + (png.data[k] * 65536 + png.data[k + 1] * 256 + png.data[k + 2]) * 0.1;
+  }
+  return { width: png.width, height: png.height, heights };
+}
+
+// The coarsest Martini mesh of a (2^k+1)^2 window whose exact error is within `error`.
+async function martiniWithin(grid, n, error, win) {
+  const martini = new Martini(n);
+  const tile = martini.createTile(grid);
+  const measure = (threshold) => {
+    const { vertices, triangles } = tile.getMesh(threshold);
+    const count = vertices.length / 2;
+    const cols = new Int32Array(count), rows = new Int32Array(count), z = new Float64Array(count);
+    for (let i = 0; i < count; i++) {
+      cols[i] = win.col0 + vertices[2 * i];
+      rows[i] = win.row0 + vertices[2 * i + 1];
+      z[i] = grid[vertices[2 * i + 1] * n + vertices[2 * i]];
+    }
+    return { cols, rows, z, triangles, count: triangles.length / 3 };
+  };
+  const read = async (r0, r1) => grid.subarray((r0 - win.row0) * n, (r1 - win.row0 + 1) * n);
+  const errorOf = async (m) => (await measureError({ cols: m.cols, rows: m.rows, z: m.z, indices: m.triangles, win, read, isValid: () => true })).error;
+  let lo = 0, hi = error * 4, best = measure(0);
+  for (let i = 0; i < 14; i++) {
+    const mid = (lo + hi) / 2;
+    const m = measure(mid);
+    if ((await errorOf(m)) <= error) (best = m), (lo = mid);
+    else hi = mid;
+  }
+  return best.count;
+}
+
+async function compareWithMartini(lod, dem, label) {
+  let ours = 0, theirs = 0, tiles = 0;
+  const it = lod.buildTiles(dem, { tileSize, maxError, workers });
+  for await (const t of it) {
+    if (t.level !== it.info.finestLevel) continue;
+    const { col0, col1, row0, row1 } = t.window;
+    if (col1 - col0 !== tileSize || row1 - row0 !== tileSize) continue; // Martini needs full (2^k+1)^2 windows
+    const n = tileSize + 1;
+    const grid = new Float32Array(n * n);
+    for (let r = 0; r < n; r++) grid.set(dem.heights.subarray((row0 + r) * dem.width + col0, (row0 + r) * dem.width + col0 + n), r * n);
+    ours += t.indices.length / 3;
+    theirs += await martiniWithin(grid, n, t.error, t.window);
+    tiles++;
+  }
+  console.log(`${label}: finest level, ${tiles} tiles of ${tileSize} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`);
+}
+
+const lod = await init();
+const heights = syntheticTerrain(size, 7, { maxHeight: 1500, featureCells: size / 4 });
+const dem = { width: size, height: size, heights, cellSize: 10 };
+const started = performance.now();
+let tiles = 0, triangles = 0;
+const perLevel = {};
+for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers })) {
+  tiles++;
+  triangles += t.indices.length / 3;
+  const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0 });
+  l.tiles++;
+  l.triangles += t.indices.length / 3;
+  l.maxError = Math.max(l.maxError, t.geometricError);
+}
+const seconds = (performance.now() - started) / 1000;
+console.log(`generated ${size}^2 DEM, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (size * size / 1e6)).toFixed(2)} s per million samples), peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
+console.log(JSON.stringify(perLevel));
+if (martiniOn === 'fuji') await compareWithMartini(lod, fuji(), 'fuji.png');
+if (martiniOn === 'generated') await compareWithMartini(lod, { ...dem }, `generated ${size}^2`);
