@@ -1,7 +1,7 @@
 // writeTileset(tiles, dir, { format }): writes a tileset from lod.buildTiles's iterable (Node only:
 // it writes files). '3d-tiles' writes tiles/<level>/<x>/<y>.glb and tileset.json (3D Tiles 1.1,
-// REPLACE refinement); 'quantized-mesh' writes <level>/<x>/<y>.terrain and layer.json
-// (tiles/quantized-mesh.js). Every file goes through a temporary name and a rename, the tile's state
+// REPLACE refinement); 'quantized-mesh' (<level>/<x>/<y>.terrain and layer.json) is refused until
+// its writer exists. Every file goes through a temporary name and a rename, the tile's state
 // (tiles/tile-state.js) after its content, and tileset.json / layer.json only once every tile of the
 // tileset is there, so an interrupted run leaves no half-written file and the next run, given
 // tileState(dir) as buildTiles's `resume`, goes on from the tiles already written.
@@ -143,14 +143,14 @@ function tilesetJson(info, headers) {
 export async function writeTileset(tiles, dir, options = {}) {
   const { format = '3d-tiles' } = options;
   if (format !== '3d-tiles' && format !== 'quantized-mesh') throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
+  if (format === 'quantized-mesh') throw new Error("writeTileset: format 'quantized-mesh' is not written yet (docs/tiles.md); use '3d-tiles'");
   if (typeof dir !== 'string') throw new TypeError('writeTileset: dir must be a directory path');
   const { fs, path } = await fsModules();
   await fs.mkdir(dir, { recursive: true });
   await removeTemporaries(fs, path, dir);
   let info = options.info ?? tiles.info;
   let frame = info ? tilesetFrame(info) : null;
-  let qm = null;
-  if (format === 'quantized-mesh') qm = await import('./quantized-mesh.js');
+  const qm = null; // the quantized-mesh writer (layer.json, .terrain) is still to come
   const summary = { written: 0, triangles: 0, levels: {} };
   const iterator = tiles[Symbol.asyncIterator]();
   for (;;) {
