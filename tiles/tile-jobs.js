@@ -113,6 +113,8 @@ async function finest(p, { lod, state }) {
   const valid = new Uint8Array(z.length);
   let invalid = 0;
   for (let i = 0; i < z.length; i++) if (!(valid[i] = dem.isValid(z[i]) ? 1 : 0)) invalid++;
+  // The measure reads the window as the DEM has it (nodata left out), not as filled.
+  const raw = invalid ? z.slice() : z;
   if (invalid) await fillNoData(z, valid, win, dem, p.tileSize, p.fill);
 
   const local = { sample: new Float64Array(w * h), z, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
@@ -161,7 +163,7 @@ async function finest(p, { lod, state }) {
       indices[k++] = a; indices[k++] = d; indices[k++] = b;
     }
   const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win });
-  const read = async (r0, r1) => z.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
+  const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
   const tile = await finishTile(p, built, dem, local, read, { refine: false });
   return { result: tile, transfer: transferOf(tile) };
 }
