@@ -12,8 +12,16 @@
 // SharedArrayBuffer where there is one (every worker reads the same memory), files by path, Blobs as
 // Blobs (structured clone shares them).
 
-import { fromArrayBuffer, fromBlob, fromFile } from 'geotiff';
-import { decode as decodePng } from 'fast-png';
+// The decoders are loaded when a file needs them: a DEM given as an array (and every user of the
+// library who never builds tiles from a file) does without them.
+const geotiff = () => import('geotiff');
+const fastPng = () => import('fast-png');
+
+// How a file path is read: set by the Node entry (tiles/node-files.js); browsers have no paths.
+let fileAccess = null;
+export function setFileAccess(access) {
+  fileAccess = access;
+}
 
 const isNode = typeof process !== 'undefined' && !!process.versions?.node;
 const hasShared = typeof SharedArrayBuffer === 'function' && (isNode || globalThis.crossOriginIsolated === true);
@@ -145,8 +153,8 @@ class GeoTiffSource {
   }
 }
 
-function pngHeights(bytes, where) {
-  const png = decodePng(bytes);
+async function pngHeights(bytes, where) {
+  const png = (await fastPng()).decode(bytes);
   const { width, height, data, channels, depth } = png;
   const count = width * height;
   let heights;
@@ -167,10 +175,10 @@ function pngHeights(bytes, where) {
 }
 
 async function fromBytes(bytes, origin, options, where) {
-  if (isPng(bytes)) return new ArraySource({ ...pngHeights(bytes, where), cellSize: options.cellSize, noData: options.noData });
+  if (isPng(bytes)) return new ArraySource({ ...(await pngHeights(bytes, where)), cellSize: options.cellSize, noData: options.noData });
   if (!isTiff(bytes)) throw new Error(`${where}: the DEM is neither a GeoTIFF nor a PNG (it starts with bytes ${Array.from(bytes.subarray(0, 4)).join(' ')})`);
   const buffer = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
-  const tiff = await fromArrayBuffer(buffer);
+  const tiff = await (await geotiff()).fromArrayBuffer(buffer);
   return new GeoTiffSource(tiff, await tiff.getImage(), origin ?? { buffer }, options);
 }
 
@@ -183,20 +191,12 @@ export async function openDem(dem, options = {}) {
   if (dem === null || dem === undefined) throw new TypeError(`${where}: no DEM given`);
   let source;
   if (typeof dem === 'string') {
-    if (!isNode) throw new TypeError(`${where}: a file path needs Node; in a browser pass an ArrayBuffer or a Blob`);
-    const { open } = await import('node:fs/promises');
-    const file = await open(dem, 'r');
-    const head = new Uint8Array(8);
-    try {
-      await file.read(head, 0, 8, 0);
-    } finally {
-      await file.close();
-    }
+    if (!fileAccess) throw new TypeError(`${where}: a file path needs Node; in a browser pass an ArrayBuffer or a Blob`);
+    const head = await fileAccess.head(dem, 8);
     if (isPng(head)) {
-      const { readFile } = await import('node:fs/promises');
-      source = await fromBytes(new Uint8Array(await readFile(dem)), null, options, where);
+      source = await fromBytes(await fileAccess.bytes(dem), null, options, where);
     } else if (isTiff(head)) {
-      const tiff = await fromFile(dem);
+      const tiff = await (await geotiff()).fromFile(dem);
       source = new GeoTiffSource(tiff, await tiff.getImage(), { path: dem }, options);
     } else {
       throw new Error(`${where}: ${dem} is neither a GeoTIFF nor a PNG`);
@@ -205,7 +205,7 @@ export async function openDem(dem, options = {}) {
     const head = new Uint8Array(await dem.slice(0, 8).arrayBuffer());
     if (isPng(head)) source = await fromBytes(new Uint8Array(await dem.arrayBuffer()), null, options, where);
     else if (isTiff(head)) {
-      const tiff = await fromBlob(dem);
+      const tiff = await (await geotiff()).fromBlob(dem);
       source = new GeoTiffSource(tiff, await tiff.getImage(), { blob: dem }, options);
     } else throw new Error(`${where}: the Blob is neither a GeoTIFF nor a PNG`);
   } else if (dem instanceof ArrayBuffer || (typeof SharedArrayBuffer === 'function' && dem instanceof SharedArrayBuffer)) {
@@ -232,6 +232,7 @@ export async function openDem(dem, options = {}) {
 /** The source forWorkers() described, opened in a worker. */
 export async function openDescribed(d) {
   if (d.kind === 'array') return new ArraySource(d);
+  const { fromFile, fromBlob, fromArrayBuffer } = await geotiff();
   let tiff;
   if (d.path) tiff = await fromFile(d.path);
   else if (d.blob) tiff = await fromBlob(d.blob);

@@ -1,5 +1,5 @@
-// writeTileset(tiles, dir, { format }): writes a tileset from lod.buildTiles's iterable (Node only:
-// it writes files). '3d-tiles' writes tiles/<level>/<x>/<y>.glb and tileset.json (3D Tiles 1.1,
+// writeTileset(tiles, dir, { format }): writes a tileset from lod.buildTiles's iterable into a
+// directory (Node) or a store (tiles/tile-store.js: memoryStore() in a browser). '3d-tiles' writes tiles/<level>/<x>/<y>.glb and tileset.json (3D Tiles 1.1,
 // REPLACE refinement); 'quantized-mesh' (<level>/<x>/<y>.terrain and layer.json) is refused until
 // its writer exists. Every file goes through a temporary name and a rename, the tile's state
 // (tiles/tile-state.js) after its content, and tileset.json / layer.json only once every tile of the
@@ -11,15 +11,7 @@ import { tileGeometry, encodeGlb } from './glb.js';
 import { tileBounds, tileCentre } from './bounds.js';
 import { encodeState, decodeState, decodeHeader } from './tile-state.js';
 import { TileGrid } from './tile-grid.js';
-
-const isNode = typeof process !== 'undefined' && !!process.versions?.node;
-
-async function fsModules() {
-  if (!isNode) throw new Error('writeTileset: writing a directory needs Node (in a browser, keep the tiles in memory)');
-  const fs = await import('node:fs/promises');
-  const path = await import('node:path');
-  return { fs, path };
-}
+import { storeFor } from './tile-store.js';
 
 /** The skirt depth of a level: its budget and the next coarser level's, the largest seam they leave. */
 export function skirtDepth(info, level) {
@@ -37,66 +29,34 @@ export function contentPath(format, level, x, y, info) {
 
 const statePath = (level, x, y) => `.state/${level}/${x}/${y}.tile`;
 
-async function writeAtomic(fs, path, file, bytes) {
-  await fs.mkdir(path.dirname(file), { recursive: true });
-  const tmp = `${file}.tmp-${process.pid}`;
-  await fs.writeFile(tmp, bytes);
-  await fs.rename(tmp, file);
-}
-
-// Leftovers of a run killed while writing: temporary files, never renamed.
-async function removeTemporaries(fs, path, dir) {
-  let entries;
-  try {
-    entries = await fs.readdir(dir, { withFileTypes: true });
-  } catch {
-    return;
-  }
-  for (const e of entries) {
-    const p = path.join(dir, e.name);
-    if (e.isDirectory()) await removeTemporaries(fs, path, p);
-    else if (/\.tmp-\d+$/.test(e.name)) await fs.rm(p, { force: true });
-  }
-}
-
 /**
- * The resume hooks of a tileset directory for buildTiles: { has(level, x, y), load(level, x, y) }
- * from the tiles' state files.
+ * The resume hooks of a tileset (a directory path or a store) for buildTiles:
+ * { has(level, x, y), load(level, x, y) } from the tiles' state files.
  */
-export function tileState(dir) {
+export function tileState(target) {
+  const store = storeFor(target, 'tileState');
   return {
-    async has(level, x, y) {
-      const { fs, path } = await fsModules();
-      try {
-        await fs.access(path.join(dir, statePath(level, x, y)));
-        return true;
-      } catch {
-        return false;
-      }
-    },
+    has: (level, x, y) => store.has(statePath(level, x, y)),
     async load(level, x, y) {
-      const { fs, path } = await fsModules();
+      const bytes = await store.read(statePath(level, x, y));
+      if (!bytes) return null;
       try {
-        return decodeState(new Uint8Array(await fs.readFile(path.join(dir, statePath(level, x, y))))).tile;
+        return decodeState(bytes).tile;
       } catch {
-        return null;
+        return null;  // a state file from another version: the tile is built again
       }
     },
   };
 }
 
-async function readHeader(fs, file) {
-  const handle = await fs.open(file, 'r');
-  try {
-    const head = new Uint8Array(4);
-    await handle.read(head, 0, 4, 0);
-    const length = new DataView(head.buffer).getUint32(0, true);
-    const bytes = new Uint8Array(4 + length);
-    await handle.read(bytes, 0, 4 + length, 0);
-    return decodeHeader(bytes);
-  } finally {
-    await handle.close();
-  }
+// A state file starts with its header's length and the header (tiles/tile-state.js): read alone,
+// so that the tileset file is written without reading every tile's triangles back.
+async function readHeader(store, path) {
+  const head = await store.readRange(path, 0, 4);
+  if (!head || head.length < 4) return null;
+  const length = new DataView(head.buffer, head.byteOffset, 4).getUint32(0, true);
+  const bytes = await store.readRange(path, 0, 4 + length);
+  return bytes && bytes.length === 4 + length ? decodeHeader(bytes) : null;
 }
 
 function tileContent(format, tile, info, frame) {
@@ -144,10 +104,8 @@ export async function writeTileset(tiles, dir, options = {}) {
   const { format = '3d-tiles' } = options;
   if (format !== '3d-tiles' && format !== 'quantized-mesh') throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
   if (format === 'quantized-mesh') throw new Error("writeTileset: format 'quantized-mesh' is not written yet (docs/tiles.md); use '3d-tiles'");
-  if (typeof dir !== 'string') throw new TypeError('writeTileset: dir must be a directory path');
-  const { fs, path } = await fsModules();
-  await fs.mkdir(dir, { recursive: true });
-  await removeTemporaries(fs, path, dir);
+  const store = storeFor(dir, 'writeTileset');
+  await store.clean();
   let info = options.info ?? tiles.info;
   let frame = info ? tilesetFrame(info) : null;
   const qm = null; // the quantized-mesh writer (layer.json, .terrain) is still to come
@@ -163,7 +121,7 @@ export async function writeTileset(tiles, dir, options = {}) {
     if (format === 'quantized-mesh') qm.checkScheme(info);
     const depth = skirtDepth(info, tile.level);
     const content = format === 'quantized-mesh' ? qm.encodeTerrain(tile, info, frame, depth) : tileContent(format, tile, info, frame);
-    await writeAtomic(fs, path, path.join(dir, contentPath(format, tile.level, tile.x, tile.y, info)), content);
+    await store.write(contentPath(format, tile.level, tile.x, tile.y, info), content);
     const header = {
       level: tile.level,
       x: tile.x,
@@ -174,7 +132,7 @@ export async function writeTileset(tiles, dir, options = {}) {
       bounds: tileBounds(tile, frame, info.width, depth),
       triangles: tile.indices.length / 3,
     };
-    await writeAtomic(fs, path, path.join(dir, statePath(tile.level, tile.x, tile.y)), encodeState(tile, header));
+    await store.write(statePath(tile.level, tile.x, tile.y), encodeState(tile, header));
     summary.written++;
     summary.triangles += header.triangles;
     const l = (summary.levels[tile.level] ??= { tiles: 0, triangles: 0, maxError: 0 });
@@ -192,18 +150,18 @@ export async function writeTileset(tiles, dir, options = {}) {
     const { nx, ny } = grid.count(level);
     for (let y = 0; y < ny && complete; y++)
       for (let x = 0; x < nx; x++) {
-        try {
-          headers.set(`${level}/${x}/${y}`, await readHeader(fs, path.join(dir, statePath(level, x, y))));
-        } catch {
+        const header = await readHeader(store, statePath(level, x, y));
+        if (!header) {
           complete = false;
           break;
         }
+        headers.set(`${level}/${x}/${y}`, header);
       }
   }
   headers.frame = frame.georeferenced ? 'ecef' : 'local';
   if (complete) {
-    if (format === 'quantized-mesh') await writeAtomic(fs, path, path.join(dir, 'layer.json'), JSON.stringify(qm.layerJson(info, headers, grid), null, 1));
-    else await writeAtomic(fs, path, path.join(dir, 'tileset.json'), JSON.stringify(tilesetJson(info, headers), null, 1));
+    if (format === 'quantized-mesh') await store.write('layer.json', JSON.stringify(qm.layerJson(info, headers, grid), null, 1));
+    else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }
   return { ...summary, complete, tiles: headers.size };
 }

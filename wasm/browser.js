@@ -7,6 +7,7 @@ import { setWorkerEnvironment, defaultWorkerCount } from './worker-pool.js';
 
 export { weldByPosition } from './seams.js';
 export { writeTileset } from '../tiles/write-tileset.js';
+export { memoryStore } from '../tiles/tile-store.js';
 
 let instance;
 

@@ -149,8 +149,21 @@ export interface TilesetSummary {
   levels: Record<string, { tiles: number; triangles: number; maxError: number }>;
 }
 
-/** Writes a tileset directory (Node only): docs/tiles.md. */
-export function writeTileset(tiles: TileIterable | AsyncIterable<Tile>, dir: string, options?: { format?: '3d-tiles' | 'quantized-mesh'; info?: TileInfo }): Promise<TilesetSummary>;
+/** Where a tileset is written: files by relative path ('tiles/3/1/2.glb'), each written whole. */
+export interface TileStore {
+  write(path: string, bytes: Uint8Array | string): Promise<void>;
+  read(path: string): Promise<Uint8Array | null>;
+  readRange(path: string, start: number, length: number): Promise<Uint8Array | null>;
+  has(path: string): Promise<boolean>;
+  /** Drops what an interrupted run left half-written. */
+  clean(): Promise<void>;
+}
+
+/** A tileset kept in memory (browsers): `files` maps each path to its bytes. */
+export function memoryStore(): TileStore & { files: Map<string, Uint8Array> };
+
+/** Writes a tileset into a directory (Node) or a store (memoryStore()): docs/tiles.md. */
+export function writeTileset(tiles: TileIterable | AsyncIterable<Tile>, dir: string | TileStore, options?: { format?: '3d-tiles' | 'quantized-mesh'; info?: TileInfo }): Promise<TilesetSummary>;
 
 /**
  * A mesh whose vertices are split along UV or normal seams, welded by position for the build

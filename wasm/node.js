@@ -6,9 +6,14 @@ import { fileURLToPath } from 'node:url';
 import { createApi } from './api.js';
 import { setWorkerEnvironment } from './worker-pool.js';
 import { spawnNodeWorker, nodeWorkerCount } from './node-workers.js';
+import { setDirectoryStore } from '../tiles/tile-store.js';
+import { directoryStore } from '../tiles/directory-store.js';
+import { setFileAccess } from '../tiles/dem-source.js';
+import { fileAccess } from '../tiles/node-files.js';
 
 export { weldByPosition } from './seams.js';
 export { writeTileset } from '../tiles/write-tileset.js';
+export { memoryStore } from '../tiles/tile-store.js';
 
 let instance;
 
@@ -34,3 +39,6 @@ export function init(options = {}) {
 
 // Tiles (lod.buildTiles) and region builds run on worker_threads workers; workers: 1 runs in this thread.
 setWorkerEnvironment({ spawn: spawnNodeWorker, workerCount: nodeWorkerCount, init });
+// Tilesets are written to directories, and DEMs read from file paths, only in Node.
+setDirectoryStore(directoryStore);
+setFileAccess(fileAccess);
