@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "build_hierarchy.h"
+#include "hierarchy_assembler.h"
 #include "hierarchy_recorder.h"
 #include "planar_mode.h"
 #include "rounds.h"
@@ -52,8 +53,8 @@ Options roundFor(const Options& options, int levelCount, uint32_t levelLimit, do
 }
 
 template <typename Mode>
-Status runRounds(Triangulation& t, Rounds<Mode>& rounds, HierarchyRecorder& recorder, const Options& options,
-                 const Progress& progress) {
+Status runRounds(Triangulation& t, Rounds<Mode>& rounds, HierarchyAssembler& assembler, HierarchyRecorder& recorder,
+                 const Options& options, const Progress& progress) {
   const uint32_t fixed = fixedVertexCount(t);
   const uint32_t levelLimit = std::min(options.maxLevels, depthBudget(t, fixed));
   // Planar rounds press on towards a handful of vertices. Surface rounds stop early where
@@ -62,14 +63,14 @@ Status runRounds(Triangulation& t, Rounds<Mode>& rounds, HierarchyRecorder& reco
   // keeps its early stops until the budget is really short.
   const double goal = t.isSurface() ? std::max(4.0, static_cast<double>(fixed)) : 4.0;
   int idleRounds = 0;
-  while (static_cast<uint32_t>(recorder.levelCount()) < levelLimit) {
+  while (static_cast<uint32_t>(assembler.levelCount()) < levelLimit) {
     const uint32_t vertices = t.vertexCount();
     if (callerVertexCount(t) <= options.minVertices) break;
-    const uint32_t chosen = rounds.select(roundFor(options, recorder.levelCount(), levelLimit, goal, vertices));
+    const uint32_t chosen = rounds.select(roundFor(options, assembler.levelCount(), levelLimit, goal, vertices));
     if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
     RoundStats stats;
     rounds.contract(&recorder, stats.steps);
-    if (recorder.logFull()) return Status::error("the hierarchy outgrew its 4 GiB log");
+    if (assembler.logFull()) return Status::error("the hierarchy outgrew its 4 GiB log");
     // In surface mode a chosen contraction whose link condition an earlier one in the round broke
     // waits (surface_mode.h); a round left with none is no level, and two in a row end the build.
     stats.removed = vertices - t.vertexCount();
@@ -83,14 +84,14 @@ Status runRounds(Triangulation& t, Rounds<Mode>& rounds, HierarchyRecorder& reco
       // fall below the previous level's: the bound reported is never below the previous one (still
       // a bound, and levels read by error stay in order). Planar errors are exact as measured.
       double error = rounds.levelMaxError();
-      if (t.isSurface()) error = std::max(error, recorder.levelError(recorder.levelCount() - 1));
+      if (t.isSurface()) error = std::max(error, assembler.levelError(assembler.levelCount() - 1));
       recorder.endLevel(std::move(stats), callerVertexCount(t), error);
     } else {
       recorder.endLevel(std::move(stats), callerVertexCount(t));
     }
     // A round frees two slots per contraction; giving them back lets the log grow into that memory.
     if (t.freeSlotCount() > t.slotCount() / 8) rounds.compact();
-    if (progress && !progress(recorder.levelCount() - 1, callerVertexCount(t))) return Status::cancel();
+    if (progress && !progress(assembler.levelCount() - 1, callerVertexCount(t))) return Status::cancel();
   }
   return Status::success();
 }
@@ -124,21 +125,23 @@ Status buildHierarchy(HierarchyInput input, const Options& options, Hierarchy& o
   std::vector<uint32_t>().swap(input.pinned);
   std::vector<uint32_t>().swap(input.pinnedEdges);
   const bool planarWithHeights = !t.isSurface() && t.coordinates().hasHeights();
-  HierarchyRecorder recorder(t, std::move(input.indices), repairs, planarWithHeights);
+  HierarchyAssembler assembler(t, std::move(input.indices), repairs, planarWithHeights);
+  t.enableSlotTags();  // every input triangle: made by "contraction 0"
+  HierarchyRecorder recorder(t, assembler);
   if (t.isSurface()) {
     // The rounds bound every level's error (surface_mode.h); there are no cuts on a surface.
     Rounds<SurfaceMode> rounds(t, options);
-    status = runRounds(t, rounds, recorder, options, progress);
+    status = runRounds(t, rounds, assembler, recorder, options, progress);
     if (status.ok) out = recorder.finish(true, false, nullptr, millisecondsSince(start));
   } else {
     Rounds<PlanarMode> rounds(t, options);
-    status = runRounds(t, rounds, recorder, options, progress);
+    status = runRounds(t, rounds, assembler, recorder, options, progress);
     // Rounds that carried the error measured every level exactly; otherwise levelMaxErrors()
     // measures them when first asked. Without a round the input is the coarsest level and every
     // error is 0.
     const bool carried = rounds.carriesError();
     const bool supportsCuts = planarWithHeights && options.priority == Priority::kError &&
-                              (carried || recorder.levelCount() == 1);
+                              (carried || assembler.levelCount() == 1);
     std::function<float(uint32_t)> coarsestError;
     if (carried) coarsestError = [&](uint32_t slot) { return static_cast<float>(rounds.triangleError(slot)); };
     if (status.ok) out = recorder.finish(carried, supportsCuts, coarsestError, millisecondsSince(start));

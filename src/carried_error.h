@@ -59,6 +59,9 @@ class CarriedError {
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
   void compactAlongside() { lists_.compactAlongside(t_); }
+  // The lists themselves, to hand a region's points over (region_session.h).
+  PointLists& lists() { return lists_; }
+  const PointLists& lists() const { return lists_; }
 
  private:
   // z = gx dx + gy dy relative to a base corner; flat when rounding left the triangle no area.

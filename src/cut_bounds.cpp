@@ -37,14 +37,15 @@ CutGrid CutGrid::over(const Triangulation& t) {
   return grid;
 }
 
-void CutBounds::record(const Coordinates& xyz, const Star& star, double error, const std::vector<uint32_t>& makers) {
+void CutBounds::record(const Coordinates& xyz, uint32_t center, const std::vector<uint32_t>& link, double error,
+                       const std::vector<uint32_t>& makers) {
   CutBound b;
   b.error = roundedUp(error);
   // The star's box in coordinates first: below() and above() are monotone, so the grid steps of
   // its corners are those of the extremes.
-  double lo[3] = {xyz.x(star.center), xyz.y(star.center), xyz.z(star.center)};
+  double lo[3] = {xyz.x(center), xyz.y(center), xyz.z(center)};
   double hi[3] = {lo[0], lo[1], lo[2]};
-  for (uint32_t u : star.link) {
+  for (uint32_t u : link) {
     const double p[3] = {xyz.x(u), xyz.y(u), xyz.z(u)};
     for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
   }

@@ -38,7 +38,8 @@ class CutBounds {
   // The next contraction's bound: its new triangles' largest error, and the box of its star, grown
   // to hold those of the contractions that made its star's triangles (`makers`, 0 for an input
   // triangle).
-  void record(const Coordinates& xyz, const Star& star, double error, const std::vector<uint32_t>& makers);
+  void record(const Coordinates& xyz, uint32_t center, const std::vector<uint32_t>& link, double error,
+              const std::vector<uint32_t>& makers);
   // The error each coarsest-level triangle carries, in the order the hierarchy lists them.
   void keepCoarsest(float error) { coarsestErrors_.push_back(error); }
 

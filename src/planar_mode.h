@@ -66,6 +66,8 @@ class PlanarMode {
   void compactAlongside() {
     if (errors_) errors_->compactAlongside();
   }
+  // The carried points, for a region's hand-over (null without carried errors).
+  PointLists* pointLists() { return errors_ ? &errors_->lists() : nullptr; }
 
  private:
   bool mayMove(uint32_t v, const Options& options) const;

@@ -79,6 +79,16 @@ int PointLists::bandOf(float error, float worst) {
   return band;
 }
 
+void PointLists::finishPlacing(const Triangulation& t) {
+  for (uint32_t s = 0; s < t.slotCount(); ++s) {
+    const uint32_t list = head_[s];
+    if (list == kNone) continue;
+    float worst = 0;
+    for (uint32_t p = list; p != kNone; p = points_[p].next) worst = std::max(worst, points_[p].error);
+    orderInBands(static_cast<int32_t>(s), list, worst);
+  }
+}
+
 void PointLists::compactAlongside(const Triangulation& t) {
   uint32_t to = 0;
   for (uint32_t s = 0; s < t.slotCount(); ++s)

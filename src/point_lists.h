@@ -81,6 +81,14 @@ class PointLists {
   // before that.
   void compactAlongside(const Triangulation& t);
 
+  // Lists handed over from elsewhere (a region of a build in workers): place() each point with its
+  // triangle and stored error, then finishPlacing() puts every list in band order.
+  void place(uint32_t p, int32_t slot, float error) {
+    points_[p] = {head_[slot], error};
+    head_[slot] = p;
+  }
+  void finishPlacing(const Triangulation& t);
+
  private:
   // Band b holds errors in (worst / 2^(b+1), worst / 2^b], the last band everything smaller.
   static constexpr int kBands = 12;

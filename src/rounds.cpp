@@ -51,14 +51,13 @@ void Rounds<Mode>::admit(uint32_t v, bool fresh) {
 }
 
 template <typename Mode>
-uint32_t Rounds<Mode>::select(const Options& given) {
+void Rounds<Mode>::beginRound(const Options& given) {
   if (contracted_ && !aliveListed_) {
     alive_.reserve(t_.vertexCount());
     forEachAlive([&](uint32_t v) { alive_.push_back(v); });
     aliveListed_ = true;
   }
-  const uint32_t n = t_.vertexCount();
-  const Options options = mode_.adjust(given, n);
+  const Options options = mode_.adjust(given, t_.vertexCount());
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps && cachedFor_.keepBoundary == options.keepBoundary &&
                            cachedFor_.priority == options.priority && cachedFor_.maxNormalTurn == options.maxNormalTurn;
@@ -76,10 +75,23 @@ uint32_t Rounds<Mode>::select(const Options& given) {
     stamp_ = 1;
   }
   chosen_.clear();
+}
+
+template <typename Mode>
+uint32_t Rounds<Mode>::select(const Options& given) {
+  beginRound(given);
+  const Options& options = cachedFor_;
+  const uint32_t n = t_.vertexCount();
   uint32_t want = byError_ ? static_cast<uint32_t>(std::ceil(options.roundFraction * n)) : n;
   if (options.minVertices < n) want = std::min(want, n - options.minVertices);
   want = std::max(want, 1u);
-  return byError_ ? selectByError(want, n) : selectByIndex(want);
+  if (!byError_) return selectByIndex(want);
+  // Past the fewest a round may remove, a mode that stops early takes nothing dearer than
+  // mode.dearest().
+  const size_t fewest = static_cast<size_t>(std::ceil(options.stopFraction * n)) + 1;
+  lineUp(fewest);
+  admitCheapest(mode_.dearest(options, n), fewest, want);
+  return finishSelection();
 }
 
 template <typename Mode>
@@ -96,9 +108,9 @@ uint32_t Rounds<Mode>::selectByIndex(uint32_t want) {
 }
 
 template <typename Mode>
-uint32_t Rounds<Mode>::selectByError(uint32_t want, uint32_t n) {
+void Rounds<Mode>::lineUp(size_t fewest) {
   const Options& options = cachedFor_;
-  if (chosen_.capacity() < want) chosen_.reserve(want);
+  const uint32_t n = t_.vertexCount();
   // Every candidate with its price: never priced vertices are priced now, in id order (the
   // triangulation is walked coherently); changed ones keep their stale price as a guess, unless the
   // mode's cheap refusals turn them down. At most one entry per vertex: reserved (growing by
@@ -121,33 +133,43 @@ uint32_t Rounds<Mode>::selectByError(uint32_t want, uint32_t n) {
     }
     order_.push_back(lineEntry(cost_[v], v));
   });
+  later_.clear();
+  next_ = batchEnd_ = 0;
+  batch_ = mode_.firstBatch(fewest);
+}
+
+template <typename Mode>
+void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
   // Cheapest first, lazily: a guessed vertex is priced when it comes up, and admitted only if its
   // price is still no more than the next in line's (else it goes back in line, into later_). The
   // line is order_ sorted a batch at a time (a round takes a fraction of it), merged with the heap
-  // of those sent back. Past the fewest a round may remove, a mode that stops early takes nothing
-  // dearer than mode.dearest().
-  const size_t fewest = static_cast<size_t>(std::ceil(options.stopFraction * n)) + 1;
-  const double dearest = mode_.dearest(options, n);
+  // of those sent back. Once `fewest` are chosen, the first dearer than maxCost ends the call; it
+  // goes back in line, so that a later call with a higher bound goes on from there.
   const auto cheapestFirst = std::greater<uint64_t>();
-  later_.clear();
-  size_t next = 0, batchEnd = 0;
-  size_t batch = mode_.firstBatch(fewest);
+  auto sendBack = [&](uint64_t entry) {
+    later_.push_back(entry);
+    std::push_heap(later_.begin(), later_.end(), cheapestFirst);
+  };
+  if (chosen_.capacity() < std::min<size_t>(want, order_.size())) chosen_.reserve(std::min<size_t>(want, order_.size()));
   while (chosen_.size() < want) {
-    if (next == batchEnd && next < order_.size()) {
-      const size_t wanted = Mode::kBatchPerWanted * static_cast<size_t>(want - chosen_.size());
-      batchEnd = std::min(order_.size(), next + std::min(batch, wanted) + 1024);
-      if (batch <= std::numeric_limits<size_t>::max() / 2) batch *= 2;
-      const auto first = order_.begin() + static_cast<std::ptrdiff_t>(next);
-      const auto last = order_.begin() + static_cast<std::ptrdiff_t>(batchEnd);
-      if (batchEnd < order_.size()) std::nth_element(first, last, order_.end());
-      sortLine(order_.data() + next, order_.data() + batchEnd);
+    if (next_ == batchEnd_ && next_ < order_.size()) {
+      const size_t left = want - chosen_.size();
+      const size_t wanted = left > std::numeric_limits<size_t>::max() / Mode::kBatchPerWanted
+                                ? std::numeric_limits<size_t>::max() - 1024
+                                : Mode::kBatchPerWanted * left;
+      batchEnd_ = std::min(order_.size(), next_ + std::min(batch_, wanted) + 1024);
+      if (batch_ <= std::numeric_limits<size_t>::max() / 2) batch_ *= 2;
+      const auto first = order_.begin() + static_cast<std::ptrdiff_t>(next_);
+      const auto last = order_.begin() + static_cast<std::ptrdiff_t>(batchEnd_);
+      if (batchEnd_ < order_.size()) std::nth_element(first, last, order_.end());
+      sortLine(order_.data() + next_, order_.data() + batchEnd_);
     }
-    const bool fromBatch = next < batchEnd && (later_.empty() || order_[next] <= later_.front());
+    const bool fromBatch = next_ < batchEnd_ && (later_.empty() || order_[next_] <= later_.front());
     if (!fromBatch && later_.empty()) break;
     uint64_t entry;
     if (fromBatch) {
-      entry = order_[next++];
-      if (batchEnd - next > kAhead) touch(vertexOf(order_[next + kAhead]));
+      entry = order_[next_++];
+      if (batchEnd_ - next_ > kAhead) touch(vertexOf(order_[next_ + kAhead]));
     } else {
       std::pop_heap(later_.begin(), later_.end(), cheapestFirst);
       entry = later_.back();
@@ -160,17 +182,23 @@ uint32_t Rounds<Mode>::selectByError(uint32_t want, uint32_t n) {
       if (!evaluate(v, true)) continue;
       fresh = true;
       // Next in line: in the batch, or past it (nth_element left the least of the rest at batchEnd).
-      const float inLine = next < order_.size() ? costOf(order_[next]) : std::numeric_limits<float>::infinity();
+      const float inLine = next_ < order_.size() ? costOf(order_[next_]) : std::numeric_limits<float>::infinity();
       const float ahead = std::min(inLine, later_.empty() ? std::numeric_limits<float>::infinity() : costOf(later_.front()));
       if (cost_[v] > ahead) {
-        later_.push_back(lineEntry(cost_[v], v));
-        std::push_heap(later_.begin(), later_.end(), cheapestFirst);
+        sendBack(lineEntry(cost_[v], v));
         continue;
       }
     }
-    if (chosen_.size() >= fewest && cost_[v] > dearest) break;
+    if (chosen_.size() >= fewest && cost_[v] > maxCost) {
+      sendBack(lineEntry(cost_[v], v));
+      break;
+    }
     admit(v, fresh);
   }
+}
+
+template <typename Mode>
+uint32_t Rounds<Mode>::finishSelection() {
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
   radixSort(chosen_.data(), chosen_.data() + chosen_.size(), [](const ChosenVertex& c) { return c.vertex; }, 4);
   return static_cast<uint32_t>(chosen_.size());

@@ -21,7 +21,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "candidate_line.h"
 #include "options.h"
+#include "point_lists.h"
 #include "round_mode.h"
 #include "triangulation.h"
 
@@ -52,6 +54,33 @@ class Rounds : private StarListener {
   // Triangulation::compact(), keeping the per-triangle data in step.
   void compact();
 
+  // What a region of a build in workers hands over (region_session.h): the carried points (null
+  // without carried errors; startErrors() first to receive them), and each vertex's price as a
+  // guess for the next round (-1: never priced).
+  void startErrors() {
+    if (!mode_.canCarryError()) return;
+    mode_.startErrors();
+    if (cost_.empty()) cost_.assign(state_.size(), -1.0f);
+  }
+  PointLists* pointLists() { return mode_.pointLists(); }
+  float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }
+  void setPrice(uint32_t v, float price) { cost_[v] = price; }
+
+  // A round in steps, for regions whose rounds a coordinator keeps in step (region_session.h):
+  // beginSelection() lines up every candidate with its price; admitUpTo() admits the cheapest while
+  // no dearer than maxCost (again with a higher bound to go on); finishSelection() ends the choice.
+  // Under priority kError only.
+  void beginSelection(const Options& options, size_t fewest) {
+    beginRound(options);
+    lineUp(fewest);
+  }
+  void admitUpTo(double maxCost) { admitCheapest(maxCost, 0, 0xFFFFFFFFu); }
+  uint32_t chosenCount() const { return static_cast<uint32_t>(chosen_.size()); }
+  // The prices in line (its entries not yet taken), for a coordinator's histogram.
+  template <typename Visit>
+  void forEachPriceInLine(Visit visit) const;
+  uint32_t finishSelection();
+
  private:
   // kUnknown: the star changed since v was last looked at; kGuessed: cost_ is a stale price, a
   // guess (kError); kCandidate: planned, cost_ and target_ exact; kRejected: cannot move now.
@@ -59,8 +88,12 @@ class Rounds : private StarListener {
 
   bool evaluate(uint32_t v, bool byError);
   void admit(uint32_t v, bool fresh);
+  void beginRound(const Options& options);
   uint32_t selectByIndex(uint32_t want);
-  uint32_t selectByError(uint32_t want, uint32_t n);
+  // Under kError: every candidate into the line with its price (`fewest`: what the line's first
+  // batch is sized by), then admitCheapest() takes them in price order.
+  void lineUp(size_t fewest);
+  void admitCheapest(double maxCost, size_t fewest, uint32_t want);
   template <typename Visit>
   void forEachAlive(Visit visit);
   void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
@@ -91,10 +124,18 @@ class Rounds : private StarListener {
   std::vector<uint32_t> alive_;
   bool aliveListed_ = false, contracted_ = false;
   std::vector<uint64_t> order_, later_;  // the line (candidate_line.h), and the entries priced again
+  size_t next_ = 0, batchEnd_ = 0, batch_ = 0;  // order_[next_, batchEnd_) is sorted and unread
   std::vector<ChosenVertex> chosen_;
   Star star_;
   std::vector<int32_t> triangles_;
   ContractionRecorder* recorder_ = nullptr;  // during contract()
 };
+
+template <typename Mode>
+template <typename Visit>
+void Rounds<Mode>::forEachPriceInLine(Visit visit) const {
+  for (size_t i = next_; i < order_.size(); ++i) visit(costOf(order_[i]));
+  for (uint64_t entry : later_) visit(costOf(entry));
+}
 
 }  // namespace rlod

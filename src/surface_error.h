@@ -41,6 +41,9 @@ class SurfaceError {
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
   void compactAlongside() { lists_.compactAlongside(t_); }
+  // The lists themselves, to hand a region's points over (region_session.h).
+  PointLists& lists() { return lists_; }
+  const PointLists& lists() const { return lists_; }
 
  private:
   struct Corners {

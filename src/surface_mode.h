@@ -73,6 +73,7 @@ class SurfaceMode {
   }
   double triangleError(uint32_t slot) const { return error_.triangleError(static_cast<int32_t>(slot)); }
   void compactAlongside() { error_.compactAlongside(); }
+  PointLists* pointLists() { return &error_.lists(); }
 
  private:
   bool mayMove(uint32_t v, const Options& options);

@@ -67,6 +67,18 @@ class Triangulation {
   Status tryBuild(Coordinates& coordinates, const uint32_t* indices, uint32_t triangleCount);
   bool isSurface() const { return surface_; }
 
+  // A part of a mesh that a build has already checked and stored (a region of a build in workers,
+  // triangulation_parts.cpp): triangles as stored (counter-clockwise in planar mode), nothing
+  // checked again. noTwin[t] bit e: edge e of triangle t (corner e to corner e + 1) has no twin in
+  // the whole mesh (its boundary, or a cut edge), so it is not matched even when a triangle across
+  // it is here. locked[v] != 0: v never moves. Ids from callerVertexCount on are copies, callerOf
+  // naming the vertex each stands for. Vertices no triangle uses are allowed (a region's removed
+  // vertices). A vertex at the part's edge may have an incomplete star: it must be locked.
+  void buildFromParts(Coordinates coordinates, const uint32_t* corners, uint32_t triangleCount, const uint8_t* noTwin,
+                      const uint8_t* locked, bool surface, uint32_t callerVertexCount, std::vector<uint32_t> callerOf);
+  // Whether edge e of live slot s has no twin (the counterpart of noTwin above).
+  bool hasNoTwin(uint32_t slot, int e) const { return twin_[3 * slot + e] < 0; }
+
   // Ids the triangulation uses: the caller's vertices, then (surface mode) the copies.
   uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
   // The caller's vertex count, and the caller's id of vertex v (v itself unless v is a copy).
