@@ -19,6 +19,10 @@
 
 namespace rlod {
 
+// Called after each round with the round's number (1, 2, ...) and the new level's vertex count;
+// returning false cancels the build.
+using Progress = std::function<bool(int round, uint32_t vertexCount)>;
+
 struct HierarchyInput {
   Coordinates coordinates;            // x, y and optional heights z, in the caller's precision
   ReallocArray<uint32_t> indices;     // three vertex ids per triangle (a malloc'd block: see adopt())
@@ -39,13 +43,16 @@ struct HierarchyInput {
   }
 };
 
-// Called after each round with the round's number (1, 2, ...) and the new level's vertex count;
-// returning false cancels the build.
-using Progress = std::function<bool(int round, uint32_t vertexCount)>;
 
 // Builds the hierarchy into `out`. Bad input or options give an error naming the offending item (an
 // index out of range, a zero-area triangle, a hole, a pinned edge that is not an edge, an option out
 // of its range, ...) and leave `out` empty; so does a cancelled build (Status::cancelled).
 Status buildHierarchy(HierarchyInput input, const Options& options, Hierarchy& out, const Progress& progress = {});
+
+class Triangulation;
+struct SurfaceRepairs;
+// The first step of a build: the options checked, the input triangulated (planar, or surface in
+// mode 'surface' or when 'auto' finds no planar triangulation) and pinned. The pins are freed.
+Status triangulateInput(HierarchyInput& input, const Options& options, Triangulation& t, SurfaceRepairs& repairs);
 
 }  // namespace rlod

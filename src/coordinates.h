@@ -70,6 +70,17 @@ class Coordinates {
   }
   size_t memoryBytes() const { return dxy_.size() * 8 + dz_.size() * 8 + fxy_.size() * 4 + fz_.size() * 4; }
 
+  // The coordinates of `ids`, in order, in the same precision (a region's vertices).
+  Coordinates gather(const std::vector<uint32_t>& ids) const {
+    return isFloat_ ? gatherFrom(fxy_, fz_, ids) : gatherFrom(dxy_, dz_, ids);
+  }
+  // The stored values: x, y pairs and heights, as float (isFloat()) or double.
+  bool isFloat() const { return isFloat_; }
+  const float* floatXY() const { return fxy_.data(); }
+  const float* floatZ() const { return fz_.data(); }
+  const double* doubleXY() const { return dxy_.data(); }
+  const double* doubleZ() const { return dz_.data(); }
+
  private:
   template <typename T>
   void appendTo(ReallocArray<T>& xy, ReallocArray<T>& z, const std::vector<uint32_t>& sources) const {
@@ -82,6 +93,19 @@ class Coordinates {
       xy[2 * (n + i) + 1] = xy[2 * size_t{from} + 1];
       if (!z.empty()) z[n + i] = z[from];
     }
+  }
+
+  template <typename T>
+  static Coordinates gatherFrom(const ReallocArray<T>& xy, const ReallocArray<T>& z, const std::vector<uint32_t>& ids) {
+    ReallocArray<T> gxy, gz;
+    gxy.resize(2 * ids.size());
+    if (!z.empty()) gz.resize(ids.size());
+    for (size_t i = 0; i < ids.size(); ++i) {
+      gxy[2 * i] = xy[2 * size_t{ids[i]}];
+      gxy[2 * i + 1] = xy[2 * size_t{ids[i]} + 1];
+      if (!z.empty()) gz[i] = z[ids[i]];
+    }
+    return adopt(std::move(gxy), std::move(gz));
   }
 
   bool isFloat_ = false;

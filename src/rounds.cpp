@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 
+#include "build_policy.h"
 #include "candidate_line.h"
 #include "planar_mode.h"
 #include "surface_mode.h"
@@ -51,13 +52,13 @@ void Rounds<Mode>::admit(uint32_t v, bool fresh) {
 }
 
 template <typename Mode>
-void Rounds<Mode>::beginRound(const Options& given) {
+void Rounds<Mode>::beginRound(const Options& given, uint32_t levelVertexCount) {
   if (contracted_ && !aliveListed_) {
     alive_.reserve(t_.vertexCount());
     forEachAlive([&](uint32_t v) { alive_.push_back(v); });
     aliveListed_ = true;
   }
-  const Options options = mode_.adjust(given, t_.vertexCount());
+  const Options options = mode_.adjust(given, levelVertexCount);
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps && cachedFor_.keepBoundary == options.keepBoundary &&
                            cachedFor_.priority == options.priority && cachedFor_.maxNormalTurn == options.maxNormalTurn;
@@ -79,16 +80,14 @@ void Rounds<Mode>::beginRound(const Options& given) {
 
 template <typename Mode>
 uint32_t Rounds<Mode>::select(const Options& given) {
-  beginRound(given);
+  beginRound(given, t_.vertexCount());
   const Options& options = cachedFor_;
   const uint32_t n = t_.vertexCount();
-  uint32_t want = byError_ ? static_cast<uint32_t>(std::ceil(options.roundFraction * n)) : n;
-  if (options.minVertices < n) want = std::min(want, n - options.minVertices);
-  want = std::max(want, 1u);
+  const uint32_t want = roundWant(options, n, byError_);
   if (!byError_) return selectByIndex(want);
   // Past the fewest a round may remove, a mode that stops early takes nothing dearer than
   // mode.dearest().
-  const size_t fewest = static_cast<size_t>(std::ceil(options.stopFraction * n)) + 1;
+  const size_t fewest = roundFewest(options, n);
   lineUp(fewest);
   admitCheapest(mode_.dearest(options, n), fewest, want);
   return finishSelection();

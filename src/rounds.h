@@ -63,6 +63,7 @@ class Rounds : private StarListener {
     if (cost_.empty()) cost_.assign(state_.size(), -1.0f);
   }
   PointLists* pointLists() { return mode_.pointLists(); }
+  bool hasPrices() const { return !cost_.empty(); }
   float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }
   void setPrice(uint32_t v, float price) { cost_[v] = price; }
 
@@ -70,11 +71,12 @@ class Rounds : private StarListener {
   // beginSelection() lines up every candidate with its price; admitUpTo() admits the cheapest while
   // no dearer than maxCost (again with a higher bound to go on); finishSelection() ends the choice.
   // Under priority kError only.
-  void beginSelection(const Options& options, size_t fewest) {
-    beginRound(options);
+  // `levelVertexCount`: the vertices of the whole level, which the mode's choices may depend on.
+  void beginSelection(const Options& options, size_t fewest, uint32_t levelVertexCount) {
+    beginRound(options, levelVertexCount);
     lineUp(fewest);
   }
-  void admitUpTo(double maxCost) { admitCheapest(maxCost, 0, 0xFFFFFFFFu); }
+  void admitUpTo(double maxCost, uint32_t most = 0xFFFFFFFFu) { admitCheapest(maxCost, 0, most); }
   uint32_t chosenCount() const { return static_cast<uint32_t>(chosen_.size()); }
   // The prices in line (its entries not yet taken), for a coordinator's histogram.
   template <typename Visit>
@@ -88,7 +90,7 @@ class Rounds : private StarListener {
 
   bool evaluate(uint32_t v, bool byError);
   void admit(uint32_t v, bool fresh);
-  void beginRound(const Options& options);
+  void beginRound(const Options& options, uint32_t levelVertexCount);
   uint32_t selectByIndex(uint32_t want);
   // Under kError: every candidate into the line with its price (`fewest`: what the line's first
   // batch is sized by), then admitCheapest() takes them in price order.

@@ -1,7 +1,6 @@
 // Triangulation::buildFromParts: a corner table over part of a mesh that a build already checked
-// (triangulation.h). Twins are matched as surface mode matches them (an edge of exactly two opposite
-// half-edges), except across edges the whole mesh has no twin for; every vertex gets an outgoing
-// half-edge, a boundary one where it has one.
+// (triangulation.h). Twins are matched except across edges the whole mesh has no twin for; every
+// vertex gets an outgoing half-edge, a boundary one where it has one.
 #include <algorithm>
 
 #include "triangulation.h"
@@ -21,37 +20,32 @@ void Triangulation::buildFromParts(Coordinates coordinates, const uint32_t* corn
   for (size_t i = 0; i < corner_.size(); ++i) corner_[i] = static_cast<int32_t>(corners[i]);
   aliveTriangles_ = triangleCount;
 
-  // Half-edges by their smaller endpoint (a counting sort), then matched within each bucket.
+  // Edges the whole mesh twins are manifold (its cut edges come marked): each is one half-edge a -> b
+  // with a < b and one b -> a. The upward ones are bucketed by origin (a counting sort), and each
+  // downward one finds its twin among the few of its head's bucket.
   const uint32_t halfEdges = static_cast<uint32_t>(corner_.size());
   twin_.assign(halfEdges, -1);
-  auto low = [&](uint32_t h) { return static_cast<uint32_t>(std::min(corner_[h], corner_[next(h)])); };
-  auto high = [&](uint32_t h) { return static_cast<uint32_t>(std::max(corner_[h], corner_[next(h)])); };
   auto matchable = [&](uint32_t h) { return !(noTwin[h / 3] >> (h % 3) & 1); };
   {
     std::vector<uint32_t> begin(vertexCount + 1, 0);
     for (uint32_t h = 0; h < halfEdges; ++h)
-      if (matchable(h)) ++begin[low(h)];
-    for (uint32_t v = 1; v <= vertexCount; ++v) begin[v] += begin[v - 1];
-    std::vector<uint32_t> bucket(begin[vertexCount]);
-    for (uint32_t h = halfEdges; h-- > 0;)
-      if (matchable(h)) bucket[--begin[low(h)]] = h;
-    std::vector<uint64_t> keys;
-    for (uint32_t a = 0; a < vertexCount; ++a) {
-      keys.clear();
-      for (uint32_t i = begin[a]; i < begin[a + 1]; ++i) keys.push_back(uint64_t{high(bucket[i])} << 32 | bucket[i]);
-      std::sort(keys.begin(), keys.end());
-      for (size_t group = 0; group < keys.size();) {
-        size_t end = group + 1;
-        while (end < keys.size() && keys[end] >> 32 == keys[group] >> 32) ++end;
-        const uint32_t g = static_cast<uint32_t>(keys[group]);
-        if (end - group == 2) {
-          const uint32_t h = static_cast<uint32_t>(keys[group + 1]);
-          if (corner_[g] != corner_[h]) {
-            twin_[g] = static_cast<int32_t>(h);
-            twin_[h] = static_cast<int32_t>(g);
-          }
-        }
-        group = end;
+      if (matchable(h) && corner_[h] < corner_[next(h)]) ++begin[corner_[h] + 1];
+    for (uint32_t v = 0; v < vertexCount; ++v) begin[v + 1] += begin[v];
+    std::vector<uint32_t> up(begin[vertexCount]);
+    {
+      std::vector<uint32_t> fill(begin.begin(), begin.end() - 1);
+      for (uint32_t h = 0; h < halfEdges; ++h)
+        if (matchable(h) && corner_[h] < corner_[next(h)]) up[fill[corner_[h]]++] = h;
+    }
+    for (uint32_t h = 0; h < halfEdges; ++h) {
+      const uint32_t b = static_cast<uint32_t>(corner_[h]), a = static_cast<uint32_t>(corner_[next(h)]);
+      if (a > b || !matchable(h)) continue;
+      for (uint32_t i = begin[a]; i < begin[a + 1]; ++i) {
+        const uint32_t g = up[i];
+        if (static_cast<uint32_t>(corner_[next(g)]) != b) continue;
+        twin_[h] = static_cast<int32_t>(g);
+        twin_[g] = static_cast<int32_t>(h);
+        break;
       }
     }
   }

@@ -1,0 +1,51 @@
+// How far a build goes and how much each round takes: the depth budget, the share of a level a
+// round removes, and when the rounds stop. The same for a build in one instance (build_hierarchy.cpp)
+// and in workers (async_build.h).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "options.h"
+#include "triangulation.h"
+
+namespace rlod {
+
+class BuildPolicy {
+ public:
+  // For a build of the input `t` (pinned, before any round).
+  BuildPolicy(const Triangulation& t, const Options& options);
+
+  const Options& options() const { return options_; }
+  // Whether another round may start at level `levelCount` with `callerVertices` vertices (as the
+  // caller counts them: copies of a split vertex are one).
+  bool mayContinue(int levelCount, uint32_t callerVertices) const {
+    return static_cast<uint32_t>(levelCount) < levelLimit_ && callerVertices > options_.minVertices;
+  }
+  // The round's options: under priority kError the share of the level a round removes grows, when
+  // the depth budget runs short, to what reaches the goal in the levels left.
+  Options roundFor(int levelCount, uint32_t vertexCount) const;
+  // Whether a round that chose `chosen` of `vertices` is no round: the build ends there.
+  bool tooFew(uint32_t chosen, uint32_t vertices) const {
+    return chosen == 0 || static_cast<double>(chosen) < options_.stopFraction * vertices;
+  }
+
+ private:
+  Options options_;
+  uint32_t levelLimit_;
+  double goal_;
+};
+
+// How many contractions a round wants, and (under an early stop) the fewest it takes, at a level
+// of `n` vertices.
+inline uint32_t roundWant(const Options& round, uint32_t n, bool byError) {
+  uint32_t want = byError ? static_cast<uint32_t>(std::ceil(round.roundFraction * n)) : n;
+  if (round.minVertices < n) want = std::min(want, n - round.minVertices);
+  return std::max(want, 1u);
+}
+inline size_t roundFewest(const Options& round, uint32_t n) {
+  return static_cast<size_t>(std::ceil(round.stopFraction * n)) + 1;
+}
+
+}  // namespace rlod
