@@ -36,7 +36,7 @@ if(EMSCRIPTEN)
     -sMODULARIZE=1 -sEXPORT_NAME=createRestrictedLod -sFILESYSTEM=0
     -sEXPORTED_FUNCTIONS=_malloc,_free -sEXPORTED_RUNTIME_METHODS=HEAPU8 -sABORTING_MALLOC=0)
   foreach(flavour node web)
-    add_executable(rlod_${flavour} ${CMAKE_SOURCE_DIR}/wasm/bindings.cpp)
+    add_executable(rlod_${flavour} ${CMAKE_SOURCE_DIR}/wasm/bindings.cpp ${CMAKE_SOURCE_DIR}/wasm/region_bindings.cpp)
     target_link_libraries(rlod_${flavour} rlod_core)
     set_target_properties(rlod_${flavour} PROPERTIES OUTPUT_NAME restricted-lod.${flavour})
   endforeach()

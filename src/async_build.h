@@ -96,7 +96,7 @@ class AsyncBuild {
   // locked vertices of a cut would be a large share of it.
   static constexpr uint32_t kTailVertices = 2048;
   static constexpr uint32_t kTailShare = 256;
-  static constexpr double kLockedShare = 0.02;
+  static constexpr double kLockedShare = 0.015;
   // The choice of the current round.
   RoundPlan plan_;
   struct Line {

@@ -9,26 +9,43 @@ namespace {
 constexpr uint32_t kRegionMagic = 0x524C4431;  // "RLD1"
 constexpr uint32_t kPartsMagic = 0x524C5031;   // "RLP1"
 
+// Writes twice: first only counting (measure), then into a buffer of exactly that size, so that a
+// region of hundreds of megabytes is never copied while it grows.
 class Writer {
  public:
+  explicit Writer(uint8_t* out = nullptr) : out_(out) {}
   void scalar(uint64_t v) { put(&v, sizeof v); }
   template <typename T>
   void array(const T* data, size_t count) {
     scalar(count);
     put(data, count * sizeof(T));
-    while (bytes_.size() % 8) bytes_.push_back(0);
+    at_ = (at_ + 7) & ~size_t{7};
   }
   template <typename T>
-  void array(const std::vector<T>& v) { array(v.data(), v.size()); }
-  std::vector<uint8_t> take() { return std::move(bytes_); }
+  void array(const std::vector<T>& v) {
+    array(v.data(), v.size());
+  }
+  size_t size() const { return at_; }
 
  private:
   void put(const void* p, size_t n) {
-    const auto* b = static_cast<const uint8_t*>(p);
-    bytes_.insert(bytes_.end(), b, b + n);
+    if (out_ && n) std::memcpy(out_ + at_, p, n);
+    at_ += n;
   }
-  std::vector<uint8_t> bytes_;
+  uint8_t* out_;
+  size_t at_ = 0;
 };
+
+// Runs write(Writer&) to measure, then to fill.
+template <typename Write>
+std::vector<uint8_t> written(Write write) {
+  Writer measure;
+  write(measure);
+  std::vector<uint8_t> bytes(measure.size(), 0);
+  Writer fill(bytes.data());
+  write(fill);
+  return bytes;
+}
 
 class Reader {
  public:
@@ -74,31 +91,31 @@ class Reader {
 }  // namespace
 
 std::vector<uint8_t> serializeRegion(const RegionMesh& m) {
-  Writer w;
-  w.scalar(kRegionMagic);
-  w.array(m.globalOf);
-  const Coordinates& c = m.coordinates;
-  w.scalar(c.isFloat() ? 1 : 0);
-  w.scalar(c.hasHeights() ? 1 : 0);
-  if (c.isFloat()) {
-    w.array(c.floatXY(), 2 * size_t{c.size()});
-    w.array(c.floatZ(), c.hasHeights() ? c.size() : 0);
-  } else {
-    w.array(c.doubleXY(), 2 * size_t{c.size()});
-    w.array(c.doubleZ(), c.hasHeights() ? c.size() : 0);
-  }
-  w.array(m.locked);
-  w.scalar(m.callerCount);
-  w.array(m.callerOf);
-  w.array(m.corners);
-  w.array(m.makers);
-  w.array(m.noTwin);
-  w.scalar(m.ownedTriangles);
-  w.array(m.pointVertex);
-  w.array(m.pointTriangle);
-  w.array(m.pointError);
-  w.array(m.price);
-  return w.take();
+  return written([&](Writer& w) {
+    w.scalar(kRegionMagic);
+    w.array(m.globalOf);
+    const Coordinates& c = m.coordinates;
+    w.scalar(c.isFloat() ? 1 : 0);
+    w.scalar(c.hasHeights() ? 1 : 0);
+    if (c.isFloat()) {
+      w.array(c.floatXY(), 2 * size_t{c.size()});
+      w.array(c.floatZ(), c.hasHeights() ? c.size() : 0);
+    } else {
+      w.array(c.doubleXY(), 2 * size_t{c.size()});
+      w.array(c.doubleZ(), c.hasHeights() ? c.size() : 0);
+    }
+    w.array(m.locked);
+    w.scalar(m.callerCount);
+    w.array(m.callerOf);
+    w.array(m.corners);
+    w.array(m.makers);
+    w.array(m.noTwin);
+    w.scalar(m.ownedTriangles);
+    w.array(m.pointVertex);
+    w.array(m.pointTriangle);
+    w.array(m.pointError);
+    w.array(m.price);
+  });
 }
 
 Status deserializeRegion(const uint8_t* bytes, size_t size, RegionMesh& m) {
@@ -133,17 +150,17 @@ Status deserializeRegion(const uint8_t* bytes, size_t size, RegionMesh& m) {
 }
 
 std::vector<uint8_t> serializeParts(const MeshParts& p) {
-  Writer w;
-  w.scalar(kPartsMagic);
-  w.array(p.corners);
-  w.array(p.makers);
-  w.array(p.noTwin);
-  w.array(p.pointVertex);
-  w.array(p.pointTriangle);
-  w.array(p.pointError);
-  w.array(p.priceVertex);
-  w.array(p.price);
-  return w.take();
+  return written([&](Writer& w) {
+    w.scalar(kPartsMagic);
+    w.array(p.corners);
+    w.array(p.makers);
+    w.array(p.noTwin);
+    w.array(p.pointVertex);
+    w.array(p.pointTriangle);
+    w.array(p.pointError);
+    w.array(p.priceVertex);
+    w.array(p.price);
+  });
 }
 
 Status deserializeParts(const uint8_t* bytes, size_t size, MeshParts& p) {
@@ -158,8 +175,8 @@ Status deserializeParts(const uint8_t* bytes, size_t size, MeshParts& p) {
   r.array(p.priceVertex);
   r.array(p.price);
   const bool consistent = r.ok() && p.corners.size() == 3 * p.makers.size() && p.noTwin.size() == p.makers.size() &&
-                          p.pointTriangle.size() == p.pointVertex.size() && p.pointError.size() == p.pointVertex.size() &&
-                          p.price.size() == p.priceVertex.size();
+                          p.pointTriangle.size() == p.pointVertex.size() &&
+                          p.pointError.size() == p.pointVertex.size() && p.price.size() == p.priceVertex.size();
   return consistent ? Status::success() : Status::error("the parts of a build in workers arrived damaged");
 }
 

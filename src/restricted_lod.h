@@ -12,10 +12,13 @@
 #include <memory>
 #include <vector>
 
+#include "async_build.h"      // AsyncBuild: the coordinator of a build in workers
 #include "build_hierarchy.h"  // buildHierarchy, HierarchyInput, Progress; Options, Hierarchy, Status
 #include "contraction.h"      // Contractor: one vertex's smallest-k plan, and carrying it out
 #include "cuts.h"             // extractCut, IncrementalCut: cuts for an error bound or a view
 #include "predicates.h"       // orient2d: the exact orientation predicate every decision uses
+#include "region_session.h"   // RegionSession: one region of a build in workers
+#include "region_wire.h"      // regions and their parts as bytes, between instances
 #include "round_mode.h"       // Contraction
 #include "simple_polygon.h"   // findSelfIntersection: the exact test that a polygon is simple
 #include "triangulation.h"    // Triangulation: the mesh, its checks and step-by-step edits

@@ -1,14 +1,15 @@
 // The public JavaScript API (docs/API.md, typed in wasm/index.d.ts) over an instantiated Emscripten
 // module. Shared by the Node entry (node.js) and the browser/bundler entry (browser.js).
 //
-// Typed arrays are copied into the wasm heap and handed over to the bindings, which free them (see
-// wasm/bindings.cpp); everything handed back is a copy, valid after later calls and memory growth.
-// Options are checked in wasm/options.js; native handles are owned as in wasm/handles.js.
+// Typed arrays go through the wasm heap as wasm/heap.js moves them. Options are checked in
+// wasm/options.js; native handles are owned as in wasm/handles.js.
 
 import { createOptionChecks } from './options.js';
 import { NativeHandle, disposable } from './handles.js';
 import { createCutApi } from './cuts.js';
 import { weldByPosition } from './seams.js';
+import { createHeap, MAX_WASM_BYTES } from './heap.js';
+import { createAsyncBuild } from './async-build.js';
 import { buildTiles } from '../tiles/build-tiles.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
@@ -18,9 +19,13 @@ import { buildTiles } from '../tiles/build-tiles.js';
 // which the memory grows for if they come.
 const BYTES_PER_VERTEX = 34;
 const BYTES_PER_TRIANGLE = 42;
-// -sMAXIMUM_MEMORY=2GB. _malloc takes a 32-bit size, so a larger request would wrap round to a small
-// one and succeed: anything at or above the limit is refused before it reaches _malloc.
-const MAX_WASM_BYTES = 2 ** 31;
+
+// The Emscripten module behind each API object, for the library's own workers (wasm/region-jobs.js)
+// and builds in workers (wasm/async-build.js), out of the object's own keys.
+const modules = new WeakMap();
+export function moduleOf(lod) {
+  return modules.get(lod);
+}
 
 export function createApi(Module) {
   const options = createOptionChecks(Module);
@@ -55,37 +60,7 @@ export function createApi(Module) {
     return out;
   }
 
-  function allocate(bytes) {
-    const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(Math.max(8, bytes)) >>> 0 : 0;
-    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 2 GiB)`);
-    return pointer;
-  }
-
-  // A block for handOver: `bytes` long, filled by write(heapBuffer, pointer).
-  const copyOf = (array) => ({
-    bytes: array.byteLength,
-    write: (buffer, pointer) => new Uint8Array(buffer, pointer, array.byteLength).set(new Uint8Array(array.buffer, array.byteOffset, array.byteLength)),
-  });
-  // Allocates and fills each block (null passes a null pointer) and calls fn(...pointers). The
-  // bindings free every block they are given; only a failure before the call leaves them to free here.
-  function handOver(blocks, fn) {
-    const pointers = [];
-    try {
-      for (const block of blocks) {
-        if (!block) {
-          pointers.push(0);
-          continue;
-        }
-        const pointer = allocate(block.bytes);
-        pointers.push(pointer);
-        block.write(Module.HEAPU8.buffer, pointer); // the buffer is read after allocating: growth replaces it
-      }
-    } catch (error) {
-      for (const p of pointers) if (p) Module._free(p);
-      throw error;
-    }
-    return fn(...pointers);
-  }
+  const { copyOf, handOver } = createHeap(Module);
 
   // Grows memory up front so that the build itself cannot run out half-way.
   function reserve(vertexCount, triangleCount, where) {
@@ -257,14 +232,20 @@ export function createApi(Module) {
     return signal.reason ?? new DOMException('buildHierarchy: the build was aborted', 'AbortError');
   }
 
-  function buildHierarchy(positions, indices, userOptions) {
-    const where = 'buildHierarchy';
-    const o = options.buildHierarchy(userOptions);
+  // A build's input checked: the options with their defaults, the arrays as the bindings take them.
+  function checkInput(positions, indices, userOptions, where) {
+    const o = options.buildHierarchy(userOptions, where);
     checkPositions(positions, o.stride, where);
     const idx = checkIndices(indices, where);
     const pinned = o.pinned === undefined ? new Uint32Array(0) : toUint32(o.pinned, "option 'pinned'", where);
     const pinnedEdges = o.pinnedEdges === undefined ? new Uint32Array(0) : toUint32(o.pinnedEdges, "option 'pinnedEdges'", where);
     if (pinnedEdges.length % 2) throw new RangeError(`${where}: option 'pinnedEdges' has odd length ${pinnedEdges.length}`);
+    return { o, positions, idx, pinned, pinnedEdges, vertexCount: positions.length / o.stride };
+  }
+
+  function buildHierarchy(positions, indices, userOptions) {
+    const where = 'buildHierarchy';
+    const { o, idx, pinned, pinnedEdges } = checkInput(positions, indices, userOptions, where);
     if (o.signal?.aborted) throw abortError(o.signal);
 
     const vertexCount = positions.length / o.stride;
@@ -305,9 +286,14 @@ export function createApi(Module) {
     return new Hierarchy(handle);
   }
 
-  return {
+  const buildHierarchyAsync = createAsyncBuild({
+    Module, options, checkInput, handOver, copyOf, buildHierarchy, abortError, wrapHierarchy: (handle) => new Hierarchy(handle),
+  });
+
+  const api = {
     Triangulation,
     buildHierarchy,
+    buildHierarchyAsync,
     weldByPosition,
     // The defaults of buildHierarchy's options, as the core states them (src/options.h).
     defaultOptions: () => ({ ...options.defaults, stride: 3 }),
@@ -317,4 +303,6 @@ export function createApi(Module) {
     // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.
     heapTopBytes: () => Module.heapTop(),
   };
+  modules.set(api, Module);
+  return api;
 }

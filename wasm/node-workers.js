@@ -19,6 +19,9 @@ export function spawnNodeWorker() {
     terminate: () => {
       worker.terminate();
     },
+    // An idle pool kept for the next build must not keep the process alive.
+    hold: () => worker.ref(),
+    release: () => worker.unref(),
     onMessage: (cb) => worker.on('message', cb),
     onExit: (cb) => {
       onExit = cb;

@@ -102,8 +102,7 @@ export function createOptionChecks(Module) {
     defaults: coreDefaults,
 
     /** { core, stride, pinned, pinnedEdges, onProgress, signal } for buildHierarchy. */
-    buildHierarchy(options) {
-      const where = 'buildHierarchy';
+    buildHierarchy(options, where = 'buildHierarchy') {
       const merged = merge(options, { ...coreDefaults, ...HIERARCHY_OWN }, where);
       checkStride(merged.stride, where);
       if (merged.onProgress !== undefined && typeof merged.onProgress !== 'function')

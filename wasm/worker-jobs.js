@@ -7,6 +7,7 @@
 // thread's library, progress(value) reports to the caller's onProgress, and state is a Map kept for
 // the life of the worker (what one call leaves for the next, e.g. an opened DEM).
 import { tileJobs } from '../tiles/tile-jobs.js';
+import { regionJobs } from './region-jobs.js';
 
 // Small jobs that exercise the pool itself (tests/js/worker-pool.test.js): an echo, state between
 // calls, a wait that can be interrupted, and a worker that dies.
@@ -28,7 +29,7 @@ const poolJobs = {
   'pool.wasmBytes': async (payload, { lod }) => ({ result: lod.memoryBytes() }),
 };
 
-export const jobs = { ...poolJobs, ...tileJobs };
+export const jobs = { ...poolJobs, ...tileJobs, ...regionJobs };
 
 // An Emscripten abort (out of memory in wasm, among others) leaves the module unusable: the worker
 // reports it and ends, so that the pool stops sending it work.

@@ -14,6 +14,7 @@ export class WorkerPool {
   #queue = []; // run() calls waiting for an idle worker, first in first out
   #nextId = 1;
   #closed = null; // the reason every later call is refused with
+  #holders = 0;
 
   constructor({ size, spawn }) {
     if (!Number.isInteger(size) || size < 1) throw new RangeError(`WorkerPool: size must be a positive integer, got ${size}`);
@@ -53,6 +54,23 @@ export class WorkerPool {
       this.#queue.push({ kind, payload, options, resolve, reject });
       this.#dispatch();
     });
+  }
+
+  /** Whether close() was called or every worker stopped (then a new pool is needed). */
+  get closed() {
+    return this.#closed !== null;
+  }
+
+  /**
+   * A pool kept between uses (a build in workers keeps one for the next): hold() while in use, so
+   * that in Node its workers keep the process alive, release() when idle, so that they do not.
+   */
+  hold() {
+    if (this.#holders++ === 0) for (const a of this.#adapters) a?.hold?.();
+  }
+
+  release() {
+    if (--this.#holders === 0) for (const a of this.#adapters) a?.release?.();
   }
 
   /** Terminates every worker; every pending and queued call rejects with `reason`. */

@@ -1,0 +1,182 @@
+// lod.buildHierarchyAsync: builds in real worker_threads workers. Every level of every hierarchy
+// passes the independent validators; pins stay; cuts are valid and within their bound; the levels
+// are as good as one instance's at equal triangle counts; the same input gives the same hierarchy;
+// an abort rejects with its reason and a worker that dies rejects with a clear Error, and the module
+// goes on working.
+import { createHash } from 'node:crypto';
+import { readFileSync } from 'node:fs';
+import Delaunator from 'delaunator';
+import { init } from '../../wasm/node.js';
+import { loadFujiGrid } from '../../lib/png-node.js';
+import { gridMesh } from '../../lib/terrain.js';
+import { parseObj } from '../../lib/obj.js';
+import { createRng } from '../../lib/random.js';
+import { validateLevel } from './validator.js';
+import { summarizeSurface, checkSurfaceLevel } from './surface-validator.js';
+
+let lod, fuji;
+beforeAll(async () => {
+  lod = await init();
+  const g = loadFujiGrid();
+  fuji = gridMesh(g.size, g.heights, { cellSize: 15 });
+});
+
+function levelsHash(h) {
+  const hash = createHash('sha256');
+  for (let i = 0; i < h.levelCount; i++) {
+    const { indices } = h.level(i);
+    hash.update(new Uint8Array(indices.buffer, indices.byteOffset, indices.byteLength));
+  }
+  hash.update(new Uint8Array(Float64Array.from(h.stats.maxError).buffer));
+  return hash.digest('hex');
+}
+
+function validatePlanar(mesh, h, pinned = []) {
+  const input = { positions: mesh.positions, stride: 3, indices: mesh.indices, pinned };
+  let previous = null;
+  for (let i = 0; i < h.levelCount; i++) {
+    const level = h.level(i).indices;
+    const error = validateLevel(input, level, previous);
+    if (error) throw new Error(`level ${i}: ${error}`);
+    previous = level;
+  }
+}
+
+// Max error at a triangle count, read log-log between the two levels of `h` that bracket it.
+function errorAt(h, triangles) {
+  const e = h.stats.maxError, t = h.stats.levelTriangleCounts;
+  for (let i = 1; i < t.length; i++)
+    if (triangles <= t[i - 1] && triangles >= t[i]) {
+      const f = Math.log(triangles / t[i - 1]) / Math.log(t[i] / t[i - 1]);
+      return Math.exp(Math.log(Math.max(e[i - 1], 1e-9)) + f * Math.log(Math.max(e[i], 1e-9) / Math.max(e[i - 1], 1e-9)));
+    }
+  return NaN;
+}
+
+// The worst ratio of `h`'s max error to `reference`'s at the same triangle counts, over the levels
+// holding 0.2%-25% of the input.
+function worstErrorRatio(h, reference) {
+  const input = h.stats.levelTriangleCounts[0];
+  let worst = 0;
+  for (let i = 1; i < h.levelCount; i++) {
+    const t = h.stats.levelTriangleCounts[i];
+    if (t < 0.002 * input || t > 0.25 * input) continue;
+    worst = Math.max(worst, h.stats.maxError[i] / errorAt(reference, t));
+  }
+  return worst;
+}
+
+function delaunayTerrain(n, seed) {
+  const rng = createRng(seed);
+  const positions = new Float64Array(3 * n);
+  for (let i = 0; i < n; i++) {
+    const x = rng() * 1000, y = rng() * 1000;
+    positions.set([x, y, 40 * Math.sin(x / 70) * Math.cos(y / 90) + 10 * Math.sin(x / 13 + y / 17)], 3 * i);
+  }
+  const coords = new Float64Array(2 * n);
+  for (let i = 0; i < n; i++) (coords[2 * i] = positions[3 * i]), (coords[2 * i + 1] = positions[3 * i + 1]);
+  // Delaunator's triangles run clockwise with y up: turned round, they are as the validator's level 0.
+  const t = new Delaunator(coords).triangles;
+  const indices = new Uint32Array(t.length);
+  for (let i = 0; i < t.length; i += 3) indices.set([t[i], t[i + 2], t[i + 1]], i);
+  return { positions, indices };
+}
+
+test('fuji in 2 workers: every level valid, pins kept, levels as good as one instance, cuts within bound', async () => {
+  const pinned = [1000, 50000, 200000];
+  const single = lod.buildHierarchy(fuji.positions, fuji.indices, { pinned });
+  const rounds = [];
+  const h = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, {
+    workers: 2,
+    pinned,
+    onProgress: (round, vertexCount, detail) => rounds.push({ round, vertexCount, detail }),
+  });
+  try {
+    validatePlanar(fuji, h, pinned);
+    expect(h.mode).toBe('planar');
+    const ratio = worstErrorRatio(h, single);
+    console.log(`fuji, 2 workers: ${h.levelCount} levels (one instance ${single.levelCount}), worst max error / one instance's at equal triangle counts ${ratio.toFixed(3)}`);
+    expect(ratio).toBeLessThan(1.06);
+    // Progress: every round once, in order, the vertex count going down, some rounds in workers.
+    expect(rounds.map((r) => r.round)).toEqual(rounds.map((_, i) => i + 1));
+    for (let i = 1; i < rounds.length; i++) expect(rounds[i].vertexCount).toBeLessThan(rounds[i - 1].vertexCount);
+    expect(rounds.some((r) => r.detail?.inWorkers && r.detail.regions.length === 2)).toBe(true);
+    // Cuts: valid and within their bound, like a level.
+    const top = h.stats.maxError[h.levelCount - 1];
+    for (const bound of [2, 20, top / 3]) {
+      const cut = h.extract({ maxError: bound });
+      expect(cut.maxError).toBeLessThanOrEqual(bound);
+      const error = validateLevel({ positions: fuji.positions, stride: 3, indices: fuji.indices, pinned }, cut.indices);
+      expect(error).toBe('');
+    }
+    expect(h.locate(3000, 3000, h.levelCount - 1)).not.toBeNull();
+  } finally {
+    h.delete();
+    single.delete();
+  }
+});
+
+test('the same input and options give the same hierarchy; workers: 1 is buildHierarchy itself', async () => {
+  const a = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 2 });
+  const b = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 2 });
+  const one = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 1 });
+  const single = lod.buildHierarchy(fuji.positions, fuji.indices);
+  try {
+    expect(levelsHash(a)).toBe(levelsHash(b));
+    expect(levelsHash(one)).toBe(levelsHash(single));
+  } finally {
+    for (const h of [a, b, one, single]) h.delete();
+  }
+});
+
+test('a Delaunay terrain (not a grid) in 3 workers: every level valid', async () => {
+  const mesh = delaunayTerrain(60000, 5);
+  const h = await lod.buildHierarchyAsync(mesh.positions, mesh.indices, { workers: 3 });
+  const single = lod.buildHierarchy(mesh.positions, mesh.indices);
+  try {
+    validatePlanar(mesh, h);
+    const ratio = worstErrorRatio(h, single);
+    console.log(`Delaunay terrain, 3 workers: worst max error / one instance's ${ratio.toFixed(3)}`);
+    expect(ratio).toBeLessThan(1.1);
+  } finally {
+    h.delete();
+    single.delete();
+  }
+});
+
+test('a surface mesh in 2 workers: every level a valid surface with no added defect', async () => {
+  const bunny = parseObj(readFileSync(new URL('../../fixtures/stanford-bunny.obj', import.meta.url), 'utf8'));
+  const h = await lod.buildHierarchyAsync(bunny.positions, bunny.indices, { workers: 2 });
+  try {
+    expect(h.mode).toBe('surface');
+    const input = summarizeSurface(bunny.positions, bunny.indices);
+    for (let i = 1; i < h.levelCount; i++) {
+      const error = checkSurfaceLevel(bunny.positions, input, h.level(i).indices);
+      if (error) throw new Error(`level ${i}: ${error}`);
+    }
+    expect(h.levelCount).toBeGreaterThan(20);
+  } finally {
+    h.delete();
+  }
+});
+
+test('an abort rejects with the signal\'s reason, and the next build works', async () => {
+  const controller = new AbortController();
+  const reason = new Error('stop now');
+  const building = lod.buildHierarchyAsync(fuji.positions, fuji.indices, {
+    workers: 2,
+    signal: controller.signal,
+    onProgress: (round) => round === 3 && controller.abort(reason),
+  });
+  await expect(building).rejects.toBe(reason);
+  const h = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 2 });
+  expect(h.levelCount).toBeGreaterThan(10);
+  h.delete();
+});
+
+test('bad input rejects with the message buildHierarchy gives, naming the item', async () => {
+  const indices = Uint32Array.from(fuji.indices);
+  indices[300] = 10 ** 7;
+  await expect(lod.buildHierarchyAsync(fuji.positions, indices, { workers: 2 })).rejects.toThrow(/buildHierarchyAsync: index 10000000 in triangle 100 is out of range/);
+  await expect(lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 0 })).rejects.toThrow(/option 'workers'/);
+});
