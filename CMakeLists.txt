@@ -32,7 +32,7 @@ if(EMSCRIPTEN)
   # Memory grows by at least 10% at a time (Emscripten's default is 20%): the wrapper reserves a
   # build's measured need up front, so growth past it is small and should not overshoot by much.
   set(RLOD_LINK_FLAGS
-    --bind -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2GB -sINITIAL_MEMORY=32MB -sMEMORY_GROWTH_GEOMETRIC_STEP=0.1
+    --bind -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sINITIAL_MEMORY=32MB -sMEMORY_GROWTH_GEOMETRIC_STEP=0.1
     -sMODULARIZE=1 -sEXPORT_NAME=createRestrictedLod -sFILESYSTEM=0
     -sEXPORTED_FUNCTIONS=_malloc,_free -sEXPORTED_RUNTIME_METHODS=HEAPU8 -sABORTING_MALLOC=0)
   foreach(flavour node web)

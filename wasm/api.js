@@ -14,9 +14,9 @@ import { buildTiles } from '../tiles/build-tiles.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
 // running out of memory half-way (which would abort the module). Growing the memory to it is what the
-// reservation costs, so it follows the measured peak: 118 bytes per vertex for a whole hierarchy of a
-// 1025 x 1025 float grid (2 triangles per vertex), input copies included; double inputs need 12 more,
-// which the memory grows for if they come.
+// reservation costs, so it follows the measured peak of a 1025 x 1025 float grid (2 triangles per
+// vertex), input copies included. Near the limit a build is refused on a safe estimate instead: it
+// also counts the input's copies (a 4097 x 4097 float grid took 144 bytes per vertex all told).
 const BYTES_PER_VERTEX = 34;
 const BYTES_PER_TRIANGLE = 42;
 
@@ -63,12 +63,20 @@ export function createApi(Module) {
   const { copyOf, handOver } = createHeap(Module);
 
   // Grows memory up front so that the build itself cannot run out half-way.
-  function reserve(vertexCount, triangleCount, where) {
+  // `inputBytes`: the copies of the caller's arrays the build is handed.
+  function reserve(vertexCount, triangleCount, inputBytes, where) {
     const bytes = vertexCount * BYTES_PER_VERTEX + triangleCount * BYTES_PER_TRIANGLE;
-    const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(bytes) >>> 0 : 0;
+    const needed = bytes + inputBytes;
+    // Where the top of the heap leaves room, the reservation alone; nearer the limit, the whole need
+    // must fit (in what earlier builds freed below the top, too).
+    const roomy = needed <= MAX_WASM_BYTES - Module.heapTop();
+    const size = roomy ? bytes : needed;
+    const pointer = size < MAX_WASM_BYTES ? Module._malloc(size) >>> 0 : 0;
     if (pointer === 0) {
+      const mib = (b) => Math.ceil(b / 2 ** 20);
       throw new RangeError(
-        `${where}: input too large for wasm memory: ${vertexCount} vertices and ${triangleCount} triangles need about ${Math.ceil(bytes / 2 ** 20)} MiB beyond the input`,
+        `${where}: input too large for wasm memory: ${vertexCount} vertices and ${triangleCount} triangles need about ` +
+          `${mib(needed)} MiB, and the wasm memory limit is ${mib(MAX_WASM_BYTES)} MiB (${mib(Module.heapTop())} MiB in use)`,
       );
     }
     Module._free(pointer);
@@ -87,7 +95,7 @@ export function createApi(Module) {
       checkPositions(positions, o.stride, where);
       const idx = checkIndices(indices, where);
       const vertexCount = positions.length / o.stride;
-      reserve(vertexCount, idx.length / 3, where);
+      reserve(vertexCount, idx.length / 3, positions.byteLength + idx.byteLength, where);
       const handle = new Module.TriangulationHandle();
       let message;
       try {
@@ -249,7 +257,7 @@ export function createApi(Module) {
     if (o.signal?.aborted) throw abortError(o.signal);
 
     const vertexCount = positions.length / o.stride;
-    reserve(vertexCount, idx.length / 3, where);
+    reserve(vertexCount, idx.length / 3, positions.byteLength + idx.byteLength, where);
     // A callback that throws must not unwind through the native build (it would leak and leave the
     // module inconsistent): the error is kept, the build is cancelled, and the error rethrown.
     let callbackError;

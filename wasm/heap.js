@@ -4,9 +4,9 @@
 // them (wasm/bindings.cpp); everything handed back is a copy, valid after later calls and memory
 // growth.
 
-// -sMAXIMUM_MEMORY. _malloc takes a 32-bit size, so a larger request would wrap round to a small one
+// -sMAXIMUM_MEMORY=4GB. _malloc takes a 32-bit size, so a larger request would wrap round to a small one
 // and succeed: anything at or above the limit is refused before it reaches _malloc.
-export const MAX_WASM_BYTES = 2 ** 31;
+export const MAX_WASM_BYTES = 2 ** 32;
 
 /**
  * A copy of what the bindings left in the heap as { pointer, length } (length in elements of
@@ -20,7 +20,7 @@ export function sliceOut(Module, placed, Type = Uint8Array) {
 export function createHeap(Module) {
   function allocate(bytes) {
     const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(Math.max(8, bytes)) >>> 0 : 0;
-    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 2 GiB)`);
+    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 4 GiB)`);
     return pointer;
   }
 

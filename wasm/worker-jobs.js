@@ -56,7 +56,7 @@ export function serveJobs(post, { init, exit, handlers = jobs } = {}) {
       post({ id, result }, transfer);
     } catch (error) {
       const fatal = isFatal(error);
-      const text = fatal ? `out of memory (wasm memory limit 2 GiB): ${error?.message ?? error}` : String(error?.message ?? error);
+      const text = fatal ? `out of memory (wasm memory limit 4 GiB): ${error?.message ?? error}` : String(error?.message ?? error);
       post({ id, error: { message: text, name: error?.name, stack: error?.stack } });
       if (fatal && exit) exit(1);
     }

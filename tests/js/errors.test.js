@@ -279,7 +279,7 @@ describe('memory', () => {
   });
 
   test('a too-large input is an Error that says so, not an abort, and grows nothing', () => {
-    // 2^28 floats claim 134 million stride-2 vertices, far beyond the 2 GiB limit once the build's
+    // 2^28 floats claim 134 million stride-2 vertices, far beyond the 4 GiB limit once the build's
     // per-vertex needs are counted. The array is 1 GB of address space but is never written or read
     // (the size is refused from its length, before anything is copied), so its pages stay unbacked
     // and the test costs almost no real memory. The count also checks that the estimate (4.6 GB) is

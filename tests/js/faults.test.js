@@ -72,13 +72,13 @@ function runWorker(body, workerData = {}, { onMessage } = {}) {
 }
 
 describe('out of wasm memory inside a call', () => {
-  // Degree 1400: the planner asks for 1400^3 bytes (2.7 GB), beyond the 2 GiB limit, at once.
+  // Degree 1700: the planner asks for 1700^3 bytes (4.9 GB), beyond the 4 GiB limit, at once.
   test('Triangulation.contractibility and contract: a result or an Error naming the vertex, no leak, the module still works', async () => {
     const r = await runWorker(`
       const { init } = await import(workerData.api);
       const { gridMesh } = await import(workerData.terrain);
       const lod = await init();
-      const { positions, indices } = pinwheel(1400);
+      const { positions, indices } = pinwheel(1700);
       const t = new lod.Triangulation(positions, indices, { stride: 2 });
       const before = lod.heapTopBytes();
       const first = thrown(() => t.contractibility(0));
@@ -106,7 +106,7 @@ describe('out of wasm memory inside a call', () => {
       const { init } = await import(workerData.api);
       const { gridMesh } = await import(workerData.terrain);
       const lod = await init();
-      const { positions, indices } = pinwheel(1400);
+      const { positions, indices } = pinwheel(1700);
       const options = { stride: 2, maxDegree: 2 ** 30, maxSteps: 2 ** 30 };
       const first = thrown(() => lod.buildHierarchy(positions, indices, options).delete());
       const afterFirst = lod.heapTopBytes();
@@ -148,7 +148,7 @@ describe('out of wasm memory inside a call', () => {
   }, 120_000);
 
   test('many big hierarchies kept until memory is full: each further build is an Error, and the module recovers', async () => {
-    // 1025 x 1025 float grids (123 MiB each at their peak, about 70 MiB kept) until the 2 GiB limit,
+    // 1025 x 1025 float grids (123 MiB each at their peak, about 70 MiB kept) until the 4 GiB limit,
     // then smaller builds in double precision with priority 'error', which need a little more than
     // the reservation estimates, into what is left.
     const r = await runWorker(`
@@ -158,7 +158,7 @@ describe('out of wasm memory inside a call', () => {
       const kept = [];
       const big = gridMesh(1025, Float32Array.from({ length: 1025 * 1025 }, (_, i) => Math.sin(i * 0.001) * 100));
       let refused;
-      for (let i = 0; i < 40 && !refused; i++) {
+      for (let i = 0; i < 80 && !refused; i++) {
         const r = thrown(() => kept.push(lod.buildHierarchy(big.positions, big.indices, { priority: 'index' })));
         if (r.threw) refused = r;
       }
@@ -176,7 +176,7 @@ describe('out of wasm memory inside a call', () => {
       const again = thrown(() => lod.buildHierarchy(m.positions, m.indices).delete());
       parentPort.postMessage({ kept: kept.length, refused, smaller, memory, stillWorks, again });
     `);
-    expect(r.kept).toBeGreaterThan(20);
+    expect(r.kept).toBeGreaterThan(40);
     expect(r.refused).toMatchObject({ threw: true, isError: true });
     expect(r.refused.message).toMatch(/input too large for wasm memory/);
     for (const s of r.smaller) if (s.threw) expect(s).toMatchObject({ isError: true, message: expect.stringMatching(/^buildHierarchy: /) });
