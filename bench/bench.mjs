@@ -2,8 +2,7 @@
 // surface mode against meshoptimizer on 3D meshes (bench/surface.mjs).
 //
 //   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--no-cuts]
-//                        [--json PATH] [--no-surface | --surface-only] [--surface-meshes a,b]
-//                        [--surface-samples N]
+//                        [--no-surface | --surface-only] [--surface-meshes a,b] [--surface-samples N]
 //
 // --runs N sets the timing runs of every terrain and every surface mesh (each has its own default).
 //
@@ -14,10 +13,11 @@
 // own triangle count (bench/quality.mjs), and the comparison is plotted to docs/quality-<name>.svg;
 // cuts by error bound are compared with Martini and whole levels, and incremental view-dependent
 // cuts timed along an orbit (bench/cuts.mjs; --no-cuts or --no-quality skips them).
-// Results also go to bench/results.json for the README table; the surface part goes to its key
-// `surface` and to docs/quality-surface.md. A part that is skipped keeps its earlier results there.
+// The results go to docs/benchmarks.json as the parts terrain, quality, cuts and surface, and from
+// there to docs/benchmarks.md and the README's headline (bench/results-file.mjs); a part that is
+// skipped keeps its earlier results.
 
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { datasets } from './datasets.mjs';
 import { loadOurs, benchOurs } from './ours.mjs';
@@ -30,7 +30,9 @@ import { compareCuts } from './cuts.mjs';
 import { printCuts } from './cuts-report.mjs';
 import { benchSurface } from './surface.mjs';
 import { SURFACE_MESH_NAMES } from './surface-meshes.mjs';
-import { surfaceMarkdown, surfaceDoc } from './surface-report.mjs';
+import { surfaceMarkdown } from './surface-report.mjs';
+import { runInfo } from './run-info.mjs';
+import { recordParts } from './results-file.mjs';
 
 // Our configurations: the defaults of docs/API.md (priority 'error', named so that a change of the
 // default cannot silently change what is measured), and the geometry-only order.
@@ -45,7 +47,7 @@ const PLOT_DIR = new URL('../docs/', import.meta.url);
 
 function parseArgs(argv) {
   const args = {
-    large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)),
+    large: false, runs: undefined, priority: 'both', quality: true,
     terrain: true, surface: true, cuts: true, surfaceMeshes: [], surfaceSamples: undefined,
   };
   for (let i = 0; i < argv.length; i++) {
@@ -58,9 +60,8 @@ function parseArgs(argv) {
     else if (argv[i] === '--no-cuts') args.cuts = false;
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else if (argv[i] === '--priority') args.priority = argv[++i];
-    else if (argv[i] === '--json') args.json = argv[++i];
     else {
-      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, --json PATH, ` +
+      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, ` +
         '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N)');
     }
   }
@@ -73,17 +74,27 @@ function parseArgs(argv) {
   return args;
 }
 
-// Keeps the JSON small: index buffers and the Martini tile are dropped, numbers kept.
-function summarize(result) {
-  const strip = ({ indices, ...rest }) => rest;
-  const ours = {};
-  for (const [key, o] of Object.entries(result.ours)) ours[key] = { ...o, levels: o.levels.map(strip) };
-  return {
-    ...result,
-    ours,
-    meshopt: { ...result.meshopt, levels: result.meshopt.levels.map(strip) },
-    martini: { buildMs: result.martini.buildMs, timesMs: result.martini.timesMs, createTileMs: result.martini.createTileMs },
+const mapValues = (object, fn) => Object.fromEntries(Object.entries(object).map(([k, v]) => [k, fn(v)]));
+
+// What docs/benchmarks.json keeps of a terrain: numbers, no index buffers, Martini tiles or curves
+// (the plot is drawn before they are dropped). Returns one entry per part that ran.
+function terrainParts(result) {
+  const { name, size, cellSize, triangles, runs, ours, oursErrors, meshopt, martini, quality, cuts } = result;
+  const parts = {
+    terrain: {
+      name, size, cellSize, triangles, runs,
+      ours: mapValues(ours, ({ levels, ...o }) => o),
+      oursErrors,
+      meshopt: { chainMs: meshopt.chainMs, timesMs: meshopt.timesMs, calls: meshopt.levels.length - 1, coarsestTriangles: meshopt.levels.at(-1).triangleCount },
+      martini: { buildMs: martini.buildMs, timesMs: martini.timesMs, createTileMs: martini.createTileMs },
+    },
   };
+  if (quality) {
+    const { band, rows, summary, timesMs, variant } = quality;
+    parts.quality = { band, dataset: { name, size, triangles, variant, label: ours[variant].label, plot: `quality-${name}.svg`, rows, summary, timesMs } };
+  }
+  if (cuts) parts.cuts = { name, ...cuts };
+  return parts;
 }
 
 /** Writes the dataset's quality figure to docs/quality-<name>.svg; returns its path. */
@@ -94,9 +105,9 @@ function writePlot(result) {
   return path;
 }
 
-/** The terrain benchmark: one result per dataset. */
+/** The terrain benchmark: the parts terrain, and quality and cuts when they ran, over every dataset. */
 async function benchTerrains(args, lod, loadError) {
-  const results = [];
+  const kept = [];
   for (const dataset of datasets({ large: args.large, runs: args.runs })) {
     const ours = {};
     const oursErrors = {};
@@ -146,38 +157,36 @@ async function benchTerrains(args, lod, loadError) {
       result.cuts = compareCuts(dataset, lod);
       printCuts(dataset.name, result.cuts);
     }
-    results.push(summarize(result));
+    kept.push(terrainParts(result));
   }
-  return results;
+  const parts = { terrain: { datasets: kept.map((k) => k.terrain) } };
+  const quality = kept.filter((k) => k.quality);
+  if (quality.length) parts.quality = { band: quality[0].quality.band, datasets: quality.map((k) => k.quality.dataset) };
+  const cuts = kept.filter((k) => k.cuts);
+  if (cuts.length) parts.cuts = { datasets: cuts.map((k) => k.cuts) };
+  return parts;
 }
 
-/** The surface benchmark: printed, and written to docs/quality-surface.md. */
+/** The surface benchmark, printed; its part (the run's record is the part's meta). */
 async function runSurface(args, lod) {
   console.log('\n== surface mode against meshoptimizer ==');
   const surface = await benchSurface(lod, { only: args.surfaceMeshes, runs: args.runs, samples: args.surfaceSamples });
   console.log(`\n${surfaceMarkdown(surface)}`);
-  const path = fileURLToPath(new URL('quality-surface.md', PLOT_DIR));
-  writeFileSync(path, surfaceDoc(surface));
-  console.log(`wrote ${path}`);
-  return surface;
+  const { meta, ...part } = surface;
+  return part;
 }
 
 async function main() {
   const args = parseArgs(process.argv.slice(2));
+  const meta = runInfo(); // before the runs: the module measured is the one built by then
   const { lod, error: loadError } = await loadOurs();
   await readyMeshopt();
-  // A part not run keeps what the file had.
-  const output = existsSync(args.json) ? JSON.parse(readFileSync(args.json, 'utf8')) : {};
-  if (args.terrain) {
-    output.results = await benchTerrains(args, lod, loadError);
-    output.meta = { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}` };
-  }
+  // Each part is recorded as soon as it is done: a failure later in a long run keeps it.
+  if (args.terrain) recordParts(await benchTerrains(args, lod, loadError), meta);
   if (args.surface) {
     if (!lod) throw new Error(`surface benchmark: ${loadError}`);
-    output.surface = await runSurface(args, lod);
+    recordParts({ surface: await runSurface(args, lod) }, meta);
   }
-  writeFileSync(args.json, JSON.stringify(output, null, 1));
-  console.log(`\nwrote ${args.json}`);
 }
 
 main().catch((e) => {

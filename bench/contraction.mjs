@@ -1,10 +1,13 @@
 // Cost of single operations through the wasm module in Node: contractibility() and contract() per
 // vertex, for degree-6 vertices of the fuji terrain and for degree-20 pinwheel stars (the shape of
-// the paper's Figure 5, which needs k-step plans). Medians of several passes.
+// the paper's Figure 5, which needs k-step plans). Medians of several passes. Run as a script, it
+// prints the rows and records them as the `contraction` part of docs/benchmarks.json.
 import { init } from '../wasm/node.js';
 import { loadFujiGrid } from '../lib/png-node.js';
 import { gridMesh } from '../lib/terrain.js';
 import { createRng } from '../lib/random.js';
+import { runInfo } from './run-info.mjs';
+import { recordParts } from './results-file.mjs';
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
@@ -21,6 +24,7 @@ function pinwheel(d, rng) {
   return { positions, indices };
 }
 
+/** Returns [{ case, contractibilityNs, contractNs }], ns per call. */
 export async function benchContractions() {
   const lod = await init();
   const g = loadFujiGrid();
@@ -63,7 +67,9 @@ export async function benchContractions() {
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
+  const meta = runInfo();
   const rows = await benchContractions();
   console.log('\nSingle operations through wasm in Node (ns per call, includes the JS/embind call):');
   for (const r of rows) console.log(`  ${r.case.padEnd(36)} contractibility ${r.contractibilityNs.toFixed(0).padStart(7)} ns   contract ${r.contractNs.toFixed(0).padStart(7)} ns`);
+  recordParts({ contraction: { rows } }, meta);
 }

@@ -206,7 +206,7 @@ function summarizeBand(rows, inputTriangles) {
 
 /**
  * The whole comparison for one dataset and one of our configurations (`ours` from benchOurs,
- * `tile` Martini's tile of the same grid). Returns { rows, summary, shape, martiniCurve, timesMs }:
+ * `tile` Martini's tile of the same grid). Returns { band, rows, summary, shape, martiniCurve, timesMs }:
  * one row per level with each tool's measured { triangles, max, rms } and our ratios to them.
  */
 export function compareQuality(dataset, ours, tile, { log = console.log } = {}) {
@@ -253,6 +253,7 @@ export function compareQuality(dataset, ours, tile, { log = console.log } = {}) 
     };
   });
   return {
+    band: BAND,
     rows,
     summary: summarizeBand(rows, inputTriangles),
     shape: hierarchyShape(ours, positions.length / 3),

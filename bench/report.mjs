@@ -1,7 +1,7 @@
-// Console output of the benchmark: a summary per dataset and level-by-level tables.
+// Console output of the benchmark: a summary per dataset and level-by-level tables. The notes on a
+// quality row are shared with docs/benchmarks.md (bench/doc/quality.mjs).
 
 import { fmtInt, fmtMs, fmtErr, fmtRatio, fmtBytes } from './util.mjs';
-import { BAND } from './quality.mjs';
 
 function pad(cells, widths) {
   return cells.map((c, i) => String(c).padStart(widths[i])).join('  ');
@@ -61,16 +61,16 @@ function printShape({ levels, dagNodesPerVertex, stepRatio }) {
   console.log(`  ${levels} levels, DAG nodes / n ${dagNodesPerVertex.toFixed(2)}, ${step}`);
 }
 
-function fmtX(r) {
-  return r === undefined ? '-' : r.toFixed(2);
+export function fmtX(r) {
+  return r === undefined || r === null ? '-' : r.toFixed(2);
 }
 
-function pct(share) {
+export function pct(share) {
   return `${+(share * 100).toFixed(1)}%`;
 }
 
 // What a row's numbers do not show: a tool that stopped short of the count or cut into the domain.
-function rowNotes(r) {
+export function rowNotes(r) {
   const notes = [];
   for (const [name, m] of [['delatin', r.delatin], ['meshopt', r.meshopt]]) {
     if (!m) continue;
@@ -82,10 +82,10 @@ function rowNotes(r) {
 }
 
 function printQuality(label, quality, inputTriangles) {
-  const { rows, summary } = quality;
-  const inBand = (t) => t >= BAND.min * inputTriangles && t <= BAND.max * inputTriangles;
+  const { rows, summary, band } = quality;
+  const inBand = (t) => t >= band.min * inputTriangles && t <= band.max * inputTriangles;
   console.log(`\nQuality of ${label} at equal triangle counts: measured |interpolated - true height| over every grid sample, metres`);
-  console.log(`(Martini read log-log between its two bracketing meshes; Delatin refined to the count, up to ${pct(BAND.max)} of the input; ` +
+  console.log(`(Martini read log-log between its two bracketing meshes; Delatin refined to the count, up to ${pct(band.max)} of the input; ` +
     `meshopt one simplify of the full grid; ratios are ours / theirs; * = in the summary band)`);
   const head = ['level', 'triangles', 'ours max', 'ours rms', 'mart max', 'mart rms', 'max/mart', 'del max', 'max/del', 'mopt max', 'mopt rms', 'rms/mopt', ' '];
   const widths = [6, 10, 9, 9, 9, 9, 8, 9, 8, 9, 9, 8, 0];
@@ -107,13 +107,13 @@ function printQuality(label, quality, inputTriangles) {
       rowNotes(r),
     ], widths).trimEnd());
   }
-  console.log(summaryLine(summary));
+  console.log(summaryLine(summary, band));
 }
 
-function summaryLine({ levels, maxVsMartini, rmsVsMeshopt, maxVsDelatin }) {
-  if (!levels.length) return `summary: no level holds ${pct(BAND.min)}-${pct(BAND.max)} of the input's triangles`;
+function summaryLine({ levels, maxVsMartini, rmsVsMeshopt, maxVsDelatin }, band) {
+  if (!levels.length) return `summary: no level holds ${pct(band.min)}-${pct(band.max)} of the input's triangles`;
   const part = (name, s) => (s ? `${name} worst ${s.worst.toFixed(2)} (geo mean ${s.geoMean.toFixed(2)})` : `${name} -`);
-  return `summary over levels ${levels[0]}-${levels[levels.length - 1]} (${levels.length} levels holding ${pct(BAND.min)}-${pct(BAND.max)} ` +
+  return `summary over levels ${levels[0]}-${levels[levels.length - 1]} (${levels.length} levels holding ${pct(band.min)}-${pct(band.max)} ` +
     `of the input's triangles): ${part('max/Martini', maxVsMartini)}, ${part('rms/meshopt', rmsVsMeshopt)}, ` +
     `${part('max/Delatin', maxVsDelatin)}`;
 }

@@ -11,9 +11,6 @@
 //   bound    our stats.maxError next to the measured largest input-vertex-to-level distance;
 //   memory   the build's heap peak beyond the input in a fresh instance (surface-memory.mjs).
 
-import { execFileSync } from 'node:child_process';
-import { statSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import { MeshoptSimplifier } from 'meshoptimizer';
 import { buildChain } from './meshopt.mjs';
 import { surfaceMeshes } from './surface-meshes.mjs';
@@ -21,6 +18,7 @@ import { prepareInput, surfaceDistance } from './surface-distance.mjs';
 import { surfaceSummary, levelDefects } from './surface-defects.mjs';
 import { measureSurfaceMemory } from './surface-memory.mjs';
 import { median, nowMs } from './util.mjs';
+import { buildInfo } from './run-info.mjs';
 
 // The defaults of docs/API.md, with the mode named so that 'auto' cannot take a mesh for planar.
 export const SURFACE_OPTIONS = { mode: 'surface', stride: 3 };
@@ -166,29 +164,6 @@ async function benchMesh(lod, mesh, log) {
     levels,
     chain: chainLevels,
   };
-}
-
-/**
- * Which build was measured: the commit, whether src/ or wasm/ differ from it, and when the module
- * was built (the figures move with the library, and builds happen while work is in progress).
- */
-function buildInfo() {
-  const root = fileURLToPath(new URL('..', import.meta.url));
-  // --no-optional-locks: git status would otherwise refresh the index, under others' git commands.
-  const git = (...args) => execFileSync('git', ['--no-optional-locks', ...args], { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
-  const info = {};
-  try {
-    info.commit = git('rev-parse', '--short', 'HEAD');
-    info.sourceModified = git('status', '--porcelain', '--', 'src', 'wasm') !== '';
-  } catch {
-    // not a git checkout: the module's date alone
-  }
-  try {
-    info.moduleBuilt = statSync(new URL('../dist/restricted-lod.node.wasm', import.meta.url)).mtime.toISOString();
-  } catch {
-    // no module: the run fails before this matters
-  }
-  return info;
 }
 
 /**
