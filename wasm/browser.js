@@ -10,13 +10,18 @@ export { writeTileset } from '../tiles/write-tileset.js';
 export { memoryStore } from '../tiles/tile-store.js';
 
 let instance;
+// What the first init() was told, for the library's own workers (they load the module too).
+let given = {};
 
 /**
  * Loads the module once; later calls return the same instance.
- * @param {{ wasmUrl?: string | URL }} [options] where to fetch the .wasm from (for CDNs)
+ * @param {{ wasmUrl?: string | URL, workerUrl?: string | URL }} [options] where to fetch the .wasm
+ *   from (for CDNs, or a bundler that does not ship it), and where the library's own worker script
+ *   is (wasm/worker-web.js, for a bundler that does not follow it)
  */
 export function init(options = {}) {
   if (!instance) {
+    given = { wasmUrl: options.wasmUrl && String(options.wasmUrl), workerUrl: options.workerUrl && String(options.workerUrl) };
     const wasmUrl = options.wasmUrl ?? new URL('../dist/restricted-lod.web.wasm', import.meta.url);
     // Emscripten's own message ("both async and sync fetching of the wasm failed") names no URL.
     const failed = (err) => {
@@ -33,8 +38,12 @@ export function init(options = {}) {
 
 // A pool worker (wasm/worker-pool.js) as a module Web Worker. The Worker and its URL are one
 // expression so that bundlers (Vite, webpack) follow it and ship wasm/worker-web.js with its imports.
+// The worker loads the module with the same wasmUrl as this thread did.
 function spawnWebWorker() {
-  const worker = new Worker(new URL('./worker-web.js', import.meta.url), { type: 'module' });
+  const worker = given.workerUrl
+    ? new Worker(given.workerUrl, { type: 'module' })
+    : new Worker(new URL('./worker-web.js', import.meta.url), { type: 'module' });
+  if (given.wasmUrl) worker.postMessage({ configure: { wasmUrl: given.wasmUrl } });
   let onExit = () => {};
   worker.onerror = (event) => {
     event.preventDefault?.();

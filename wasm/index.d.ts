@@ -14,6 +14,12 @@ export interface InitOptions {
   wasmPath?: string;
   /** Browser/bundler entry: where to fetch the .wasm from, e.g. a CDN (default: next to the module). */
   wasmUrl?: string | URL;
+  /**
+   * Browser/bundler entry: where the library's own worker script (wasm/worker-web.js, bundled with
+   * its imports) is served, for a bundler that does not follow `new Worker(new URL(...))`, such as
+   * esbuild (default: next to the module). Its workers load the .wasm from wasmUrl too.
+   */
+  workerUrl?: string | URL;
 }
 
 /**
@@ -25,6 +31,15 @@ export function init(options?: InitOptions): Promise<RestrictedLod>;
 export interface RestrictedLod {
   /** Builds the whole hierarchy. Throws an Error naming the offending item on bad input. */
   buildHierarchy(positions: Positions, indices: VertexIds, options?: HierarchyOptions): Hierarchy;
+  /**
+   * The same hierarchy's build spread over workers (worker_threads in Node, module Web Workers in
+   * browsers and bundlers, also from inside a worker): the mesh is cut into regions whose shared
+   * vertices are locked, each simplified in its own wasm instance, and the coarse rounds run in this
+   * thread. Resolves to an ordinary Hierarchy of this module. The same input and options (workers
+   * included) give the same hierarchy. Rejects like buildHierarchy throws; with the signal's reason
+   * when aborted; with an Error naming the worker when one dies or runs out of memory.
+   */
+  buildHierarchyAsync(positions: Positions, indices: VertexIds, options?: AsyncHierarchyOptions): Promise<Hierarchy>;
   /** One triangulation, operated on step by step. */
   readonly Triangulation: TriangulationConstructor;
   /** Current size of the wasm memory in bytes (it only grows, so this is also the peak). */
@@ -256,12 +271,29 @@ export interface HierarchyOptions {
    */
   maxLevels?: number;
   /** Called after each round with the round number and the new level's vertex count. */
-  onProgress?: (round: number, vertexCount: number) => void;
+  onProgress?: (round: number, vertexCount: number, detail?: BuildProgressDetail) => void;
   /**
    * Aborts the build between rounds: buildHierarchy throws the signal's reason (an AbortError by
    * default) and frees everything it had built.
    */
   signal?: AbortSignal;
+}
+
+/** What buildHierarchyAsync's onProgress tells besides the round and the level's vertex count. */
+export interface BuildProgressDetail {
+  /** Whether the round ran in the workers (each region one), or in this thread (the coarse rounds). */
+  inWorkers: boolean;
+  /** In workers: each region's triangles after the round, region by region. */
+  regions?: { triangles: number }[];
+}
+
+export interface AsyncHierarchyOptions extends HierarchyOptions {
+  /**
+   * How many workers, each with a region of the mesh: 1 builds in this thread and spawns nothing.
+   * Meshes under about 20,000 triangles build in this thread whatever the number.
+   * @default navigator.hardwareConcurrency or os.availableParallelism(), at most 8
+   */
+  workers?: number;
 }
 
 export interface Level {

@@ -1,10 +1,15 @@
 // Entry of a Web Worker of the pool (wasm/browser.js spawns it as a module worker): the jobs of
-// wasm/worker-jobs.js over postMessage, with the library loaded through wasm/browser.js.
+// wasm/worker-jobs.js over postMessage, with the library loaded through wasm/browser.js, from where
+// the spawning thread says (its first message, when it was told a wasmUrl).
 import { init } from './browser.js';
 import { serveJobs } from './worker-jobs.js';
 
+let options = {};
 const onMessage = serveJobs((message, transfer) => self.postMessage(message, transfer), {
-  init,
+  init: () => init(options),
   exit: () => setTimeout(() => self.close(), 10),
 });
-self.onmessage = (event) => onMessage(event.data);
+self.onmessage = (event) => {
+  if (event.data?.configure) options = event.data.configure;
+  else onMessage(event.data);
+};

@@ -101,7 +101,8 @@ function onMessage(data, from) {
   }
   if (data.id !== state.requestId) return; // a newer request superseded this one
   if (data.type === 'progress') {
-    setStatus(data.text, data.fraction);
+    setStatus(data.text, data.fraction, data.regions);
+    if (data.regions) testHooks.workersShown(data.regions.length);
   } else if (data.type === 'built') {
     workers.promote(); // its worker keeps the hierarchy for cuts; the previous one is ended
     setBusy(false);

@@ -147,6 +147,10 @@ export const testHooks = {
   levelSwitched(ms) {
     if (enabled) hooks.switchTimes.push(ms);
   },
+  /** A build's round ran in `count` workers, each shown by its own bar. */
+  workersShown(count) {
+    hooks.mostWorkersShown = Math.max(hooks.mostWorkersShown ?? 0, count);
+  },
   /** A cut is on screen. */
   cutShown({ mode, triangleCount, vertexCount, maxError, ms, roundTripMs }) {
     if (enabled) hooks.cuts.push({ mode, triangleCount, vertexCount, maxError, ms, roundTripMs });

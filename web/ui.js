@@ -18,13 +18,36 @@ export function formatError(e, unit = '') {
   return `${(e >= 1000 ? wholeNumber : threeDigits).format(e)}${unit ? ` ${unit}` : ''}`;
 }
 
-export function setStatus(text, fraction = null) {
+export function setStatus(text, fraction = null, regions = null) {
   const status = $('status');
   status.textContent = text;
   status.className = 'status' + (text === 'ready' ? ' ready' : text.startsWith('error') ? ' error' : '');
   const bar = $('progress');
   bar.classList.toggle('done', fraction === null);
   if (fraction !== null) $('progress-fill').style.width = `${Math.round(fraction * 100)}%`;
+  setWorkerProgress(regions);
+}
+
+// While a build runs in workers, one bar per worker: its region's triangles, against the largest
+// region's when the bars first showed (each worker's share of the work still to do).
+let regionScale = 0;
+function setWorkerProgress(regions) {
+  const box = $('worker-progress');
+  box.hidden = !regions;
+  if (!regions) {
+    regionScale = 0;
+    return;
+  }
+  regionScale = Math.max(regionScale, ...regions.map((r) => r.triangles));
+  while (box.children.length < regions.length) box.appendChild(document.createElement('div'));
+  while (box.children.length > regions.length) box.lastChild.remove();
+  regions.forEach((r, i) => {
+    const row = box.children[i];
+    row.className = 'worker-bar';
+    row.title = `worker ${i + 1}: ${r.triangles.toLocaleString()} triangles in its region`;
+    row.style.setProperty('--share', `${Math.max(2, Math.round((100 * r.triangles) / regionScale))}%`);
+    row.dataset.triangles = String(r.triangles);
+  });
 }
 
 export function showMessage(html) {

@@ -12,7 +12,7 @@
 //   { type: 'send-mesh', port }         post this worker's mesh on `port` (for a rebuild elsewhere)
 //   { type: 'cut', id, ... }, { type: 'release-cut' }                     see web/held-hierarchy.js
 // (worker -> main):
-//   { type: 'progress', id, text, fraction }
+//   { type: 'progress', id, text, fraction, regions: [{ triangles }] | null }
 //   { type: 'built', id, mesh?: { positions, info, attributes?, partVertices? },
 //     levels: { buffer, offsets, vertexCounts, triangleCounts, groups? }, figures, presence, pinned, pinnedEdges }
 //     (surface mode, info.mode 'surface': positions and attributes are the file's own vertex buffer,
@@ -37,8 +37,12 @@ function lod() {
   return lodPromise;
 }
 
-function progress(id, text, fraction) {
-  postMessage({ type: 'progress', id, text, fraction });
+// Regions of a build, one per core the browser reports (at most 8, as the library's default).
+const BUILD_WORKERS = Math.max(1, Math.min(8, navigator.hardwareConcurrency || 1));
+
+// `regions`: while a build runs in workers, each region's triangles after the round.
+function progress(id, text, fraction, regions = null) {
+  postMessage({ type: 'progress', id, text, fraction, regions });
 }
 
 function plain(value) {
@@ -77,15 +81,18 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
   progress(id, 'building... round 0', 0.08);
   let lastPost = 0;
   const t0 = performance.now();
-  const h = library.buildHierarchy(input.positions, input.indices, {
+  // The build's regions go to workers of their own (one per core), started from this worker.
+  const h = await library.buildHierarchyAsync(input.positions, input.indices, {
     stride: 3,
     ...input.options,
-    onProgress: (round, vertexCount) => {
+    workers: BUILD_WORKERS,
+    onProgress: (round, vertexCount, detail) => {
       const now = performance.now();
       if (now - lastPost < 30 && round > 1) return; // don't flood the main thread
       lastPost = now;
       const done = Math.log(Math.max(n / Math.max(vertexCount, 1), 1)) / span;
-      progress(id, `building... round ${round}`, 0.08 + 0.84 * Math.min(done, 1));
+      const where = detail?.inWorkers ? ` in ${detail.regions.length} workers` : '';
+      progress(id, `building... round ${round}${where}`, 0.08 + 0.84 * Math.min(done, 1), detail?.inWorkers ? detail.regions : null);
     },
   });
   const wallMs = performance.now() - t0;

@@ -93,7 +93,7 @@ describe('npm pack', () => {
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
     // The terrain tiles (docs/tiles.md) add their worker pool, the tile modules and the command line.
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers|async-build|heap|region-jobs)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
     expect(extra).toEqual([]);
   });
 
@@ -151,7 +151,7 @@ t.delete();
 console.log(JSON.stringify(shapes));
 `);
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'buildTiles', 'defaultOptions', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
+      lod: ['Triangulation', 'buildHierarchy', 'buildHierarchyAsync', 'buildTiles', 'defaultOptions', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
       level: ['indices', 'triangleCount', 'vertexCount'],
       stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'mode', 'rounds'],
       round0: ['removed', 'steps'],
@@ -161,6 +161,24 @@ console.log(JSON.stringify(shapes));
       validate: ['message', 'ok'],
       types: ['Uint32Array', 'Uint32Array', 'Uint32Array', 'Uint32Array', 'Uint32Array', true, 'boolean', true, 'number', 'number'],
     });
+  });
+
+  test('buildHierarchyAsync runs its workers from the installed copy and gives a valid hierarchy', () => {
+    const r = runInConsumer('async.mjs', `${GRID_SOURCE}
+import { init } from 'restricted-lod';
+const lod = await init();
+const { positions, indices } = grid(129);
+let regionsSeen = 0;
+const onProgress = (round, count, detail) => { if (detail.inWorkers) regionsSeen = Math.max(regionsSeen, detail.regions.length); };
+const h = await lod.buildHierarchyAsync(positions, indices, { workers: 2, onProgress });
+const result = { regionsSeen, levelCount: h.levelCount, first: h.stats.levelTriangleCounts[0], last: h.stats.levelTriangleCounts.at(-1) };
+h.delete();
+console.log(JSON.stringify(result));
+`);
+    expect(r.regionsSeen).toBe(2); // the rounds ran in the package's own worker module
+    expect(r.first).toBe(2 * 128 * 128);
+    expect(r.levelCount).toBeGreaterThan(2);
+    expect(r.last).toBeLessThan(r.first / 10);
   });
 
   test('init() returns one shared instance, also to concurrent calls; a failed load is retried', () => {

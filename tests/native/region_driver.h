@@ -10,9 +10,6 @@
 #include <memory>
 #include <vector>
 
-#include "async_build.h"
-#include "region_session.h"
-#include "region_wire.h"
 #include "restricted_lod.h"
 
 namespace rlod::testing {

@@ -2,6 +2,8 @@
 // runs tsc on it); each @ts-expect-error line must be an error, so types that were `any` would fail.
 import { init, writeTileset } from 'restricted-lod';
 import type {
+  AsyncHierarchyOptions,
+  BuildProgressDetail,
   Contractibility,
   Cut,
   CutResult,
@@ -122,6 +124,29 @@ async function main(): Promise<number> {
     lod.heapTopBytes();
 }
 
+async function inWorkers(): Promise<number> {
+  const lod = await init({ workerUrl: new URL('https://cdn.example.com/worker-web.js') });
+  const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0]);
+  const indices = new Uint32Array([0, 1, 2, 0, 2, 3]);
+  let regions = 0;
+  const options: AsyncHierarchyOptions = {
+    workers: 2,
+    pinned: [0],
+    onProgress: (round: number, vertexCount: number, detail?: BuildProgressDetail) => {
+      if (detail?.inWorkers) regions = detail.regions?.length ?? 0;
+      void (round + vertexCount);
+    },
+  };
+  const h: Hierarchy = await lod.buildHierarchyAsync(positions, indices, options);
+  // @ts-expect-error workers is a number
+  await lod.buildHierarchyAsync(positions, indices, { workers: 'all' });
+  // @ts-expect-error it returns a promise, not a hierarchy
+  void lod.buildHierarchyAsync(positions, indices).levelCount;
+  const levels = h.levelCount + regions;
+  h.delete();
+  return levels;
+}
+
 async function tiles(): Promise<number> {
   const lod = await init();
   const options: TileOptions = { tileSize: 256, maxError: 1, workers: 2, pinned: new Uint32Array([5]), onProgress: (p) => void p.done, signal: new AbortController().signal };
@@ -142,3 +167,4 @@ async function tiles(): Promise<number> {
 
 void main();
 void tiles();
+void inWorkers();

@@ -23,6 +23,8 @@ h.stats.maxError.toUpperCase(); // wrong
 h.free(); // wrong
 lod.buildHierarchy(positions, indices, { signal: true }); // wrong
 h.extract({ maxErr: 1 }); // wrong
+await lod.buildHierarchyAsync(positions, indices, { workers: '2' }); // wrong
+const built: number = (await lod.buildHierarchyAsync(positions, indices)).levelCount.length; // wrong
 h.extract({ eye: [0, 0, 0] }); // wrong
 h.cut().update({ fovY: 1 }); // wrong
 const t = new lod.Triangulation(positions, indices, { stride: 3, pinned: [0] }); // wrong
@@ -34,4 +36,4 @@ const ok: string = t.validate().ok; // wrong
 const degree: string = t.degree(0); // wrong
 const memory: string = lod.memoryBytes(); // wrong
 new Triangulation(positions, indices); // wrong
-void [levelIndices, steps, moved, count, ok, degree, memory];
+void [levelIndices, steps, moved, count, ok, degree, memory, built];

@@ -57,6 +57,10 @@ export async function opensOnFuji(s) {
   expect(Number(await page.locator('#fig-nodes').textContent())).toBeGreaterThan(1); // DAG nodes / n
   expect(Number(await page.locator('#fig-levels').textContent())).toBe(Number(await page.getByTestId('level-slider').getAttribute('max')) + 1);
   await expect(page.getByTestId('level-error').textContent()).resolves.toMatch(/^0(\.0+)? m$/); // level 0 is the input
+  // The build ran in workers, one per core the browser reports, each with its bar while it built.
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  if (cores > 1) expect(await page.evaluate(() => window.__demo.mostWorkersShown)).toBe(Math.min(8, cores));
+  await expect(page.getByTestId('worker-progress').isVisible()).resolves.toBe(false); // gone once built
   await s.shot('1-fuji');
 }
 
