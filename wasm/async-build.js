@@ -70,6 +70,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
           }
         : null;
 
+    const began = performance.now();
     const main = new Module.AsyncBuildHandle();
     const pool = poolOf(workers);
     const build = nextBuildId++;
@@ -86,7 +87,17 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
       if (message) throw new Error(`${where}: ${message}`);
       const surface = main.isSurface();
       const call = (r, kind, payload, transfer) => pool.call(r, kind, { build, region: r, ...payload }, { transfer });
-      const everyRegion = (R, make) => Promise.all(Array.from({ length: R }, (_, r) => make(r)));
+      // The time this thread waits for the regions is the parallel part of the build; the rest of
+      // its time (cutting, gathering, the coarse rounds) is the serial part: stats.workers.
+      let waitMs = 0;
+      const everyRegion = async (R, make) => {
+        const since = performance.now();
+        try {
+          return await Promise.all(Array.from({ length: R }, (_, r) => make(r)));
+        } finally {
+          waitMs += performance.now() - since;
+        }
+      };
       let parity = 0;
       let regionsDone = false;
       let regionTriangles = [];
@@ -160,7 +171,10 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
         if (finished === 'cancelled') throw abortError(o.signal);
         throw new Error(`${where}: ${finished}`);
       }
-      return wrapHierarchy(handle);
+      const hierarchy = wrapHierarchy(handle);
+      const totalMs = performance.now() - began;
+      hierarchy.stats.workers = { count: workers, regionMs: waitMs, serialMs: totalMs - waitMs };
+      return hierarchy;
     } catch (error) {
       // An abort rejects with the signal's reason. A worker that died or ran out of memory takes its
       // regions with it, and a failure half-way leaves regions behind: the pool goes, and the next

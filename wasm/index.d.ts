@@ -330,6 +330,17 @@ export interface HierarchyStats {
   maxError: number[];
   levelVertexCounts: number[];
   levelTriangleCounts: number[];
+  /** buildHierarchyAsync in workers: how its wall time (buildMs) divides. */
+  workers?: WorkerStats;
+}
+
+export interface WorkerStats {
+  /** Workers (each a region) the build ran in. */
+  count: number;
+  /** Time this thread waited for the regions' rounds: the parallel part. */
+  regionMs: number;
+  /** The rest: cutting into regions, gathering their records, the coarse rounds here. */
+  serialMs: number;
 }
 
 export interface SurfaceRepairs {

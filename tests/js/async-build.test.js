@@ -4,6 +4,7 @@
 // an abort rejects with its reason and a worker that dies rejects with a clear Error, and the module
 // goes on working.
 import { createHash } from 'node:crypto';
+import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
 import Delaunator from 'delaunator';
 import { init } from '../../wasm/node.js';
@@ -101,6 +102,14 @@ test('fuji in 2 workers: every level valid, pins kept, levels as good as one ins
     expect(rounds.map((r) => r.round)).toEqual(rounds.map((_, i) => i + 1));
     for (let i = 1; i < rounds.length; i++) expect(rounds[i].vertexCount).toBeLessThan(rounds[i - 1].vertexCount);
     expect(rounds.some((r) => r.detail?.inWorkers && r.detail.regions.length === 2)).toBe(true);
+    // Its time splits into the wait for the regions and this thread's own work.
+    const { count, regionMs, serialMs } = h.stats.workers;
+    expect(count).toBe(2);
+    expect(regionMs).toBeGreaterThan(0);
+    expect(serialMs).toBeGreaterThan(0);
+    expect(regionMs + serialMs).toBeGreaterThanOrEqual(0.9 * h.stats.buildMs);
+    expect(regionMs + serialMs).toBeLessThanOrEqual(1.1 * h.stats.buildMs + 50);
+    expect(single.stats.workers).toBeUndefined();
     // Cuts: valid and within their bound, like a level.
     const top = h.stats.maxError[h.levelCount - 1];
     for (const bound of [2, 20, top / 3]) {
@@ -179,4 +188,36 @@ test('bad input rejects with the message buildHierarchy gives, naming the item',
   indices[300] = 10 ** 7;
   await expect(lod.buildHierarchyAsync(fuji.positions, indices, { workers: 2 })).rejects.toThrow(/buildHierarchyAsync: index 10000000 in triangle 100 is out of range/);
   await expect(lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 0 })).rejects.toThrow(/option 'workers'/);
+});
+
+test('a worker that dies mid-build rejects with an Error naming it; the next build starts new workers', async () => {
+  // Every worker_threads Worker the library posts to from here on is recorded, so the test can stop
+  // one the way a crash would (its thread exits with no reply).
+  const { Worker } = createRequire(import.meta.url)('node:worker_threads');
+  const post = Worker.prototype.postMessage;
+  const spawned = [];
+  Worker.prototype.postMessage = function (...args) {
+    if (!spawned.includes(this)) spawned.push(this);
+    return post.apply(this, args);
+  };
+  try {
+    let killed = false;
+    const building = lod.buildHierarchyAsync(fuji.positions, fuji.indices, {
+      workers: 3, // a pool of its own: the earlier tests' pools were spawned before the recording
+      onProgress: (round, count, detail) => {
+        if (detail.inWorkers && !killed) {
+          killed = true;
+          spawned[1].terminate();
+        }
+      },
+    });
+    await expect(building).rejects.toThrow(/worker 1 stopped/);
+    expect(spawned.length).toBe(3);
+    const h = await lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 3 });
+    expect(spawned.length).toBe(6);
+    validatePlanar(fuji, h);
+    h.delete();
+  } finally {
+    Worker.prototype.postMessage = post;
+  }
 });

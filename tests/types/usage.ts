@@ -19,6 +19,7 @@ import type {
   TileInfo,
   TileOptions,
   Triangulation,
+  WorkerStats,
 } from 'restricted-lod';
 
 const nodeOptions: InitOptions = { wasmPath: '/opt/restricted-lod.node.wasm' };
@@ -142,7 +143,8 @@ async function inWorkers(): Promise<number> {
   await lod.buildHierarchyAsync(positions, indices, { workers: 'all' });
   // @ts-expect-error it returns a promise, not a hierarchy
   void lod.buildHierarchyAsync(positions, indices).levelCount;
-  const levels = h.levelCount + regions;
+  const split: WorkerStats | undefined = h.stats.workers;
+  const levels = h.levelCount + regions + (split ? split.serialMs / (split.serialMs + split.regionMs) : 0) + (split?.count ?? 1);
   h.delete();
   return levels;
 }
