@@ -5,7 +5,8 @@
 // from the whole file (bench/results-file.mjs), so a partial run keeps the other parts.
 //
 // Arguments after `--` go to bench/bench.mjs (e.g. `npm run bench -- --large`, `-- --no-surface`);
-// `--surface-only` also skips the native and contraction benchmarks, `--no-native` the native ones.
+// `--surface-only` also skips the native, contraction and worker benchmarks, `--no-native` the native
+// ones. The worker benchmark (bench/workers.mjs) runs last, after the one-thread figures.
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -31,3 +32,4 @@ function run(command, args) {
 if (!skipNative) run(process.execPath, ['bench/native-run.mjs']);
 if (!surfaceOnly) run(process.execPath, ['bench/contraction.mjs']);
 run(process.execPath, ['--expose-gc', 'bench/bench.mjs', ...forward]);
+if (!surfaceOnly) run(process.execPath, ['--expose-gc', 'bench/workers.mjs', ...(forward.includes('--large') ? ['--large'] : [])]);

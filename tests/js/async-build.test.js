@@ -13,6 +13,7 @@ import { gridMesh } from '../../lib/terrain.js';
 import { parseObj } from '../../lib/obj.js';
 import { createRng } from '../../lib/random.js';
 import { validateLevel } from './validator.js';
+import { worstErrorRatio } from '../../lib/level-errors.js';
 import { summarizeSurface, checkSurfaceLevel } from './surface-validator.js';
 
 let lod, fuji;
@@ -43,30 +44,6 @@ function validatePlanar(mesh, h, pinned = []) {
   }
 }
 
-// Max error at a triangle count, read log-log between the two levels of `h` that bracket it.
-function errorAt(h, triangles) {
-  const e = h.stats.maxError, t = h.stats.levelTriangleCounts;
-  for (let i = 1; i < t.length; i++)
-    if (triangles <= t[i - 1] && triangles >= t[i]) {
-      const f = Math.log(triangles / t[i - 1]) / Math.log(t[i] / t[i - 1]);
-      return Math.exp(Math.log(Math.max(e[i - 1], 1e-9)) + f * Math.log(Math.max(e[i], 1e-9) / Math.max(e[i - 1], 1e-9)));
-    }
-  return NaN;
-}
-
-// The worst ratio of `h`'s max error to `reference`'s at the same triangle counts, over the levels
-// holding 0.2%-25% of the input.
-function worstErrorRatio(h, reference) {
-  const input = h.stats.levelTriangleCounts[0];
-  let worst = 0;
-  for (let i = 1; i < h.levelCount; i++) {
-    const t = h.stats.levelTriangleCounts[i];
-    if (t < 0.002 * input || t > 0.25 * input) continue;
-    worst = Math.max(worst, h.stats.maxError[i] / errorAt(reference, t));
-  }
-  return worst;
-}
-
 function delaunayTerrain(n, seed) {
   const rng = createRng(seed);
   const positions = new Float64Array(3 * n);
@@ -95,7 +72,7 @@ test('fuji in 2 workers: every level valid, pins kept, levels as good as one ins
   try {
     validatePlanar(fuji, h, pinned);
     expect(h.mode).toBe('planar');
-    const ratio = worstErrorRatio(h, single);
+    const ratio = worstErrorRatio(h.stats, single.stats);
     console.log(`fuji, 2 workers: ${h.levelCount} levels (one instance ${single.levelCount}), worst max error / one instance's at equal triangle counts ${ratio.toFixed(3)}`);
     expect(ratio).toBeLessThan(1.06);
     // Progress: every round once, in order, the vertex count going down, some rounds in workers.
@@ -144,7 +121,7 @@ test('a Delaunay terrain (not a grid) in 3 workers: every level valid', async ()
   const single = lod.buildHierarchy(mesh.positions, mesh.indices);
   try {
     validatePlanar(mesh, h);
-    const ratio = worstErrorRatio(h, single);
+    const ratio = worstErrorRatio(h.stats, single.stats);
     console.log(`Delaunay terrain, 3 workers: worst max error / one instance's ${ratio.toFixed(3)}`);
     expect(ratio).toBeLessThan(1.1);
   } finally {

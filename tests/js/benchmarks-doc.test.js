@@ -86,8 +86,13 @@ const native = {
   ],
 };
 const contraction = { rows: [{ case: 'degree 6 (fuji grid), k = 1', contractibilityNs: 1417.4, contractNs: 4868.2 }] };
+const workers = {
+  workers: 2, cores: 2, projectedCores: [4, 8],
+  rows: [{ name: 'testland', kind: 'terrain grid', triangles: 131072, runs: 3, singleMs: 1000, workersMs: 600, ratio: 0.6, serialMs: 150,
+    regionMs: 450, serialShare: 0.25, projected: { 4: 0.375, 8: 0.2625 }, worstErrorRatio: 1.0123, levels: { single: 30, workers: 31 } }],
+};
 
-const results = mergeParts({}, { terrain, quality, cuts, surface, native, contraction }, meta);
+const results = mergeParts({}, { terrain, quality, cuts, surface, native, contraction, workers }, meta);
 const doc = renderDocument(results);
 
 const tableHeads = (text) => text.split('\n').filter((line, i, lines) => line.startsWith('|') && /^\| ---/.test(lines[i + 1] ?? ''));
@@ -101,10 +106,11 @@ test('the document has the header, every part with its date and commit, and ever
   const heads = tableHeads(doc);
   for (const start of ['|  | latest run |', '| terrain | build | ms | stats.buildMs |', '| terrain | levels in the band |',
     '| level | triangles | ours max | ours RMS | Martini max |', '| maxError (m) | cut triangles |', '| mesh | triangles | ours ms |',
-    '| level | triangles ours / meshopt |', '| benchmark | wall time per iteration |', '| case | contractibility ns | contract ns |']) {
+    '| level | triangles ours / meshopt |', '| benchmark | wall time per iteration |', '| case | contractibility ns | contract ns |',
+    '| input | triangles | 1 worker ms | 2 workers ms |']) {
     expect(heads.filter((h) => h.startsWith(start))).toHaveLength(1);
   }
-  expect(heads).toHaveLength(9);
+  expect(heads).toHaveLength(10);
 });
 
 test('the tables hold the numbers of the data', () => {
@@ -130,6 +136,8 @@ test('the tables hold the numbers of the data', () => {
   expect(line('| BM_BuildHierarchy/101 |')).toBe('| BM_BuildHierarchy/101 | 23.4 ms | 23.2 ms | 1.1% | 2345 |  |');
   expect(line('| BM_ContractGridVertex |')).toContain('144 ns per contract');
   expect(line('| degree 6 (fuji grid), k = 1 |')).toBe('| degree 6 (fuji grid), k = 1 | 1417 | 4868 |');
+  // workers: times, ratio, serial part and share, projections, quality
+  expect(line('| testland (terrain grid) |')).toBe('| testland (terrain grid) | 131,072 | 1000 | 600 | 0.60× | 150 ms (25%) | 0.38× | 0.26× | 1.012 |');
 });
 
 test('the README headline changes between its markers only', () => {
@@ -168,7 +176,7 @@ test('a partial run replaces its part and keeps the others', () => {
     }
     const stored = JSON.parse(readFileSync(paths.json, 'utf8'));
     expect(Object.keys(stored).sort()).toEqual(Object.keys(results).sort());
-    for (const key of ['terrain', 'quality', 'cuts', 'native', 'contraction']) expect(stored[key]).toEqual(results[key]);
+    for (const key of ['terrain', 'quality', 'cuts', 'native', 'contraction', 'workers']) expect(stored[key]).toEqual(results[key]);
     expect(stored.surface.meta).toEqual(later);
 
     const written = readFileSync(paths.doc, 'utf8');
