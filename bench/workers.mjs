@@ -10,7 +10,7 @@ import { availableParallelism } from 'node:os';
 import { init } from '../wasm/node.js';
 import { datasets } from './datasets.mjs';
 import { surfaceMeshes } from './surface-meshes.mjs';
-import { worstErrorRatio } from '../lib/level-errors.js';
+import { errorRatios } from '../lib/level-errors.js';
 import { median, fmtMs } from './util.mjs';
 import { runInfo } from './run-info.mjs';
 import { recordParts } from './results-file.mjs';
@@ -40,7 +40,7 @@ async function timed(build) {
 /** One input: `runs` pairs of builds (1 worker, then 2), alternating so that drift hits both alike. */
 export async function benchWorkers(lod, { name, kind, positions, indices }, runs) {
   const single = [], multi = [], serial = [], region = [];
-  let quality = NaN, levels = {};
+  let quality = { worst: NaN, geoMean: NaN }, levels = {};
   for (let run = 0; run < runs; run++) {
     const one = await timed(() => lod.buildHierarchyAsync(positions, indices, { workers: 1 }));
     const two = await timed(() => lod.buildHierarchyAsync(positions, indices, { workers: WORKERS }));
@@ -51,7 +51,7 @@ export async function benchWorkers(lod, { name, kind, positions, indices }, runs
     serial.push(split.serialMs);
     region.push(split.regionMs);
     if (run === 0) {
-      quality = worstErrorRatio(two.h.stats, one.h.stats);
+      quality = errorRatios(two.h.stats, one.h.stats);
       levels = { single: one.h.levelCount, workers: two.h.levelCount };
     }
     one.h.delete();
@@ -63,7 +63,7 @@ export async function benchWorkers(lod, { name, kind, positions, indices }, runs
   const projected = Object.fromEntries(PROJECTED_CORES.map((n) => [n, (serialMs + (regionMs * WORKERS) / n) / singleMs]));
   return {
     name, kind, triangles: indices.length / 3, runs, singleMs, workersMs, ratio: workersMs / singleMs,
-    serialMs, regionMs, serialShare: serialMs / (serialMs + regionMs), projected, worstErrorRatio: quality, levels,
+    serialMs, regionMs, serialShare: serialMs / (serialMs + regionMs), projected, errorRatio: quality, levels,
     timesMs: { single, workers: multi },
   };
 }
@@ -76,7 +76,7 @@ function* inputs({ large, runs }) {
 function printRow(r) {
   const proj = PROJECTED_CORES.map((n) => `${n} cores ${r.projected[n].toFixed(2)}×`).join(', ');
   console.log(`${r.name.padEnd(16)} 1 worker ${fmtMs(r.singleMs)} ms, ${WORKERS} workers ${fmtMs(r.workersMs)} ms (${r.ratio.toFixed(2)}×); ` +
-    `serial ${fmtMs(r.serialMs)} ms = ${(100 * r.serialShare).toFixed(0)}%; projected ${proj}; worst max error / single ${r.worstErrorRatio.toFixed(3)}`);
+    `serial ${fmtMs(r.serialMs)} ms = ${(100 * r.serialShare).toFixed(0)}%; projected ${proj}; max error / single worst ${r.errorRatio.worst.toFixed(3)}, geometric mean ${r.errorRatio.geoMean.toFixed(3)}`);
 }
 
 async function main() {

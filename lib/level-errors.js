@@ -18,17 +18,25 @@ export function errorAtTriangles(stats, triangles) {
 }
 
 /**
- * The worst ratio of `stats`' max error to `reference`'s at the same triangle counts, over the levels
- * of `stats` holding a share of the input's triangles within [min, max].
+ * The ratios of `stats`' max error to `reference`'s at the same triangle counts over the levels of
+ * `stats` holding a share of the input's triangles within [min, max]: { worst, geoMean }. The
+ * coarsest levels of two builds that took different paths differ by several percent either way,
+ * so the mean tells more than the worst.
  */
-export function worstErrorRatio(stats, reference, { min = 0.002, max = 0.25 } = {}) {
+export function errorRatios(stats, reference, { min = 0.002, max = 0.25 } = {}) {
   const input = stats.levelTriangleCounts[0];
-  let worst = 0;
+  let worst = 0, logSum = 0, n = 0;
   for (let i = 1; i < stats.levelTriangleCounts.length; i++) {
     const t = stats.levelTriangleCounts[i];
     if (t < min * input || t > max * input) continue;
     const ratio = stats.maxError[i] / errorAtTriangles(reference, t);
-    if (Number.isFinite(ratio)) worst = Math.max(worst, ratio);
+    if (!Number.isFinite(ratio)) continue;
+    worst = Math.max(worst, ratio);
+    logSum += Math.log(ratio);
+    n++;
   }
-  return worst;
+  return { worst, geoMean: n ? Math.exp(logSum / n) : NaN };
 }
+
+/** The worst of errorRatios. */
+export const worstErrorRatio = (stats, reference, band) => errorRatios(stats, reference, band).worst;

@@ -92,10 +92,13 @@ class AsyncBuild {
   double levelError_ = 0;                       // the last round's largest carried error
   int idleRounds_ = 0;
   MeshParts parts_;
-  // The levels below which regions no longer pay: what is left is a few rounds' work, and the
-  // locked vertices of a cut would be a large share of it.
+  // The levels below which regions no longer pay. Under exact carried errors a coarse round costs
+  // about as much as a fine one (its stars own all the input's points), but a new cut costs about
+  // as much as a round too (the points travel with their triangles), and below 1/16 of the input a
+  // cut's locked vertices pass kLockedShare within a round or two: each phase there bought one
+  // round for the price of two (fuji: 8 of its 10 phases), and its seams cost quality.
   static constexpr uint32_t kTailVertices = 2048;
-  static constexpr uint32_t kTailShare = 256;
+  static constexpr uint32_t kTailShare = 16;
   static constexpr double kLockedShare = 0.015;
   // The choice of the current round.
   RoundPlan plan_;

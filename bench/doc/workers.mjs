@@ -12,17 +12,19 @@ build in which the calling thread was not waiting for the regions (cutting, gath
 records, the coarse rounds: \`stats.workers.serialMs\`), as a share of the build. *projected* is
 (serial + regions · ${part.workers} / N) / single for N cores: the serial part stays, the regions'
 part divides (more regions also lock more vertices and send more messages, so this is a floor).
-*worst error ratio*: the ${part.workers}-worker build's max error (surfaces: its bound) over the
-single-instance build's at equal triangle counts, the worst over the levels holding 0.2–25% of the
-input's triangles.`;
+*error ratio*: the ${part.workers}-worker build's max error (surfaces: its bound) over the
+single-instance build's at equal triangle counts, over the levels holding 0.2–25% of the input's
+triangles: the worst and the geometric mean. The coarsest levels are built in one instance either
+way, but from a different mesh, and two builds that took different paths differ there by several
+percent either way.`;
 }
 
 export function workersSection(part) {
-  const head = ['input', 'triangles', '1 worker ms', `${part.workers} workers ms`, 'ratio', 'serial', ...part.projectedCores.map((n) => `projected ${n} cores`), 'worst error ratio'];
+  const head = ['input', 'triangles', '1 worker ms', `${part.workers} workers ms`, 'ratio', 'serial', ...part.projectedCores.map((n) => `projected ${n} cores`), 'error ratio worst (mean)'];
   const rows = part.rows.map((r) => [
     `${r.name} (${r.kind})`, r.triangles.toLocaleString('en-US'), ms(r.singleMs), ms(r.workersMs), `${r.ratio.toFixed(2)}×`,
     `${ms(r.serialMs)} ms (${(100 * r.serialShare).toFixed(0)}%)`, ...part.projectedCores.map((n) => `${r.projected[n].toFixed(2)}×`),
-    r.worstErrorRatio.toFixed(3),
+    `${r.errorRatio.worst.toFixed(3)} (${r.errorRatio.geoMean.toFixed(3)})`,
   ]);
   return `${how(part)}\n\n${table(head, rows)}`;
 }

@@ -13,7 +13,7 @@ import { gridMesh } from '../../lib/terrain.js';
 import { parseObj } from '../../lib/obj.js';
 import { createRng } from '../../lib/random.js';
 import { validateLevel } from './validator.js';
-import { worstErrorRatio } from '../../lib/level-errors.js';
+import { errorRatios, worstErrorRatio } from '../../lib/level-errors.js';
 import { summarizeSurface, checkSurfaceLevel } from './surface-validator.js';
 
 let lod, fuji;
@@ -74,7 +74,7 @@ test('fuji in 2 workers: every level valid, pins kept, levels as good as one ins
     expect(h.mode).toBe('planar');
     const ratio = worstErrorRatio(h.stats, single.stats);
     console.log(`fuji, 2 workers: ${h.levelCount} levels (one instance ${single.levelCount}), worst max error / one instance's at equal triangle counts ${ratio.toFixed(3)}`);
-    expect(ratio).toBeLessThan(1.06);
+    expect(ratio).toBeLessThan(1.035);
     // Progress: every round once, in order, the vertex count going down, some rounds in workers.
     expect(rounds.map((r) => r.round)).toEqual(rounds.map((_, i) => i + 1));
     for (let i = 1; i < rounds.length; i++) expect(rounds[i].vertexCount).toBeLessThan(rounds[i - 1].vertexCount);
@@ -121,9 +121,12 @@ test('a Delaunay terrain (not a grid) in 3 workers: every level valid', async ()
   const single = lod.buildHierarchy(mesh.positions, mesh.indices);
   try {
     validatePlanar(mesh, h);
-    const ratio = worstErrorRatio(h.stats, single.stats);
-    console.log(`Delaunay terrain, 3 workers: worst max error / one instance's ${ratio.toFixed(3)}`);
-    expect(ratio).toBeLessThan(1.1);
+    // Its coarsest levels (below 1/16 of the input, built here either way, from a different mesh)
+    // differ from one instance's by several percent either way; the mean shows what regions cost.
+    const { worst, geoMean } = errorRatios(h.stats, single.stats);
+    console.log(`Delaunay terrain, 3 workers: max error / one instance's worst ${worst.toFixed(3)}, geometric mean ${geoMean.toFixed(3)}`);
+    expect(worst).toBeLessThan(1.1);
+    expect(geoMean).toBeLessThan(1.03);
   } finally {
     h.delete();
     single.delete();
