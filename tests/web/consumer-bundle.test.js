@@ -3,7 +3,8 @@
 // the library and make the calls of consumer-app/calls.js) bundled for production by Vite, webpack 5
 // and esbuild, each bundle served alone by a plain static server under a folder of its own and run
 // in Chromium. Every call must give, on the main thread and in the worker, the same hierarchy as
-// Node's buildHierarchy on the same grid, with no failed request. The bundlers are the repository's
+// the same call in Node, with no failed request; buildHierarchyAsync starts the library's own
+// module workers from inside the bundle (nested in the app's worker). The bundlers are the repository's
 // own copies, run by path, so that the test needs no network.
 import { execFileSync, spawnSync } from 'node:child_process';
 import { cpSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
@@ -13,7 +14,6 @@ import { afterAll, beforeAll, expect, jest, test } from '@jest/globals';
 import { chromium } from 'playwright-core';
 import { init } from '../../wasm/node.js';
 import { CALLS } from './consumer-app/calls.js';
-import { heightGrid } from './consumer-app/grid.js';
 import { repo } from './page-harness.js';
 import { serveFolder } from './static-server.js';
 
@@ -59,24 +59,28 @@ const BUNDLERS = {
     // webpack's default publicPath ('auto') reads document.currentScript: a classic script.
     writeFileSync(join(out, 'index.html'), PAGE('<script defer src="./main.js"></script>'));
   },
-  // esbuild leaves new URL(..., import.meta.url) as it is: the worker is a second entry point, and
-  // the app copies the .wasm and passes init({ wasmUrl }).
+  // esbuild leaves new URL(..., import.meta.url) as it is: the app's worker and the library's
+  // (wasm/worker-web.js) are entry points of their own, and the app copies the .wasm and passes
+  // init({ wasmUrl, workerUrl }).
   esbuild(src, out) {
-    writeFileSync(join(src, 'init-options.js'), "export default { wasmUrl: new URL('./restricted-lod.web.wasm', import.meta.url) };\n");
+    writeFileSync(join(src, 'init-options.js'), "export default { wasmUrl: new URL('./restricted-lod.web.wasm', import.meta.url), " +
+      "workerUrl: new URL('./worker-web.js', import.meta.url) };\n");
     esbuild(src, out);
     cpSync(join(src, '..', 'node_modules', 'restricted-lod', 'dist', 'restricted-lod.web.wasm'), join(out, 'restricted-lod.web.wasm'));
   },
 };
 
 function esbuild(src, out) {
-  run(bin('esbuild/bin/esbuild'), ['main.js', 'worker.js', '--bundle', '--format=esm', '--minify', `--outdir=${out}`, '--log-level=warning'], src);
+  const libraryWorker = join(src, '..', 'node_modules', 'restricted-lod', 'wasm', 'worker-web.js');
+  run(bin('esbuild/bin/esbuild'), ['main.js', 'worker.js', libraryWorker, '--bundle', '--format=esm', '--minify', '--entry-names=[name]',
+    `--outdir=${out}`, '--log-level=warning'], src);
   writeFileSync(join(out, 'index.html'), PAGE('<script type="module" src="./main.js"></script>'));
 }
 
 let work; // temp folder outside the repository: the tarball and the app
 let app;
 let browser;
-let expected; // what Node's buildHierarchy gives for the app's grid
+let expected; // per call: what it gives in Node
 
 beforeAll(async () => {
   work = mkdtempSync(join(tmpdir(), 'restricted-lod-bundle-'));
@@ -87,7 +91,8 @@ beforeAll(async () => {
   // The package's dependencies come from npm's cache when it has them (npm ci filled it).
   execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', join(work, packed.filename)], { cwd: app, stdio: ['ignore', 'pipe', 'pipe'] });
   const lod = await init();
-  expected = await CALLS.buildHierarchy(lod, heightGrid());
+  expected = {};
+  for (const [name, call] of Object.entries(CALLS)) expected[name] = await call(lod);
   browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking',
@@ -125,7 +130,8 @@ test('the tarball installs into a fresh app outside the repository', () => {
   expect(JSON.parse(readFileSync(join(installed, 'package.json'), 'utf8')).version)
     .toBe(JSON.parse(readFileSync(`${repo}package.json`, 'utf8')).version);
   expect(readFileSync(join(installed, 'dist', 'restricted-lod.web.wasm')).equals(readFileSync(`${repo}dist/restricted-lod.web.wasm`))).toBe(true);
-  expect(expected.levelCount).toBeGreaterThan(5); // the grid makes a real hierarchy to compare
+  expect(expected.buildHierarchy.levelCount).toBeGreaterThan(5); // the grid makes a real hierarchy to compare
+  expect(expected.buildHierarchyAsync.regions).toBe(2); // and the async one runs in 2 workers
 });
 
 for (const [name, build] of Object.entries(BUNDLERS)) {
@@ -139,7 +145,7 @@ for (const [name, build] of Object.entries(BUNDLERS)) {
     if (results.error) throw new Error(`${name} bundle: ${results.error}`);
     for (const place of ['main', 'worker']) {
       expect(Object.keys(results[place])).toEqual(Object.keys(CALLS));
-      for (const call of Object.keys(CALLS)) expect({ place, call, ...results[place][call] }).toEqual({ place, call, ...expected });
+      for (const call of Object.keys(CALLS)) expect({ place, call, ...results[place][call] }).toEqual({ place, call, ...expected[call] });
     }
     expect(requests.filter((r) => !r.startsWith('200 '))).toEqual([]);
     expect(requests.filter((r) => r.endsWith('.wasm')).length).toBeGreaterThanOrEqual(2); // the page's and the worker's

@@ -2,11 +2,10 @@
 import { init } from 'restricted-lod';
 import initOptions from './init-options.js';
 import { CALLS } from './calls.js';
-import { heightGrid } from './grid.js';
 
 export async function runCalls() {
   const lod = await init(initOptions);
   const results = {};
-  for (const [name, call] of Object.entries(CALLS)) results[name] = await call(lod, heightGrid());
+  for (const [name, call] of Object.entries(CALLS)) results[name] = await call(lod);
   return results;
 }
