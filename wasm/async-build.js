@@ -90,6 +90,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
       // The time this thread waits for the regions is the parallel part of the build; the rest of
       // its time (cutting, gathering, the coarse rounds) is the serial part: stats.workers.
       let waitMs = 0;
+      let workerBytes = 0; // the largest wasm memory of any worker
       const everyRegion = async (R, make) => {
         const since = performance.now();
         try {
@@ -108,8 +109,9 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
         parity ^= 1;
         const R = regions.length;
         regionsInUse = R;
-        await everyRegion(R, (r) =>
+        const built = await everyRegion(R, (r) =>
           call(r, 'region.build', { surface, options: o.core, bytes: regions[r] }, [regions[r].buffer]));
+        for (const b of built) workerBytes = Math.max(workerBytes, b.memoryBytes);
         let numbers = new Array(R).fill(0);
         let roundsInPhase = 0;
         for (;;) {
@@ -143,6 +145,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
             triangles += round.triangles;
             maxError = Math.max(maxError, round.maxError);
             round.steps.forEach((n, k) => (steps[k] = (steps[k] ?? 0) + n));
+            workerBytes = Math.max(workerBytes, round.memoryBytes);
           }
           regionTriangles = rounds.map((round) => round.triangles);
           const detail = () => ({ inWorkers: true, regions: regionTriangles.map((t) => ({ triangles: t })) });
@@ -173,7 +176,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
       }
       const hierarchy = wrapHierarchy(handle);
       const totalMs = performance.now() - began;
-      hierarchy.stats.workers = { count: workers, regionMs: waitMs, serialMs: totalMs - waitMs };
+      hierarchy.stats.workers = { count: workers, regionMs: waitMs, serialMs: totalMs - waitMs, memoryBytes: workerBytes };
       return hierarchy;
     } catch (error) {
       // An abort rejects with the signal's reason. A worker that died or ran out of memory takes its

@@ -341,6 +341,8 @@ export interface WorkerStats {
   regionMs: number;
   /** The rest: cutting into regions, gathering their records, the coarse rounds here. */
   serialMs: number;
+  /** The largest wasm memory of any worker (this module's is lod.memoryBytes()). */
+  memoryBytes: number;
 }
 
 export interface SurfaceRepairs {

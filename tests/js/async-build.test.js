@@ -87,6 +87,9 @@ test('fuji in 2 workers: every level valid, pins kept, levels as good as one ins
     expect(regionMs + serialMs).toBeGreaterThanOrEqual(0.9 * h.stats.buildMs);
     expect(regionMs + serialMs).toBeLessThanOrEqual(1.1 * h.stats.buildMs + 50);
     expect(single.stats.workers).toBeUndefined();
+    // Each worker holds a region: less than this instance, which held the whole input.
+    expect(h.stats.workers.memoryBytes).toBeGreaterThan(0);
+    expect(h.stats.workers.memoryBytes).toBeLessThanOrEqual(lod.memoryBytes());
     // Cuts: valid and within their bound, like a level.
     const top = h.stats.maxError[h.levelCount - 1];
     for (const bound of [2, 20, top / 3]) {

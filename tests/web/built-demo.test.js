@@ -54,10 +54,15 @@ test('web/dist has the worker bundled with its imports, the .wasm and the sample
     const missing = relativeUrls(readFileSync(join(built, file), 'utf8')).filter((url) => !existsSync(join(built, dirname(file), url)));
     if (missing.length) throw new Error(`${file} asks for ${missing.join(', ')}, which the build does not have`);
   }
-  // The worker is bundled: the Emscripten glue, three's loaders and the mesh code are inside.
-  const workers = js.filter((f) => /(^|\/)worker-[\w-]+\.js$/.test(f));
+  // The page's worker is bundled: the Emscripten glue, three's loaders and the mesh code are
+  // inside. So is the library's own worker (wasm/worker-web.js), which its builds in workers start
+  // from inside the page's worker.
+  const workers = js.filter((f) => /(^|\/)worker-(?!web-)[\w-]+\.js$/.test(f));
   expect(workers).toHaveLength(1);
   expect(readFileSync(join(built, workers[0]), 'utf8').length).toBeGreaterThan(100_000);
+  const libraryWorkers = js.filter((f) => /(^|\/)worker-web-[\w-]+\.js$/.test(f));
+  expect(libraryWorkers).toHaveLength(1);
+  expect(readFileSync(join(built, libraryWorkers[0]), 'utf8')).toContain('region.build');
   // The library's .wasm, byte for byte, and the samples the page offers.
   const wasm = emitted.filter((f) => f.endsWith('.wasm'));
   expect(wasm).toHaveLength(1);
