@@ -40,6 +40,7 @@ async function timed(build) {
 /** One input: `runs` pairs of builds (1 worker, then 2), alternating so that drift hits both alike. */
 export async function benchWorkers(lod, { name, kind, positions, indices }, runs) {
   const single = [], multi = [], serial = [], region = [];
+  let workerBytes = 0;
   let quality = { worst: NaN, geoMean: NaN }, levels = {};
   for (let run = 0; run < runs; run++) {
     const one = await timed(() => lod.buildHierarchyAsync(positions, indices, { workers: 1 }));
@@ -50,6 +51,7 @@ export async function benchWorkers(lod, { name, kind, positions, indices }, runs
     if (!split) throw new Error(`${name}: the ${WORKERS}-worker build ran in this thread (is the mesh too small?)`);
     serial.push(split.serialMs);
     region.push(split.regionMs);
+    workerBytes = Math.max(workerBytes, split.memoryBytes);
     if (run === 0) {
       quality = errorRatios(two.h.stats, one.h.stats);
       levels = { single: one.h.levelCount, workers: two.h.levelCount };
@@ -63,7 +65,7 @@ export async function benchWorkers(lod, { name, kind, positions, indices }, runs
   const projected = Object.fromEntries(PROJECTED_CORES.map((n) => [n, (serialMs + (regionMs * WORKERS) / n) / singleMs]));
   return {
     name, kind, triangles: indices.length / 3, runs, singleMs, workersMs, ratio: workersMs / singleMs,
-    serialMs, regionMs, serialShare: serialMs / (serialMs + regionMs), projected, errorRatio: quality, levels,
+    serialMs, regionMs, serialShare: serialMs / (serialMs + regionMs), projected, errorRatio: quality, levels, workerMemoryBytes: workerBytes, mainMemoryBytes: lod.memoryBytes(),
     timesMs: { single, workers: multi },
   };
 }

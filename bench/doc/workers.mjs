@@ -3,6 +3,7 @@
 import { table } from './markdown.mjs';
 
 const ms = (x) => (x >= 100 ? x.toFixed(0) : x.toFixed(1));
+const mib = (bytes) => (Number.isFinite(bytes) ? `${(bytes / 2 ** 20).toFixed(0)} MiB` : '–');
 
 function how(part) {
   return `\`buildHierarchyAsync\` with the default options, \`workers: 1\` (the single-instance build, in the
@@ -16,15 +17,17 @@ part divides (more regions also lock more vertices and send more messages, so th
 single-instance build's at equal triangle counts, over the levels holding 0.2–25% of the input's
 triangles: the worst and the geometric mean. The coarsest levels are built in one instance either
 way, but from a different mesh, and two builds that took different paths differ there by several
-percent either way.`;
+percent either way. *memory*: the largest wasm memory of a worker, and of the calling thread's
+instance (which holds the input and the hierarchy; wasm memory only grows, so both are peaks over
+the whole run).`;
 }
 
 export function workersSection(part) {
-  const head = ['input', 'triangles', '1 worker ms', `${part.workers} workers ms`, 'ratio', 'serial', ...part.projectedCores.map((n) => `projected ${n} cores`), 'error ratio worst (mean)'];
+  const head = ['input', 'triangles', '1 worker ms', `${part.workers} workers ms`, 'ratio', 'serial', ...part.projectedCores.map((n) => `projected ${n} cores`), 'error ratio worst (mean)', 'memory: worker / caller'];
   const rows = part.rows.map((r) => [
     `${r.name} (${r.kind})`, r.triangles.toLocaleString('en-US'), ms(r.singleMs), ms(r.workersMs), `${r.ratio.toFixed(2)}×`,
     `${ms(r.serialMs)} ms (${(100 * r.serialShare).toFixed(0)}%)`, ...part.projectedCores.map((n) => `${r.projected[n].toFixed(2)}×`),
-    `${r.errorRatio.worst.toFixed(3)} (${r.errorRatio.geoMean.toFixed(3)})`,
+    `${r.errorRatio.worst.toFixed(3)} (${r.errorRatio.geoMean.toFixed(3)})`, `${mib(r.workerMemoryBytes)} / ${mib(r.mainMemoryBytes)}`,
   ]);
   return `${how(part)}\n\n${table(head, rows)}`;
 }

@@ -89,7 +89,8 @@ const contraction = { rows: [{ case: 'degree 6 (fuji grid), k = 1', contractibil
 const workers = {
   workers: 2, cores: 2, projectedCores: [4, 8],
   rows: [{ name: 'testland', kind: 'terrain grid', triangles: 131072, runs: 3, singleMs: 1000, workersMs: 600, ratio: 0.6, serialMs: 150,
-    regionMs: 450, serialShare: 0.25, projected: { 4: 0.375, 8: 0.2625 }, errorRatio: { worst: 1.0123, geoMean: 1.0012 }, levels: { single: 30, workers: 31 } }],
+    regionMs: 450, serialShare: 0.25, projected: { 4: 0.375, 8: 0.2625 }, errorRatio: { worst: 1.0123, geoMean: 1.0012 }, levels: { single: 30, workers: 31 },
+    workerMemoryBytes: 50 * 2 ** 20, mainMemoryBytes: 120 * 2 ** 20 }],
 };
 
 const results = mergeParts({}, { terrain, quality, cuts, surface, native, contraction, workers }, meta);
@@ -137,7 +138,7 @@ test('the tables hold the numbers of the data', () => {
   expect(line('| BM_ContractGridVertex |')).toContain('144 ns per contract');
   expect(line('| degree 6 (fuji grid), k = 1 |')).toBe('| degree 6 (fuji grid), k = 1 | 1417 | 4868 |');
   // workers: times, ratio, serial part and share, projections, quality
-  expect(line('| testland (terrain grid) |')).toBe('| testland (terrain grid) | 131,072 | 1000 | 600 | 0.60× | 150 ms (25%) | 0.38× | 0.26× | 1.012 (1.001) |');
+  expect(line('| testland (terrain grid) |')).toBe('| testland (terrain grid) | 131,072 | 1000 | 600 | 0.60× | 150 ms (25%) | 0.38× | 0.26× | 1.012 (1.001) | 50 MiB / 120 MiB |');
 });
 
 test('the README headline changes between its markers only', () => {
