@@ -82,4 +82,23 @@ inline val uint32Array(const std::vector<uint32_t>& data) { return copyToJs("Uin
 
 inline std::string messageOf(const rlod::Status& s) { return s.ok ? std::string() : s.message; }
 
+// A build's input from the blocks the wrapper handed over (each freed, or kept by the input).
+inline rlod::HierarchyInput inputOf(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
+                                    uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
+                                    uint32_t pinnedEdgeCount) {
+  HandedOver p(positions), i(indices), pins(pinned), edges(pinnedEdges);
+  rlod::HierarchyInput input;
+  input.coordinates = adoptPositions(p, stride, vertexCount, isDouble);
+  input.indices = rlod::ReallocArray<uint32_t>::adopt(i.release<uint32_t>(), 3 * static_cast<size_t>(triangleCount));
+  input.pinned = readIds(pins, pinnedCount);
+  input.pinnedEdges = readIds(edges, 2 * static_cast<size_t>(pinnedEdgeCount));
+  return input;
+}
+
+// onProgress(round, vertexCount) from JavaScript (null or undefined: none); it returns false to cancel.
+inline rlod::Progress progressOf(const val& onProgress) {
+  if (onProgress.isNull() || onProgress.isUndefined()) return {};
+  return [onProgress](int round, uint32_t vertices) { return onProgress(round, vertices).as<bool>(); };
+}
+
 }  // namespace bindings

@@ -189,18 +189,9 @@ class HierarchyHandle {
   std::string build(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
                     uint32_t pinnedEdgeCount, const rlod::Options& options, val onProgress) {
-    HandedOver p(positions), i(indices), pins(pinned), edges(pinnedEdges);
-    rlod::HierarchyInput input;
-    input.coordinates = adoptPositions(p, stride, vertexCount, isDouble);
-    input.indices = rlod::ReallocArray<uint32_t>::adopt(i.release<uint32_t>(), 3 * static_cast<size_t>(triangleCount));
-    input.pinned = readIds(pins, pinnedCount);
-    input.pinnedEdges = readIds(edges, 2 * static_cast<size_t>(pinnedEdgeCount));
-    pins.free();
-    edges.free();
-    rlod::Progress progress;
-    if (!onProgress.isNull() && !onProgress.isUndefined())
-      progress = [&](int round, uint32_t vertices) { return onProgress(round, vertices).as<bool>(); };
-    const rlod::Status status = rlod::buildHierarchy(std::move(input), options, h_, progress);
+    rlod::HierarchyInput input =
+        inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount);
+    const rlod::Status status = rlod::buildHierarchy(std::move(input), options, h_, progressOf(onProgress));
     return status.cancelled ? std::string("cancelled") : messageOf(status);
   }
 
@@ -286,10 +277,7 @@ class HierarchyHandle {
 
   // The end of a build in workers: its last rounds run here, into this handle's hierarchy.
   std::string finishAsync(AsyncBuildHandle& build, val onProgress) {
-    rlod::Progress progress;
-    if (!onProgress.isNull() && !onProgress.isUndefined())
-      progress = [&](int round, uint32_t vertices) { return onProgress(round, vertices).as<bool>(); };
-    const rlod::Status status = build.finish(progress, h_);
+    const rlod::Status status = build.finish(progressOf(onProgress), h_);
     return status.cancelled ? std::string("cancelled") : messageOf(status);
   }
 

@@ -37,15 +37,9 @@ val Outbox::put(std::vector<uint32_t> words) {
 std::string AsyncBuildHandle::start(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble,
                                     uintptr_t indices, uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount,
                                     uintptr_t pinnedEdges, uint32_t pinnedEdgeCount, const rlod::Options& options) {
-  HandedOver p(positions), i(indices), pins(pinned), edges(pinnedEdges);
-  rlod::HierarchyInput input;
-  input.coordinates = adoptPositions(p, stride, vertexCount, isDouble);
-  input.indices = rlod::ReallocArray<uint32_t>::adopt(i.release<uint32_t>(), 3 * static_cast<size_t>(triangleCount));
-  input.pinned = readIds(pins, pinnedCount);
-  input.pinnedEdges = readIds(edges, 2 * static_cast<size_t>(pinnedEdgeCount));
-  pins.free();
-  edges.free();
-  return messageOf(build_.start(std::move(input), options));
+  return messageOf(build_.start(
+      inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount),
+      options));
 }
 
 val AsyncBuildHandle::nextRound() {
@@ -96,11 +90,8 @@ double AsyncBuildHandle::appendRecords(uintptr_t words, uint32_t wordCount, uint
 }
 
 val AsyncBuildHandle::endRound(uint32_t removed, val steps, uint32_t triangles, double maxError, val onProgress) {
-  rlod::Progress progress;
-  if (!onProgress.isNull() && !onProgress.isUndefined())
-    progress = [&](int round, uint32_t vertices) { return onProgress(round, vertices).as<bool>(); };
   bool cancelled = false;
-  const bool goOn = build_.endRound(removed, uint32s(steps), triangles, maxError, progress, cancelled);
+  const bool goOn = build_.endRound(removed, uint32s(steps), triangles, maxError, progressOf(onProgress), cancelled);
   val out = val::object();
   out.set("goOn", goOn);
   out.set("cancelled", cancelled);
