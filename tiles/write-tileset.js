@@ -1,7 +1,8 @@
 // writeTileset(tiles, dir, { format }): writes a tileset from lod.buildTiles's iterable into a
-// directory (Node) or a store (tiles/tile-store.js: memoryStore() in a browser). '3d-tiles' writes tiles/<level>/<x>/<y>.glb and tileset.json (3D Tiles 1.1,
-// REPLACE refinement); 'quantized-mesh' (<level>/<x>/<y>.terrain and layer.json) is refused until
-// its writer exists. Every file goes through a temporary name and a rename, the tile's state
+// directory (Node) or a store (tiles/tile-store.js: memoryStore() in a browser). '3d-tiles' writes
+// tiles/<level>/<x>/<y>.glb and tileset.json (3D Tiles 1.1, REPLACE refinement); 'quantized-mesh'
+// writes <z>/<x>/<y>.terrain (TMS, tiles/qm-scheme.js) and layer.json, plus the flat filler tiles
+// a geodetic pyramid needs above its root. Every file goes through a temporary name and a rename, the tile's state
 // (tiles/tile-state.js) after its content, and tileset.json / layer.json only once every tile of the
 // tileset is there, so an interrupted run leaves no half-written file and the next run, given
 // tileState(dir) as buildTiles's `resume`, goes on from the tiles already written.
@@ -12,6 +13,9 @@ import { tileBounds, tileCentre } from './bounds.js';
 import { encodeState, decodeState, decodeHeader } from './tile-state.js';
 import { TileGrid } from './tile-grid.js';
 import { storeFor } from './tile-store.js';
+import { quantizedMeshScheme } from './qm-scheme.js';
+import { encodeTerrain } from './qm-terrain.js';
+import { tileMesh, fillerMesh, fillerTiles, layerJson } from './quantized-mesh.js';
 
 /** The skirt depth of a level: its budget and the next coarser level's, the largest seam they leave. */
 export function skirtDepth(info, level) {
@@ -19,11 +23,9 @@ export function skirtDepth(info, level) {
   return budget + 2 * budget;
 }
 
-export function contentPath(format, level, x, y, info) {
-  if (format === 'quantized-mesh') {
-    const ny = 2 ** level;
-    return `${level}/${x}/${ny - 1 - y}.terrain`;
-  }
+/** Where a tile's content goes; scheme: the quantized-mesh pyramid (tiles/qm-scheme.js). */
+export function contentPath(format, level, x, y, scheme) {
+  if (format === 'quantized-mesh') return scheme.path(level, x, y);
   return `tiles/${level}/${x}/${y}.glb`;
 }
 
@@ -59,8 +61,8 @@ async function readHeader(store, path) {
   return bytes && bytes.length === 4 + length ? decodeHeader(bytes) : null;
 }
 
-function tileContent(format, tile, info, frame) {
-  if (format === 'quantized-mesh') return null; // written by tiles/quantized-mesh.js
+function tileContent(format, tile, info, frame, scheme) {
+  if (format === 'quantized-mesh') return encodeTerrain(tileMesh(tile, info, frame, scheme)); // clients add the skirts
   const depth = skirtDepth(info, tile.level);
   const geometry = tileGeometry(tile, frame, info.width, depth);
   return encodeGlb(geometry, tileCentre(tile, frame, info.width));
@@ -103,45 +105,54 @@ function tilesetJson(info, headers) {
 export async function writeTileset(tiles, dir, options = {}) {
   const { format = '3d-tiles' } = options;
   if (format !== '3d-tiles' && format !== 'quantized-mesh') throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
-  if (format === 'quantized-mesh') throw new Error("writeTileset: format 'quantized-mesh' is not written yet (docs/tiles.md); use '3d-tiles'");
   const store = storeFor(dir, 'writeTileset');
   await store.clean();
   let info = options.info ?? tiles.info;
   let frame = info ? tilesetFrame(info) : null;
-  const qm = null; // the quantized-mesh writer (layer.json, .terrain) is still to come
+  // The pyramid is known once the DEM is open; a DEM quantized-mesh cannot place fails here,
+  // before any tile is written.
+  let scheme = null;
+  const schemeOf = (i) => (format === 'quantized-mesh' ? (scheme ??= quantizedMeshScheme(i)) : null);
+  if (info) schemeOf(info);
   const summary = { written: 0, triangles: 0, levels: {} };
   const iterator = tiles[Symbol.asyncIterator]();
-  for (;;) {
-    const { value: tile, done } = await iterator.next();
-    if (done) break;
-    if (!info) {
-      info = tiles.info ?? (await tiles.ready);
-      frame = tilesetFrame(info);
+  try {
+    for (;;) {
+      const { value: tile, done } = await iterator.next();
+      if (done) break;
+      if (!info) {
+        info = tiles.info ?? (await tiles.ready);
+        frame = tilesetFrame(info);
+      }
+      schemeOf(info);
+      const depth = skirtDepth(info, tile.level);
+      await store.write(contentPath(format, tile.level, tile.x, tile.y, scheme), tileContent(format, tile, info, frame, scheme));
+      const header = {
+        level: tile.level,
+        x: tile.x,
+        y: tile.y,
+        geometricError: tile.geometricError,
+        error: tile.error,
+        window: tile.window,
+        bounds: tileBounds(tile, frame, info.width, depth),
+        triangles: tile.indices.length / 3,
+      };
+      await store.write(statePath(tile.level, tile.x, tile.y), encodeState(tile, header));
+      summary.written++;
+      summary.triangles += header.triangles;
+      const l = (summary.levels[tile.level] ??= { tiles: 0, triangles: 0, maxError: 0 });
+      l.tiles++;
+      l.triangles += header.triangles;
+      l.maxError = Math.max(l.maxError, tile.geometricError);
     }
-    if (format === 'quantized-mesh') qm.checkScheme(info);
-    const depth = skirtDepth(info, tile.level);
-    const content = format === 'quantized-mesh' ? qm.encodeTerrain(tile, info, frame, depth) : tileContent(format, tile, info, frame);
-    await store.write(contentPath(format, tile.level, tile.x, tile.y, info), content);
-    const header = {
-      level: tile.level,
-      x: tile.x,
-      y: tile.y,
-      geometricError: format === 'quantized-mesh' ? qm.storedError(tile) : tile.geometricError,
-      error: tile.error,
-      window: tile.window,
-      bounds: tileBounds(tile, frame, info.width, depth),
-      triangles: tile.indices.length / 3,
-    };
-    await store.write(statePath(tile.level, tile.x, tile.y), encodeState(tile, header));
-    summary.written++;
-    summary.triangles += header.triangles;
-    const l = (summary.levels[tile.level] ??= { tiles: 0, triangles: 0, maxError: 0 });
-    l.tiles++;
-    l.triangles += header.triangles;
-    l.maxError = Math.max(l.maxError, tile.geometricError);
+  } catch (error) {
+    // Ends the build and its workers: a DEM the format refuses, or a full disk, stops it.
+    await Promise.resolve(iterator.return?.()).catch(() => {});
+    throw error;
   }
   if (!info) info = tiles.info ?? (await tiles.ready);
   if (!frame) frame = tilesetFrame(info);
+  schemeOf(info);
   // The tileset file once every tile is there (a sharded or level-limited run leaves it to the last).
   const grid = new TileGrid(info);
   const headers = new Map();
@@ -160,8 +171,10 @@ export async function writeTileset(tiles, dir, options = {}) {
   }
   headers.frame = frame.georeferenced ? 'ecef' : 'local';
   if (complete) {
-    if (format === 'quantized-mesh') await store.write('layer.json', JSON.stringify(qm.layerJson(info, headers, grid), null, 1));
-    else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
+    if (format === 'quantized-mesh') {
+      for (const { z, x, y } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y)));
+      await store.write('layer.json', JSON.stringify(layerJson(info, frame, scheme), null, 1));
+    } else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }
   return { ...summary, complete, tiles: headers.size };
 }

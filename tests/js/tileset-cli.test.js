@@ -92,3 +92,17 @@ test('shards of the finer levels and then the coarse levels write the same files
   cli(out, '--levels', '0..1');
   expect(files(out)).toEqual(reference);
 });
+
+test('--format quantized-mesh writes .terrain tiles and layer.json last', () => {
+  const out = join(work, 'terrain');
+  const r = cli(out, '--format', 'quantized-mesh');
+  expect(r.stdout).toMatch(/layer\.json written: 92 tiles/);
+  const layer = JSON.parse(readFileSync(join(out, 'layer.json'), 'utf8'));
+  expect(layer.format).toBe('quantized-mesh-1.0');
+  // 1 arc-second cells at 138.5 E are not a tile of the geodetic grid: the DEM's own grid, zoom = level
+  expect(layer.projection).toBe('restricted-lod:dem-grid');
+  const terrain = Object.keys(files(out)).filter((f) => f.endsWith('.terrain'));
+  expect(terrain).toHaveLength(63 + 20 + 6 + 2 + 1);
+  expect(terrain).toContain('0/0/0.terrain');
+  expect(terrain).toContain('4/8/9.terrain'); // the finest level's south-east tile: x 8, y 6 from the north of 16 rows
+});
