@@ -19,6 +19,9 @@ import { levelForError } from './error-levels.js';
 import { testHooks } from './test-hooks.js';
 import { surfaceLook, gltfMaterials } from './surface-look.js';
 import { setPanelMode, formatBound } from './surface-panel.js';
+import { TilesetMode } from './tileset-mode.js';
+import { tileDem, TILE_OPTIONS } from './tile-dem.js';
+import { showTilesetUi, renderTilesetStats } from './tileset-panel.js';
 import {
   $, fmt, formatError, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
 } from './ui.js';
@@ -59,7 +62,13 @@ const cutMode = new CutMode({
     testHooks.cutShown(cut);
   },
 });
-testHooks.attach({ viewer, cutMode, workers });
+const tilesetMode = new TilesetMode(viewer, {
+  onStats: (stats) => {
+    renderTilesetStats(stats);
+    testHooks.tilesetDrawn(stats);
+  },
+});
+testHooks.attach({ viewer, cutMode, workers, tilesetMode });
 
 // ---- talking to the worker ----
 
@@ -81,6 +90,7 @@ const sampleUrls = Object.fromEntries(Object.entries({ fuji: fujiUrl, bunny: bun
 
 /** materials: a promise of a glTF file's own materials (web/surface-look.js), or null. */
 function loadSource(source, transfer = [], materials = null) {
+  leaveTileset();
   state.loading = { kind: source.kind, name: source.name, size: source.size, materials };
   showMessage(null);
   setStatus(source.kind === 'file' ? `loading ${source.name}...` : 'loading...', 0);
@@ -161,6 +171,13 @@ function cancelBuild() {
   restorePickers();
   showMessage(null);
   setStatus(state.built ? 'cancelled - the previous mesh is still shown' : 'cancelled');
+}
+
+/** A load or build still running is not wanted: the page turns to a tileset. */
+function stopBuilder() {
+  if (!workers.cancel()) return;
+  state.requestId++;
+  setBusy(false);
 }
 
 /** After a load that did not happen, the sample pickers name what is shown again. */
@@ -337,7 +354,7 @@ function pointerNdc(event) {
 let down = null;
 viewer.canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
 viewer.canvas.addEventListener('click', (event) => {
-  if (!state.built || !down) return;
+  if (!state.built || !down || tilesetMode.active) return;
   if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > 4) return; // that was an orbit drag
   const ndc = pointerNdc(event);
   const edgeMode = event.altKey || $('edge-mode').checked;
@@ -390,7 +407,70 @@ function fillSizes(sample) {
 
 function loadSample() {
   const name = $('sample-select').value;
+  if (name === 'tileset') {
+    openTileset({ url: new URL('tileset/tileset.json', document.baseURI).href }, 'Generated 2049 x 2049 terrain (10 m cells), ' +
+      '341 tiles of 128 cells, 3D Tiles built by scripts/demo-tileset.mjs and streamed by 3d-tiles-renderer');
+    return;
+  }
   loadSource({ kind: 'sample', name, size: Number($('sample-size').value) || undefined });
+}
+
+// ---- tileset mode: a tileset streamed by 3d-tiles-renderer (web/tileset-mode.js) ----
+
+let tiling = null; // the AbortController of a GeoTIFF being tiled
+
+/** source: { url } of a tileset.json, or { files } of one in memory. */
+async function openTileset(source, info) {
+  stopBuilder();
+  tiling?.abort(new Error('superseded'));
+  tiling = null;
+  showMessage(null);
+  showTilesetUi(true, info);
+  setStatus('streaming tileset...', 0.5);
+  try {
+    await tilesetMode.open(source);
+    setStatus('ready');
+    testHooks.tilesetOpened({ info, source: source.url ? 'url' : 'memory' });
+  } catch (error) {
+    setStatus('error');
+    showMessage(`<b>The tileset did not load:</b> ${escapeHtml(error.message)}`);
+  }
+}
+
+function leaveTileset() {
+  tiling?.abort(new Error('superseded'));
+  tiling = null;
+  if (!tilesetMode.active && $('tileset-figures').hidden) return;
+  tilesetMode.close();
+  showTilesetUi(false);
+}
+
+/** A GeoTIFF: tiled in this page's workers (lod.buildTiles), then streamed from memory. */
+async function tileGeoTiff(file) {
+  leaveTileset();
+  stopBuilder();
+  const controller = new AbortController();
+  tiling = controller;
+  showMessage(null);
+  setStatus(`tiling ${file.name}...`, 0);
+  try {
+    const result = await tileDem(file, {
+      signal: controller.signal,
+      onProgress: ({ done, total }) => setStatus(`tiling ${file.name} in workers: ${done} / ${total} tiles`, done / Math.max(1, total)),
+    });
+    if (tiling !== controller) return;
+    tiling = null;
+    const { info, summary } = result;
+    $('sample-select').value = 'file';
+    testHooks.demTiled({ name: file.name, tiles: summary.tiles, triangles: summary.triangles, workers: result.workers, ms: result.ms, files: result.files.size });
+    await openTileset({ files: result.files }, `${file.name}: ${fmt(info.width)} x ${fmt(info.height)} samples, ${fmt(summary.tiles)} tiles of ` +
+      `${TILE_OPTIONS.tileSize} cells (max error ${TILE_OPTIONS.maxError}), tiled in ${result.workers} workers in ${(result.ms / 1000).toFixed(1)} s, streamed from memory`);
+  } catch (error) {
+    if (tiling !== controller) return;
+    tiling = null;
+    setStatus('error');
+    showMessage(`<b>${escapeHtml(file.name)} could not be tiled:</b> ${escapeHtml(error.message)}`);
+  }
 }
 
 $('sample-select').addEventListener('change', () => { fillSizes($('sample-select').value); loadSample(); });
@@ -398,6 +478,10 @@ $('sample-size').addEventListener('change', loadSample);
 
 async function loadFile(file) {
   if (!file) return;
+  if (/\.tiff?$/i.test(file.name)) {
+    tileGeoTiff(file);
+    return;
+  }
   const buffer = await file.arrayBuffer();
   // The worker keeps a file's geometry only: the page reads a glTF's materials (textures) itself.
   const materials = /\.(gltf|glb)$/i.test(file.name) ? gltfMaterials(buffer.slice(0)) : null;
@@ -423,7 +507,7 @@ $('level-slider').addEventListener('input', (e) => selectLevel(Number(e.target.v
 
 window.addEventListener('keydown', (e) => {
   // Controls that use arrows themselves (the slider steps itself) keep them; checkboxes and buttons don't.
-  if (!state.built || cutMode.mode !== 'levels' || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
+  if (!state.built || tilesetMode.active || cutMode.mode !== 'levels' || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
   const step = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[e.key];
   if (!step) return;
   e.preventDefault();
@@ -441,6 +525,11 @@ $('exaggeration').addEventListener('input', (e) => {
   viewer.setExaggeration(s);
   if (state.built) pins.update(viewer.shownIndices());
   cutMode.viewChanged(); // the eye's height in the mesh and the pixel tolerance depend on it
+});
+$('tileset-error').addEventListener('input', (e) => {
+  const pixels = Number(e.target.value);
+  $('tileset-error-value').textContent = `${pixels} px`;
+  tilesetMode.setErrorTarget(pixels);
 });
 $('export-obj').addEventListener('click', () => state.built && exportObj(viewer, state.baseName));
 $('export-glb').addEventListener('click', () => state.built && exportGlb(viewer, state.baseName));

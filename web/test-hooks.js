@@ -12,6 +12,9 @@ const hooks = {
   look: null, // a surface mesh's look: { source: 'file' | 'checker' | 'plain', textured }
   cuts: [], // per cut shown: { mode, triangleCount, vertexCount, maxError, ms (cut.update or extract in the worker), roundTripMs }
   orbitResult: null,
+  // tileset mode: the tileset opened, the last draw's figures (web/tileset-mode.js), draws so far,
+  // and a GeoTIFF tiled in the page
+  tileset: null, tilesetStats: null, tilesetDraws: 0, demTiled: null,
 };
 let app = null; // { viewer, cutMode, workers }
 if (enabled) window.__demo = hooks;
@@ -61,6 +64,18 @@ hooks.orbit = (ms = 4000, degrees = 90, { meshHidden = false } = {}) => new Prom
   };
   requestAnimationFrame(step);
 });
+
+/** The tileset mode's renderer has nothing queued, downloading or parsing. */
+hooks.tilesetIdle = () => Boolean(app?.tilesetMode.active && hooks.tilesetStats && hooks.tilesetStats.pending === 0);
+
+/** Moves the camera to `factor` times its distance from the orbit target (a zoom without the wheel). */
+hooks.dolly = (factor) => {
+  const { camera, controls } = app.viewer;
+  camera.position.sub(controls.target).multiplyScalar(factor).add(controls.target);
+  controls.update();
+  app.viewer.requestRender();
+  return camera.position.distanceTo(controls.target);
+};
 
 /** The view mode has answered the newest camera, which has come to rest. */
 hooks.cutSettled = () => Boolean(app?.cutMode.settled);
@@ -150,6 +165,19 @@ export const testHooks = {
   /** A build's round ran in `count` workers, each shown by its own bar. */
   workersShown(count) {
     hooks.mostWorkersShown = Math.max(hooks.mostWorkersShown ?? 0, count);
+  },
+  /** A tileset's root is loaded and framed. */
+  tilesetOpened(tileset) {
+    hooks.tileset = tileset;
+  },
+  /** A draw in tileset mode: { loaded, shown, triangles, pending, errorTarget }. */
+  tilesetDrawn(stats) {
+    hooks.tilesetStats = { ...stats };
+    hooks.tilesetDraws++;
+  },
+  /** A GeoTIFF was tiled in the page: { name, tiles, triangles, workers, ms, files }. */
+  demTiled(result) {
+    hooks.demTiled = { ...result };
   },
   /** A cut is on screen. */
   cutShown({ mode, triangleCount, vertexCount, maxError, ms, roundTripMs }) {

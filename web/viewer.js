@@ -83,6 +83,10 @@ export class Viewer {
     this.wireframe = false;
     this.needsRender = true;
     this.onResize = [];
+    // Called around every draw: the tileset mode (web/tileset-mode.js) updates its tiles for the
+    // camera just before, and reads what was drawn just after.
+    this.beforeRender = [];
+    this.afterRender = [];
 
     new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
     this.resize();
@@ -98,7 +102,9 @@ export class Viewer {
 
   render() {
     this.needsRender = false;
+    for (const f of this.beforeRender) f();
     this.renderer.render(this.scene, this.camera);
+    for (const f of this.afterRender) f();
   }
 
   resize() {

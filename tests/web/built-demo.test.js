@@ -5,7 +5,7 @@
 // copy with its imports unresolved, a missing .wasm, a sample not emitted, a root-relative URL.
 // The page checks are the dev-server tests' own (tests/web/demo-checks.js).
 import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { jest } from '@jest/globals';
 import * as harness from './page-harness.js';
@@ -54,10 +54,20 @@ test('web/dist has the worker bundled with its imports, the .wasm and the sample
     const missing = relativeUrls(readFileSync(join(built, file), 'utf8')).filter((url) => !existsSync(join(built, dirname(file), url)));
     if (missing.length) throw new Error(`${file} asks for ${missing.join(', ')}, which the build does not have`);
   }
-  // The worker is bundled: the Emscripten glue, three's loaders and the mesh code are inside.
-  const workers = js.filter((f) => /(^|\/)worker-[\w-]+\.js$/.test(f));
+  // The page's worker is bundled: the Emscripten glue, three's loaders and the mesh code are inside.
+  // The library's own pool worker (wasm/worker-web.js, for lod.buildTiles in tileset mode) too.
+  const workers = js.filter((f) => /(^|\/)worker-(?!web-)[\w-]+\.js$/.test(f));
   expect(workers).toHaveLength(1);
   expect(readFileSync(join(built, workers[0]), 'utf8').length).toBeGreaterThan(100_000);
+  const poolWorkers = js.filter((f) => /(^|\/)worker-web-[\w-]+\.js$/.test(f));
+  expect(poolWorkers.length).toBeGreaterThan(0);
+  // The bundled tileset (scripts/demo-tileset.mjs): tileset.json and its GLBs, a few MB.
+  const tileset = JSON.parse(readFileSync(join(built, 'tileset/tileset.json'), 'utf8'));
+  expect(tileset.asset.version).toBe('1.1');
+  const glbs = emitted.filter((f) => f.startsWith('tileset/') && f.endsWith('.glb'));
+  expect(glbs).toHaveLength(341);
+  const bytes = glbs.reduce((n, f) => n + statSync(join(built, f)).size, 0);
+  expect(bytes).toBeLessThan(8 * 2 ** 20);
   // The library's .wasm, byte for byte, and the samples the page offers.
   const wasm = emitted.filter((f) => f.endsWith('.wasm'));
   expect(wasm).toHaveLength(1);
@@ -72,6 +82,7 @@ test('built: scrubbing to the coarsest level drops the triangle count', () => ch
 test('built: view-dependent mode, a valid cut that follows the camera', () => checks.viewDependentCut(session));
 test('built: error-bound mode, the coarsest cut within the bound', () => checks.errorBoundCut(session));
 test('built: the bunny builds in surface mode', () => checks.bunnyInSurfaceMode(session));
+test('built: the bundled tileset streams; the screen-space error changes what is drawn', () => checks.streamsBundledTileset(session));
 
 test('built: no failed request, no console error, no page error', () => {
   expect(server.requests.filter((r) => !r.startsWith('200 '))).toEqual([]); // the server's side, workers' requests included

@@ -238,3 +238,116 @@ export async function bunnyInSurfaceMode(s) {
   expect(await page.evaluate(() => window.__demo.look)).toEqual({ source: 'plain', textured: false });
   await s.shot('1-bunny');
 }
+
+// ---- tileset mode (web/tileset-mode.js) ----
+
+/**
+ * Waits until the tileset mode's renderer has nothing queued, downloading or parsing and no draw
+ * has come for half a second (the view draws on demand: once every tile for this camera is in,
+ * it stops). Resolves with the last draw's figures.
+ */
+export async function waitForTilesetIdle(page) {
+  for (;;) {
+    await page.waitForFunction(() => window.__demo.tilesetIdle(), null, { timeout: 120_000, polling: 100 });
+    const draws = await page.evaluate(() => window.__demo.tilesetDraws);
+    await page.waitForTimeout(500);
+    const still = await page.evaluate((n) => window.__demo.tilesetDraws === n && window.__demo.tilesetIdle(), draws);
+    if (still) return page.evaluate(() => window.__demo.tilesetStats);
+  }
+}
+
+/** The HUD's figures agree with the draw's. */
+async function expectHud(s, stats) {
+  expect(await s.count('tileset-tiles-loaded')).toBe(stats.loaded);
+  expect(await s.count('tileset-tiles-shown')).toBe(stats.shown);
+  expect(await s.count('tileset-triangles')).toBe(stats.triangles);
+}
+
+/**
+ * Opens the page on the bundled tileset (scripts/demo-tileset.mjs): 3d-tiles-renderer streams it,
+ * and the screen-space error slider changes what is drawn: finer draws more tiles and triangles,
+ * coarser fewer. Returns the figures at each error.
+ */
+export async function streamsBundledTileset(s) {
+  const { page } = s;
+  await page.goto(`${s.url}?test&sample=tileset`);
+  await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+  const started = Date.now();
+  const first = await waitForTilesetIdle(page);
+  const firstMs = Date.now() - started;
+  expect(await s.text('status')).toBe('ready');
+  expect(await page.evaluate(() => window.__demo.tileset.source)).toBe('url');
+  expect(await page.getByTestId('tileset-error').inputValue()).toBe('8'); // the default: 8 px
+  expect(first.errorTarget).toBe(8);
+  expect(first.loaded).toBeGreaterThan(1);
+  expect(first.shown).toBeGreaterThan(0);
+  expect(first.triangles).toBeGreaterThan(1000);
+  await expectHud(s, first);
+  expect(await page.getByTestId('level-slider').isVisible()).toBe(false); // the mesh's controls are away
+  await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(/2049 x 2049.*341 tiles/);
+  await s.shot('tileset-1-8px');
+
+  await page.getByTestId('tileset-error').fill('2');
+  const fine = await waitForTilesetIdle(page);
+  expect(fine.errorTarget).toBe(2);
+  expect(await s.text('tileset-error-value')).toBe('2 px');
+  expect(fine.triangles).toBeGreaterThan(first.triangles * 1.3);
+  expect(fine.loaded).toBeGreaterThan(first.loaded);
+  await expectHud(s, fine);
+  await s.shot('tileset-2-2px');
+
+  await page.getByTestId('tileset-error').fill('64');
+  const coarse = await waitForTilesetIdle(page);
+  expect(coarse.triangles).toBeLessThan(first.triangles);
+  expect(coarse.shown).toBeLessThanOrEqual(first.shown);
+  await s.shot('tileset-3-64px');
+
+  // Closer, at the same error: finer tiles come in for the part in view.
+  await page.getByTestId('tileset-error').fill('8');
+  await waitForTilesetIdle(page);
+  await page.evaluate(() => window.__demo.dolly(0.35));
+  const near = await waitForTilesetIdle(page);
+  const nearTiles = near.loaded;
+  expect(near.loaded).toBeGreaterThan(first.loaded);
+  await s.shot('tileset-4-closer-8px');
+  console.log(`bundled tileset: first view in ${firstMs} ms: ${first.loaded} tiles loaded, ${first.shown} shown, ${first.triangles} triangles at 8 px; ` +
+    `2 px: ${fine.loaded} loaded, ${fine.shown} shown, ${fine.triangles} triangles; 64 px: ${coarse.shown} shown, ${coarse.triangles} triangles; ` +
+    `closer at 8 px: ${nearTiles} loaded, ${near.shown} shown, ${near.triangles} triangles`);
+  return { first, fine, coarse, near };
+}
+
+/**
+ * A GeoTIFF given to the page (the file input; a drop goes the same way) is tiled in the page's
+ * workers by lod.buildTiles and streamed from memory. `bytes`: the GeoTIFF; `expected`: its tile count.
+ */
+export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
+  const { page } = s;
+  await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
+  await page.getByTestId('file-input').setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
+  await page.waitForFunction(() => window.__demo.tileset || document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 180_000, polling: 100 });
+  const status = await s.text('status');
+  if (status === 'error') throw new Error(await page.getByTestId('message').textContent());
+  const tiled = await page.evaluate(() => window.__demo.demTiled);
+  expect(tiled.name).toBe('dem.tif');
+  expect(tiled.tiles).toBe(expectedTiles);
+  expect(tiled.files).toBe(expectedTiles + 1); // the GLBs and tileset.json; no resume state
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  expect(tiled.workers).toBe(Math.max(1, Math.min(4, cores)));
+  expect(await page.evaluate(() => window.__demo.tileset.source)).toBe('memory');
+  const stats = await waitForTilesetIdle(page);
+  expect(stats.loaded).toBeGreaterThan(0);
+  expect(stats.shown).toBeGreaterThan(0);
+  expect(stats.triangles).toBeGreaterThan(100);
+  await expectHud(s, stats);
+  await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(new RegExp(`dem\\.tif: .* ${expectedTiles} tiles .*tiled in ${tiled.workers} workers .*streamed from memory`));
+  await s.shot('tileset-5-geotiff');
+  // A finer error brings the finer tiles in, from memory too.
+  await page.getByTestId('tileset-error').fill('1');
+  const fine = await waitForTilesetIdle(page);
+  expect(fine.loaded).toBeGreaterThan(stats.loaded);
+  expect(fine.shown).toBeGreaterThan(stats.shown);
+  await page.getByTestId('tileset-error').fill('8');
+  console.log(`GeoTIFF tiled in the page: ${tiled.tiles} tiles, ${tiled.triangles} triangles in ${tiled.workers} workers, ${tiled.ms.toFixed(0)} ms; ` +
+    `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px`);
+  return { tiled, stats };
+}

@@ -21,6 +21,7 @@ const TYPES = {
   '.ico': 'image/x-icon',
   '.txt': 'text/plain; charset=utf-8',
   '.obj': 'text/plain; charset=utf-8',
+  '.glb': 'model/gltf-binary', // the demo's bundled tileset
 };
 
 /** The file under `root` that `pathname` names (a folder: its index.html), or null. */
