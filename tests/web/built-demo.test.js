@@ -11,6 +11,7 @@ import { jest } from '@jest/globals';
 import * as harness from './page-harness.js';
 import * as checks from './demo-checks.js';
 import { serveFolder } from './static-server.js';
+import { terrain, geotiffBytes } from '../js/tile-dems.js';
 
 const { repo } = harness;
 const built = `${repo}web/dist`;
@@ -83,6 +84,8 @@ test('built: view-dependent mode, a valid cut that follows the camera', () => ch
 test('built: error-bound mode, the coarsest cut within the bound', () => checks.errorBoundCut(session));
 test('built: the bunny builds in surface mode', () => checks.bunnyInSurfaceMode(session));
 test('built: the bundled tileset streams; the screen-space error changes what is drawn', () => checks.streamsBundledTileset(session));
+// The library's pool worker (wasm/worker-web.js) as the bundle ships it, building tiles in the page.
+test('built: a GeoTIFF is tiled in the page\'s workers and streamed from memory', () => checks.tilesDroppedGeoTiff(session, new Uint8Array(geotiffBytes(terrain(300, 260, 3, 400))), 14));
 
 test('built: no failed request, no console error, no page error', () => {
   expect(server.requests.filter((r) => !r.startsWith('200 '))).toEqual([]); // the server's side, workers' requests included

@@ -322,9 +322,13 @@ export async function streamsBundledTileset(s) {
  */
 export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   const { page } = s;
+  if (!page.url().includes('?test')) { // run alone: open the page on the bundled tileset first
+    await page.goto(`${s.url}?test&sample=tileset`);
+    await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+  }
   await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
   await page.getByTestId('file-input').setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
-  await page.waitForFunction(() => window.__demo.tileset || document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 180_000, polling: 100 });
+  await page.waitForFunction(() => window.__demo.tileset?.source === 'memory' || document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 180_000, polling: 100 });
   const status = await s.text('status');
   if (status === 'error') throw new Error(await page.getByTestId('message').textContent());
   const tiled = await page.evaluate(() => window.__demo.demTiled);
@@ -341,13 +345,15 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   await expectHud(s, stats);
   await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(new RegExp(`dem\\.tif: .* ${expectedTiles} tiles .*tiled in ${tiled.workers} workers .*streamed from memory`));
   await s.shot('tileset-5-geotiff');
-  // A finer error brings the finer tiles in, from memory too.
+  // Closer and at a finer error, the finer tiles come in, from memory too (from afar the root's
+  // 4 m error is under a pixel).
   await page.getByTestId('tileset-error').fill('1');
+  await page.evaluate(() => window.__demo.dolly(0.15));
   const fine = await waitForTilesetIdle(page);
   expect(fine.loaded).toBeGreaterThan(stats.loaded);
   expect(fine.shown).toBeGreaterThan(stats.shown);
   await page.getByTestId('tileset-error').fill('8');
   console.log(`GeoTIFF tiled in the page: ${tiled.tiles} tiles, ${tiled.triangles} triangles in ${tiled.workers} workers, ${tiled.ms.toFixed(0)} ms; ` +
-    `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px`);
+    `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px and closer`);
   return { tiled, stats };
 }
