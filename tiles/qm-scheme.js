@@ -3,7 +3,7 @@
 // global grid of layer.json's projection alone; they read no extent from the tiles. So:
 //   - 'geodetic': an EPSG:4326 DEM whose root tile is a tile of the global geodetic TMS grid (zoom
 //     0 is 2 x 1 tiles of 180 degrees; a zoom-z tile spans 180 / 2^z): our level l is zoom z0 + l,
-//     the layout clients expect. The zooms above z0 get flat filler tiles (tiles/qm-layer.js).
+//     the layout clients expect. The zooms above z0 get flat filler tiles (tiles/quantized-mesh.js).
 //   - 'dem-grid': any other georeferenced DEM: zoom = level, x east, y from the south in a 2^l x 2^l
 //     grid over the root tile's square, u and v linear in the DEM's own columns and rows. No
 //     standard client can place it (layer.json says so in its projection); it is for readers that
