@@ -22,14 +22,20 @@ uint32_t callerVertexCount(const Triangulation& t) {
   return t.vertexCount() - static_cast<uint32_t>(t.copySources().size());
 }
 
+// A surface build ends at this fraction of its input's vertices (or minVertices, if more).
+constexpr uint32_t kSurfaceFloor = 128;
+
 // The depth the rounds may reach: 8 log2(n / (m + b)) + 8 levels, m the vertices that never move
 // (pinned, or ends of pinned edges) and b the boundary vertices. Rounds that remove the cheapest
 // fifth of a level stay well inside it on terrains; a mesh made mostly of boundary reaches it, and
 // then its rounds take more (see roundFor) and its coarsest level keeps more vertices.
-uint32_t fixedVertexCount(const Triangulation& t) {
+// On a surface a boundary vertex slides along the boundary unless keepBoundary is set, so only the
+// locked ones count there (a teapot of open patches would otherwise end at half its vertices).
+uint32_t fixedVertexCount(const Triangulation& t, bool keepBoundary) {
+  const bool boundaryMoves = t.isSurface() && !keepBoundary;
   uint32_t fixed = 0;
   for (uint32_t v = 0; v < t.inputVertexCount(); ++v)
-    if (t.isAlive(v) && (t.isLocked(v) || t.isBoundary(v))) ++fixed;
+    if (t.isAlive(v) && (t.isLocked(v) || (!boundaryMoves && t.isBoundary(v)))) ++fixed;
   return fixed;
 }
 
@@ -54,17 +60,20 @@ Options roundFor(const Options& options, int levelCount, uint32_t levelLimit, do
 template <typename Mode>
 Status runRounds(Triangulation& t, Rounds<Mode>& rounds, HierarchyRecorder& recorder, const Options& options,
                  const Progress& progress) {
-  const uint32_t fixed = fixedVertexCount(t);
+  const uint32_t fixed = fixedVertexCount(t, options.keepBoundary);
   const uint32_t levelLimit = std::min(options.maxLevels, depthBudget(t, fixed));
   // Planar rounds press on towards a handful of vertices. Surface rounds stop early where
   // contractions get dear (surface_mode.h), and pressing switches that off: they press only
   // towards the m + b vertices the budget is measured against, so that a boundary-heavy surface
   // keeps its early stops until the budget is really short.
   const double goal = t.isSurface() ? std::max(4.0, static_cast<double>(fixed)) : 4.0;
+  // A surface's levels below a small share of the input each cost a pass over every removed vertex
+  // (a coarse star owns most of them) and add little: its build ends there.
+  const uint32_t floor = t.isSurface() ? std::max(options.minVertices, callerVertexCount(t) / kSurfaceFloor) : options.minVertices;
   int idleRounds = 0;
   while (static_cast<uint32_t>(recorder.levelCount()) < levelLimit) {
     const uint32_t vertices = t.vertexCount();
-    if (callerVertexCount(t) <= options.minVertices) break;
+    if (callerVertexCount(t) <= floor) break;
     const uint32_t chosen = rounds.select(roundFor(options, recorder.levelCount(), levelLimit, goal, vertices));
     if (chosen == 0 || static_cast<double>(chosen) < options.stopFraction * vertices) break;
     RoundStats stats;

@@ -91,6 +91,51 @@ std::pair<double, int> SurfaceError::nearest(Vec3 q, int first) const {
   return {best, at};
 }
 
+double SurfaceError::cost(const Star& star, const std::vector<int32_t>& triangles, double shift,
+                          const double* sectorShift, double floor, double bound) {
+  if (floor >= bound) return floor;
+  loadTriangles(star, triangles);
+  const Coordinates& xyz = t_.coordinates();
+  const Vec3 centre = pointOf(xyz, star.center);
+  // A point no farther than `worst` from the triangle it tries first cannot raise the largest.
+  auto distance = [&](uint32_t p, int first, double worst) {
+    const Vec3 q = pointOf(xyz, p);
+    const Corners& f = triangles_[first];
+    if (squaredDistanceToTriangle(q, f.a, f.b, f.c) <= worst * worst) return 0.0;
+    return std::sqrt(nearest(q, first).first);
+  };
+  double worst = std::max(floor, distance(star.center, 0, floor));
+  if (worst >= bound) return worst;
+  // How far sector j's points can move, when `shift` bounds nothing: the distance to a triangle is
+  // convex, so no point of the sector lies farther from the new triangle on its link edge than the
+  // sector's corners do, and of those only the centre is off that triangle.
+  const size_t sectors = star.slots.size();
+  if (sectorShift) shifts_.assign(sectorShift, sectorShift + sectors);
+  else shifts_.assign(sectors, shift);
+  if (!sectorShift && !std::isfinite(shift))
+    for (size_t j = 0; j < sectors; ++j) {
+      const Corners& c = triangles_[onLinkEdge_[j]];
+      shifts_[j] = std::sqrt(squaredDistanceToTriangle(centre, c.a, c.b, c.c));
+    }
+  // Each list's worst point first (the likeliest maxima), then the rest while they can matter; a
+  // point within its error plus the shift of the largest so far is passed over.
+  for (size_t j = 0; j < sectors; ++j) {
+    const uint32_t head = lists_.head(star.slots[j]);
+    if (head != PointLists::kNone && lists_.error(head) + shifts_[j] > worst) worst = std::max(worst, distance(head, onLinkEdge_[j], worst));
+  }
+  if (worst >= bound) return worst;
+  for (size_t j = 0; j < sectors; ++j) {
+    const uint32_t head = lists_.head(star.slots[j]);
+    if (head == PointLists::kNone) continue;
+    const double top = lists_.error(head), last = PointLists::lastBand(top), move = shifts_[j];
+    for (uint32_t p = lists_.next(head); p != PointLists::kNone && PointLists::scanBound(lists_.error(p), top, last) + move > worst;
+         p = lists_.next(p))
+      if (lists_.error(p) + move > worst) worst = std::max(worst, distance(p, onLinkEdge_[j], worst));
+    if (worst >= bound) return worst;
+  }
+  return worst;
+}
+
 float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
   // Each point goes to its nearest new triangle: a point of sector j tries the new triangle on link
   // edge j first, the centre the first new triangle.

@@ -30,6 +30,17 @@ class SurfaceError {
   float triangleError(int32_t slot) const { return lists_.triangleError(slot); }
   // The largest error among the star's triangles.
   float starWorst(const Star& star) const;
+  // The largest distance from the star's centre and from each point of its lists to the nearest of
+  // `triangles` (link positions, three per triangle): the distance deal() would store, where that
+  // exceeds `floor` (else `floor`). `shift` must bound how far any point of the old star lies from
+  // the new triangles (or infinity; each sector gets a bound of its own as well): a point then lies
+  // within its error plus shift of them, so the scan of a list stops once the points left (in
+  // bands, PointLists::scanBound) cannot exceed the largest so far.
+  // Once the largest reaches `bound` the scan stops, returning some value >= bound.
+  // `sectorShift`, when given, bounds how far sector j's points can move, by sector.
+  double cost(const Star& star, const std::vector<int32_t>& triangles, double shift, const double* sectorShift,
+              double floor, double bound);
+
   // The largest error of a live triangle: the level's bound.
   float maxError() const { return lists_.maxError(t_); }
 
@@ -55,6 +66,7 @@ class SurfaceError {
   // Scratch of deal().
   std::vector<Corners> triangles_;
   std::vector<int> onLinkEdge_;  // per link position j: the new triangle on link edge (j, j + 1)
+  std::vector<double> shifts_;   // cost(): per sector, how far its points can move
 };
 
 }  // namespace rlod

@@ -6,18 +6,21 @@
 namespace rlod {
 
 SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
-    : t_(t), byError_(options.priority == Priority::kError), fraction_(options.roundFraction), error_(t) {
+    : t_(t), byError_(options.priority == Priority::kError), fraction_(options.roundFraction), error_(t),
+      inputVertices_(t.vertexCount()) {
   if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
 }
 
-Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) const {
+Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
   Options options = given;
+  exact_ = byError_ && vertexCount < kExactShare * inputVertices_;
   if (byError_ && vertexCount < kCoarseVertices) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
   return options;
 }
 
 double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
-  return options.roundFraction > fraction_ ? std::numeric_limits<double>::infinity() : kEarlyStop * levelMaxError();
+  const double stop = options.roundFraction > fraction_ ? kPressedStop : exact_ ? kExactEarlyStop : kEarlyStop;
+  return stop * levelMaxError();
 }
 
 // Locked vertices (pins, pinned edges, cut edges, split and zero-area corners) never move. Unless
@@ -55,8 +58,9 @@ bool SurfaceMode::guess(uint32_t v, const Options& options) {
 double SurfaceMode::boundaryTerm() const { return star_.closed ? 0 : planner_.centreToClosingEdge(); }
 
 bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
-  // Every target's price is at least the star's worst point plus the gap at the centre: targets
-  // are priced in full (and validated) in that order, while that can beat the best valid one.
+  // Every target's price is at least the star's worst point plus the gap at the centre, and at
+  // least that plus its deviation: targets are taken in the first order, and validated and priced
+  // in full while the second can beat the best valid one.
   const int L = star_.size();
   const double worst = error_.starWorst(star_), boundary = boundaryTerm();
   const bool fans = star_.closed;
@@ -75,26 +79,43 @@ bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
     byPrice_.emplace_back(std::max(boundary, worst + gap), q);
   }
   std::sort(byPrice_.begin(), byPrice_.end());
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), bestDeviation = 0;
   int bestTarget = -1;
   for (const auto& [least, q] : byPrice_) {
     if (least >= best) break;
-    double d;
-    if (fans) {
-      d = planner_.fanDeviation(q, fanCentres_[q]);
-    } else {
-      ContractionPlanner::oneStepTriangles(star_, q, triangles_);
-      d = planner_.deviation(triangles_);
-    }
-    const double price = std::max(boundary, worst + d);
-    if (price < best && planner_.oneStepValid(t_, q)) best = price, bestTarget = q;
+    if (exact_ || !fans) ContractionPlanner::oneStepTriangles(star_, q, triangles_);
+    const double d = fans ? planner_.fanDeviation(q, fanCentres_[q]) : planner_.deviation(triangles_);
+    // Validated before an exact price (the dearer of the two), after a bound.
+    double price = std::max(boundary, worst + d);
+    if (price >= best || (exact_ && !planner_.oneStepValid(t_, q))) continue;
+    if (exact_) price = priceOf(worst, d, boundary, best, fans);
+    if (price < best && (exact_ || planner_.oneStepValid(t_, q))) best = price, bestTarget = q, bestDeviation = d;
   }
   if (bestTarget < 0) return false;
   cost = static_cast<float>(best);
-  deviation_[star_.center] = static_cast<float>(best - worst);
+  deviation_[star_.center] = static_cast<float>(bestDeviation);
   target = bestTarget < ChosenVertex::kReplan ? static_cast<uint8_t>(bestTarget) : ChosenVertex::kReplan;
   oneStepTarget_ = bestTarget;
   return true;
+}
+
+// The price of replacing the star by triangles_: the largest distance a point of the star (or its
+// centre) would have to the new triangles, measured exactly, or the star's worst point if that is
+// more, plus the deviation. Only points that could end beyond the star's worst are measured.
+double SurfaceMode::priceOf(double worst, double deviation, double boundary, double bound, bool fanShifts) {
+  if (!exact_) return std::max(boundary, worst + deviation);
+  // A crumpled star is no graph over its view: its deviation bounds nothing. A fan's bounds by
+  // sector are tighter than its deviation.
+  const bool crumpled = planner_.crumpled();
+  const double shift = crumpled ? std::numeric_limits<double>::infinity() : deviation;
+  const double* sectorShift = nullptr;
+  if (!crumpled && fanShifts) {
+    sectorShifts_.resize(star_.slots.size());
+    for (size_t j = 0; j < star_.slots.size(); ++j) sectorShifts_[j] = planner_.sectorDeviation(static_cast<int>(j));
+    sectorShift = sectorShifts_.data();
+  }
+  const double reach = error_.cost(star_, triangles_, shift, sectorShift, worst, bound - deviation);
+  return std::max(boundary, reach + deviation);
 }
 
 bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target) {
@@ -117,8 +138,9 @@ bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, flo
   cost = 0;
   if (byError) {
     const double worst = error_.starWorst(star_), d = planner_.deviation(plan_.triangles);
-    cost = static_cast<float>(std::max(boundaryTerm(), worst + d));
-    deviation_[v] = static_cast<float>(cost - worst);
+    triangles_ = plan_.triangles;
+    cost = static_cast<float>(priceOf(worst, d, boundaryTerm(), std::numeric_limits<double>::infinity(), false));
+    deviation_[v] = static_cast<float>(d);
   }
   target = ChosenVertex::kReplan;
   return true;

@@ -25,6 +25,12 @@ class SurfaceMode {
  public:
   // Chosen by measurement on scans, CAD parts and messy meshes (docs/DESIGN.md, "Surface mode").
   static constexpr double kEarlyStop = 1.25;
+  // Levels of fewer than kExactShare of the input's vertices price by exact distances; their prices
+  // exceed the level's error by more, and they stop early before kExactEarlyStop times it.
+  static constexpr double kExactShare = 0.1;
+  static constexpr double kExactEarlyStop = 2.0;
+  // A round pressed for depth stops before kPressedStop times the level's error.
+  static constexpr double kPressedStop = 2.0;
   static constexpr uint32_t kCoarseVertices = 400;
   static constexpr int kCoarseDegree = 9;
   // A round that stops early takes few: its line is sorted in batches from twice the fewest it
@@ -37,7 +43,7 @@ class SurfaceMode {
   bool canCarryError() const { return true; }
   void startErrors() {}
   bool carriesError() const { return true; }
-  Options adjust(const Options& options, uint32_t vertexCount) const;
+  Options adjust(const Options& options, uint32_t vertexCount);
   // Under kError a changed vertex keeps its stale price as a guess: only the cheap refusals are asked.
   bool guess(uint32_t v, const Options& options);
   bool evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target);
@@ -79,6 +85,8 @@ class SurfaceMode {
   // Under kError: v's cheapest valid 1-step target, priced; false when none is valid.
   bool priceOneStep(float& cost, uint8_t& target);
   double boundaryTerm() const;
+  // `fanShifts`: the planner's last fanDeviation() was of triangles_ (sector bounds are known).
+  double priceOf(double worst, double deviation, double boundary, double bound, bool fanShifts);
 
   Triangulation& t_;
   const bool byError_;     // priority kError
@@ -86,12 +94,15 @@ class SurfaceMode {
   SurfaceError error_;
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
+  const uint32_t inputVertices_;
+  bool exact_ = false;            // the current level prices by exact distances
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   SurfacePlanner planner_;
   Star star_;
   ContractionPlan plan_;
   std::vector<std::pair<double, int>> byPrice_;
   std::vector<SurfacePlanner::FanCentre> fanCentres_;
+  std::vector<double> sectorShifts_;
   std::vector<int32_t> triangles_;
   int oneStepTarget_ = -1;  // evaluate()'s 1-step target (link position), -1 for a k-step plan in plan_
 };

@@ -69,17 +69,22 @@ bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNo
     py_[i] = dot(d, e2);
     height_[i] = dot(d, n);
   }
+  crumpled_ = false;
   for (int j = 0; j < sectors; ++j) {
     const int k = star.next(j);
-    if (orient2d(0, 0, px_[j], py_[j], px_[k], py_[k]) <= 0) return false;
+    if (orient2d(0, 0, px_[j], py_[j], px_[k], py_[k]) <= 0) crumpled_ = true;
   }
+  // A closed star that folds in every view (a spike or crease of a raw scan) may still be replaced
+  // by a fan that does not fold: see oneStepValid(). A boundary star that folds has no plan.
+  if (crumpled_ && !star.closed) return false;
+  view_ = n;
   planar_.loadPoints(0, 0, px_, py_, star.closed);
   if (stamp_.size() < t.callerVertexCount()) stamp_.assign(t.callerVertexCount(), 0), mark_ = 0;
   return true;
 }
 
 bool SurfacePlanner::oneStepValid(const Triangulation& t, int target) {
-  if (!planar_.isOneStepTarget(target)) return false;
+  if (!planar_.isOneStepTarget(target) || (crumpled_ && !fanWindsOnce(target))) return false;
   ContractionPlanner::oneStepTriangles(*star_, target, fan_);
   return geometryValid(t, fan_) && fanLinkConditionHolds(t, target);
 }
@@ -101,7 +106,24 @@ bool SurfacePlanner::fanLinkConditionHolds(const Triangulation& t, int target) {
   return true;
 }
 
+// The fan from `target` of a crumpled star, every triangle counter-clockwise in the projection: its
+// chords turn round the target by less than a full turn, so the fan covers its polygon once and the
+// new surface does not fold in the view (floating point: it only guides, like the view itself).
+bool SurfacePlanner::fanWindsOnce(int target) const {
+  const int L = star_->size();
+  const double tx = px_[target], ty = py_[target];
+  double turn = 0;
+  for (int s = 1; s + 1 < L; ++s) {
+    const int a = (target + s) % L, b = (target + s + 1) % L;
+    const double ax = px_[a] - tx, ay = py_[a] - ty, bx = px_[b] - tx, by = py_[b] - ty;
+    turn += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  }
+  constexpr double kFullTurn = 6.283185307179586;
+  return turn < kFullTurn - 1e-9;
+}
+
 bool SurfacePlanner::plan(const Triangulation& t, int maxSteps, ContractionPlan& out) {
+  if (crumpled_) return false;
   // A projected 1-step fan the caller already refused leaves no room for k >= 2 in this planner
   // (it returns the smallest k): then there is no plan.
   if (!planar_.planLoaded(*star_, maxSteps, out) || out.k == 1) return false;
@@ -137,9 +159,11 @@ bool SurfacePlanner::geometryValid(const Triangulation&, const std::vector<int32
       const int p = q[e], r = q[e == 2 ? 0 : e + 1];
       if (p >= sectors || r != (p + 1 == L ? 0 : p + 1)) continue;  // not a sector's link edge
       onLinkEdge = true;
-      if (!turnsWithinBound(normal, sectorNormals_[p])) return false;
+      // A crumpled star's new triangles all face the view (they are counter-clockwise in it): a
+      // sector that faces away is what the contraction smooths out, no reference to turn from.
+      if (!crumpled_ && !turnsWithinBound(normal, sectorNormals_[p])) return false;
     }
-    if (!onLinkEdge && !turnsWithinBound(normal, meanNormal_)) return false;
+    if ((crumpled_ || !onLinkEdge) && !turnsWithinBound(normal, crumpled_ ? view_ : meanNormal_)) return false;
   }
   return true;
 }
@@ -251,10 +275,12 @@ double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
   auto w = [&](int s) { return target + s < L ? target + s : target + s - L; };
   const double tx = px_[target], ty = py_[target], th = height_[target];
   double worst = centre.gap;
+  spokes_.assign(L, centre.gap);
   for (int k = 1; k < L; ++k) {
     const int from = k > centre.cone ? centre.cone + 1 : k + 1, to = k > centre.cone ? k - 1 : centre.cone;
     const int spoke = w(k);
     const double dx = px_[spoke], dy = py_[spoke];
+    double along = centre.gap;
     for (int m = from; m <= to; ++m) {
       const int chord = w(m);
       const double ex = px_[chord] - tx, ey = py_[chord] - ty;
@@ -263,8 +289,10 @@ double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
       // centre + s (w_k - centre) = target + u (w_m - target), the centre at the origin.
       const double s = std::clamp((tx * ey - ty * ex) / cross, 0.0, 1.0);
       const double u = std::clamp((tx * dy - ty * dx) / cross, 0.0, 1.0);
-      worst = std::max(worst, std::fabs(s * height_[spoke] - ((1 - u) * th + u * height_[chord])));
+      along = std::max(along, std::fabs(s * height_[spoke] - ((1 - u) * th + u * height_[chord])));
     }
+    spokes_[spoke] = along;
+    worst = std::max(worst, along);
   }
   return worst;
 }

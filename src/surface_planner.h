@@ -48,6 +48,9 @@ class SurfacePlanner {
   // been load()ed since it was (its geometry checks stand while the star is unchanged).
   bool fanLinkConditionHolds(const Triangulation& t, int target);
   void set(const Star& star) { star_ = &star; }
+  // Whether the loaded star folds in its view: some sector faces away from every direction tried
+  // (then only 1-step fans that do not fold are valid, and deviation() bounds nothing).
+  bool crumpled() const { return crumpled_; }
   // Whether the loaded star's link names one of the caller's vertices twice (two copies of a split
   // vertex): then no contraction of it is safe.
   bool linkRepeatsCallerVertex(const Triangulation& t) const;
@@ -67,6 +70,10 @@ class SurfacePlanner {
   };
   FanCentre fanCentre(int target) const;
   double fanDeviation(int target, FanCentre centre) const;
+  // After fanDeviation(): the largest gap over sector j alone. Both surfaces are linear between the
+  // crossings on the sector's two spokes and agree on its link edge, so it is the larger of the
+  // spokes' largest gaps.
+  double sectorDeviation(int j) const { return std::max(spokes_[j], spokes_[star_->next(j)]); }
   // A boundary star's centre's distance in space from the edge (link[L - 1], link[0]) that closes
   // its new polygon.
   double centreToClosingEdge() const;
@@ -79,12 +86,14 @@ class SurfacePlanner {
   // A boundary star whose closing edge passes through or beyond the centre in projection.
   bool closingEdgeCutsCentre() const;
   bool turnsWithinBound(Vec3 normal, Vec3 reference) const;
+  bool fanWindsOnce(int target) const;
   void markNeighbours(const Triangulation& t, uint32_t v);
   bool marked(const Triangulation& t, uint32_t v) const { return stamp_[t.callerId(v)] == mark_; }
   bool triangleExists(const Triangulation& t, uint32_t a, uint32_t b, uint32_t c) const;
 
   const Star* star_ = nullptr;
-  Vec3 centre_, meanNormal_;
+  Vec3 centre_, meanNormal_, view_;
+  bool crumpled_ = false;
   std::vector<Vec3> points_;         // the link's points, in link order
   std::vector<Vec3> sectorNormals_;  // per sector: area normal of (centre, link[j], link[j + 1])
   double cosMaxTurn_ = 0;
@@ -98,6 +107,7 @@ class SurfacePlanner {
   std::vector<int32_t> fan_;
   std::vector<std::pair<int, int>> edges_;
   mutable std::vector<uint32_t> callers_;
+  mutable std::vector<double> spokes_;  // fanDeviation(): per link position, the largest gap on its spoke
   mutable Star around_;
 };
 

@@ -162,6 +162,113 @@ TEST(Surface, ErrorBoundHoldsByBruteForce) {
   }
 }
 
+// The largest distance from any vertex of the input's triangles to a level, by brute force.
+double measuredDistance(const ObjMesh& m, const std::vector<uint32_t>& level) {
+  std::vector<bool> used(m.vertexCount());
+  for (uint32_t v : m.indices) used[v] = true;
+  double worst = 0;
+  for (uint32_t v = 0; v < m.vertexCount(); ++v) {
+    if (!used[v]) continue;
+    double nearest = INFINITY;
+    for (size_t t = 0; t < level.size(); t += 3)
+      nearest = std::min(nearest, distanceToTriangle(m.positions, v, level[t], level[t + 1], level[t + 2]));
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+// The sphere with the defects real files carry: a triangle repeated with the opposite winding, a
+// second sphere glued at one vertex, a zero-area sliver on an edge, a separate small component.
+ObjMesh messySphere(uint32_t seed) {
+  ObjMesh m = sphere(12, 16, seed);
+  m.indices.insert(m.indices.end(), {m.indices[90], m.indices[92], m.indices[91]});
+  const ObjMesh glued = sphere(7, 8, seed + 1, 2.0);
+  uint32_t offset = m.vertexCount();
+  m.positions.insert(m.positions.end(), glued.positions.begin(), glued.positions.end());
+  for (uint32_t v : glued.indices) m.indices.push_back(v == 0 ? 0 : v + offset);
+  const uint32_t a = m.indices[300], b = m.indices[301];
+  m.positions.insert(m.positions.end(), {m.positions[3 * a], m.positions[3 * a + 1], m.positions[3 * a + 2]});
+  m.indices.insert(m.indices.end(), {b, a, m.vertexCount() - 1});
+  const ObjMesh apart = sphere(6, 7, seed + 2, -3.0);
+  offset = m.vertexCount();
+  m.positions.insert(m.positions.end(), apart.positions.begin(), apart.positions.end());
+  for (uint32_t v : apart.indices) m.indices.push_back(v + offset);
+  return m;
+}
+
+// stats.maxError is a bound at every level, messy inputs and crumpled ones included, and near the
+// truth: each vertex's distance to the triangle that holds it.
+TEST(Surface, ErrorBoundHoldsOnMessyAndCrumpledMeshes) {
+  ObjMesh spiky = sphere(14, 18, 5);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> spike(0.6, 1.5);
+  for (uint32_t v = 3; v < spiky.vertexCount(); v += 7)
+    for (int k = 0; k < 3; ++k) spiky.positions[3 * v + k] *= spike(rng);
+  const ObjMesh messy = messySphere(9);
+  for (const ObjMesh* mesh : std::vector<const ObjMesh*>{&messy, &spiky}) {
+    const ObjMesh& m = *mesh;
+    Hierarchy h;
+    Status s;
+    build(m, Options{}, h, s);
+    ASSERT_TRUE(s.ok) << s.message;
+    expectAllLevelsValid(m, h);
+    const std::vector<double>& bound = h.levelMaxErrors();
+    std::vector<uint32_t> level;
+    for (int i = 1; i < h.levelCount(); ++i) {
+      h.level(i, level);
+      const double worst = measuredDistance(m, level);
+      EXPECT_LE(worst, bound[i] * (1 + 1e-9) + 1e-12) << "level " << i;
+      // Kept in order (a level's bound is never below the one before), it may trail a level whose
+      // worst vertex came nearer the surface; an inward spike lies nearer another part of the
+      // level than the triangle that holds it, so the spiky sphere's bound is looser.
+      if (mesh == &messy) EXPECT_GE(worst, 0.4 * bound[i]) << "level " << i;
+    }
+  }
+}
+
+// A star that folds in every view (a spike of a raw scan) is contracted by a fan that does not
+// fold: such a mesh gets as coarse as a smooth one (refused, every spike and its ring stayed).
+TEST(Surface, CrumpledStarsContract) {
+  ObjMesh m = sphere(30, 40, 11);
+  for (uint32_t v = 5; v < m.vertexCount(); v += 9)
+    for (int k = 0; k < 3; ++k) m.positions[3 * v + k] *= (v % 2 ? 1.6 : 0.4);
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, h);
+  EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), m.indices.size() / 3 / 50);
+}
+
+// A model made of open patches (the Utah teapot as published: its patches share positions, not
+// vertices) is mostly boundary, and boundary vertices slide: the depth budget must not count them
+// as fixed, or the build ends at half the input.
+TEST(Surface, OpenPatchesGetCoarse) {
+  ObjMesh m;
+  const int side = 6, patches = 24;
+  for (int p = 0; p < patches; ++p) {
+    const uint32_t base = m.vertexCount();
+    const double phi0 = 2 * M_PI * p / patches;
+    for (int r = 0; r < side; ++r)
+      for (int c = 0; c < side; ++c) {
+        const double phi = phi0 + 2 * M_PI / patches * c / (side - 1), z = 2.0 * r / (side - 1);
+        const double radius = 1 + 0.3 * std::sin(1.5 * z);
+        m.positions.insert(m.positions.end(), {radius * std::cos(phi), radius * std::sin(phi), z});
+      }
+    for (int r = 0; r + 1 < side; ++r)
+      for (int c = 0; c + 1 < side; ++c) {
+        const uint32_t a = base + r * side + c, b = a + 1, d = a + side, e = d + 1;
+        m.indices.insert(m.indices.end(), {a, b, e, a, e, d});
+      }
+  }
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, h);
+  EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), m.indices.size() / 3 / 5);
+}
+
 // A height field taken as a surface is mostly boundary (b = 252 of 4,096 vertices here). Its rounds
 // stop early where contractions get dear, and the depth budget (8 log2(n / b) + 8 levels) must
 // not press them into taking a full roundFraction while the level is still far above b: pressing
