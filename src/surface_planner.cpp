@@ -275,7 +275,8 @@ double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
   auto w = [&](int s) { return target + s < L ? target + s : target + s - L; };
   const double tx = px_[target], ty = py_[target], th = height_[target];
   double worst = centre.gap;
-  spokes_.assign(L, centre.gap);
+  if (spokes_.size() < static_cast<size_t>(L)) spokes_.resize(L);
+  spokes_[target] = centre.gap;  // the spoke to the target crosses no chord
   for (int k = 1; k < L; ++k) {
     const int from = k > centre.cone ? centre.cone + 1 : k + 1, to = k > centre.cone ? k - 1 : centre.cone;
     const int spoke = w(k);

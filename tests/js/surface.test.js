@@ -213,6 +213,30 @@ const messy = {
     [m.indices[151], m.indices[152]] = [m.indices[152], m.indices[151]];
     return m;
   },
+  'a raw scan\'s spikes: stars that fold in every view': () => {
+    const m = concat(sphere(24, 32, 6));
+    for (let v = 5; v < m.positions.length / 3; v += 9)
+      for (let k = 0; k < 3; k++) m.positions[3 * v + k] *= v % 2 ? 1.6 : 0.4;
+    return m;
+  },
+  'open patches sharing positions, not vertices (a teapot as published)': () => {
+    const side = 6, patches = 16, positions = [], indices = [];
+    for (let p = 0; p < patches; p++) {
+      const base = positions.length / 3;
+      for (let r = 0; r < side; r++)
+        for (let c = 0; c < side; c++) {
+          const phi = (2 * Math.PI * (p + c / (side - 1))) / patches, z = (2 * r) / (side - 1);
+          const radius = 1 + 0.3 * Math.sin(1.5 * z);
+          positions.push(radius * Math.cos(phi), radius * Math.sin(phi), z);
+        }
+      for (let r = 0; r + 1 < side; r++)
+        for (let c = 0; c + 1 < side; c++) {
+          const a = base + r * side + c;
+          indices.push(a, a + 1, a + side + 1, a, a + side + 1, a + side);
+        }
+    }
+    return { positions: new Float32Array(positions), indices: new Uint32Array(indices) };
+  },
   'an open sheet rolled past a half turn, its rows nearly straight': () => {
     const size = 24;
     const rng = createRng(11);
@@ -243,6 +267,9 @@ describe('messy meshes build by default and no level adds a defect', () => {
       if (before.nonManifoldEdges) expect(repairs.cutEdges).toBeGreaterThan(0);
       if (before.nonManifoldVertices) expect(repairs.cutEdges + repairs.splitVertices).toBeGreaterThan(0);
       if (before.zeroAreaTriangles) expect(repairs.zeroAreaTriangles).toBe(before.zeroAreaTriangles);
+      const last = h.levelCount - 1;
+      const measured = vertexToLevelDistance(m.positions, m.indices, h.level(last).indices);
+      expect(measured).toBeLessThanOrEqual(h.stats.maxError[last] * (1 + 1e-5) + 1e-7);
     } finally {
       h.delete();
     }
@@ -259,6 +286,21 @@ describe('messy meshes build by default and no level adds a defect', () => {
       h.delete();
     }
   });
+});
+
+// Builds that once ended far above 1% of their input: spikes whose stars fold in every view were
+// never contracted, and the boundary of open patches counted as fixed for the depth budget.
+test.each([
+  ['a raw scan\'s spikes: stars that fold in every view', 0.05],
+  ['open patches sharing positions, not vertices (a teapot as published)', 0.2],
+])('%s get coarse', (name, share) => {
+  const m = messy[name]();
+  const h = lod.buildHierarchy(m.positions, m.indices);
+  try {
+    expect(h.level(h.levelCount - 1).triangleCount).toBeLessThan(share * (m.indices.length / 3));
+  } finally {
+    h.delete();
+  }
 });
 
 describe('what surface mode refuses, with the item named, and the module keeps working', () => {
