@@ -3,9 +3,10 @@
 //
 //   node bench/bench.mjs [--large] [--runs N] [--priority index|error|both] [--no-quality] [--no-cuts]
 //                        [--json PATH] [--no-surface | --surface-only] [--surface-meshes a,b]
-//                        [--surface-samples N]
+//                        [--surface-samples N] [--surface-dir DIR]
 //
 // --runs N sets the timing runs of every terrain and every surface mesh (each has its own default).
+// --surface-dir DIR adds every .obj file in DIR to the surface meshes (named by file name).
 //
 // Every tool gets the same (2^k+1)^2 height grid (Martini needs that size), the two mesh simplifiers
 // the same full triangulation of it. Times are medians over several runs in one process; the
@@ -46,7 +47,7 @@ const PLOT_DIR = new URL('../docs/', import.meta.url);
 function parseArgs(argv) {
   const args = {
     large: false, runs: undefined, priority: 'both', quality: true, json: fileURLToPath(new URL('./results.json', import.meta.url)),
-    terrain: true, surface: true, cuts: true, surfaceMeshes: [], surfaceSamples: undefined,
+    terrain: true, surface: true, cuts: true, surfaceMeshes: [], surfaceSamples: undefined, surfaceDir: undefined,
   };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--large') args.large = true;
@@ -54,6 +55,7 @@ function parseArgs(argv) {
     else if (argv[i] === '--surface-only') args.terrain = false;
     else if (argv[i] === '--surface-meshes') args.surfaceMeshes = argv[++i].split(',');
     else if (argv[i] === '--surface-samples') args.surfaceSamples = Number(argv[++i]);
+    else if (argv[i] === '--surface-dir') args.surfaceDir = argv[++i];
     else if (argv[i] === '--no-quality') args.quality = false;
     else if (argv[i] === '--no-cuts') args.cuts = false;
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
@@ -61,11 +63,11 @@ function parseArgs(argv) {
     else if (argv[i] === '--json') args.json = argv[++i];
     else {
       throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, --json PATH, ` +
-        '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N)');
+        '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N, --surface-dir DIR)');
     }
   }
   if (!args.terrain && !args.surface) throw new Error('--no-surface and --surface-only leave nothing to run');
-  for (const name of args.surfaceMeshes) if (!SURFACE_MESH_NAMES.includes(name)) throw new Error(`--surface-meshes: no mesh ${name} (${SURFACE_MESH_NAMES.join(', ')})`);
+  for (const name of args.surfaceMeshes) if (!args.surfaceDir && !SURFACE_MESH_NAMES.includes(name)) throw new Error(`--surface-meshes: no mesh ${name} (${SURFACE_MESH_NAMES.join(', ')})`);
   if (args.surfaceSamples !== undefined && !(Number.isInteger(args.surfaceSamples) && args.surfaceSamples > 0)) throw new Error('--surface-samples needs a positive integer');
   if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0)) throw new Error('--runs needs a positive integer');
   if (!['index', 'error', 'both'].includes(args.priority)) throw new Error('--priority must be index, error or both');
@@ -154,7 +156,7 @@ async function benchTerrains(args, lod, loadError) {
 /** The surface benchmark: printed, and written to docs/quality-surface.md. */
 async function runSurface(args, lod) {
   console.log('\n== surface mode against meshoptimizer ==');
-  const surface = await benchSurface(lod, { only: args.surfaceMeshes, runs: args.runs, samples: args.surfaceSamples });
+  const surface = await benchSurface(lod, { only: args.surfaceMeshes, runs: args.runs, samples: args.surfaceSamples, dir: args.surfaceDir });
   console.log(`\n${surfaceMarkdown(surface)}`);
   const path = fileURLToPath(new URL('quality-surface.md', PLOT_DIR));
   writeFileSync(path, surfaceDoc(surface));

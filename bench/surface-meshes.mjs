@@ -4,7 +4,8 @@
 // pair takes seconds). Samples are 100k everywhere: fewer made the big meshes' Hausdorff distances
 // visibly noisier (see surface-distance.mjs).
 
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { parseObj } from '../lib/obj.js';
 import { loadFujiGrid } from '../lib/png-node.js';
 import { gridMesh } from '../lib/terrain.js';
@@ -58,9 +59,21 @@ const MESHES = [
 
 export const SURFACE_MESH_NAMES = MESHES.map((m) => m.name);
 
-/** The meshes named in `only` (all when empty), loaded: { name, note, runs, samples, positions, indices }. */
-export function* surfaceMeshes({ only = [], runs, samples } = {}) {
-  for (const m of MESHES) {
+// Meshes from a folder outside the repository (bench.mjs --surface-dir): every .obj file in it,
+// named by its file name, so that surface mode can be measured on meshes it was not tuned on.
+function folderMeshes(dir) {
+  return readdirSync(dir)
+    .filter((f) => f.endsWith('.obj'))
+    .sort()
+    .map((f) => ({ name: f.slice(0, -4), note: `${f} from ${dir}`, load: () => parseObj(readFileSync(join(dir, f), 'utf8')), ...MEDIUM }));
+}
+
+/**
+ * The meshes named in `only` (all when empty), the benchmark's own and those of `dir` (when given),
+ * loaded: { name, note, runs, samples, positions, indices }.
+ */
+export function* surfaceMeshes({ only = [], runs, samples, dir } = {}) {
+  for (const m of [...MESHES, ...(dir ? folderMeshes(dir) : [])]) {
     if (only.length && !only.includes(m.name)) continue;
     const { positions, indices } = m.load();
     yield { name: m.name, note: m.note, runs: runs ?? m.runs, samples: samples ?? m.samples, positions, indices };

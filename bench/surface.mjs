@@ -195,11 +195,11 @@ function buildInfo() {
  * Runs the benchmark on the meshes named in `only` (all when empty); `runs` and `samples`
  * override each mesh's own. Returns { meta, options, band, meshes }.
  */
-export async function benchSurface(lod, { only = [], runs, samples, log = console.log } = {}) {
+export async function benchSurface(lod, { only = [], runs, samples, dir, log = console.log } = {}) {
   await MeshoptSimplifier.ready;
   const build = buildInfo(); // before the runs: the module in memory is the one built by then
   const meshes = [];
-  for (const mesh of surfaceMeshes({ only, runs, samples })) meshes.push(await benchMesh(lod, mesh, log));
+  for (const mesh of surfaceMeshes({ only, runs, samples, dir })) meshes.push(await benchMesh(lod, mesh, log));
   return {
     meta: { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}`, build },
     options: SURFACE_OPTIONS,
