@@ -27,7 +27,7 @@ class SurfaceMode {
   static constexpr double kEarlyStop = 1.25;
   // Levels of fewer than kExactShare of the input's vertices price by exact distances; their prices
   // exceed the level's error by more, and they stop early before kExactEarlyStop times it.
-  static constexpr double kExactShare = 0.1;
+  static constexpr double kExactShare = 0.05;
   static constexpr double kExactEarlyStop = 2.0;
   // A round pressed for depth stops before kPressedStop times the level's error.
   static constexpr double kPressedStop = 2.0;
