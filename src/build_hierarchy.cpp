@@ -30,7 +30,8 @@ constexpr uint32_t kSurfaceFloor = 128;
 // fifth of a level stay well inside it on terrains; a mesh made mostly of boundary reaches it, and
 // then its rounds take more (see roundFor) and its coarsest level keeps more vertices.
 // On a surface a boundary vertex slides along the boundary unless keepBoundary is set, so only the
-// locked ones count there (a teapot of open patches would otherwise end at half its vertices).
+// locked ones count there (a model made of open patches, nearly all boundary, would otherwise end
+// far above its fixed vertices).
 uint32_t fixedVertexCount(const Triangulation& t, bool keepBoundary) {
   const bool boundaryMoves = t.isSurface() && !keepBoundary;
   uint32_t fixed = 0;

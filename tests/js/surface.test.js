@@ -288,8 +288,8 @@ describe('messy meshes build by default and no level adds a defect', () => {
   });
 });
 
-// Builds that once ended far above 1% of their input: spikes whose stars fold in every view were
-// never contracted, and the boundary of open patches counted as fixed for the depth budget.
+// Spikes whose stars fold in every view still contract, and the boundary of open patches does not
+// count as fixed for the depth budget: both get coarse.
 test.each([
   ['a raw scan\'s spikes: stars that fold in every view', 0.05],
   ['open patches sharing positions, not vertices (a teapot as published)', 0.2],

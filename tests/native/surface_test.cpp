@@ -227,7 +227,7 @@ TEST(Surface, ErrorBoundHoldsOnMessyAndCrumpledMeshes) {
 }
 
 // A star that folds in every view (a spike of a raw scan) is contracted by a fan that does not
-// fold: such a mesh gets as coarse as a smooth one (refused, every spike and its ring stayed).
+// fold: such a mesh gets as coarse as a smooth one, where refusing would keep every spike.
 TEST(Surface, CrumpledStarsContract) {
   ObjMesh m = sphere(30, 40, 11);
   for (uint32_t v = 5; v < m.vertexCount(); v += 9)
@@ -242,7 +242,7 @@ TEST(Surface, CrumpledStarsContract) {
 
 // A model made of open patches (the Utah teapot as published: its patches share positions, not
 // vertices) is mostly boundary, and boundary vertices slide: the depth budget must not count them
-// as fixed, or the build ends at half the input.
+// as fixed, or the build ends far from coarse.
 TEST(Surface, OpenPatchesGetCoarse) {
   ObjMesh m;
   const int side = 6, patches = 24;
