@@ -21,7 +21,7 @@ class BuildPolicy {
   // Whether another round may start at level `levelCount` with `callerVertices` vertices (as the
   // caller counts them: copies of a split vertex are one).
   bool mayContinue(int levelCount, uint32_t callerVertices) const {
-    return static_cast<uint32_t>(levelCount) < levelLimit_ && callerVertices > options_.minVertices;
+    return static_cast<uint32_t>(levelCount) < levelLimit_ && callerVertices > floor_;
   }
   // The round's options: under priority kError the share of the level a round removes grows, when
   // the depth budget runs short, to what reaches the goal in the levels left.
@@ -32,9 +32,12 @@ class BuildPolicy {
   }
 
  private:
+  // A surface build ends at this fraction of its input's vertices (or minVertices, if more).
+  static constexpr uint32_t kSurfaceFloor = 128;
   Options options_;
   uint32_t levelLimit_;
   double goal_;
+  uint32_t floor_;  // the build ends at this many vertices (as the caller counts them)
 };
 
 // How many contractions a round wants, and (under an early stop) the fewest it takes, at a level

@@ -37,6 +37,7 @@ class RegionRounds final : public RegionSession, private ContractionRecorder {
     locked_ = std::move(mesh.locked);
     t_.buildFromParts(std::move(mesh.coordinates), mesh.corners.data(), triangles, mesh.noTwin.data(), locked_.data(),
                       surface_, mesh.callerCount, std::move(mesh.callerOf));
+    t_.markRegion();
     t_.enableSlotTags();
     for (uint32_t s = 0; s < triangles; ++s) t_.setSlotTag(s, s < mesh.ownedTriangles ? mesh.makers[s] : kHalo);
     haloTriangles_ = triangles - mesh.ownedTriangles;

@@ -78,6 +78,11 @@ class Triangulation {
                       const uint8_t* locked, bool surface, uint32_t callerVertexCount, std::vector<uint32_t> callerOf);
   // Whether edge e of live slot s has no twin (the counterpart of noTwin above).
   bool hasNoTwin(uint32_t slot, int e) const { return twin_[3 * slot + e] < 0; }
+  // A region of a build in workers: another region may join two of this part's locked vertices by
+  // an edge this part does not hold (both are shared, and each region sees only its own side), so
+  // surface contractions here make no edge or triangle between locked vertices only.
+  void markRegion() { region_ = true; }
+  bool isRegion() const { return region_; }
 
   // Ids the triangulation uses: the caller's vertices, then (surface mode) the copies.
   uint32_t inputVertexCount() const { return static_cast<uint32_t>(out_.size()); }
@@ -225,6 +230,7 @@ class Triangulation {
   std::vector<int32_t> newSlotsScratch_;
   std::vector<uint8_t> locked_;   // per vertex: kLocked (pinned, or an endpoint of a pinned or cut edge), kSplit
   bool surface_ = false;
+  bool region_ = false;
   uint32_t callerVertexCount_ = 0;
   std::vector<uint32_t> callerOf_;  // per copy
   std::vector<std::pair<uint32_t, uint32_t>> copyGroups_;  // (caller id, id), sorted: every id of a split vertex

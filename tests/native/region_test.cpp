@@ -6,11 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
 
 #include "build_hierarchy.h"
 #include "level_validator.h"
+#include "obj_loader.h"
 #include "region_driver.h"
 #include "restricted_lod.h"
+#include "surface_validator.h"
 #include "test_meshes.h"
 
 using rlod::Hierarchy;
@@ -129,4 +133,77 @@ TEST(Regions, SameInputSameHierarchy) {
   ASSERT_EQ(a.levelCount(), b.levelCount());
   for (int i = 0; i < a.levelCount(); ++i) EXPECT_EQ(levelOf(a, i), levelOf(b, i)) << "level " << i;
   EXPECT_EQ(a.levelMaxErrors(), b.levelMaxErrors());
+}
+
+namespace {
+
+std::string fixture(const std::string& name) {
+  const std::string here = __FILE__;
+  return here.substr(0, here.rfind('/')) + "/../../fixtures/" + name;
+}
+
+// A torus of `rings` x `sides` vertices with jittered radii: a closed surface with no boundary,
+// cut by the slabs into pieces whose seams run all round it.
+rlod::testing::ObjMesh torus(int rings, int sides, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  rlod::testing::ObjMesh m;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < sides; ++j) {
+      const double u = 2 * M_PI * i / rings, v = 2 * M_PI * j / sides, r = 0.35 + jitter(rng);
+      m.positions.insert(m.positions.end(), {(1 + r * std::cos(v)) * std::cos(u), (1 + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return static_cast<uint32_t>((i % rings) * sides + j % sides); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < sides; ++j)
+      m.indices.insert(m.indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+  return m;
+}
+
+// A roof: a ridge along x at the middle row, its slopes falling on both sides, every other crest
+// vertex raised a little. The alternate diagonals give the crest vertices of degree 4 whose two
+// slope neighbours can both be contracted onto a crest neighbour, and the slabs cut along the
+// ridge (the roof is wider across it), so each slope is a region of its own.
+rlod::testing::ObjMesh roof(int length, int width, uint32_t seed) {
+  const rlod::testing::Mesh g = rlod::testing::grid(length, width, 1.0, 1.5, true);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  rlod::testing::ObjMesh m;
+  const int crest = width / 2;
+  for (uint32_t v = 0; v < g.vertexCount(); ++v) {
+    const int r = static_cast<int>(v) / length, c = static_cast<int>(v) % length;
+    const double z = 10.0 * (1.0 - std::abs(r - crest) / static_cast<double>(crest)) + (r == crest && c % 2 ? 0.8 : 0) + jitter(rng);
+    m.positions.insert(m.positions.end(), {g.xy[2 * v], g.xy[2 * v + 1], z});
+  }
+  m.indices = g.indices;
+  return m;
+}
+
+}  // namespace
+
+// Two regions may each make the same edge between two of their shared vertices (a vertex on either
+// side of a seam vertex of degree 4 contracted onto the same neighbour): on a surface nothing in
+// the plane keeps them apart, so every level is checked for an added defect.
+TEST(Regions, SurfacesInRegionsAddNoDefect) {
+  Options o;
+  o.mode = rlod::Mode::kSurface;
+  std::vector<rlod::testing::ObjMesh> meshes = {roof(80, 121, 1), roof(61, 201, 2), rlod::testing::readObj(fixture("stanford-bunny.obj")),
+                                                torus(180, 40, 3), torus(120, 90, 4)};
+  for (size_t k = 0; k < meshes.size(); ++k) {
+    const rlod::testing::ObjMesh& m = meshes[k];
+    ASSERT_GT(m.indices.size(), 0u);
+    const rlod::testing::SurfaceSummary input = rlod::testing::summarizeSurface(m.positions, m.indices);
+    for (int regions : {2, 3}) {
+      Hierarchy h;
+      rlod::testing::RegionTimes times;
+      rlod::HierarchyInput in = rlod::HierarchyInput::fromBuffers(m.positions.data(), m.vertexCount(), 3, m.indices.data(),
+                                                                  static_cast<uint32_t>(m.indices.size() / 3));
+      ASSERT_TRUE(rlod::testing::buildInRegions(std::move(in), o, regions, h, &times).ok);
+      EXPECT_GE(times.phases, 1);
+      for (int i = 1; i < h.levelCount(); ++i) {
+        const std::string error = rlod::testing::checkSurfaceLevel(m.positions, input, levelOf(h, i));
+        ASSERT_EQ(error, "") << "mesh " << k << ", " << regions << " regions, level " << i;
+      }
+    }
+  }
 }
