@@ -176,7 +176,7 @@ uint32_t AsyncBuild::appendRecords(const uint32_t* w, size_t wordCount, uint32_t
     float error = 0;
     if (withErrors) {
       starErrors_.resize(S);
-      std::memcpy(starErrors_.data(), w + at, S * sizeof(float));
+      if (S) std::memcpy(starErrors_.data(), w + at, S * sizeof(float));
       at += S;
       std::memcpy(&error, w + at, sizeof error);
       ++at;

@@ -80,7 +80,7 @@ class Reader {
       ok_ = false;
       return;
     }
-    std::memcpy(p, p_ + at_, n);
+    if (n) std::memcpy(p, p_ + at_, n);
     at_ += n;
   }
   const uint8_t* p_;
