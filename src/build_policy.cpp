@@ -23,6 +23,8 @@ BuildPolicy::BuildPolicy(const Triangulation& t, const Options& options) : optio
 Options BuildPolicy::roundFor(int levelCount, uint32_t vertexCount) const {
   Options round = options_;
   if (options_.priority != Priority::kError) return round;
+  // A build to an error bound ends at the bound, not at the goal: no pressing towards it.
+  if (options_.maxError < std::numeric_limits<double>::infinity()) return round;
   const double left = static_cast<double>(levelLimit_) - levelCount;
   const double vertices = vertexCount;
   if (left >= 1 && vertices > goal_)

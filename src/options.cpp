@@ -38,6 +38,7 @@ Status checkOptions(const Options& o) {
     return Status::error("option 'stopFraction' must be a number in [0, 1], got " + std::to_string(o.stopFraction));
   if (!(o.maxNormalTurn > 0 && o.maxNormalTurn <= 3.14159265358979323846))
     return Status::error("option 'maxNormalTurn' must be an angle in (0, pi] radians, got " + std::to_string(o.maxNormalTurn));
+  if (!(o.maxError > 0)) return Status::error("option 'maxError' must be a positive number, got " + std::to_string(o.maxError));
   return Status::success();
 }
 

@@ -3,6 +3,7 @@
 // defaults from there, so this header is the only place a default is written.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,12 @@ struct Options {
   // Stop when a round would remove fewer than this fraction of its level's vertices (the paper's
   // constant, which keeps the depth O(log n/m)); 0 runs until no candidate is left.
   double stopFraction = 1.0 / 28.0;
+  // Under Priority::kError: no contraction whose price is above this is taken, so every level stays
+  // within it (planar: the exact vertical error against the input); the rounds end when no
+  // contraction within it is left, or earlier as stopFraction says (0 goes all the way). Infinity:
+  // no bound. A terrain tile wants its mesh at an error bound (tiles/tile-mesh.js): rounds past the
+  // bound would only be cut away again.
+  double maxError = std::numeric_limits<double>::infinity();
   // Levels, the input included; kUnlimited for no limit. The depth never exceeds
   // 8 log2(n / (m + b)) + 8 levels either (m fixed vertices, b boundary vertices).
   uint32_t maxLevels = kUnlimited;

@@ -71,6 +71,7 @@ void Rounds<Mode>::beginRound(const Options& given, uint32_t levelVertexCount) {
   }
   cachedFor_ = options;
   cacheValid_ = true;
+  cap_ = priceCap(options.maxError);
   if (++stamp_ == 0) {  // the 8-bit stamp wrapped: old marks could match again
     std::fill(blocked_.begin(), blocked_.end(), 0);
     stamp_ = 1;
@@ -130,6 +131,13 @@ void Rounds<Mode>::lineUp(size_t fewest) {
         return;
       }
     }
+    // Under a price cap (Options::maxError) the line holds only what may be taken: a guess above
+    // it is priced now (a stale guess can be dearer than the truth, and a guess never priced would
+    // stay out of line for good), and an exact price above it stays out.
+    if (cost_[v] > cap_) {
+      if (state_[v] == kGuessed && !evaluate(v, true)) return;
+      if (cost_[v] > cap_) return;
+    }
     order_.push_back(lineEntry(cost_[v], v));
   });
   later_.clear();
@@ -188,7 +196,8 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
         continue;
       }
     }
-    if (chosen_.size() >= fewest && cost_[v] > maxCost) {
+    // Past the cap the rest of the line is dearer still (lineUp left every guess above it out).
+    if (cost_[v] > cap_ || (chosen_.size() >= fewest && cost_[v] > maxCost)) {
       sendBack(lineEntry(cost_[v], v));
       break;
     }

@@ -18,7 +18,9 @@
 // Without a carried error (planar mode without heights) kError rounds are kIndex rounds.
 #pragma once
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "candidate_line.h"
@@ -28,6 +30,15 @@
 #include "triangulation.h"
 
 namespace rlod {
+
+// The largest float price that Options::maxError admits: prices are the exact error rounded to the
+// nearest float, so a price one float below the bound's is an error below the bound itself.
+inline float priceCap(double maxError) {
+  if (!(maxError < std::numeric_limits<double>::infinity())) return std::numeric_limits<float>::infinity();
+  float f = static_cast<float>(maxError);
+  if (f > maxError) f = std::nextafter(f, 0.0f);
+  return std::nextafter(f, 0.0f);
+}
 
 template <typename Mode>
 class Rounds : private StarListener {
@@ -118,6 +129,7 @@ class Rounds : private StarListener {
   std::vector<float> cost_;      // per vertex under kError: its price (see State), -1 before the first
   std::vector<uint8_t> blocked_;  // == stamp_: chosen or next to a chosen vertex this round
   uint8_t stamp_ = 0;
+  float cap_ = std::numeric_limits<float>::infinity();  // priceCap(Options::maxError)
   Options cachedFor_;
   bool cacheValid_ = false, byError_ = false;
   // Live vertex ids in increasing order. Listed only when the second round starts (the first walks

@@ -3,7 +3,9 @@
 // a row's span are ratios of small integers, see rowSpan) and each sample is compared with the
 // triangle's plane. The window is read in strips of rows, so a large window is never held whole.
 
-// Columns [lo, hi] of the samples on row y inside the triangle (x, y integers), or null.
+// Columns [lo, hi] of the samples on row y inside the triangle (x, y integers), in span (reused), or
+// null.
+const span = [0, 0];
 function rowSpan(xs, ys, y) {
   let lo = Infinity;
   let hi = -Infinity;
@@ -29,9 +31,9 @@ function rowSpan(xs, ys, y) {
     hi = Math.max(hi, q);
   }
   if (lo > hi) return null;
-  const a = Math.ceil(lo);
-  const b = Math.floor(hi);
-  return a <= b ? [a, b] : null;
+  span[0] = Math.ceil(lo);
+  span[1] = Math.floor(hi);
+  return span[0] <= span[1] ? span : null;
 }
 
 /**
@@ -67,8 +69,9 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
   const ys = [0, 0, 0];
   for (let s = 0, r0 = win.row0; r0 <= win.row1; s++, r0 += stripRows) {
     const r1 = Math.min(win.row1, r0 + stripRows - 1);
-    const strip = await read(r0, r1);
     active = active.filter((t) => bottom[t] >= r0).concat(byStart.get(s) ?? []);
+    if (!active.length) continue; // no triangle here (a measure of some triangles only)
+    const strip = await read(r0, r1);
     for (const t of active) {
       const a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
       xs[0] = cols[a], xs[1] = cols[b], xs[2] = cols[c];
@@ -82,11 +85,10 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
       const from = Math.max(top[t], r0);
       const to = Math.min(bottom[t], r1);
       for (let y = from; y <= to; y++) {
-        const span = rowSpan(xs, ys, y);
-        if (!span) continue;
+        if (!rowSpan(xs, ys, y)) continue;
         const base = (y - r0) * w - win.col0;
         const zy = za + gy * (y - ys[0]);
-        for (let x = span[0]; x <= span[1]; x++) {
+        for (let x = span[0], end = span[1]; x <= end; x++) {
           const v = strip[base + x];
           if (!isValid(v)) continue;
           const d = Math.abs(v - (zy + gx * (x - xs[0])));

@@ -50,44 +50,32 @@ function decideSide(side, win, width, profile, candidates, pins, budget) {
   return { kept: positions, samples: Array.from(positions, sampleAt), error };
 }
 
-// The cut of a tile's hierarchy at its bound, measured exactly against the DEM; a coarse tile's cut
-// (bounded against its children's vertices only) is refined by DEM samples until it is within the
-// budget (tiles/refine.js).
-async function finishTile(p, built, dem, local, measureRead, { refine }) {
+// The tile's mesh at its bound, measured exactly against the DEM; a coarse tile's (bounded against
+// its children's vertices only) is refined by DEM samples until it is within the budget
+// (tiles/refine.js), which measures it on the way.
+async function finishTile(p, built, dem, local, measureRead, { refine, started }) {
   const { win, width } = p;
-  const bound = p.budget * (p.cutRatio ?? 1);
-  let cut;
-  try {
-    cut = built.hierarchy.extract({ maxError: bound });
-  } finally {
-    built.hierarchy.delete();
-  }
+  const measuring = performance.now();
   const isValid = (v) => dem.isValid(v);
-  let indices = cut.indices;
-  let refinement = { inserted: 0, passes: 0 };
-  if (refine) {
-    const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
-    refinement = await refineToTarget(mesh, indices, { win, width, read: measureRead, isValid, target: p.budget });
-    indices = refinement.indices;
-  }
-  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices, edgeSamples: local.edgeSamples });
-  const cols = new Int32Array(tile.samples.length);
-  const rows = new Int32Array(tile.samples.length);
-  tile.samples.forEach((s, i) => {
-    cols[i] = s % width;
-    rows[i] = (s - cols[i]) / width;
-  });
-  const { error, worst } = await measureError({ cols, rows, z: tile.heights, indices: tile.indices, win, read: measureRead, isValid });
+  const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
+  const measured = refine
+    ? await refineToTarget(mesh, built.indices, { win, width, read: measureRead, isValid, target: p.budget })
+    : { indices: built.indices, inserted: 0, passes: 0, ...(await measureError({ ...mesh, indices: built.indices, win, read: measureRead, isValid })) };
+  const { error, worst } = measured;
+  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices: measured.indices, edgeSamples: local.edgeSamples });
   if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
   tile.geometricError = roundErrorUp(error);
   tile.error = error;
   tile.kept = local.kept;
   tile.profiles = local.profiles;
+  const now = performance.now();
   tile.stats = {
-    cutError: cut.maxError,
+    // Milliseconds: the tile's input and its simplification, then the measure (and refinement).
+    ms: { build: measuring - started, measure: now - measuring },
+    cutError: built.error,
     edgeError: Math.max(...SIDES.map((s) => local.edgeErrors[s])),
-    inserted: refinement.inserted,
-    refinePasses: refinement.passes,
+    inserted: measured.inserted,
+    refinePasses: measured.passes,
     overBudget: error > p.budget,
     worst,
     triangles: tile.indices.length / 3,
@@ -105,6 +93,7 @@ function transferOf(tile) {
 }
 
 async function finest(p, { lod, state }) {
+  const started = performance.now();
   const dem = await source(state, p.source);
   const { win, width } = p;
   const w = win.col1 - win.col0 + 1;
@@ -117,9 +106,9 @@ async function finest(p, { lod, state }) {
   const raw = invalid ? z.slice() : z;
   if (invalid) await fillNoData(z, valid, win, dem, p.tileSize, p.fill);
 
-  const local = { sample: new Float64Array(w * h), z, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   const cols = new Int32Array(w * h);
   const rows = new Int32Array(w * h);
+  const local = { sample: new Float64Array(w * h), z, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   for (let r = 0, k = 0; r < h; r++)
     for (let c = 0; c < w; c++, k++) {
       cols[k] = win.col0 + c;
@@ -162,9 +151,9 @@ async function finest(p, { lod, state }) {
       indices[k++] = a; indices[k++] = cc; indices[k++] = d;
       indices[k++] = a; indices[k++] = d; indices[k++] = b;
     }
-  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win });
+  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget });
   const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
-  const tile = await finishTile(p, built, dem, local, read, { refine: false });
+  const tile = await finishTile(p, built, dem, local, read, { refine: false, started });
   return { result: tile, transfer: transferOf(tile) };
 }
 
@@ -178,6 +167,7 @@ function childrenOnSide(side, win, children) {
 }
 
 async function parent(p, { lod, state }) {
+  const started = performance.now();
   const dem = await source(state, p.source);
   const { win, width, children } = p;
   // The union of the children's vertices and triangles: they share their inner edges' vertices
@@ -236,9 +226,9 @@ async function parent(p, { lod, state }) {
   for (const v of kept) dropped[v] = 0; // a parent's corner is on two sides, kept by both
   const drop = [];
   for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
-  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win });
+  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win, maxError: p.budget * (p.cutRatio ?? 1) });
   const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
-  const tile = await finishTile(p, built, dem, local, read, { refine: true });
+  const tile = await finishTile(p, built, dem, local, read, { refine: true, started });
   return { result: tile, transfer: transferOf(tile) };
 }
 

@@ -21,10 +21,11 @@ function localPositions(cols, rows, z, win) {
 
 /**
  * cols, rows, z: per local vertex; indices: a triangulation of the window over them; drop: local ids
- * of border vertices to contract away; pinned: local ids to keep. Returns { hierarchy (cut it,
- * then delete it), indices (the build's input), contractFailures }.
+ * of border vertices to contract away; pinned: local ids to keep; maxError: the bound the
+ * simplification goes to. Returns { indices (the simplified mesh), error (its error against the
+ * vertices it was given), contractFailures }.
  */
-export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win }) {
+export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError }) {
   const positions = localPositions(cols, rows, z, win);
   let current = indices;
   let contractFailures = 0;
@@ -53,8 +54,15 @@ export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win }) 
       t.delete();
     }
   }
-  const hierarchy = lod.buildHierarchy(positions, current, { stride: 3, keepBoundary: true, pinned: Uint32Array.from(pinned) });
-  return { hierarchy, indices: current, contractFailures };
+  // Rounds cheapest first, none dearer than the bound, until none is left (Options.maxError): the
+  // coarsest level is the mesh at the bound, and no rounds run past it to be cut away again.
+  const hierarchy = lod.buildHierarchy(positions, current, { stride: 3, keepBoundary: true, pinned: Uint32Array.from(pinned), maxError, stopFraction: 0 });
+  try {
+    const last = hierarchy.levelCount - 1;
+    return { indices: hierarchy.level(last).indices, error: hierarchy.stats.maxError[last], contractFailures };
+  } finally {
+    hierarchy.delete();
+  }
 }
 
 /**
@@ -62,28 +70,42 @@ export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win }) 
  * as positions in `samples` in order along the edge.
  */
 export function compactTile({ level, x, y, win, width, localSample, localZ, indices, edgeSamples }) {
-  const used = new Map();
-  for (const v of indices) if (!used.has(v)) used.set(v, localSample[v]);
-  const order = Array.from(used.keys()).sort((a, b) => localSample[a] - localSample[b]);
+  const n = localSample.length;
+  const remap = new Int32Array(n).fill(-1);
+  const order = [];
+  for (const v of indices)
+    if (remap[v] < 0) {
+      remap[v] = 0;
+      order.push(v);
+    }
+  order.sort((a, b) => localSample[a] - localSample[b]);
   const samples = new Uint32Array(order.length);
   const heights = new Float64Array(order.length);
-  const remap = new Map();
   order.forEach((v, i) => {
     samples[i] = localSample[v];
     heights[i] = localZ[v];
-    remap.set(v, i);
+    remap[v] = i;
   });
   const out = new Uint32Array(indices.length);
-  for (let i = 0; i < indices.length; i++) out[i] = remap.get(indices[i]);
-  const position = new Map();
-  samples.forEach((s, i) => position.set(s, i));
+  for (let i = 0; i < indices.length; i++) out[i] = remap[indices[i]];
+  // A vertex's position in samples, by binary search (samples increase).
+  const positionOf = (sample) => {
+    let lo = 0, hi = samples.length - 1;
+    while (lo <= hi) {
+      const mid = (lo + hi) >> 1;
+      if (samples[mid] === sample) return mid;
+      if (samples[mid] < sample) lo = mid + 1;
+      else hi = mid - 1;
+    }
+    return -1;
+  };
   const edges = {};
   for (const side of ['west', 'south', 'east', 'north']) {
     const list = edgeSamples[side];
     const e = new Uint32Array(list.length);
     for (let i = 0; i < list.length; i++) {
-      const p = position.get(list[i]);
-      if (p === undefined) throw new Error(`tile ${level}/${x}/${y}: edge vertex ${list[i]} (${side}) is not a vertex of the tile`);
+      const p = positionOf(list[i]);
+      if (p < 0) throw new Error(`tile ${level}/${x}/${y}: edge vertex ${list[i]} (${side}) is not a vertex of the tile`);
       e[i] = p;
     }
     edges[side] = e;

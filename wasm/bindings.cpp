@@ -340,6 +340,7 @@ EMSCRIPTEN_BINDINGS(restricted_lod) {
       .field("roundFraction", &rlod::Options::roundFraction)
       .field("minVertices", &rlod::Options::minVertices)
       .field("stopFraction", &rlod::Options::stopFraction)
+      .field("maxError", &rlod::Options::maxError)
       .field("maxLevels", &getMaxLevels, &setMaxLevels);
   emscripten::function("defaultOptions", &defaultOptions);
   emscripten::function("checkOptions", &checkOptions);

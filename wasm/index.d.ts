@@ -57,7 +57,7 @@ export interface RestrictedLod {
 /** The options of buildHierarchy that have a default. */
 export type DefaultedOption =
   | 'stride' | 'mode' | 'maxNormalTurn' | 'maxDegree' | 'maxSteps' | 'keepBoundary' | 'priority'
-  | 'roundFraction' | 'minVertices' | 'stopFraction' | 'maxLevels';
+  | 'roundFraction' | 'minVertices' | 'stopFraction' | 'maxError' | 'maxLevels';
 
 /** A height grid in memory (row-major, row 0 north), or a GeoTIFF / PNG file's bytes, Blob or path. */
 export type DemInput =
@@ -265,6 +265,15 @@ export interface HierarchyOptions {
    * @default 1 / 28
    */
   stopFraction?: number;
+  /**
+   * Under priority 'error': no contraction whose price is above this is taken, so every level is
+   * within it (planar: the exact max vertical error against the input; surface: the carried
+   * distance bound). The rounds end when no contraction within it is left, or earlier as
+   * stopFraction says (give stopFraction 0 to reach the bound): the coarsest level is then the
+   * mesh at that error. Infinity: no bound.
+   * @default Infinity
+   */
+  maxError?: number;
   /**
    * The most levels, the input's included: an integer >= 1, or Infinity.
    * @default Infinity

@@ -41,6 +41,7 @@ const CORE_TYPES = {
   roundFraction: ofType('number', 'a number in (0, 1]'),
   minVertices: integerIn(0, UINT32_MAX),
   stopFraction: ofType('number', 'a number in [0, 1]'),
+  maxError: ofType('number', 'a positive number'),
   maxLevels: (value, name, where) => value === Infinity || integerIn(0, UINT32_MAX - 1)(value, name, where),
 };
 
