@@ -71,7 +71,15 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
     const r1 = Math.min(win.row1, r0 + stripRows - 1);
     active = active.filter((t) => bottom[t] >= r0).concat(byStart.get(s) ?? []);
     if (!active.length) continue; // no triangle here (a measure of some triangles only)
-    const strip = await read(r0, r1);
+    // Only the rows the triangles reach (a measure of a few triangles reads a few rows).
+    let ra = r1, rb = r0;
+    for (const t of active) {
+      if (top[t] < ra) ra = top[t];
+      if (bottom[t] > rb) rb = bottom[t];
+    }
+    ra = Math.max(ra, r0);
+    rb = Math.min(rb, r1);
+    const strip = await read(ra, rb);
     for (const t of active) {
       const a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
       xs[0] = cols[a], xs[1] = cols[b], xs[2] = cols[c];
@@ -82,11 +90,11 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
       const den = ux * vy - vx * uy;
       const gx = (uz * vy - vz * uy) / den;
       const gy = (ux * vz - vx * uz) / den;
-      const from = Math.max(top[t], r0);
-      const to = Math.min(bottom[t], r1);
+      const from = Math.max(top[t], ra);
+      const to = Math.min(bottom[t], rb);
       for (let y = from; y <= to; y++) {
         if (!rowSpan(xs, ys, y)) continue;
-        const base = (y - r0) * w - win.col0;
+        const base = (y - ra) * w - win.col0;
         const zy = za + gy * (y - ys[0]);
         for (let x = span[0], end = span[1]; x <= end; x++) {
           const v = strip[base + x];

@@ -39,7 +39,7 @@ function twins(tris, triangleCount, vertexCount) {
 }
 
 /** Growable Int32 storage for triangles and their half-edge twins. */
-class Triangles {
+export class Triangles {
   constructor(indices, vertexCount) {
     this.count = indices.length / 3;
     this.tris = new Int32Array(Math.max(16, indices.length * 1.25) | 0);
@@ -76,6 +76,76 @@ class Triangles {
 }
 
 /**
+ * Inserts the sample (col, row) of height value, which lies in triangle t (inside it, or inside an
+ * edge it shares with another triangle), splitting t (and that other triangle). Nothing happens for
+ * a sample on the border, on a vertex, outside t, or next to a triangle marked in touched. Marks and
+ * lists (in changed) the triangles it makes or changes; returns whether it inserted.
+ */
+export function insertSample(T, mesh, t, col, row, value, width, touched, changed) {
+  const X = (v) => mesh.cols[v];
+  const Y = (v) => -mesh.rows[v];
+  const tri = [T.tris[3 * t], T.tris[3 * t + 1], T.tris[3 * t + 2]];
+  const px = col, py = -row;
+  const o = [0, 1, 2].map((e) => orient(X(tri[e]), Y(tri[e]), X(tri[(e + 1) % 3]), Y(tri[(e + 1) % 3]), px, py));
+  const zeros = o.filter((v) => v === 0).length;
+  if (zeros > 1 || o.some((v) => v < 0)) return false;
+  const h0 = 3 * t;
+  let other = -1;
+  let e = -1;
+  if (zeros === 1) {
+    e = o.indexOf(0);
+    const g = T.twin[h0 + e];
+    if (g < 0) return false; // a border edge: its samples are the edge rule's
+    other = (g / 3) | 0;
+    if (touched[other]) return false;
+  }
+  const p = mesh.cols.length;
+  mesh.cols.push(col);
+  mesh.rows.push(row);
+  mesh.z.push(value);
+  mesh.sample.push(row * width + col);
+  if (other < 0) {
+    // Inside t = (a, b, c): t = (a, b, p), then (b, c, p) and (c, a, p).
+    const [a, b, c] = tri;
+    const outBC = T.twin[h0 + 1], outCA = T.twin[h0 + 2];
+    T.set(t, a, b, p);
+    const t1 = T.add(b, c, p);
+    const t2 = T.add(c, a, p);
+    T.link(3 * t1, outBC);
+    T.link(3 * t2, outCA);
+    T.link(h0 + 1, 3 * t1 + 2);
+    T.link(3 * t1 + 1, 3 * t2 + 2);
+    T.link(3 * t2 + 1, h0 + 2);
+    changed.push(t, t1, t2);
+    touched[t] = touched[t1] = touched[t2] = 1;
+    return true;
+  }
+  // On the edge u -> w of t (opposite corner q); s the other triangle's corner across it.
+  const u = tri[e], w = tri[(e + 1) % 3], q = tri[(e + 2) % 3];
+  const g = T.twin[h0 + e];
+  const g0 = 3 * other;
+  const ge = g - g0; // the other triangle's half-edge w -> u
+  const s = T.tris[g0 + ((ge + 2) % 3)];
+  const outWQ = T.twin[h0 + ((e + 1) % 3)], outQU = T.twin[h0 + ((e + 2) % 3)];
+  const outUS = T.twin[g0 + ((ge + 1) % 3)], outSW = T.twin[g0 + ((ge + 2) % 3)];
+  T.set(t, u, p, q);
+  const tA = T.add(p, w, q);
+  T.set(other, w, p, s);
+  const tB = T.add(p, u, s);
+  T.link(h0 + 2, outQU);
+  T.link(3 * tA + 1, outWQ);
+  T.link(g0 + 2, outSW);
+  T.link(3 * tB + 1, outUS);
+  T.link(h0, 3 * tB);
+  T.link(h0 + 1, 3 * tA + 2);
+  T.link(3 * tA, g0);
+  T.link(g0 + 1, 3 * tB + 2);
+  changed.push(t, tA, other, tB);
+  touched[t] = touched[tA] = touched[other] = touched[tB] = 1;
+  return true;
+}
+
+/**
  * mesh: { cols, rows, z, sample } (plain arrays, grown here) and indices (triangles, counter-
  * clockwise in (col, -row)). Returns { indices, inserted, passes, error, worst } with the error
  * the exact max over the window's valid samples, and where it is ([col, row]).
@@ -104,8 +174,6 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
   };
   await measure(Array.from({ length: T.count }, (_, t) => t));
 
-  const X = (v) => mesh.cols[v];
-  const Y = (v) => -mesh.rows[v];
   let inserted = 0;
   let passes = 1;
   while (passes <= maxPasses) {
@@ -118,66 +186,7 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
     const changed = [];
     for (const t of order) {
       if (touched[t]) continue;
-      const col = triWorst[3 * t], row = triWorst[3 * t + 1], value = triWorst[3 * t + 2];
-      const tri = [T.tris[3 * t], T.tris[3 * t + 1], T.tris[3 * t + 2]];
-      const px = col, py = -row;
-      const o = [0, 1, 2].map((e) => orient(X(tri[e]), Y(tri[e]), X(tri[(e + 1) % 3]), Y(tri[(e + 1) % 3]), px, py));
-      const zeros = o.filter((v) => v === 0).length;
-      if (zeros > 1 || o.some((v) => v < 0)) continue;
-      const h0 = 3 * t;
-      let other = -1;
-      let e = -1;
-      if (zeros === 1) {
-        e = o.indexOf(0);
-        const g = T.twin[h0 + e];
-        if (g < 0) continue; // a border edge: its samples are the edge rule's
-        other = (g / 3) | 0;
-        if (touched[other]) continue;
-      }
-      const p = mesh.cols.length;
-      mesh.cols.push(col);
-      mesh.rows.push(row);
-      mesh.z.push(value);
-      mesh.sample.push(row * width + col);
-      inserted++;
-      if (other < 0) {
-        // Inside t = (a, b, c): t = (a, b, p), then (b, c, p) and (c, a, p).
-        const [a, b, c] = tri;
-        const outBC = T.twin[h0 + 1], outCA = T.twin[h0 + 2];
-        T.set(t, a, b, p);
-        const t1 = T.add(b, c, p);
-        const t2 = T.add(c, a, p);
-        T.link(3 * t1, outBC);
-        T.link(3 * t2, outCA);
-        T.link(h0 + 1, 3 * t1 + 2);
-        T.link(3 * t1 + 1, 3 * t2 + 2);
-        T.link(3 * t2 + 1, h0 + 2);
-        changed.push(t, t1, t2);
-        touched[t] = touched[t1] = touched[t2] = 1;
-        continue;
-      }
-      // On the edge u -> w of t (opposite corner q); s the other triangle's corner across it.
-      const u = tri[e], w = tri[(e + 1) % 3], q = tri[(e + 2) % 3];
-      const g = T.twin[h0 + e];
-      const g0 = 3 * other;
-      const ge = g - g0; // the other triangle's half-edge w -> u
-      const s = T.tris[g0 + ((ge + 2) % 3)];
-      const outWQ = T.twin[h0 + ((e + 1) % 3)], outQU = T.twin[h0 + ((e + 2) % 3)];
-      const outUS = T.twin[g0 + ((ge + 1) % 3)], outSW = T.twin[g0 + ((ge + 2) % 3)];
-      T.set(t, u, p, q);
-      const tA = T.add(p, w, q);
-      T.set(other, w, p, s);
-      const tB = T.add(p, u, s);
-      T.link(h0 + 2, outQU);
-      T.link(3 * tA + 1, outWQ);
-      T.link(g0 + 2, outSW);
-      T.link(3 * tB + 1, outUS);
-      T.link(h0, 3 * tB);
-      T.link(h0 + 1, 3 * tA + 2);
-      T.link(3 * tA, g0);
-      T.link(g0 + 1, 3 * tB + 2);
-      changed.push(t, tA, other, tB);
-      touched[t] = touched[tA] = touched[other] = touched[tB] = 1;
+      if (insertSample(T, mesh, t, triWorst[3 * t], triWorst[3 * t + 1], triWorst[3 * t + 2], width, touched, changed)) inserted++;
     }
     if (!changed.length) break;
     await measure(changed);
@@ -190,5 +199,5 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
       error = triError[t];
       worst = [triWorst[3 * t], triWorst[3 * t + 1]];
     }
-  return { indices: Uint32Array.from(T.tris.subarray(0, 3 * T.count)), inserted, passes, error, worst };
+  return { indices: Uint32Array.from(T.tris.subarray(0, 3 * T.count)), inserted, passes, error, worst, triError: triError.slice(0, T.count), triWorst: triWorst.slice(0, 3 * T.count) };
 }

@@ -12,6 +12,11 @@ import { buildWindow, compactTile } from './tile-mesh.js';
 
 export const SIDES = ['west', 'south', 'east', 'north'];
 
+// Finest tiles let vertices of degree up to 8 (not the build's 6) move: measured on generated and
+// real DEMs, 2-3% fewer triangles for about 14% more build work; higher degrees gained nothing more.
+// Coarse tiles keep the default: their triangle counts matter less than their time.
+const FINEST_MAX_DEGREE = 8;
+
 // Sample ids along a side of a window, in order of increasing id (north to south, west to east).
 function sideSample(side, win, width) {
   if (side === 'north') return (p) => win.row0 * width + win.col0 + p;
@@ -83,6 +88,12 @@ async function finishTile(p, built, dem, local, measureRead, { refine, started }
   return tile;
 }
 
+// What this worker holds after a tile, for the benchmarks: its wasm memory (which never shrinks, so
+// its peak) and its JavaScript heap (Node only).
+function memoryStats(lod) {
+  return { wasmBytes: lod.memoryBytes(), heapBytes: globalThis.process?.memoryUsage?.().heapUsed };
+}
+
 function transferOf(tile) {
   const list = [tile.samples.buffer, tile.heights.buffer, tile.indices.buffer];
   for (const s of SIDES) {
@@ -151,9 +162,10 @@ async function finest(p, { lod, state }) {
       indices[k++] = a; indices[k++] = cc; indices[k++] = d;
       indices[k++] = a; indices[k++] = d; indices[k++] = b;
     }
-  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget });
+  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget, maxDegree: FINEST_MAX_DEGREE });
   const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
   const tile = await finishTile(p, built, dem, local, read, { refine: false, started });
+  Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
 }
 
@@ -171,26 +183,47 @@ async function parent(p, { lod, state }) {
   const dem = await source(state, p.source);
   const { win, width, children } = p;
   // The union of the children's vertices and triangles: they share their inner edges' vertices
-  // exactly (the edge rule), so this is a triangulation of the parent's window.
-  const localOf = new Map();
+  // exactly (the edge rule), so this is a triangulation of the parent's window. Each child's samples
+  // increase, so each maps onto the sorted union in one walk.
+  let total = 0;
+  for (const c of children) total += c.samples.length;
+  const all = new Uint32Array(total);
+  total = 0;
+  for (const c of children) all.set(c.samples, (total += c.samples.length) - c.samples.length);
+  all.sort();
   const sample = [];
-  const zs = [];
-  for (const c of children)
-    c.samples.forEach((s, i) => {
-      if (!localOf.has(s)) {
-        localOf.set(s, sample.length);
-        sample.push(s);
-        zs.push(c.heights[i]);
-      }
-    });
+  for (let i = 0; i < all.length; i++) if (i === 0 || all[i] !== all[i - 1]) sample.push(all[i]);
   const n = sample.length;
+  const zs = new Array(n);
+  const localOfChild = children.map((c) => {
+    const map = new Int32Array(c.samples.length);
+    for (let i = 0, j = 0; i < c.samples.length; i++) {
+      while (sample[j] !== c.samples[i]) j++;
+      map[i] = j;
+      zs[j] = c.heights[i];
+    }
+    return map;
+  });
+  const localOf = (s) => {
+    let lo = 0, hi = n - 1;
+    while (lo <= hi) {
+      const mid = (lo + hi) >> 1;
+      if (sample[mid] === s) return mid;
+      if (sample[mid] < s) lo = mid + 1;
+      else hi = mid - 1;
+    }
+    return -1;
+  };
   const cols = sample.map((s) => s % width);
   const rows = sample.map((s, i) => (s - cols[i]) / width);
   let count = 0;
   for (const c of children) count += c.indices.length;
   const indices = new Uint32Array(count);
   let k = 0;
-  for (const c of children) for (const v of c.indices) indices[k++] = localOf.get(c.samples[v]);
+  children.forEach((c, ci) => {
+    const map = localOfChild[ci];
+    for (let i = 0; i < c.indices.length; i++) indices[k++] = map[c.indices[i]];
+  });
 
   const local = { sample, z: zs, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   const dropped = new Uint8Array(n);
@@ -215,20 +248,21 @@ async function parent(p, { lod, state }) {
     const d = decideSide(side, win, width, profile, candidates, p.pins, p.budget * p.edgeShare);
     const keptSet = new Set(d.kept);
     const sampleAt = sideSample(side, win, width);
-    for (const q of candidates) if (!keptSet.has(q)) dropped[localOf.get(sampleAt(q))] = 1;
-    for (const q of d.kept) kept.push(localOf.get(sampleAt(q)));
+    for (const q of candidates) if (!keptSet.has(q)) dropped[localOf(sampleAt(q))] = 1;
+    for (const q of d.kept) kept.push(localOf(sampleAt(q)));
     local.kept[side] = d.kept;
     local.profiles[side] = profile;
     local.edgeSamples[side] = d.samples;
     local.edgeErrors[side] = d.error;
   }
-  const pinned = p.pins.filter((s) => localOf.has(s)).map((s) => localOf.get(s));
+  const pinned = p.pins.map(localOf).filter((v) => v >= 0);
   for (const v of kept) dropped[v] = 0; // a parent's corner is on two sides, kept by both
   const drop = [];
   for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
   const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win, maxError: p.budget * (p.cutRatio ?? 1) });
   const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
   const tile = await finishTile(p, built, dem, local, read, { refine: true, started });
+  Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
 }
 

@@ -23,9 +23,9 @@ function localPositions(cols, rows, z, win) {
  * cols, rows, z: per local vertex; indices: a triangulation of the window over them; drop: local ids
  * of border vertices to contract away; pinned: local ids to keep; maxError: the bound the
  * simplification goes to. Returns { indices (the simplified mesh), error (its error against the
- * vertices it was given), contractFailures }.
+ * vertices it was given), contractFailures }. maxDegree: the build's (undefined: its default).
  */
-export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError }) {
+export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError, maxDegree }) {
   const positions = localPositions(cols, rows, z, win);
   let current = indices;
   let contractFailures = 0;
@@ -56,7 +56,7 @@ export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, ma
   }
   // Rounds cheapest first, none dearer than the bound, until none is left (Options.maxError): the
   // coarsest level is the mesh at the bound, and no rounds run past it to be cut away again.
-  const hierarchy = lod.buildHierarchy(positions, current, { stride: 3, keepBoundary: true, pinned: Uint32Array.from(pinned), maxError, stopFraction: 0 });
+  const hierarchy = lod.buildHierarchy(positions, current, { stride: 3, keepBoundary: true, pinned: Uint32Array.from(pinned), maxError, stopFraction: 0, maxDegree });
   try {
     const last = hierarchy.levelCount - 1;
     return { indices: hierarchy.level(last).indices, error: hierarchy.stats.maxError[last], contractFailures };
