@@ -2,12 +2,14 @@
 // against Martini (@mapbox/martini) on the same windows at equal or lower measured error, both
 // measured with the same exact metric (tiles/measure.js). Not part of the test suite.
 //   node bench/tiles.mjs [--size 4097] [--workers 2] [--tile-size 256] [--max-error 1] [--martini fuji|generated|none]
-import { readFileSync } from 'node:fs';
+//   node bench/tiles.mjs --size 16385 --geotiff /tmp/dem-16k.tif   (written there first if missing)
+import { existsSync, readFileSync } from 'node:fs';
 import Martini from '@mapbox/martini';
 import { decode } from 'fast-png';
 import { init } from '../wasm/node.js';
 import { syntheticTerrain } from '../lib/terrain.js';
 import { measureError } from '../tiles/measure.js';
+import { windowedTerrain, writeTiledGeoTiff } from './tiled-geotiff.mjs';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -82,22 +84,44 @@ async function compareWithMartini(lod, dem, label) {
   console.log(`${label}: finest level, ${tiles} tiles of ${tileSize} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`);
 }
 
-const lod = await init();
-const heights = syntheticTerrain(size, 7, { maxHeight: 1500, featureCells: size / 4 });
-const dem = { width: size, height: size, heights, cellSize: 10 };
-const started = performance.now();
-let tiles = 0, triangles = 0;
-const perLevel = {};
-for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers })) {
-  tiles++;
-  triangles += t.indices.length / 3;
-  const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0 });
-  l.tiles++;
-  l.triangles += t.indices.length / 3;
-  l.maxError = Math.max(l.maxError, t.geometricError);
+// One build, timed: the DEM is an array in memory, or (--geotiff) a file path read window by window.
+async function timedBuild(lod, dem, samples, label) {
+  const started = performance.now();
+  let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0;
+  const perLevel = {};
+  for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers })) {
+    tiles++;
+    triangles += t.indices.length / 3;
+    const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0, inserted: 0, buildMs: 0, measureMs: 0 });
+    l.tiles++;
+    l.triangles += t.indices.length / 3;
+    l.maxError = Math.max(l.maxError, t.geometricError);
+    l.inserted += t.stats.inserted;
+    l.buildMs += Math.round(t.stats.ms.build);
+    l.measureMs += Math.round(t.stats.ms.measure);
+    wasmBytes = Math.max(wasmBytes, t.stats.wasmBytes);
+    heapBytes = Math.max(heapBytes, t.stats.heapBytes ?? 0);
+  }
+  const seconds = (performance.now() - started) / 1000;
+  const MiB = (b) => (b / 2 ** 20).toFixed(0);
+  console.log(`${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap; peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
+  console.log(JSON.stringify(perLevel));
 }
-const seconds = (performance.now() - started) / 1000;
-console.log(`generated ${size}^2 DEM, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (size * size / 1e6)).toFixed(2)} s per million samples), peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
-console.log(JSON.stringify(perLevel));
-if (martiniOn === 'fuji') await compareWithMartini(lod, fuji(), 'fuji.png');
-if (martiniOn === 'generated') await compareWithMartini(lod, { ...dem }, `generated ${size}^2`);
+
+const lod = await init();
+const geotiff = arg('geotiff', null);
+if (geotiff) {
+  // A generated DEM on disk (written first if the file is not there), never held whole here.
+  if (!existsSync(geotiff)) {
+    const t = performance.now();
+    writeTiledGeoTiff(geotiff, { width: size, height: size, heightAt: windowedTerrain({ seed: 7, featureCells: size / 4 }) });
+    console.log(`wrote ${geotiff} (${size}^2, tiled float32) in ${((performance.now() - t) / 1000).toFixed(0)} s`);
+  }
+  await timedBuild(lod, geotiff, size * size, `GeoTIFF ${geotiff} (${size}^2)`);
+} else {
+  const heights = syntheticTerrain(size, 7, { maxHeight: 1500, featureCells: size / 4 });
+  const dem = { width: size, height: size, heights, cellSize: 10 };
+  await timedBuild(lod, dem, size * size, `generated ${size}^2 DEM`);
+  if (martiniOn === 'fuji') await compareWithMartini(lod, fuji(), 'fuji.png');
+  if (martiniOn === 'generated') await compareWithMartini(lod, { ...dem }, `generated ${size}^2`);
+}
