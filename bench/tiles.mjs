@@ -89,7 +89,13 @@ async function timedBuild(lod, dem, samples, label) {
   const started = performance.now();
   let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0;
   const perLevel = {};
-  for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers })) {
+  let reported = 0;
+  const onProgress = ({ done, total }) => {
+    if (done < total && done < reported + total / 20) return;
+    reported = done;
+    process.stderr.write(`${done}/${total} tiles, ${((performance.now() - started) / 1000).toFixed(0)} s\n`);
+  };
+  for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers, onProgress })) {
     tiles++;
     triangles += t.indices.length / 3;
     const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0, inserted: 0, buildMs: 0, measureMs: 0 });

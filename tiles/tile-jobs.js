@@ -169,6 +169,22 @@ async function finest(p, { lod, state }) {
   return { result: tile, transfer: transferOf(tile) };
 }
 
+// Refinement measures the window again in every pass. A window of up to CACHED_SAMPLES samples (a
+// 2049^2 one, level L-3 at the default tile size: 32 MiB as float64) is read once and kept for the
+// tile's passes, which spares a GeoTIFF source decoding the same blocks pass after pass; larger
+// windows are read in strips each time, so that memory stays bounded whatever the DEM's size.
+const CACHED_SAMPLES = 4.2e6;
+function windowReader(dem, win) {
+  const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
+  const w = win.col1 - win.col0 + 1;
+  if (w * (win.row1 - win.row0 + 1) > CACHED_SAMPLES) return read;
+  let whole = null;
+  return async (r0, r1) => {
+    whole ??= await read(win.row0, win.row1);
+    return whole.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
+  };
+}
+
 // The children on one side of the parent, in order along it.
 function childrenOnSide(side, win, children) {
   const on = children.filter((c) =>
@@ -260,8 +276,7 @@ async function parent(p, { lod, state }) {
   const drop = [];
   for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
   const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win, maxError: p.budget * (p.cutRatio ?? 1) });
-  const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
-  const tile = await finishTile(p, built, dem, local, read, { refine: true, started });
+  const tile = await finishTile(p, built, dem, local, windowReader(dem, win), { refine: true, started });
   Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
 }
