@@ -169,18 +169,25 @@ async function finest(p, { lod, state }) {
   return { result: tile, transfer: transferOf(tile) };
 }
 
-// Refinement measures the window again in every pass. A window of up to CACHED_SAMPLES samples (a
-// 2049^2 one, level L-3 at the default tile size: 32 MiB as float64) is read once and kept for the
-// tile's passes, which spares a GeoTIFF source decoding the same blocks pass after pass; larger
-// windows are read in strips each time, so that memory stays bounded whatever the DEM's size.
-const CACHED_SAMPLES = 4.2e6;
+// Refinement measures the window again in every pass. A window of up to CACHE_BYTES (80 MiB: a
+// 4097^2 window of float32 or 16-bit samples, level L-4 at the default tile size, or a 2049^2 one of
+// float64) is read once and kept for the tile's passes, as float32 when that holds the DEM's values
+// exactly; this spares a GeoTIFF source decoding the same blocks pass after pass. Larger windows are
+// read in strips each time, so that memory stays bounded whatever the DEM's size.
+const CACHE_BYTES = 80 * 2 ** 20;
+const FLOAT32_EXACT = /^(float32|u?int(8|16)|(Float32|Int8|Uint8|Uint8Clamped|Int16|Uint16)Array)$/;
 function windowReader(dem, win) {
   const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
   const w = win.col1 - win.col0 + 1;
-  if (w * (win.row1 - win.row0 + 1) > CACHED_SAMPLES) return read;
+  const samples = w * (win.row1 - win.row0 + 1);
+  const narrow = FLOAT32_EXACT.test(String(dem.dataType));
+  if (samples * (narrow ? 4 : 8) > CACHE_BYTES) return read;
   let whole = null;
   return async (r0, r1) => {
-    whole ??= await read(win.row0, win.row1);
+    if (!whole) {
+      const all = await read(win.row0, win.row1);
+      whole = narrow ? Float32Array.from(all) : all;
+    }
     return whole.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
   };
 }
