@@ -87,7 +87,7 @@ async function compareWithMartini(lod, dem, label) {
 // One build, timed: the DEM is an array in memory, or (--geotiff) a file path read window by window.
 async function timedBuild(lod, dem, samples, label) {
   const started = performance.now();
-  let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0;
+  let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0, bufferBytes = 0;
   const perLevel = {};
   let reported = 0;
   const onProgress = ({ done, total }) => {
@@ -107,10 +107,11 @@ async function timedBuild(lod, dem, samples, label) {
     l.measureMs += Math.round(t.stats.ms.measure);
     wasmBytes = Math.max(wasmBytes, t.stats.wasmBytes);
     heapBytes = Math.max(heapBytes, t.stats.heapBytes ?? 0);
+    bufferBytes = Math.max(bufferBytes, t.stats.arrayBufferBytes ?? 0);
   }
   const seconds = (performance.now() - started) / 1000;
   const MiB = (b) => (b / 2 ** 20).toFixed(0);
-  console.log(`${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap; peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
+  console.log(`${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap and ${MiB(bufferBytes)} MiB of array buffers (after each tile); peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
   console.log(JSON.stringify(perLevel));
 }
 

@@ -89,9 +89,10 @@ async function finishTile(p, built, dem, local, measureRead, { refine, started }
 }
 
 // What this worker holds after a tile, for the benchmarks: its wasm memory (which never shrinks, so
-// its peak) and its JavaScript heap (Node only).
+// its peak), its JavaScript heap and its array buffers (Node only).
 function memoryStats(lod) {
-  return { wasmBytes: lod.memoryBytes(), heapBytes: globalThis.process?.memoryUsage?.().heapUsed };
+  const m = globalThis.process?.memoryUsage?.();
+  return { wasmBytes: lod.memoryBytes(), heapBytes: m?.heapUsed, arrayBufferBytes: m?.arrayBuffers };
 }
 
 function transferOf(tile) {
