@@ -42,7 +42,7 @@ function twins(tris, triangleCount, vertexCount) {
 export class Triangles {
   constructor(indices, vertexCount) {
     this.count = indices.length / 3;
-    this.tris = new Int32Array(Math.max(16, indices.length * 1.25) | 0);
+    this.tris = new Int32Array(3 * Math.ceil(Math.max(16, indices.length * 1.25) / 3)); // room to grow, whole triangles
     this.tris.set(indices);
     this.twin = new Int32Array(this.tris.length);
     this.twin.set(twins(this.tris, this.count, vertexCount));
