@@ -12,6 +12,11 @@ import { buildWindow, compactTile } from './tile-mesh.js';
 
 export const SIDES = ['west', 'south', 'east', 'north'];
 
+// Finest tiles let vertices of degree up to 8 (not the build's 6) move: measured on generated and
+// real DEMs, 2-3% fewer triangles for about 14% more build work; higher degrees gained nothing more.
+// Coarse tiles keep the default: their triangle counts matter less than their time.
+const FINEST_MAX_DEGREE = 8;
+
 // Sample ids along a side of a window, in order of increasing id (north to south, west to east).
 function sideSample(side, win, width) {
   if (side === 'north') return (p) => win.row0 * width + win.col0 + p;
@@ -50,49 +55,44 @@ function decideSide(side, win, width, profile, candidates, pins, budget) {
   return { kept: positions, samples: Array.from(positions, sampleAt), error };
 }
 
-// The cut of a tile's hierarchy at its bound, measured exactly against the DEM; a coarse tile's cut
-// (bounded against its children's vertices only) is refined by DEM samples until it is within the
-// budget (tiles/refine.js).
-async function finishTile(p, built, dem, local, measureRead, { refine }) {
+// The tile's mesh at its bound, measured exactly against the DEM; a coarse tile's (bounded against
+// its children's vertices only) is refined by DEM samples until it is within the budget
+// (tiles/refine.js), which measures it on the way.
+async function finishTile(p, built, dem, local, measureRead, { refine, started }) {
   const { win, width } = p;
-  const bound = p.budget * (p.cutRatio ?? 1);
-  let cut;
-  try {
-    cut = built.hierarchy.extract({ maxError: bound });
-  } finally {
-    built.hierarchy.delete();
-  }
+  const measuring = performance.now();
   const isValid = (v) => dem.isValid(v);
-  let indices = cut.indices;
-  let refinement = { inserted: 0, passes: 0 };
-  if (refine) {
-    const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
-    refinement = await refineToTarget(mesh, indices, { win, width, read: measureRead, isValid, target: p.budget });
-    indices = refinement.indices;
-  }
-  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices, edgeSamples: local.edgeSamples });
-  const cols = new Int32Array(tile.samples.length);
-  const rows = new Int32Array(tile.samples.length);
-  tile.samples.forEach((s, i) => {
-    cols[i] = s % width;
-    rows[i] = (s - cols[i]) / width;
-  });
-  const { error, worst } = await measureError({ cols, rows, z: tile.heights, indices: tile.indices, win, read: measureRead, isValid });
+  const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
+  const measured = refine
+    ? await refineToTarget(mesh, built.indices, { win, width, read: measureRead, isValid, target: p.budget })
+    : { indices: built.indices, inserted: 0, passes: 0, ...(await measureError({ ...mesh, indices: built.indices, win, read: measureRead, isValid })) };
+  const { error, worst } = measured;
+  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices: measured.indices, edgeSamples: local.edgeSamples });
   if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
   tile.geometricError = roundErrorUp(error);
   tile.error = error;
   tile.kept = local.kept;
   tile.profiles = local.profiles;
+  const now = performance.now();
   tile.stats = {
-    cutError: cut.maxError,
+    // Milliseconds: the tile's input and its simplification, then the measure (and refinement).
+    ms: { build: measuring - started, measure: now - measuring },
+    cutError: built.error,
     edgeError: Math.max(...SIDES.map((s) => local.edgeErrors[s])),
-    inserted: refinement.inserted,
-    refinePasses: refinement.passes,
+    inserted: measured.inserted,
+    refinePasses: measured.passes,
     overBudget: error > p.budget,
     worst,
     triangles: tile.indices.length / 3,
   };
   return tile;
+}
+
+// What this worker holds after a tile, for the benchmarks: its wasm memory (which never shrinks, so
+// its peak), its JavaScript heap and its array buffers (Node only).
+function memoryStats(lod) {
+  const m = globalThis.process?.memoryUsage?.();
+  return { wasmBytes: lod.memoryBytes(), heapBytes: m?.heapUsed, arrayBufferBytes: m?.arrayBuffers };
 }
 
 function transferOf(tile) {
@@ -105,6 +105,7 @@ function transferOf(tile) {
 }
 
 async function finest(p, { lod, state }) {
+  const started = performance.now();
   const dem = await source(state, p.source);
   const { win, width } = p;
   const w = win.col1 - win.col0 + 1;
@@ -117,9 +118,9 @@ async function finest(p, { lod, state }) {
   const raw = invalid ? z.slice() : z;
   if (invalid) await fillNoData(z, valid, win, dem, p.tileSize, p.fill);
 
-  const local = { sample: new Float64Array(w * h), z, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   const cols = new Int32Array(w * h);
   const rows = new Int32Array(w * h);
+  const local = { sample: new Float64Array(w * h), z, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   for (let r = 0, k = 0; r < h; r++)
     for (let c = 0; c < w; c++, k++) {
       cols[k] = win.col0 + c;
@@ -162,10 +163,34 @@ async function finest(p, { lod, state }) {
       indices[k++] = a; indices[k++] = cc; indices[k++] = d;
       indices[k++] = a; indices[k++] = d; indices[k++] = b;
     }
-  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win });
+  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget, maxDegree: FINEST_MAX_DEGREE });
   const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
-  const tile = await finishTile(p, built, dem, local, read, { refine: false });
+  const tile = await finishTile(p, built, dem, local, read, { refine: false, started });
+  Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
+}
+
+// Refinement measures the window again in every pass. A window of up to CACHE_BYTES (80 MiB: a
+// 4097^2 window of float32 or 16-bit samples, level L-4 at the default tile size, or a 2049^2 one of
+// float64) is read once and kept for the tile's passes, as float32 when that holds the DEM's values
+// exactly; this spares a GeoTIFF source decoding the same blocks pass after pass. Larger windows are
+// read in strips each time, so that memory stays bounded whatever the DEM's size.
+const CACHE_BYTES = 80 * 2 ** 20;
+const FLOAT32_EXACT = /^(float32|u?int(8|16)|(Float32|Int8|Uint8|Uint8Clamped|Int16|Uint16)Array)$/;
+function windowReader(dem, win) {
+  const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
+  const w = win.col1 - win.col0 + 1;
+  const samples = w * (win.row1 - win.row0 + 1);
+  const narrow = FLOAT32_EXACT.test(String(dem.dataType));
+  if (samples * (narrow ? 4 : 8) > CACHE_BYTES) return read;
+  let whole = null;
+  return async (r0, r1) => {
+    if (!whole) {
+      const all = await read(win.row0, win.row1);
+      whole = narrow ? Float32Array.from(all) : all;
+    }
+    return whole.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
+  };
 }
 
 // The children on one side of the parent, in order along it.
@@ -178,29 +203,51 @@ function childrenOnSide(side, win, children) {
 }
 
 async function parent(p, { lod, state }) {
+  const started = performance.now();
   const dem = await source(state, p.source);
   const { win, width, children } = p;
   // The union of the children's vertices and triangles: they share their inner edges' vertices
-  // exactly (the edge rule), so this is a triangulation of the parent's window.
-  const localOf = new Map();
+  // exactly (the edge rule), so this is a triangulation of the parent's window. Each child's samples
+  // increase, so each maps onto the sorted union in one walk.
+  let total = 0;
+  for (const c of children) total += c.samples.length;
+  const all = new Uint32Array(total);
+  total = 0;
+  for (const c of children) all.set(c.samples, (total += c.samples.length) - c.samples.length);
+  all.sort();
   const sample = [];
-  const zs = [];
-  for (const c of children)
-    c.samples.forEach((s, i) => {
-      if (!localOf.has(s)) {
-        localOf.set(s, sample.length);
-        sample.push(s);
-        zs.push(c.heights[i]);
-      }
-    });
+  for (let i = 0; i < all.length; i++) if (i === 0 || all[i] !== all[i - 1]) sample.push(all[i]);
   const n = sample.length;
+  const zs = new Array(n);
+  const localOfChild = children.map((c) => {
+    const map = new Int32Array(c.samples.length);
+    for (let i = 0, j = 0; i < c.samples.length; i++) {
+      while (sample[j] !== c.samples[i]) j++;
+      map[i] = j;
+      zs[j] = c.heights[i];
+    }
+    return map;
+  });
+  const localOf = (s) => {
+    let lo = 0, hi = n - 1;
+    while (lo <= hi) {
+      const mid = (lo + hi) >> 1;
+      if (sample[mid] === s) return mid;
+      if (sample[mid] < s) lo = mid + 1;
+      else hi = mid - 1;
+    }
+    return -1;
+  };
   const cols = sample.map((s) => s % width);
   const rows = sample.map((s, i) => (s - cols[i]) / width);
   let count = 0;
   for (const c of children) count += c.indices.length;
   const indices = new Uint32Array(count);
   let k = 0;
-  for (const c of children) for (const v of c.indices) indices[k++] = localOf.get(c.samples[v]);
+  children.forEach((c, ci) => {
+    const map = localOfChild[ci];
+    for (let i = 0; i < c.indices.length; i++) indices[k++] = map[c.indices[i]];
+  });
 
   const local = { sample, z: zs, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
   const dropped = new Uint8Array(n);
@@ -225,20 +272,20 @@ async function parent(p, { lod, state }) {
     const d = decideSide(side, win, width, profile, candidates, p.pins, p.budget * p.edgeShare);
     const keptSet = new Set(d.kept);
     const sampleAt = sideSample(side, win, width);
-    for (const q of candidates) if (!keptSet.has(q)) dropped[localOf.get(sampleAt(q))] = 1;
-    for (const q of d.kept) kept.push(localOf.get(sampleAt(q)));
+    for (const q of candidates) if (!keptSet.has(q)) dropped[localOf(sampleAt(q))] = 1;
+    for (const q of d.kept) kept.push(localOf(sampleAt(q)));
     local.kept[side] = d.kept;
     local.profiles[side] = profile;
     local.edgeSamples[side] = d.samples;
     local.edgeErrors[side] = d.error;
   }
-  const pinned = p.pins.filter((s) => localOf.has(s)).map((s) => localOf.get(s));
+  const pinned = p.pins.map(localOf).filter((v) => v >= 0);
   for (const v of kept) dropped[v] = 0; // a parent's corner is on two sides, kept by both
   const drop = [];
   for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
-  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win });
-  const read = (r0, r1) => dem.read({ col0: win.col0, col1: win.col1, row0: r0, row1: r1 });
-  const tile = await finishTile(p, built, dem, local, read, { refine: true });
+  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win, maxError: p.budget * (p.cutRatio ?? 1) });
+  const tile = await finishTile(p, built, dem, local, windowReader(dem, win), { refine: true, started });
+  Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
 }
 
