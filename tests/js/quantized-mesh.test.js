@@ -60,6 +60,19 @@ const RADII = [6378137, 6378137, 6356752.314245179];
 const scaled = (p) => p.map((c, k) => c / RADII[k]);
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
+/** Unit area-weighted vertex normals of triangles over ECEF points, oriented away from the Earth's centre. */
+function areaWeightedNormals(position, indices) {
+  const sum = position.map(() => [0, 0, 0]);
+  for (let t = 0; t < indices.length; t += 3) {
+    const [a, b, c] = [position[indices[t]], position[indices[t + 1]], position[indices[t + 2]]];
+    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    const sign = dot(n, a) < 0 ? -1 : 1;
+    for (const k of [indices[t], indices[t + 1], indices[t + 2]]) for (let j = 0; j < 3; j++) sum[k][j] += sign * n[j];
+  }
+  return sum.map((n) => n.map((x) => x / (Math.hypot(...n) || 1)));
+}
+
 /** In the ellipsoid-scaled frame, whether the unit sphere hides `point` from `eye` (points under it count as on it). */
 function hidden(eye, point) {
   const m = Math.hypot(...point);
@@ -165,10 +178,13 @@ function checkTerrain(bytes, tile, info, { span, lonLat, random }) {
   const horizon = checkHorizon(d.header.horizonOcclusionPoint, position, random);
   problems.push(...horizon.problems.slice(0, 3).map((p) => `tile ${tile.level}/${tile.x}/${tile.y}: ${p}`));
   if (d.extensions.metadata?.geometricerror !== tile.geometricError) fail(`metadata geometricerror ${d.extensions.metadata?.geometricerror}, the tile's ${tile.geometricError}`);
-  // Normals: unit vectors pointing up (away from the Earth's centre, within 60 degrees of the vertical).
+  // Normals: unit vectors pointing up (away from the Earth's centre), each within 3 degrees of the
+  // area-weighted normal of the decoded triangles around it (oct encoding keeps about 1 degree).
+  const expected = areaWeightedNormals(position, d.indices);
   d.extensions.normals.forEach((nv, i) => {
     const p = position[i];
-    if (Math.abs(Math.hypot(...nv) - 1) > 1e-6 || dot(nv, p) / Math.hypot(...p) < 0.5) fail(`vertex ${i}: normal ${nv} does not point up`);
+    if (Math.abs(Math.hypot(...nv) - 1) > 1e-6 || dot(nv, p) <= 0) fail(`vertex ${i}: normal ${nv} does not point up`);
+    else if (dot(nv, expected[i]) < Math.cos((3 * Math.PI) / 180)) fail(`vertex ${i}: normal ${nv}, its triangles' ${expected[i]}`);
   });
   return { problems, horizon };
 }
