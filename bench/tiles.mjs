@@ -1,7 +1,9 @@
 // Terrain tiles: build time and memory on a generated DEM, and triangles at the finest level
 // against Martini (@mapbox/martini) on the same windows at equal or lower measured error, both
-// measured with the same exact metric (tiles/measure.js). Not part of the test suite.
-//   node bench/tiles.mjs [--size 4097] [--workers 2] [--tile-size 256] [--max-error 1] [--martini fuji|generated|none]
+// measured with the same exact metric (tiles/measure.js). Not part of the test suite. `--record`
+// (as `npm run bench` runs it) stores the figures as the `tiles` part of docs/benchmarks.json.
+//   node bench/tiles.mjs [--size 4097] [--workers 2] [--tile-size 256] [--max-error 1]
+//                        [--martini fuji|generated|both|none] [--record]
 //   node bench/tiles.mjs --size 16385 --geotiff /tmp/dem-16k.tif   (written there first if missing)
 import { existsSync, readFileSync } from 'node:fs';
 import Martini from '@mapbox/martini';
@@ -10,6 +12,8 @@ import { init } from '../wasm/node.js';
 import { syntheticTerrain } from '../lib/terrain.js';
 import { measureError } from '../tiles/measure.js';
 import { windowedTerrain, writeTiledGeoTiff } from './tiled-geotiff.mjs';
+import { runInfo } from './run-info.mjs';
+import { recordParts } from './results-file.mjs';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -20,6 +24,7 @@ const workers = Number(arg('workers', 2));
 const tileSize = Number(arg('tile-size', 256));
 const maxError = Number(arg('max-error', 1));
 const martiniOn = arg('martini', 'generated');
+const record = process.argv.includes('--record');
 
 function peakRssMiB() {
   try {
@@ -67,21 +72,23 @@ async function martiniWithin(grid, n, error, win) {
   return best.count;
 }
 
-async function compareWithMartini(lod, dem, label) {
-  let ours = 0, theirs = 0, tiles = 0;
-  const it = lod.buildTiles(dem, { tileSize, maxError, workers });
-  for await (const t of it) {
-    if (t.level !== it.info.finestLevel) continue;
-    const { col0, col1, row0, row1 } = t.window;
-    if (col1 - col0 !== tileSize || row1 - row0 !== tileSize) continue; // Martini needs full (2^k+1)^2 windows
-    const n = tileSize + 1;
+// The finest tiles with a full (2^k+1)^2 window (what Martini needs): window, triangles and error.
+function finestWindows(tiles, info) {
+  return tiles.filter((t) => t.level === info.finestLevel && t.window.col1 - t.window.col0 === tileSize && t.window.row1 - t.window.row0 === tileSize);
+}
+
+async function compareWithMartini(dem, finest, label, size) {
+  let ours = 0, theirs = 0;
+  for (const t of finest) {
+    const { col0, row0 } = t.window;
+    const n = size + 1;
     const grid = new Float32Array(n * n);
     for (let r = 0; r < n; r++) grid.set(dem.heights.subarray((row0 + r) * dem.width + col0, (row0 + r) * dem.width + col0 + n), r * n);
-    ours += t.indices.length / 3;
+    ours += t.triangles;
     theirs += await martiniWithin(grid, n, t.error, t.window);
-    tiles++;
   }
-  console.log(`${label}: finest level, ${tiles} tiles of ${tileSize} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`);
+  console.log(`${label}: finest level, ${finest.length} tiles of ${size} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`);
+  return { dem: label, tileSize: size, tiles: finest.length, ours, martini: theirs, ratio: ours / theirs };
 }
 
 // One build, timed: the DEM is an array in memory, or (--geotiff) a file path read window by window.
@@ -89,13 +96,17 @@ async function timedBuild(lod, dem, samples, label) {
   const started = performance.now();
   let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0, bufferBytes = 0;
   const perLevel = {};
-  let reported = 0;
+  const kept = []; // what the Martini comparison needs of each tile, nothing more
+  let reported = 0, info = null;
   const onProgress = ({ done, total }) => {
     if (done < total && done < reported + total / 20) return;
     reported = done;
     process.stderr.write(`${done}/${total} tiles, ${((performance.now() - started) / 1000).toFixed(0)} s\n`);
   };
-  for await (const t of lod.buildTiles(dem, { tileSize, maxError, workers, onProgress })) {
+  const iterable = lod.buildTiles(dem, { tileSize, maxError, workers, onProgress });
+  for await (const t of iterable) {
+    info ??= iterable.info;
+    kept.push({ level: t.level, window: t.window, triangles: t.indices.length / 3, error: t.error });
     tiles++;
     triangles += t.indices.length / 3;
     const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0, inserted: 0, buildMs: 0, measureMs: 0 });
@@ -113,10 +124,28 @@ async function timedBuild(lod, dem, samples, label) {
   const MiB = (b) => (b / 2 ** 20).toFixed(0);
   console.log(`${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap and ${MiB(bufferBytes)} MiB of array buffers (after each tile); peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
   console.log(JSON.stringify(perLevel));
+  return {
+    result: { dem: label, size: typeof dem === 'string' ? size : dem.width, samples, workers, tileSize, maxError, seconds, secondsPerMillion: seconds / (samples / 1e6), tiles, triangles,
+      perWorker: { wasmBytes, heapBytes, arrayBufferBytes: bufferBytes }, peakRssBytes: peakRssMiB() * 2 ** 20, perLevel },
+    finest: finestWindows(kept, info),
+  };
+}
+
+// fuji at a tile size its 1025^2 grid holds 64 of.
+async function fujiAgainstMartini(lod) {
+  const dem = fuji();
+  const size = 128;
+  const kept = [];
+  const iterable = lod.buildTiles(dem, { tileSize: size, maxError, workers });
+  for await (const t of iterable) kept.push({ level: t.level, window: t.window, triangles: t.indices.length / 3, error: t.error });
+  const finest = kept.filter((t) => t.level === iterable.info.finestLevel && t.window.col1 - t.window.col0 === size && t.window.row1 - t.window.row0 === size);
+  return compareWithMartini(dem, finest, 'fixtures/fuji.png', size);
 }
 
 const lod = await init();
+const meta = runInfo();
 const geotiff = arg('geotiff', null);
+let build, martini = [];
 if (geotiff) {
   // A generated DEM on disk (written first if the file is not there), never held whole here.
   if (!existsSync(geotiff)) {
@@ -124,11 +153,14 @@ if (geotiff) {
     writeTiledGeoTiff(geotiff, { width: size, height: size, heightAt: windowedTerrain({ seed: 7, featureCells: size / 4 }) });
     console.log(`wrote ${geotiff} (${size}^2, tiled float32) in ${((performance.now() - t) / 1000).toFixed(0)} s`);
   }
-  await timedBuild(lod, geotiff, size * size, `GeoTIFF ${geotiff} (${size}^2)`);
+  build = (await timedBuild(lod, geotiff, size * size, `GeoTIFF ${geotiff} (${size}^2)`)).result;
 } else {
   const heights = syntheticTerrain(size, 7, { maxHeight: 1500, featureCells: size / 4 });
   const dem = { width: size, height: size, heights, cellSize: 10 };
-  await timedBuild(lod, dem, size * size, `generated ${size}^2 DEM`);
-  if (martiniOn === 'fuji') await compareWithMartini(lod, fuji(), 'fuji.png');
-  if (martiniOn === 'generated') await compareWithMartini(lod, { ...dem }, `generated ${size}^2`);
+  const label = `generated ${size}^2`;
+  const timed = await timedBuild(lod, dem, size * size, `${label} DEM`);
+  build = timed.result;
+  if (martiniOn === 'generated' || martiniOn === 'both') martini.push(await compareWithMartini(dem, timed.finest, label, tileSize));
+  if (martiniOn === 'fuji' || martiniOn === 'both') martini.push(await fujiAgainstMartini(lod));
 }
+if (record) recordParts({ tiles: { build, martini } }, meta);

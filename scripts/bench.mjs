@@ -6,7 +6,8 @@
 //
 // Arguments after `--` go to bench/bench.mjs (e.g. `npm run bench -- --large`, `-- --no-surface`);
 // `--surface-only` also skips the native, contraction and worker benchmarks, `--no-native` the native
-// ones. The worker benchmark (bench/workers.mjs) runs last, after the one-thread figures.
+// ones. The worker benchmarks (bench/workers.mjs, then bench/tiles.mjs on a 4097² DEM) run last,
+// after the one-thread figures.
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -33,3 +34,4 @@ if (!skipNative) run(process.execPath, ['bench/native-run.mjs']);
 if (!surfaceOnly) run(process.execPath, ['bench/contraction.mjs']);
 run(process.execPath, ['--expose-gc', 'bench/bench.mjs', ...forward]);
 if (!surfaceOnly) run(process.execPath, ['--expose-gc', 'bench/workers.mjs', ...(forward.includes('--large') ? ['--large'] : [])]);
+if (!surfaceOnly) run(process.execPath, ['bench/tiles.mjs', '--size', '4097', '--workers', '2', '--martini', 'both', '--record']);

@@ -93,7 +93,13 @@ const workers = {
     workerMemoryBytes: 50 * 2 ** 20, mainMemoryBytes: 120 * 2 ** 20 }],
 };
 
-const results = mergeParts({}, { terrain, quality, cuts, surface, native, contraction, workers }, meta);
+const tiles = {
+  build: { dem: 'generated 513^2', size: 513, samples: 263169, workers: 2, tileSize: 64, maxError: 1, seconds: 12.345, secondsPerMillion: 46.91, tiles: 85, triangles: 123456,
+    perWorker: { wasmBytes: 40 * 2 ** 20, heapBytes: 30 * 2 ** 20, arrayBufferBytes: 8 * 2 ** 20 }, peakRssBytes: 400 * 2 ** 20, perLevel: {} },
+  martini: [{ dem: 'generated 513^2', tileSize: 64, tiles: 64, ours: 1000, martini: 2000, ratio: 0.5 }],
+};
+
+const results = mergeParts({}, { terrain, quality, cuts, surface, native, contraction, workers, tiles }, meta);
 const doc = renderDocument(results);
 
 const tableHeads = (text) => text.split('\n').filter((line, i, lines) => line.startsWith('|') && /^\| ---/.test(lines[i + 1] ?? ''));
@@ -108,10 +114,10 @@ test('the document has the header, every part with its date and commit, and ever
   for (const start of ['|  | latest run |', '| terrain | build | ms | stats.buildMs |', '| terrain | levels in the band |',
     '| level | triangles | ours max | ours RMS | Martini max |', '| maxError (m) | cut triangles |', '| mesh | triangles | ours ms |',
     '| level | triangles ours / meshopt |', '| benchmark | wall time per iteration |', '| case | contractibility ns | contract ns |',
-    '| input | triangles | 1 worker ms | 2 workers ms |']) {
+    '| input | triangles | 1 worker ms | 2 workers ms |', '| DEM | workers | tiles |', '| DEM | tile size | finest tiles |']) {
     expect(heads.filter((h) => h.startsWith(start))).toHaveLength(1);
   }
-  expect(heads).toHaveLength(10);
+  expect(heads).toHaveLength(12);
 });
 
 test('the tables hold the numbers of the data', () => {
@@ -139,6 +145,9 @@ test('the tables hold the numbers of the data', () => {
   expect(line('| degree 6 (fuji grid), k = 1 |')).toBe('| degree 6 (fuji grid), k = 1 | 1417 | 4868 |');
   // workers: times, ratio, serial part and share, projections, quality
   expect(line('| testland (terrain grid) |')).toBe('| testland (terrain grid) | 131,072 | 1000 | 600 | 0.60× | 150 ms (25%) | 0.38× | 0.26× | 1.012 (1.001) | 50 MiB / 120 MiB |');
+  // tiles: time per million samples, memory per worker, triangles against Martini
+  expect(line('| generated 513^2 | 2 |')).toBe('| generated 513^2 | 2 | 85 | 123,456 | 12.3 | 46.91 | 40 MiB / 30 MiB / 8 MiB | 400 MiB |');
+  expect(line('| generated 513^2 | 64 |')).toBe('| generated 513^2 | 64 | 64 | 1,000 | 2,000 | 0.500× |');
 });
 
 test('the README headline changes between its markers only', () => {
@@ -177,7 +186,7 @@ test('a partial run replaces its part and keeps the others', () => {
     }
     const stored = JSON.parse(readFileSync(paths.json, 'utf8'));
     expect(Object.keys(stored).sort()).toEqual(Object.keys(results).sort());
-    for (const key of ['terrain', 'quality', 'cuts', 'native', 'contraction', 'workers']) expect(stored[key]).toEqual(results[key]);
+    for (const key of ['terrain', 'quality', 'cuts', 'native', 'contraction', 'workers', 'tiles']) expect(stored[key]).toEqual(results[key]);
     expect(stored.surface.meta).toEqual(later);
 
     const written = readFileSync(paths.doc, 'utf8');
