@@ -170,11 +170,12 @@ async function finest(p, { lod, state }) {
   return { result: tile, transfer: transferOf(tile) };
 }
 
-// Refinement measures the window again in every pass. A window of up to CACHE_BYTES (80 MiB: a
-// 4097^2 window of float32 or 16-bit samples, level L-4 at the default tile size, or a 2049^2 one of
-// float64) is read once and kept for the tile's passes, as float32 when that holds the DEM's values
-// exactly; this spares a GeoTIFF source decoding the same blocks pass after pass. Larger windows are
-// read in strips each time, so that memory stays bounded whatever the DEM's size.
+// Refinement measures the window again in every pass. A window read from a file or blob of up to
+// CACHE_BYTES (80 MiB: a 4097^2 window of float32 or 16-bit samples, level L-4 at the default tile
+// size, or a 2049^2 one of float64) is read once and kept for the tile's passes, as float32 when
+// that holds the DEM's values exactly; this spares a GeoTIFF source decoding the same blocks pass
+// after pass. A DEM in memory is read in strips each time (a copy, cheaper than holding the window),
+// as are larger windows, so that memory stays bounded whatever the DEM's size.
 const CACHE_BYTES = 80 * 2 ** 20;
 const FLOAT32_EXACT = /^(float32|u?int(8|16)|(Float32|Int8|Uint8|Uint8Clamped|Int16|Uint16)Array)$/;
 function windowReader(dem, win) {
@@ -182,12 +183,17 @@ function windowReader(dem, win) {
   const w = win.col1 - win.col0 + 1;
   const samples = w * (win.row1 - win.row0 + 1);
   const narrow = FLOAT32_EXACT.test(String(dem.dataType));
-  if (samples * (narrow ? 4 : 8) > CACHE_BYTES) return read;
+  if (dem.heights || samples * (narrow ? 4 : 8) > CACHE_BYTES) return read;
   let whole = null;
   return async (r0, r1) => {
     if (!whole) {
-      const all = await read(win.row0, win.row1);
-      whole = narrow ? Float32Array.from(all) : all;
+      // Filled strip by strip: reading the window at once would hold it as float64 besides.
+      whole = narrow ? new Float32Array(samples) : new Float64Array(samples);
+      const stripRows = Math.max(1, Math.floor(2 ** 20 / w));
+      for (let a = win.row0; a <= win.row1; a += stripRows) {
+        const b = Math.min(win.row1, a + stripRows - 1);
+        whole.set(await read(a, b), (a - win.row0) * w);
+      }
     }
     return whole.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
   };
