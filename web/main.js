@@ -408,7 +408,11 @@ function fillSizes(sample) {
 function loadSample() {
   const name = $('sample-select').value;
   if (name === 'tileset') {
-    openTileset({ url: new URL('tileset/tileset.json', document.baseURI).href }, 'Generated 2049 x 2049 terrain (10 m cells), ' +
+    // ?tileset=URL streams another tileset.json (yours, from `npx restricted-lod tiles`; another
+    // origin must allow CORS) in place of the bundled one.
+    const own = new URLSearchParams(location.search).get('tileset');
+    if (own) openTileset({ url: new URL(own, document.baseURI).href }, `${own}, streamed by 3d-tiles-renderer`);
+    else openTileset({ url: new URL('tileset/tileset.json', document.baseURI).href }, 'Generated 2049 x 2049 terrain (10 m cells), ' +
       '341 tiles of 128 cells, 3D Tiles built by scripts/demo-tileset.mjs and streamed by 3d-tiles-renderer');
     return;
   }
