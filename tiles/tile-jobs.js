@@ -8,7 +8,7 @@ import { simplifyEdge, joinHalves } from './edge-rule.js';
 import { fillNoData } from './nodata.js';
 import { measureError, roundErrorUp } from './measure.js';
 import { refineToTarget } from './refine.js';
-import { buildWindow, compactTile } from './tile-mesh.js';
+import { buildWindow, compactTile, indexInSorted } from './tile-mesh.js';
 
 export const SIDES = ['west', 'south', 'east', 'north'];
 
@@ -234,16 +234,7 @@ async function parent(p, { lod, state }) {
     }
     return map;
   });
-  const localOf = (s) => {
-    let lo = 0, hi = n - 1;
-    while (lo <= hi) {
-      const mid = (lo + hi) >> 1;
-      if (sample[mid] === s) return mid;
-      if (sample[mid] < s) lo = mid + 1;
-      else hi = mid - 1;
-    }
-    return -1;
-  };
+  const localOf = (s) => indexInSorted(sample, s);
   const cols = sample.map((s) => s % width);
   const rows = sample.map((s, i) => (s - cols[i]) / width);
   let count = 0;

@@ -19,6 +19,18 @@ function localPositions(cols, rows, z, win) {
   return positions;
 }
 
+/** The index of value in the increasing array sorted, by binary search; -1 if it is not there. */
+export function indexInSorted(sorted, value) {
+  let lo = 0, hi = sorted.length - 1;
+  while (lo <= hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid] === value) return mid;
+    if (sorted[mid] < value) lo = mid + 1;
+    else hi = mid - 1;
+  }
+  return -1;
+}
+
 /**
  * cols, rows, z: per local vertex; indices: a triangulation of the window over them; drop: local ids
  * of border vertices to contract away; pinned: local ids to keep; maxError: the bound the
@@ -88,17 +100,7 @@ export function compactTile({ level, x, y, win, width, localSample, localZ, indi
   });
   const out = new Uint32Array(indices.length);
   for (let i = 0; i < indices.length; i++) out[i] = remap[indices[i]];
-  // A vertex's position in samples, by binary search (samples increase).
-  const positionOf = (sample) => {
-    let lo = 0, hi = samples.length - 1;
-    while (lo <= hi) {
-      const mid = (lo + hi) >> 1;
-      if (samples[mid] === sample) return mid;
-      if (samples[mid] < sample) lo = mid + 1;
-      else hi = mid - 1;
-    }
-    return -1;
-  };
+  const positionOf = (sample) => indexInSorted(samples, sample);
   const edges = {};
   for (const side of ['west', 'south', 'east', 'north']) {
     const list = edgeSamples[side];

@@ -4,7 +4,8 @@
 // samples and heights within quantization, the same triangles, edge lists on the tile's sides,
 // header bounds and horizon point holding every vertex, the metadata's geometricerror the tile's;
 // layer.json's availability naming exactly the files; resume; the 16/32-bit index switch.
-import { mkdtempSync, readFileSync, readdirSync, rmSync, statSync, existsSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, existsSync } from 'node:fs';
+import { files } from './dir-files.js';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { QuantizedMeshLoaderBase } from '3d-tiles-renderer/core/plugins';
@@ -37,16 +38,6 @@ async function collect(dem, options) {
 
 async function* replay(tiles) {
   yield* tiles;
-}
-
-function files(dir, base = dir) {
-  const out = {};
-  for (const name of readdirSync(dir)) {
-    const p = join(dir, name);
-    if (statSync(p).isDirectory()) Object.assign(out, files(p, base));
-    else out[p.slice(base.length + 1)] = readFileSync(p).toString('base64');
-  }
-  return out;
 }
 
 // WGS84, written here rather than taken from tiles/frame.js.

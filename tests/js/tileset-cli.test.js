@@ -2,7 +2,8 @@
 // error, tileset.json is a 3D Tiles 1.1 quadtree with monotone errors; a run killed halfway and
 // started again, and a run split into shards and levels, end with the same files as one run.
 import { spawn, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, statSync, writeFileSync, existsSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync } from 'node:fs';
+import { files } from './dir-files.js';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import validator from 'gltf-validator';
@@ -18,16 +19,6 @@ function cli(out, ...more) {
   const r = spawnSync(process.execPath, args(out, ...more), { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`CLI failed (${r.status}): ${r.stderr.slice(-2000)}`);
   return r;
-}
-
-function files(dir, base = dir) {
-  const out = {};
-  for (const name of readdirSync(dir)) {
-    const p = join(dir, name);
-    if (statSync(p).isDirectory()) Object.assign(out, files(p, base));
-    else out[p.slice(base.length + 1)] = readFileSync(p).toString('base64');
-  }
-  return out;
 }
 
 afterAll(() => rmSync(work, { recursive: true, force: true }));
