@@ -72,9 +72,12 @@ async function martiniWithin(grid, n, error, win) {
   return best.count;
 }
 
+// What the Martini comparison needs of a tile, nothing more.
+const forMartini = (t) => ({ level: t.level, window: t.window, triangles: t.indices.length / 3, error: t.error });
+
 // The finest tiles with a full (2^k+1)^2 window (what Martini needs): window, triangles and error.
-function finestWindows(tiles, info) {
-  return tiles.filter((t) => t.level === info.finestLevel && t.window.col1 - t.window.col0 === tileSize && t.window.row1 - t.window.row0 === tileSize);
+function finestWindows(tiles, info, size) {
+  return tiles.filter((t) => t.level === info.finestLevel && t.window.col1 - t.window.col0 === size && t.window.row1 - t.window.row0 === size);
 }
 
 async function compareWithMartini(dem, finest, label, size) {
@@ -96,7 +99,7 @@ async function timedBuild(lod, dem, samples, label) {
   const started = performance.now();
   let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0, bufferBytes = 0;
   const perLevel = {};
-  const kept = []; // what the Martini comparison needs of each tile, nothing more
+  const kept = [];
   let reported = 0, info = null;
   const onProgress = ({ done, total }) => {
     if (done < total && done < reported + total / 20) return;
@@ -106,7 +109,7 @@ async function timedBuild(lod, dem, samples, label) {
   const iterable = lod.buildTiles(dem, { tileSize, maxError, workers, onProgress });
   for await (const t of iterable) {
     info ??= iterable.info;
-    kept.push({ level: t.level, window: t.window, triangles: t.indices.length / 3, error: t.error });
+    kept.push(forMartini(t));
     tiles++;
     triangles += t.indices.length / 3;
     const l = (perLevel[t.level] ??= { tiles: 0, triangles: 0, maxError: 0, inserted: 0, buildMs: 0, measureMs: 0 });
@@ -127,7 +130,7 @@ async function timedBuild(lod, dem, samples, label) {
   return {
     result: { dem: label, size: typeof dem === 'string' ? size : dem.width, samples, workers, tileSize, maxError, seconds, secondsPerMillion: seconds / (samples / 1e6), tiles, triangles,
       perWorker: { wasmBytes, heapBytes, arrayBufferBytes: bufferBytes }, peakRssBytes: peakRssMiB() * 2 ** 20, perLevel },
-    finest: finestWindows(kept, info),
+    finest: finestWindows(kept, info, tileSize),
   };
 }
 
@@ -137,9 +140,8 @@ async function fujiAgainstMartini(lod) {
   const size = 128;
   const kept = [];
   const iterable = lod.buildTiles(dem, { tileSize: size, maxError, workers });
-  for await (const t of iterable) kept.push({ level: t.level, window: t.window, triangles: t.indices.length / 3, error: t.error });
-  const finest = kept.filter((t) => t.level === iterable.info.finestLevel && t.window.col1 - t.window.col0 === size && t.window.row1 - t.window.row0 === size);
-  return compareWithMartini(dem, finest, 'fixtures/fuji.png', size);
+  for await (const t of iterable) kept.push(forMartini(t));
+  return compareWithMartini(dem, finestWindows(kept, iterable.info, size), 'fixtures/fuji.png', size);
 }
 
 const lod = await init();
