@@ -67,9 +67,11 @@ beforeAll(() => {
   consumer = join(work, 'consumer');
   mkdirSync(consumer);
   writeFileSync(join(consumer, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
-  // The package's dependencies (geotiff, fast-png) are in npm's cache after npm ci, so installing
-  // its tarball needs no network.
-  execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', join(work, packed.filename)], {
+  // The package's own dependencies (geotiff, fast-png) come from npm's cache when it has them and
+  // from the registry otherwise: `npm ci` caches tarballs but not the registry's package documents
+  // that resolving a tarball's dependency ranges needs, so an --offline install fails on a machine
+  // whose cache is new.
+  execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', join(work, packed.filename)], {
     cwd: consumer,
     stdio: ['ignore', 'pipe', 'pipe'],
   });

@@ -88,7 +88,7 @@ beforeAll(async () => {
   app = join(work, 'app');
   mkdirSync(app);
   writeFileSync(join(app, 'package.json'), JSON.stringify({ name: 'consumer-app', private: true, type: 'module' }));
-  // The package's dependencies come from npm's cache when it has them (npm ci filled it).
+  // The package's dependencies come from npm's cache when it has them, from the registry otherwise.
   execFileSync('npm', ['install', '--prefer-offline', '--no-audit', '--no-fund', join(work, packed.filename)], { cwd: app, stdio: ['ignore', 'pipe', 'pipe'] });
   const lod = await init();
   expected = {};
