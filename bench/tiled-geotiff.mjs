@@ -5,6 +5,7 @@
 // blocks a window touches, as COGs do.
 import { openSync, writeSync, closeSync } from 'node:fs';
 import { hash2 } from '../lib/random.js';
+import { LONG, SHORT, geodeticTags, ifdBytes, tiffHeader } from '../lib/geotiff-layout.js';
 
 const R = Math.SQRT1_2;
 const GRAD_X = [1, R, 0, -R, -1, -R, 0, R];
@@ -69,59 +70,13 @@ export function writeTiledGeoTiff(path, { width, height, heightAt, block = 256, 
         t.fill(0);
       }
     }
-    // The IFD: entries in tag order, values that do not fit in 4 bytes after it.
-    const entries = [];
-    const extra = [];
-    let extraBytes = 0;
-    const entry = (tag, type, values) => entries.push({ tag, type, values });
-    const SHORT = 3, LONG = 4, DOUBLE = 12, ASCII = 2;
-    entry(256, LONG, [width]);
-    entry(257, LONG, [height]);
-    entry(258, SHORT, [32]);
-    entry(259, SHORT, [1]);
-    entry(262, SHORT, [1]);
-    entry(277, SHORT, [1]);
-    entry(284, SHORT, [1]);
-    entry(322, LONG, [block]);
-    entry(323, LONG, [block]);
-    entry(324, LONG, offsets);
-    entry(325, LONG, counts);
-    entry(339, SHORT, [3]);
-    entry(33550, DOUBLE, [step, step, 0]);
-    entry(33922, DOUBLE, [0, 0, 0, lon - step / 2, lat + step / 2, 0]);
-    entry(34735, SHORT, [1, 1, 0, 3, 1024, 0, 1, 2, 1025, 0, 1, 1, 2048, 0, 1, 4326]);
-    if (noData !== undefined) entry(42113, ASCII, Array.from(`${noData}\0`, (ch) => ch.charCodeAt(0)));
-    const size = { [SHORT]: 2, [LONG]: 4, [DOUBLE]: 8, [ASCII]: 1 };
-    const ifdBytes = 2 + 12 * entries.length + 4;
-    const ifd = Buffer.alloc(ifdBytes);
-    ifd.writeUInt16LE(entries.length, 0);
-    entries.forEach(({ tag, type, values }, i) => {
-      const at = 2 + 12 * i;
-      ifd.writeUInt16LE(tag, at);
-      ifd.writeUInt16LE(type, at + 2);
-      ifd.writeUInt32LE(values.length, at + 4);
-      const bytes = Buffer.alloc(Math.max(4, values.length * size[type]));
-      values.forEach((v, k) => {
-        if (type === SHORT) bytes.writeUInt16LE(v, 2 * k);
-        else if (type === LONG) bytes.writeUInt32LE(v, 4 * k);
-        else if (type === DOUBLE) bytes.writeDoubleLE(v, 8 * k);
-        else bytes.writeUInt8(v, k);
-      });
-      if (values.length * size[type] <= 4) bytes.copy(ifd, at + 8, 0, 4);
-      else {
-        ifd.writeUInt32LE(offset + ifdBytes + extraBytes, at + 8);
-        extra.push(bytes);
-        extraBytes += bytes.length + (bytes.length % 2);
-        if (bytes.length % 2) extra.push(Buffer.alloc(1));
-      }
-    });
-    writeSync(fd, ifd);
-    for (const b of extra) writeSync(fd, b);
-    const header = Buffer.alloc(8);
-    header.write('II', 0, 'latin1');
-    header.writeUInt16LE(42, 2);
-    header.writeUInt32LE(offset, 4);
-    writeSync(fd, header, 0, 8, 0);
+    const entries = [
+      [256, LONG, [width]], [257, LONG, [height]], [258, SHORT, [32]], [259, SHORT, [1]], [262, SHORT, [1]],
+      [277, SHORT, [1]], [284, SHORT, [1]], [322, LONG, [block]], [323, LONG, [block]], [324, LONG, offsets],
+      [325, LONG, counts], [339, SHORT, [3]], ...geodeticTags({ lon, lat, step, noData }),
+    ];
+    writeSync(fd, ifdBytes(entries, offset)); // after the blocks: only then are their offsets known
+    writeSync(fd, tiffHeader(offset), 0, 8, 0);
   } finally {
     closeSync(fd);
   }

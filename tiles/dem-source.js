@@ -11,11 +11,15 @@
 // forWorkers() describes the source for openDescribed() in a worker: heights go in a
 // SharedArrayBuffer where there is one (every worker reads the same memory), files by path, Blobs as
 // Blobs (structured clone shares them).
+//
+// A damaged file is refused when it is opened, before any tile is built (tiles/dem-check.js), and a
+// read that fails or finds the file shorter than at the start rejects the build.
 
 // The decoders are loaded when a file needs them: a DEM given as an array (and every user of the
 // library who never builds tiles from a file) does without them.
 const geotiff = () => import('geotiff');
 const fastPng = () => import('fast-png');
+import { checkGeoTiff, checkPngEnd } from './dem-check.js';
 
 // How a file path is read: set by the Node entry (tiles/node-files.js); browsers have no paths.
 let fileAccess = null;
@@ -120,10 +124,12 @@ function metresPerSample(georeference, height) {
 }
 
 class GeoTiffSource {
-  constructor(tiff, image, origin, { noData }) {
+  constructor(tiff, image, origin, { noData }, { name, requiredBytes }) {
     this.tiff = tiff;
     this.image = image;
     this.origin = origin; // how to reopen it in a worker: { path } | { blob } | { buffer }
+    this.name = name;
+    this.requiredBytes = requiredBytes; // the end of the raster's last block
     this.width = image.getWidth();
     this.height = image.getHeight();
     const bands = image.getSamplesPerPixel();
@@ -140,12 +146,26 @@ class GeoTiffSource {
   }
 
   async read({ col0, col1, row0, row1 }) {
-    const raster = await this.image.readRasters({ window: [col0, row0, col1 + 1, row1 + 1], samples: [0], interleave: true });
+    const where = `buildTiles: ${this.name}: rows ${row0}..${row1}, columns ${col0}..${col1}`;
+    let raster;
+    try {
+      raster = await this.image.readRasters({ window: [col0, row0, col1 + 1, row1 + 1], samples: [0], interleave: true });
+    } catch (error) {
+      throw new Error(`${where} could not be read: ${error?.message ?? error}`);
+    }
+    const expected = (col1 - col0 + 1) * (row1 - row0 + 1);
+    if (raster.length !== expected) throw new Error(`${where} came back with ${raster.length} samples instead of ${expected}`);
+    // A file read by path can shrink under a run, and its reads then return zeros past the new end;
+    // a Blob or bytes in memory cannot.
+    if (this.origin.path) {
+      const size = await fileAccess.size(this.origin.path);
+      if (size < this.requiredBytes) throw new Error(`buildTiles: ${this.name} was cut short while it was read: it has ${size.toLocaleString('en-US')} bytes now, its raster needs ${this.requiredBytes.toLocaleString('en-US')}`);
+    }
     return raster instanceof Float64Array ? raster : Float64Array.from(raster);
   }
 
   forWorkers() {
-    return { kind: 'geotiff', ...this.origin, noData: this.noData };
+    return { kind: 'geotiff', ...this.origin, noData: this.noData, name: this.name, requiredBytes: this.requiredBytes };
   }
 
   close() {
@@ -153,8 +173,14 @@ class GeoTiffSource {
   }
 }
 
-async function pngHeights(bytes, where) {
-  const png = (await fastPng()).decode(bytes);
+async function pngHeights(bytes, where, name) {
+  checkPngEnd(bytes, `${where}: ${name}`);
+  let png;
+  try {
+    png = (await fastPng()).decode(bytes);
+  } catch (error) {
+    throw new Error(`${where}: ${name} is not a readable PNG: ${error?.message ?? error}`);
+  }
   const { width, height, data, channels, depth } = png;
   const count = width * height;
   let heights;
@@ -174,12 +200,34 @@ async function pngHeights(bytes, where) {
   return { width, height, heights, dataType: channels === 1 || channels === 2 ? `uint${depth}` : 'terrain-rgb' };
 }
 
-async function fromBytes(bytes, origin, options, where) {
-  if (isPng(bytes)) return new ArraySource({ ...(await pngHeights(bytes, where)), cellSize: options.cellSize, noData: options.noData });
+/**
+ * Opens a GeoTIFF with open(geotiffModule) and checks that it is whole (tiles/dem-check.js) before
+ * the source exists. name: how errors name the file; fileSize: its length in bytes.
+ */
+async function openGeoTiff(open, origin, options, { where, name, fileSize }) {
+  let tiff, image;
+  try {
+    tiff = await open(await geotiff());
+    image = await tiff.getImage();
+  } catch (error) {
+    tiff?.close?.();
+    throw new Error(`${where}: ${name} could not be opened as a GeoTIFF (its header or image directory is damaged or cut short): ${error?.message ?? error}`);
+  }
+  try {
+    const requiredBytes = await checkGeoTiff(image, { name: `${where}: ${name}`, fileSize });
+    return new GeoTiffSource(tiff, image, origin, options, { name, requiredBytes });
+  } catch (error) {
+    tiff.close?.();
+    throw error;
+  }
+}
+
+// name: how errors call the file (a path or a File's name); bytes without one are "the PNG" or "the GeoTIFF".
+async function fromBytes(bytes, options, where, name) {
+  if (isPng(bytes)) return new ArraySource({ ...(await pngHeights(bytes, where, name ?? 'the PNG')), cellSize: options.cellSize, noData: options.noData });
   if (!isTiff(bytes)) throw new Error(`${where}: the DEM is neither a GeoTIFF nor a PNG (it starts with bytes ${Array.from(bytes.subarray(0, 4)).join(' ')})`);
   const buffer = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
-  const tiff = await (await geotiff()).fromArrayBuffer(buffer);
-  return new GeoTiffSource(tiff, await tiff.getImage(), origin ?? { buffer }, options);
+  return openGeoTiff((g) => g.fromArrayBuffer(buffer), { buffer }, options, { where, name: name ?? 'the GeoTIFF', fileSize: buffer.byteLength });
 }
 
 /**
@@ -194,24 +242,24 @@ export async function openDem(dem, options = {}) {
     if (!fileAccess) throw new TypeError(`${where}: a file path needs Node; in a browser pass an ArrayBuffer or a Blob`);
     const head = await fileAccess.head(dem, 8);
     if (isPng(head)) {
-      source = await fromBytes(await fileAccess.bytes(dem), null, options, where);
+      source = await fromBytes(await fileAccess.bytes(dem), options, where, dem);
     } else if (isTiff(head)) {
-      const tiff = await (await geotiff()).fromFile(dem);
-      source = new GeoTiffSource(tiff, await tiff.getImage(), { path: dem }, options);
+      source = await openGeoTiff((g) => g.fromFile(dem), { path: dem }, options, { where, name: dem, fileSize: await fileAccess.size(dem) });
     } else {
       throw new Error(`${where}: ${dem} is neither a GeoTIFF nor a PNG`);
     }
   } else if (typeof Blob !== 'undefined' && dem instanceof Blob) {
     const head = new Uint8Array(await dem.slice(0, 8).arrayBuffer());
-    if (isPng(head)) source = await fromBytes(new Uint8Array(await dem.arrayBuffer()), null, options, where);
-    else if (isTiff(head)) {
-      const tiff = await (await geotiff()).fromBlob(dem);
-      source = new GeoTiffSource(tiff, await tiff.getImage(), { blob: dem }, options);
-    } else throw new Error(`${where}: the Blob is neither a GeoTIFF nor a PNG`);
+    const name = dem.name ? String(dem.name) : undefined;
+    // geotiff reads Blobs window by window through FileReader, which Node does not have: there the
+    // Blob is read whole.
+    if (isPng(head) || (isTiff(head) && typeof FileReader === 'undefined')) source = await fromBytes(new Uint8Array(await dem.arrayBuffer()), options, where, name);
+    else if (isTiff(head)) source = await openGeoTiff((g) => g.fromBlob(dem), { blob: dem }, options, { where, name: name ?? 'the GeoTIFF Blob', fileSize: dem.size });
+    else throw new Error(`${where}: ${name ?? 'the Blob'} is neither a GeoTIFF nor a PNG`);
   } else if (dem instanceof ArrayBuffer || (typeof SharedArrayBuffer === 'function' && dem instanceof SharedArrayBuffer)) {
-    source = await fromBytes(new Uint8Array(dem), null, options, where);
+    source = await fromBytes(new Uint8Array(dem), options, where);
   } else if (dem instanceof Uint8Array) {
-    source = await fromBytes(dem, null, options, where);
+    source = await fromBytes(dem, options, where);
   } else if (typeof dem === 'object' && 'heights' in dem) {
     const { width, height, heights } = dem;
     if (!Number.isInteger(width) || !Number.isInteger(height) || width < 2 || height < 2)
@@ -237,5 +285,7 @@ export async function openDescribed(d) {
   if (d.path) tiff = await fromFile(d.path);
   else if (d.blob) tiff = await fromBlob(d.blob);
   else tiff = await fromArrayBuffer(d.buffer);
-  return new GeoTiffSource(tiff, await tiff.getImage(), d, { noData: d.noData });
+  // Checked whole when the build opened it; reads here still compare the file's size with d.requiredBytes.
+  const origin = d.path ? { path: d.path } : d.blob ? { blob: d.blob } : { buffer: d.buffer };
+  return new GeoTiffSource(tiff, await tiff.getImage(), origin, { noData: d.noData }, { name: d.name, requiredBytes: d.requiredBytes });
 }

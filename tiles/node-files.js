@@ -1,6 +1,6 @@
 // What tiles/dem-source.js reads of a DEM given as a file path (Node only; wasm/node.js registers it,
 // so that the browser entry never reaches a node: import).
-import { open, readFile } from 'node:fs/promises';
+import { open, readFile, stat } from 'node:fs/promises';
 
 export const fileAccess = {
   async head(path, length) {
@@ -14,4 +14,5 @@ export const fileAccess = {
     }
   },
   bytes: async (path) => new Uint8Array(await readFile(path)),
+  size: async (path) => (await stat(path)).size,
 };

@@ -50,7 +50,11 @@ export interface RestrictedLod {
   weldByPosition: typeof weldByPosition;
   /** The default of every buildHierarchy option that has one (a fresh copy). */
   defaultOptions(): Required<Pick<HierarchyOptions, DefaultedOption>>;
-  /** A terrain tileset, streamed: docs/tiles.md. Bad input rejects the first next() with an Error. */
+  /**
+   * A terrain tileset, streamed: docs/tiles.md. Bad input, and a damaged DEM file (cut short,
+   * an undecodable compression or sample format), reject the first next() with an Error naming
+   * what is wrong; a read that fails later rejects the next() then.
+   */
   buildTiles(dem: DemInput, options?: TileOptions): TileIterable;
 }
 

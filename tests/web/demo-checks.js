@@ -357,3 +357,30 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
     `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px and closer`);
   return { tiled, stats };
 }
+
+/**
+ * A damaged DEM given to the page: a GeoTIFF cut short is refused with a message naming it, and
+ * a truncated PNG with the browser's own word; nothing is streamed, and the page goes on (the
+ * caller loads something else next).
+ */
+export async function refusesDamagedDem(s, tiffBytes, pngBytes) {
+  const { page } = s;
+  if (!page.url().includes('?test')) { // run alone: open the page on the bundled tileset first
+    await page.goto(`${s.url}?test&sample=tileset`);
+    await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+  }
+  await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
+  const status = () => s.text('status');
+  await page.getByTestId('file-input').setInputFiles({ name: 'cut.tif', mimeType: 'image/tiff', buffer: Buffer.from(tiffBytes) });
+  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 60_000, polling: 100 });
+  const message = await page.getByTestId('message').textContent();
+  expect(message).toMatch(/^cut\.tif could not be tiled: buildTiles: cut\.tif is truncated: (strip|tile) [\d,]+ of [\d,]+ ends at byte [\d,]+ but the file has [\d,]+ bytes$/);
+  expect(await page.getByTestId('message').isVisible()).toBe(true);
+  expect(await page.evaluate(() => window.__demo.demTiled)).toBeNull();
+  await s.shot('tileset-6-damaged-geotiff');
+  const before = await s.builds();
+  await page.getByTestId('file-input').setInputFiles({ name: 'cut.png', mimeType: 'image/png', buffer: Buffer.from(pngBytes) });
+  await page.waitForFunction(() => /error/.test(document.querySelector('[data-testid=status]').textContent) && /cut\.png/.test(document.querySelector('[data-testid=message]').textContent), null, { timeout: 60_000, polling: 100 });
+  expect(await s.builds()).toBe(before);
+  expect(await status()).toMatch(/error/);
+}

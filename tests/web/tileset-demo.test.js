@@ -85,6 +85,12 @@ test('a GeoTIFF given to the page is tiled in its workers and streamed from memo
   await checks.tilesDroppedGeoTiff(session, new Uint8Array(bytes), 14);
 });
 
+test('a damaged GeoTIFF or PNG given to the page is refused with a message; the page goes on', async () => {
+  const bytes = new Uint8Array(geotiffBytes(terrain(300, 260, 3, 400)));
+  const png = readFileSync(new URL('../../fixtures/web-heightmap.png', import.meta.url));
+  await checks.refusesDamagedDem(session, bytes.subarray(0, Math.floor(bytes.length * 0.6)), png.subarray(0, Math.floor(png.length * 0.6)));
+});
+
 test('another sample leaves the tileset mode and builds as before', async () => {
   const { page } = session;
   const before = await session.builds();

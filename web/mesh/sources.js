@@ -11,6 +11,7 @@ import { randomPointMesh } from './random-points.js';
 import { parseMeshFile, MESH_EXTENSIONS } from './mesh-files.js';
 import { findUpAxis } from './up-axis.js';
 import { surfaceMesh } from './surface-mesh.js';
+import { checkPngEnd } from '../../tiles/dem-check.js';
 
 // Ground size of one pixel of the fuji tile. It is a 512 px (@2x) Mapbox tile; at zoom 12 and
 // latitude 35.4 deg that is about 15.6 m. Only the look depends on it (the vertical scale).
@@ -78,7 +79,13 @@ export async function sampleMesh(lod, { name, size }, sampleUrls) {
 /** options.surface: the mesh is known not to be a height field (skips the up-axis search). */
 export async function fileMesh(lod, { name, buffer }, { surface = false } = {}) {
   const ext = (name.split('.').pop() || '').toLowerCase();
-  if (IMAGE_EXTENSIONS.includes(ext)) return imageMesh(new Blob([buffer]), name);
+  if (IMAGE_EXTENSIONS.includes(ext)) {
+    // The browser's decoder draws a PNG cut short as far as it goes: refuse it instead of building
+    // a terrain from a partly blank image.
+    const bytes = new Uint8Array(buffer);
+    if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) checkPngEnd(bytes, `"${name}"`);
+    return imageMesh(new Blob([buffer]), name);
+  }
   if (!MESH_EXTENSIONS.includes(ext)) {
     throw new Error(`"${name}": unknown file type. Use a terrain-RGB or grey-scale image (PNG), or an OBJ, PLY, STL, glTF or GLB mesh.`);
   }
