@@ -3,8 +3,9 @@
 // parent is built as soon as its children exist, before any further finest tile, so that only a few
 // tiles per level are held at once whatever the DEM's size. docs/tiles.md describes the rules.
 
-import { WorkerPool, inThreadAdapter, workerEnvironment } from '../wasm/worker-pool.js';
+import { WorkerPool, inThreadAdapter } from '../wasm/worker-pool.js';
 import { serveJobs } from '../wasm/worker-jobs.js';
+import { tileJobs } from './tile-jobs.js';
 import { openDem } from './dem-source.js';
 import { TileGrid } from './tile-grid.js';
 import { tileOptions } from './tile-options.js';
@@ -32,8 +33,13 @@ function* rangeRoots(grid, a) {
   for (let y = 0; y < ny; y++) for (let x = 0; x < nx; x++) yield { level: a, x, y };
 }
 
-export function buildTiles(dem, userOptions = {}) {
-  const options = tileOptions(userOptions);
+/**
+ * lod.buildTiles (docs/tiles.md). platform: what the entry knows of its environment (how to start
+ * workers, how many, how to read a path: wasm/node-platform.js); lod: this thread's library, for
+ * the jobs that run here when workers is 1.
+ */
+export function buildTiles(dem, userOptions, { platform, lod }) {
+  const options = tileOptions(userOptions === undefined ? {} : userOptions);
   let info = null;
   let resolveReady, rejectReady;
   const ready = new Promise((resolve, reject) => {
@@ -43,7 +49,7 @@ export function buildTiles(dem, userOptions = {}) {
   ready.catch(() => {});
 
   async function* run() {
-    const source = await openDem(dem, { noData: options.noData, cellSize: options.cellSize });
+    const source = await openDem(dem, { noData: options.noData, cellSize: options.cellSize }, platform.fileAccess);
     const grid = new TileGrid({ width: source.width, height: source.height, tileSize: options.tileSize });
     const L = grid.finest;
     const [a, b] = options.levels ? [Math.max(0, options.levels[0]), Math.min(L, options.levels[1])] : [0, L];
@@ -74,11 +80,10 @@ export function buildTiles(dem, userOptions = {}) {
 
     const { signal } = options;
     if (signal?.aborted) throw signal.reason;
-    const env = workerEnvironment();
-    const size = options.workers ?? env.workerCount();
+    const size = options.workers ?? platform.workerCount();
     const pool = new WorkerPool({
       size,
-      spawn: size === 1 ? () => inThreadAdapter((post) => serveJobs(post, { init: env.init })) : env.spawn,
+      spawn: size === 1 ? () => inThreadAdapter((post) => serveJobs(post, { init: async () => lod, handlers: tileJobs, platform })) : platform.spawnWorker,
     });
     const onAbort = () => pool.close(signal.reason);
     signal?.addEventListener('abort', onAbort);

@@ -3,8 +3,7 @@
 // Progress goes to stderr (one redrawn line on a terminal, a line every few seconds otherwise), the
 // summary to stdout.
 
-import { init, writeTileset } from '../wasm/node.js';
-import { tileState } from './write-tileset.js';
+import { init, writeTileset, tileState } from '../wasm/node.js';
 
 const USAGE = `usage: restricted-lod tiles <dem.tif|dem.png> <outDir> [--tile-size N] [--max-error E] [--workers N]
        [--format 3d-tiles|quantized-mesh] [--levels a..b] [--shard i/N]`;

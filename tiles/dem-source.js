@@ -20,21 +20,12 @@
 const geotiff = () => import('geotiff');
 const fastPng = () => import('fast-png');
 import { checkGeoTiff, checkPngEnd } from './dem-check.js';
+import { describe } from '../wasm/describe.js';
 
-// How a file path is read: set by the Node entry (tiles/node-files.js); browsers have no paths.
-let fileAccess = null;
-export function setFileAccess(access) {
-  fileAccess = access;
-}
 
 const isNode = typeof process !== 'undefined' && !!process.versions?.node;
 const hasShared = typeof SharedArrayBuffer === 'function' && (isNode || globalThis.crossOriginIsolated === true);
 
-function describe(value) {
-  if (value === null) return 'null';
-  if (ArrayBuffer.isView(value)) return `a ${value.constructor.name}`;
-  return typeof value === 'object' ? `a ${value.constructor?.name ?? 'object'}` : `${typeof value} ${String(value)}`;
-}
 
 function cellSizePair(cellSize, where) {
   if (cellSize === undefined) return [1, 1];
@@ -124,12 +115,13 @@ function metresPerSample(georeference, height) {
 }
 
 class GeoTiffSource {
-  constructor(tiff, image, origin, { noData }, { name, requiredBytes }) {
+  constructor(tiff, image, origin, { noData }, { name, requiredBytes, fileAccess }) {
     this.tiff = tiff;
     this.image = image;
     this.origin = origin; // how to reopen it in a worker: { path } | { blob } | { buffer }
     this.name = name;
     this.requiredBytes = requiredBytes; // the end of the raster's last block
+    this.fileAccess = fileAccess; // how a path's size is read again (Node)
     this.width = image.getWidth();
     this.height = image.getHeight();
     const bands = image.getSamplesPerPixel();
@@ -158,7 +150,7 @@ class GeoTiffSource {
     // A file read by path can shrink under a run, and its reads then return zeros past the new end;
     // a Blob or bytes in memory cannot.
     if (this.origin.path) {
-      const size = await fileAccess.size(this.origin.path);
+      const size = await this.fileAccess.size(this.origin.path);
       if (size < this.requiredBytes) throw new Error(`buildTiles: ${this.name} was cut short while it was read: it has ${size.toLocaleString('en-US')} bytes now, its raster needs ${this.requiredBytes.toLocaleString('en-US')}`);
     }
     return raster instanceof Float64Array ? raster : Float64Array.from(raster);
@@ -204,7 +196,7 @@ async function pngHeights(bytes, where, name) {
  * Opens a GeoTIFF with open(geotiffModule) and checks that it is whole (tiles/dem-check.js) before
  * the source exists. name: how errors name the file; fileSize: its length in bytes.
  */
-async function openGeoTiff(open, origin, options, { where, name, fileSize }) {
+async function openGeoTiff(open, origin, options, { where, name, fileSize, fileAccess = null }) {
   let tiff, image;
   try {
     tiff = await open(await geotiff());
@@ -215,7 +207,7 @@ async function openGeoTiff(open, origin, options, { where, name, fileSize }) {
   }
   try {
     const requiredBytes = await checkGeoTiff(image, { name: `${where}: ${name}`, fileSize });
-    return new GeoTiffSource(tiff, image, origin, options, { name, requiredBytes });
+    return new GeoTiffSource(tiff, image, origin, options, { name, requiredBytes, fileAccess });
   } catch (error) {
     tiff.close?.();
     throw error;
@@ -232,9 +224,10 @@ async function fromBytes(bytes, options, where, name) {
 
 /**
  * Opens a DEM. options: { noData, cellSize } override what the file says (cellSize: for the local
- * frame of a DEM without georeference).
+ * frame of a DEM without georeference). fileAccess: how this platform reads files by path
+ * (tiles/node-files.js in Node; null in browsers, which have no paths).
  */
-export async function openDem(dem, options = {}) {
+export async function openDem(dem, options = {}, fileAccess = null) {
   const where = 'buildTiles';
   if (dem === null || dem === undefined) throw new TypeError(`${where}: no DEM given`);
   let source;
@@ -244,7 +237,7 @@ export async function openDem(dem, options = {}) {
     if (isPng(head)) {
       source = await fromBytes(await fileAccess.bytes(dem), options, where, dem);
     } else if (isTiff(head)) {
-      source = await openGeoTiff((g) => g.fromFile(dem), { path: dem }, options, { where, name: dem, fileSize: await fileAccess.size(dem) });
+      source = await openGeoTiff((g) => g.fromFile(dem), { path: dem }, options, { where, name: dem, fileSize: await fileAccess.size(dem), fileAccess });
     } else {
       throw new Error(`${where}: ${dem} is neither a GeoTIFF nor a PNG`);
     }
@@ -277,8 +270,8 @@ export async function openDem(dem, options = {}) {
   return source;
 }
 
-/** The source forWorkers() described, opened in a worker. */
-export async function openDescribed(d) {
+/** The source forWorkers() described, opened in a worker (fileAccess: as for openDem). */
+export async function openDescribed(d, fileAccess = null) {
   if (d.kind === 'array') return new ArraySource(d);
   const { fromFile, fromBlob, fromArrayBuffer } = await geotiff();
   let tiff;
@@ -287,5 +280,5 @@ export async function openDescribed(d) {
   else tiff = await fromArrayBuffer(d.buffer);
   // Checked whole when the build opened it; reads here still compare the file's size with d.requiredBytes.
   const origin = d.path ? { path: d.path } : d.blob ? { blob: d.blob } : { buffer: d.buffer };
-  return new GeoTiffSource(tiff, await tiff.getImage(), origin, { noData: d.noData }, { name: d.name, requiredBytes: d.requiredBytes });
+  return new GeoTiffSource(tiff, await tiff.getImage(), origin, { noData: d.noData }, { name: d.name, requiredBytes: d.requiredBytes, fileAccess });
 }

@@ -287,8 +287,8 @@ async function parent(p, { lod, state }) {
 }
 
 export const tileJobs = {
-  'tiles.open': async ({ id, described }, { state }) => {
-    if (!state.has(`dem:${id}`)) state.set(`dem:${id}`, await openDescribed(described));
+  'tiles.open': async ({ id, described }, { state, platform }) => {
+    if (!state.has(`dem:${id}`)) state.set(`dem:${id}`, await openDescribed(described, platform?.fileAccess));
     return { result: true };
   },
   'tiles.close': async ({ id }, { state }) => {

@@ -1,18 +1,15 @@
 // The options of lod.buildTiles, checked in one place (docs/API.md). Errors name the option.
 
-// Tuning measured in docs/tiles.md: the share of a level's budget its edges may use, and the first
-// cut's bound of a coarse tile relative to its budget (against its children's vertices).
-export const DEFAULT_EDGE_SHARE = 0.5;
-export const DEFAULT_CUT_RATIO = 1;
+// The defaults, written once (wasm/index.d.ts repeats them as @default tags and docs/API.md in its
+// buildTiles block; tests/js/defaults.test.js compares them). edgeShare and cutRatio are tuning
+// measured in docs/tiles.md: the share of a level's budget its edges may use, and the first cut's
+// bound of a coarse tile relative to its budget (against its children's vertices).
+export const TILE_DEFAULTS = Object.freeze({ tileSize: 256, maxError: 1, noDataFill: 0, edgeShare: 0.5, cutRatio: 1 });
 
 const KNOWN = ['tileSize', 'maxError', 'workers', 'pinned', 'onProgress', 'signal', 'noData', 'noDataFill', 'cellSize', 'edgeShare', 'cutRatio', 'levels', 'shard', 'resume'];
 
-function describe(value) {
-  if (value === null) return 'null';
-  if (Array.isArray(value)) return 'an Array';
-  if (ArrayBuffer.isView(value)) return `a ${value.constructor.name}`;
-  return typeof value === 'object' ? `a ${value.constructor?.name ?? 'object'}` : `${typeof value} ${String(value)}`;
-}
+import { describe } from '../wasm/describe.js';
+import { checkWorkerCount } from '../wasm/worker-pool.js';
 
 function positive(value, name) {
   if (typeof value !== 'number' || !Number.isFinite(value) || value <= 0) throw new RangeError(`buildTiles: option '${name}' must be a positive number, got ${describe(value)}`);
@@ -28,23 +25,23 @@ export function tileOptions(options) {
   if (options === null || typeof options !== 'object' || Array.isArray(options)) throw new TypeError(`buildTiles: options must be an object, got ${describe(options)}`);
   for (const name of Object.keys(options)) if (!KNOWN.includes(name)) throw new TypeError(`buildTiles: unknown option '${name}' (known: ${KNOWN.join(', ')})`);
   const o = {
-    tileSize: options.tileSize ?? 256,
-    maxError: positive(options.maxError ?? 1, 'maxError'),
+    tileSize: options.tileSize ?? TILE_DEFAULTS.tileSize,
+    maxError: positive(options.maxError ?? TILE_DEFAULTS.maxError, 'maxError'),
     workers: options.workers,
     pinned: options.pinned,
     onProgress: options.onProgress,
     signal: options.signal,
     noData: options.noData,
-    noDataFill: options.noDataFill ?? 0,
+    noDataFill: options.noDataFill ?? TILE_DEFAULTS.noDataFill,
     cellSize: options.cellSize,
-    edgeShare: fraction(options.edgeShare ?? DEFAULT_EDGE_SHARE, 'edgeShare'),
-    cutRatio: positive(options.cutRatio ?? DEFAULT_CUT_RATIO, 'cutRatio'),
+    edgeShare: fraction(options.edgeShare ?? TILE_DEFAULTS.edgeShare, 'edgeShare'),
+    cutRatio: positive(options.cutRatio ?? TILE_DEFAULTS.cutRatio, 'cutRatio'),
     levels: options.levels,
     shard: options.shard,
     resume: options.resume,
   };
   if (!Number.isInteger(o.tileSize) || o.tileSize < 2 || o.tileSize > 4096) throw new RangeError(`buildTiles: option 'tileSize' must be an integer in 2..4096, got ${describe(o.tileSize)}`);
-  if (o.workers !== undefined && (!Number.isInteger(o.workers) || o.workers < 1 || o.workers > 64)) throw new RangeError(`buildTiles: option 'workers' must be an integer in 1..64, got ${describe(o.workers)}`);
+  if (o.workers !== undefined) checkWorkerCount(o.workers, 'buildTiles', describe);
   if (o.pinned !== undefined && !Array.isArray(o.pinned) && !ArrayBuffer.isView(o.pinned)) throw new TypeError(`buildTiles: option 'pinned' must be a Uint32Array of sample ids, got ${describe(o.pinned)}`);
   if (o.onProgress !== undefined && typeof o.onProgress !== 'function') throw new TypeError(`buildTiles: option 'onProgress' must be a function, got ${describe(o.onProgress)}`);
   if (o.signal !== undefined && (typeof o.signal !== 'object' || typeof o.signal?.aborted !== 'boolean')) throw new TypeError(`buildTiles: option 'signal' must be an AbortSignal, got ${describe(o.signal)}`);

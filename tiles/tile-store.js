@@ -1,5 +1,5 @@
-// Where a tileset is written: a directory (Node: tiles/directory-store.js, which wasm/node.js
-// registers) or memory (memoryStore(), for a page that streams its tiles without a server). A store
+// Where a tileset is written: a directory (Node: tiles/directory-store.js, which the Node platform
+// passes down as openDirectory) or memory (memoryStore(), for a page that streams its tiles without a server). A store
 // holds files by relative path ('tiles/3/1/2.glb'):
 //   write(path, bytes)       the whole file, atomically: never seen half-written
 //   read(path)               its bytes, or null when there is none
@@ -8,18 +8,14 @@
 //   clean()                  drops what an interrupted run may have left half-written
 // Keeping node: imports out of this file keeps the browser entry free of them (bundlers refuse them).
 
-let directoryStoreFactory = null;
-
-/** Set by the Node entry: how to open a directory as a store. */
-export function setDirectoryStore(factory) {
-  directoryStoreFactory = factory;
-}
-
-/** The store a caller names: a directory path (Node only) or a store object. */
-export function storeFor(target, where) {
+/**
+ * The store a caller names: a directory path (where openDirectory, the platform's way to open one,
+ * exists: Node) or a store object.
+ */
+export function storeFor(target, where, openDirectory) {
   if (typeof target === 'string') {
-    if (!directoryStoreFactory) throw new TypeError(`${where}: writing a directory needs Node; in a browser pass a store such as memoryStore()`);
-    return directoryStoreFactory(target);
+    if (!openDirectory) throw new TypeError(`${where}: writing a directory needs Node; in a browser pass a store such as memoryStore()`);
+    return openDirectory(target);
   }
   if (target && typeof target.write === 'function' && typeof target.read === 'function') return target;
   throw new TypeError(`${where}: expected a directory path or a store (memoryStore()), got ${target === null ? 'null' : typeof target}`);

@@ -33,10 +33,11 @@ const statePath = (level, x, y) => `.state/${level}/${x}/${y}.tile`;
 
 /**
  * The resume hooks of a tileset (a directory path or a store) for buildTiles:
- * { has(level, x, y), load(level, x, y) } from the tiles' state files.
+ * { has(level, x, y), load(level, x, y) } from the tiles' state files. openDirectory: the
+ * platform's way to open a directory path as a store (tiles/tile-store.js).
  */
-export function tileState(target) {
-  const store = storeFor(target, 'tileState');
+function tileState(target, openDirectory) {
+  const store = storeFor(target, 'tileState', openDirectory);
   return {
     has: (level, x, y) => store.has(statePath(level, x, y)),
     async load(level, x, y) {
@@ -102,10 +103,10 @@ function tilesetJson(info, headers) {
  * options.info) into dir. Returns { written, tiles, triangles, complete, levels: per level
  * { tiles, triangles, maxError } } for the tiles written now.
  */
-export async function writeTileset(tiles, dir, options = {}) {
-  const { format = '3d-tiles' } = options;
+async function writeTileset(tiles, dir, options, openDirectory) {
+  const { format = '3d-tiles' } = options ?? {};
   if (format !== '3d-tiles' && format !== 'quantized-mesh') throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
-  const store = storeFor(dir, 'writeTileset');
+  const store = storeFor(dir, 'writeTileset', openDirectory);
   await store.clean();
   let info = options.info ?? tiles.info;
   let frame = info ? tilesetFrame(info) : null;
@@ -177,4 +178,16 @@ export async function writeTileset(tiles, dir, options = {}) {
     } else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }
   return { ...summary, complete, tiles: headers.size };
+}
+
+/**
+ * writeTileset(tiles, dir, options) and tileState(dir) for a platform whose directories open with
+ * openDirectory (tiles/directory-store.js in Node; null where there are none, and only stores
+ * such as memoryStore() can be written). The entries wasm/node.js and wasm/browser.js export them.
+ */
+export function tilesetWriter(openDirectory) {
+  return {
+    writeTileset: (tiles, dir, options = {}) => writeTileset(tiles, dir, options, openDirectory),
+    tileState: (target) => tileState(target, openDirectory),
+  };
 }

@@ -1,5 +1,7 @@
 // The public JavaScript API (docs/API.md, typed in wasm/index.d.ts) over an instantiated Emscripten
-// module. Shared by the Node entry (node.js) and the browser/bundler entry (browser.js).
+// module. Shared by the Node entry (node.js) and the browser/bundler entry (browser.js), each of
+// which passes its platform (wasm/node-platform.js, wasm/web-platform.js) for the builds in workers
+// and the tiles.
 //
 // Typed arrays go through the wasm heap as wasm/heap.js moves them. Options are checked in
 // wasm/options.js; native handles are owned as in wasm/handles.js.
@@ -10,6 +12,8 @@ import { createCutApi } from './cuts.js';
 import { weldByPosition } from './seams.js';
 import { createHeap, MAX_WASM_BYTES } from './heap.js';
 import { createAsyncBuild } from './async-build.js';
+import { registerModule } from './module-of.js';
+import { progressCallback } from './progress.js';
 import { buildTiles } from '../tiles/build-tiles.js';
 
 // Heap need per vertex / per triangle of a build, used to fail early with a clear message instead of
@@ -20,14 +24,7 @@ import { buildTiles } from '../tiles/build-tiles.js';
 const BYTES_PER_VERTEX = 34;
 const BYTES_PER_TRIANGLE = 42;
 
-// The Emscripten module behind each API object, for the library's own workers (wasm/region-jobs.js)
-// and builds in workers (wasm/async-build.js), out of the object's own keys.
-const modules = new WeakMap();
-export function moduleOf(lod) {
-  return modules.get(lod);
-}
-
-export function createApi(Module) {
+export function createApi(Module, platform) {
   const options = createOptionChecks(Module);
   const { describe } = options;
   const cuts = createCutApi(Module, describe);
@@ -258,20 +255,8 @@ export function createApi(Module) {
 
     const vertexCount = positions.length / o.stride;
     reserve(vertexCount, idx.length / 3, positions.byteLength + idx.byteLength, where);
-    // A callback that throws must not unwind through the native build (it would leak and leave the
-    // module inconsistent): the error is kept, the build is cancelled, and the error rethrown.
-    let callbackError;
-    const progress = o.onProgress || o.signal
-      ? (round, count) => {
-          try {
-            o.onProgress?.(round, count);
-          } catch (error) {
-            callbackError = { error };
-            return false;
-          }
-          return !o.signal?.aborted;
-        }
-      : null;
+    const callback = progressCallback(o);
+    const progress = callback.make();
     const handle = new Module.HierarchyHandle();
     let message;
     try {
@@ -287,7 +272,7 @@ export function createApi(Module) {
     }
     if (message) {
       handle.delete();
-      if (callbackError) throw callbackError.error;
+      if (callback.thrown()) throw callback.thrown().error;
       if (message === 'cancelled') throw abortError(o.signal);
       throw new Error(`${where}: ${message}`);
     }
@@ -295,7 +280,7 @@ export function createApi(Module) {
   }
 
   const buildHierarchyAsync = createAsyncBuild({
-    Module, options, checkInput, handOver, copyOf, buildHierarchy, abortError, wrapHierarchy: (handle) => new Hierarchy(handle),
+    Module, platform, options, checkInput, handOver, copyOf, buildHierarchy, abortError, wrapHierarchy: (handle) => new Hierarchy(handle),
   });
 
   const api = {
@@ -305,12 +290,12 @@ export function createApi(Module) {
     weldByPosition,
     // The defaults of buildHierarchy's options, as the core states them (src/options.h).
     defaultOptions: () => ({ ...options.defaults, stride: 3 }),
-    buildTiles, // terrain tilesets: docs/tiles.md
+    buildTiles: (dem, tileOptions) => buildTiles(dem, tileOptions, { platform, lod: api }), // terrain tilesets: docs/tiles.md
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).
     memoryBytes: () => Module.HEAPU8.length,
     // Top of the allocator's heap in bytes: how much of the wasm memory malloc has ever used.
     heapTopBytes: () => Module.heapTop(),
   };
-  modules.set(api, Module);
+  registerModule(api, Module);
   return api;
 }

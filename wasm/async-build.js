@@ -7,43 +7,42 @@
 //
 // Messages to the workers (wasm/region-jobs.js) carry a region's state as one transferred buffer;
 // every decision is made in the core, here only data moves.
-import { WorkerPool, workerEnvironment } from './worker-pool.js';
+import { WorkerPool, checkWorkerCount } from './worker-pool.js';
 import { sliceOut } from './heap.js';
+import { describe } from './describe.js';
+import { progressCallback } from './progress.js';
 
 // Below this many triangles regions do not pay for their messages: the build runs in this thread.
 const MIN_TRIANGLES_IN_WORKERS = 20000;
-const MAX_WORKERS = 64; // the core numbers regions in 6 bits
-
-// One pool per worker count, kept between builds (a worker loads its wasm instance once).
-const pools = new Map();
-
-function poolOf(size) {
-  let pool = pools.get(size);
-  if (!pool || pool.closed) {
-    pool = new WorkerPool({ size, spawn: workerEnvironment().spawn });
-    pools.set(size, pool);
-  }
-  return pool;
-}
-
-function dropPool(size, pool, reason) {
-  pool.close(reason);
-  if (pools.get(size) === pool) pools.delete(size);
-}
-
-let nextBuildId = 1;
 
 /**
- * Makes buildHierarchyAsync for one module. `api` is what wasm/api.js has: the module, its option
- * checks and heap helpers, the Hierarchy class and the synchronous buildHierarchy.
+ * Makes buildHierarchyAsync for one module. What wasm/api.js has: the module, the platform (how to
+ * start workers and how many), its option checks and heap helpers, the Hierarchy class and the
+ * synchronous buildHierarchy.
  */
-export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf, wrapHierarchy, buildHierarchy, abortError }) {
+export function createAsyncBuild({ Module, platform, options, checkInput, handOver, copyOf, wrapHierarchy, buildHierarchy, abortError }) {
   const where = 'buildHierarchyAsync';
+  // One pool per worker count, kept between builds (a worker loads its wasm instance once).
+  const pools = new Map();
+  let nextBuildId = 1;
+
+  function poolOf(size) {
+    let pool = pools.get(size);
+    if (!pool || pool.closed) {
+      pool = new WorkerPool({ size, spawn: platform.spawnWorker });
+      pools.set(size, pool);
+    }
+    return pool;
+  }
+
+  function dropPool(size, pool, reason) {
+    pool.close(reason);
+    if (pools.get(size) === pool) pools.delete(size);
+  }
 
   function workerCount(requested) {
-    if (requested === undefined) return workerEnvironment().workerCount();
-    if (!Number.isInteger(requested) || requested < 1 || requested > MAX_WORKERS)
-      throw new RangeError(`${where}: option 'workers' must be an integer from 1 to ${MAX_WORKERS}, got ${requested}`);
+    if (requested === undefined) return platform.workerCount();
+    checkWorkerCount(requested, where, describe);
     return requested;
   }
 
@@ -56,19 +55,8 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
     const o = input.o;
     if (o.signal?.aborted) throw abortError(o.signal);
 
-    let callbackError;
-    const progressOf = (detail) =>
-      o.onProgress || o.signal
-        ? (round, count) => {
-            try {
-              o.onProgress?.(round, count, detail());
-            } catch (error) {
-              callbackError = { error };
-              return false;
-            }
-            return !o.signal?.aborted;
-          }
-        : null;
+    const callback = progressCallback(o);
+    const progressOf = (detail) => callback.make(detail);
 
     const began = performance.now();
     const main = new Module.AsyncBuildHandle();
@@ -150,7 +138,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
           regionTriangles = rounds.map((round) => round.triangles);
           const detail = () => ({ inWorkers: true, regions: regionTriangles.map((t) => ({ triangles: t })) });
           const end = main.endRound(removed, Uint32Array.from(steps, (n) => n ?? 0), triangles, maxError, progressOf(detail));
-          if (end.cancelled) throw callbackError ? callbackError.error : abortError(o.signal);
+          if (end.cancelled) throw callback.thrown() ? callback.thrown().error : abortError(o.signal);
           ++roundsInPhase;
           if (!end.goOn) {
             regionsDone = true;
@@ -170,7 +158,7 @@ export function createAsyncBuild({ Module, options, checkInput, handOver, copyOf
       const finished = handle.finishAsync(main, progressOf(() => ({ inWorkers: false })));
       if (finished) {
         handle.delete();
-        if (callbackError) throw callbackError.error;
+        if (callback.thrown()) throw callback.thrown().error;
         if (finished === 'cancelled') throw abortError(o.signal);
         throw new Error(`${where}: ${finished}`);
       }

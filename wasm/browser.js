@@ -1,17 +1,19 @@
 // Browser, worker and bundler entry: the ES module build, with the .wasm resolved relative to this
 // file (Vite and webpack see the `new URL(..., import.meta.url)` and ship the file; esbuild leaves it
-// to the app, which passes init({ wasmUrl }): docs/deploy.md).
+// to the app, which passes init({ wasmUrl }): docs/deploy.md). How to start the library's own
+// workers goes down as a platform object (wasm/web-platform.js).
 import factory from '../dist/restricted-lod.web.js';
 import { createApi } from './api.js';
-import { setWorkerEnvironment, defaultWorkerCount } from './worker-pool.js';
+import { webPlatform } from './web-platform.js';
+import { tilesetWriter } from '../tiles/write-tileset.js';
 
 export { weldByPosition } from './seams.js';
-export { writeTileset } from '../tiles/write-tileset.js';
 export { memoryStore } from '../tiles/tile-store.js';
 
+/** writeTileset(tiles, store, options) and tileState(store): docs/tiles.md (no directories here). */
+export const { writeTileset, tileState } = tilesetWriter(null);
+
 let instance;
-// What the first init() was told, for the library's own workers (they load the module too).
-let given = {};
 
 /**
  * Loads the module once; later calls return the same instance.
@@ -21,49 +23,19 @@ let given = {};
  */
 export function init(options = {}) {
   if (!instance) {
-    given = { wasmUrl: options.wasmUrl && String(options.wasmUrl), workerUrl: options.workerUrl && String(options.workerUrl) };
+    // What the first init() was told, for the library's own workers (they load the module too).
+    const given = { wasmUrl: options.wasmUrl && String(options.wasmUrl), workerUrl: options.workerUrl && String(options.workerUrl) };
     const wasmUrl = options.wasmUrl ?? new URL('../dist/restricted-lod.web.wasm', import.meta.url);
     // Emscripten's own message ("both async and sync fetching of the wasm failed") names no URL.
     const failed = (err) => {
       throw new Error(`init: could not load the WebAssembly module from ${wasmUrl} (${err?.message ?? err}); ` +
         'a bundler that does not ship the .wasm, such as esbuild, needs it copied from the package\'s dist/ and passed as init({ wasmUrl })', { cause: err });
     };
-    instance = factory({ locateFile: () => String(wasmUrl) }).then(createApi, failed);
+    const platform = webPlatform(given);
+    instance = factory({ locateFile: () => String(wasmUrl) }).then((module) => createApi(module, platform), failed);
     instance.catch(() => {
       instance = undefined;
     });
   }
   return instance;
 }
-
-// A pool worker (wasm/worker-pool.js) as a module Web Worker. The Worker and its URL are one
-// expression so that bundlers (Vite, webpack) follow it and ship wasm/worker-web.js with its imports.
-// The worker loads the module with the same wasmUrl as this thread did.
-function spawnWebWorker() {
-  const worker = given.workerUrl
-    ? new Worker(given.workerUrl, { type: 'module' })
-    : new Worker(new URL('./worker-web.js', import.meta.url), { type: 'module' });
-  if (given.wasmUrl) worker.postMessage({ configure: { wasmUrl: given.wasmUrl } });
-  let onExit = () => {};
-  worker.onerror = (event) => {
-    event.preventDefault?.();
-    onExit(event.message || 'the worker failed to load or threw');
-  };
-  return {
-    worker,
-    post: (message, transfer) => worker.postMessage(message, transfer),
-    terminate: () => worker.terminate(),
-    onMessage: (cb) => {
-      worker.onmessage = (event) => cb(event.data);
-    },
-    onExit: (cb) => {
-      onExit = cb;
-    },
-  };
-}
-
-setWorkerEnvironment({
-  spawn: spawnWebWorker,
-  workerCount: () => defaultWorkerCount(globalThis.navigator?.hardwareConcurrency ?? 1),
-  init,
-});

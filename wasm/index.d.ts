@@ -87,9 +87,9 @@ export interface Georeference {
 }
 
 export interface TileOptions {
-  /** Cells along a finest tile's edge (default 256). */
+  /** Cells along a finest tile's edge. @default 256 */
   tileSize?: number;
-  /** The finest tiles' error bound in height units (default 1); level l's is maxError * 2^(L - l). */
+  /** The finest tiles' error bound in height units; level l's is maxError * 2^(L - l). @default 1 */
   maxError?: number;
   /** Workers (default: the machine's parallelism, at most 8); 1 builds in this thread. */
   workers?: number;
@@ -100,19 +100,19 @@ export interface TileOptions {
   signal?: AbortSignal;
   /** Overrides the file's nodata value. */
   noData?: number | null;
-  /** The height of a nodata corner with no valid sample along its edges (default 0). */
+  /** The height of a nodata corner with no valid sample along its edges. @default 0 */
   noDataFill?: number;
   /** Sample spacing for the local frame of a DEM without georeference. */
   cellSize?: number | [number, number];
-  /** The share of a level's budget its edges may use (default 0.5). */
+  /** The share of a level's budget its edges may use. @default 0.5 */
   edgeShare?: number;
-  /** A coarse tile's first cut, relative to its budget (default 1). */
+  /** A coarse tile's first cut, relative to its budget. @default 1 */
   cutRatio?: number;
   /** Only these levels [first, last]; the level below `last` must already be in `resume`. */
   levels?: [number, number];
   /** Only the subtrees under level levels[0]'s tiles numbered i modulo N: [i, N]. */
   shard?: [number, number];
-  /** Tiles already built (writeTileset's tileState(dir)): skipped, and loaded when a parent needs them. */
+  /** Tiles already built (tileState(dir)): skipped, and loaded when a parent needs them. */
   resume?: { has(level: number, x: number, y: number): boolean | Promise<boolean>; load(level: number, x: number, y: number): Tile | null | Promise<Tile | null> };
 }
 
@@ -183,6 +183,12 @@ export function memoryStore(): TileStore & { files: Map<string, Uint8Array> };
 
 /** Writes a tileset into a directory (Node) or a store (memoryStore()): docs/tiles.md. */
 export function writeTileset(tiles: TileIterable | AsyncIterable<Tile>, dir: string | TileStore, options?: { format?: '3d-tiles' | 'quantized-mesh'; info?: TileInfo }): Promise<TilesetSummary>;
+
+/**
+ * The tiles a tileset (a directory in Node, or a store) already holds, as buildTiles's `resume`:
+ * a run that stopped goes on from them (docs/tiles.md "Resume").
+ */
+export function tileState(dir: string | TileStore): NonNullable<TileOptions['resume']>;
 
 /**
  * A mesh whose vertices are split along UV or normal seams, welded by position for the build

@@ -4,9 +4,12 @@ import { Worker } from 'node:worker_threads';
 import { availableParallelism, cpus } from 'node:os';
 import { defaultWorkerCount } from './worker-pool.js';
 
-/** An adapter for wasm/worker-pool.js over a new worker_threads Worker running wasm/worker-node.js. */
-export function spawnNodeWorker() {
-  const worker = new Worker(new URL('./worker-node.js', import.meta.url));
+/**
+ * An adapter for wasm/worker-pool.js over a new worker_threads Worker running `script` (the
+ * library's own worker entry, wasm/worker-node.js, unless another is named).
+ */
+export function spawnNodeWorker(script = new URL('./worker-node.js', import.meta.url)) {
+  const worker = new Worker(script);
   let why = null;
   let onExit = () => {};
   worker.on('error', (error) => {

@@ -5,12 +5,7 @@
 // (Module.checkOptions), so neither is written here. This file knows only each field's JavaScript
 // type, and the wrapper's own options: how the input is laid out and the callbacks.
 
-function describe(value) {
-  if (value === null) return 'null';
-  if (Array.isArray(value)) return 'an Array';
-  if (ArrayBuffer.isView(value)) return `a ${value.constructor.name}`;
-  return typeof value === 'object' ? `a ${value.constructor?.name ?? 'object'}` : `${typeof value} ${String(value)}`;
-}
+import { describe } from './describe.js';
 
 const INT32_MAX = 2 ** 31 - 1;
 const UINT32_MAX = 2 ** 32 - 1;

@@ -1,5 +1,5 @@
-// Entry of a Node worker_threads worker of the pool (wasm/node-workers.js spawns it): the jobs of
-// wasm/worker-jobs.js over parentPort, with the library loaded through wasm/node.js.
+// Entry of a Node worker_threads worker of the pool (wasm/node-workers.js spawns it): the library's
+// jobs (wasm/library-jobs.js) over parentPort, with the library loaded through wasm/node.js.
 import { parentPort } from 'node:worker_threads';
 
 // geotiff's decoder pool imports the `web-worker` package, which takes any worker thread without a
@@ -11,10 +11,14 @@ globalThis.Worker ??= class {
   }
 };
 const { init } = await import('./node.js');
+const { nodePlatform } = await import('./node-platform.js');
 const { serveJobs } = await import('./worker-jobs.js');
+const { libraryJobs } = await import('./library-jobs.js');
 
 const onMessage = serveJobs((message, transfer) => parentPort.postMessage(message, transfer), {
   init,
+  handlers: libraryJobs,
+  platform: nodePlatform(),
   // Let the error message reach the main thread before the thread ends.
   exit: (code) => setTimeout(() => process.exit(code), 10),
 });

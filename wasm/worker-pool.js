@@ -1,8 +1,9 @@
 // A small pool of workers, the same in Node and in browsers: the environment comes in through
 // `spawn(i)`, which returns an adapter { post(msg, transfer), terminate(), onMessage(cb), onExit(cb) }
-// (wasm/node-workers.js for worker_threads, wasm/browser.js for Web Workers, inThreadAdapter below
-// for no worker at all). Jobs are named by a kind; the worker side (wasm/worker-jobs.js) maps each
-// kind to a handler, which may keep state between calls on the same worker.
+// (the platform's spawnWorker: wasm/node-workers.js for worker_threads, wasm/web-platform.js for Web
+// Workers; inThreadAdapter below for no worker at all). Jobs are named by a kind; the worker side
+// (wasm/worker-jobs.js) maps each kind to a handler, which may keep state between calls on the same
+// worker. The pool knows no kind of job: the features bring theirs (wasm/library-jobs.js).
 //
 // Protocol: main -> worker { id, kind, payload }; worker -> main { id, progress } while running, then
 // { id, result } or { id, error: { message, name, stack } }.
@@ -158,20 +159,18 @@ export function inThreadAdapter(serve) {
   };
 }
 
-/** The default pool size: the machine's parallelism, at most 8. */
+/** The most workers a pool takes by default, whatever the machine's parallelism. */
+export const DEFAULT_MAX_WORKERS = 8;
+/** The most workers a caller may ask for (the core numbers the regions of a build in 6 bits). */
+export const MAX_WORKERS = 64;
+
+/** The default pool size: the machine's parallelism, at most DEFAULT_MAX_WORKERS. */
 export function defaultWorkerCount(available) {
-  return Math.max(1, Math.min(8, Math.floor(available) || 1));
+  return Math.max(1, Math.min(DEFAULT_MAX_WORKERS, Math.floor(available) || 1));
 }
 
-// How this environment makes workers, set by the entry that loaded the library (wasm/node.js or
-// wasm/browser.js): { spawn(i) -> adapter, workerCount() -> default size, init() -> the library }.
-let environment = null;
-
-export function setWorkerEnvironment(env) {
-  environment = env;
-}
-
-export function workerEnvironment() {
-  if (!environment) throw new Error('restricted-lod: no worker environment (load the library through its node or browser entry)');
-  return environment;
+/** Throws unless `value` (an option 'workers') is an integer from 1 to MAX_WORKERS. */
+export function checkWorkerCount(value, where, describe) {
+  if (!Number.isInteger(value) || value < 1 || value > MAX_WORKERS)
+    throw new RangeError(`${where}: option 'workers' must be an integer from 1 to ${MAX_WORKERS}, got ${describe(value)}`);
 }

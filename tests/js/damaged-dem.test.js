@@ -9,8 +9,7 @@ import { mkdtempSync, rmSync, writeFileSync, existsSync, truncateSync } from 'no
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { encode } from 'fast-png';
-import { init, writeTileset } from '../../wasm/node.js';
-import { tileState } from '../../tiles/write-tileset.js';
+import { init, writeTileset, tileState } from '../../wasm/node.js';
 import { layoutGeoTiff } from '../../lib/geotiff-layout.js';
 import { files } from './dir-files.js';
 import { terrain, geotiffBytes } from './tile-dems.js';

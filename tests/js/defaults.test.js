@@ -3,6 +3,7 @@
 // what the built module says, so that neither can drift.
 import { readFileSync } from 'node:fs';
 import { init } from '../../wasm/node.js';
+import { TILE_DEFAULTS } from '../../tiles/tile-options.js';
 
 const read = (path) => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
 
@@ -19,10 +20,10 @@ function valueOf(text) {
   throw new Error(`not a default value: ${text}`);
 }
 
-/** name -> default, from the `@default` tags of HierarchyOptions in wasm/index.d.ts. */
-function typedDefaults() {
+/** name -> default, from the `@default` tags of an interface (HierarchyOptions) in wasm/index.d.ts. */
+function typedDefaults(name = 'HierarchyOptions') {
   const source = read('wasm/index.d.ts');
-  const body = /export interface HierarchyOptions \{([\s\S]*?)\n\}/.exec(source)[1];
+  const body = new RegExp(`export interface ${name} \\{([\\s\\S]*?)\\n\\}`).exec(source)[1];
   const found = {};
   for (const m of body.matchAll(/\/\*\*((?:(?!\*\/)[\s\S])*)\*\/\s*(\w+)\?:/g)) {
     const tag = /@default\s+(.+)/.exec(m[1]);
@@ -71,4 +72,20 @@ test('a changed default would be caught: the parsers read real values', () => {
   expect(valueOf('1 / 28')).toBeCloseTo(1 / 28, 15);
   expect(valueOf("'auto'")).toBe('auto');
   expect(Object.keys(documentedDefaults()).length).toBeGreaterThanOrEqual(Object.keys(defaults).length);
+});
+
+/** name -> default, from the lod.buildTiles options block of docs/API.md (several options a line). */
+function documentedTileDefaults() {
+  const block = /lod\.buildTiles\(dem, \{[^\n]*\n([\s\S]*?)\n\}\);/.exec(read('docs/API.md'))[1];
+  const found = {};
+  for (const line of block.split('\n')) {
+    const code = line.split('//')[0];
+    for (const m of code.matchAll(/(\w+):\s*(-?[\d.]+|'[^']*')\s*(?=,|$)/g)) found[m[1]] = valueOf(m[2]);
+  }
+  return found;
+}
+
+test('the tile options\' defaults, written once in tiles/tile-options.js, are the ones the types and docs/API.md give', () => {
+  expect(typedDefaults('TileOptions')).toEqual({ ...TILE_DEFAULTS });
+  expect(documentedTileDefaults()).toEqual({ ...TILE_DEFAULTS });
 });

@@ -1,10 +1,14 @@
-// wasm/worker-pool.js on its own, with real worker_threads workers (wasm/worker-node.js) and the
-// pool's own test jobs (wasm/worker-jobs.js): a job, state kept between calls on one worker, a
-// worker killed mid-call, a job that fails, close() with calls pending, and the in-thread adapter.
+// wasm/worker-pool.js on its own, with real worker_threads workers that speak the library's worker
+// protocol (wasm/worker-jobs.js) with the test jobs of tests/js/workers/pool-jobs.js: a job, state
+// kept between calls on one worker, a worker killed mid-call, a job that fails, close() with calls
+// pending, and the in-thread adapter.
 import { WorkerPool, inThreadAdapter } from '../../wasm/worker-pool.js';
-import { spawnNodeWorker } from '../../wasm/node-workers.js';
+import { spawnNodeWorker as spawnLibraryWorker } from '../../wasm/node-workers.js';
 import { serveJobs } from '../../wasm/worker-jobs.js';
 import { init } from '../../wasm/node.js';
+import { poolJobs } from './workers/pool-jobs.js';
+
+const spawnNodeWorker = () => spawnLibraryWorker(new URL('./workers/pool-worker.js', import.meta.url));
 
 test('a job runs on a worker and its result comes back', async () => {
   const pool = new WorkerPool({ size: 2, spawn: spawnNodeWorker });
@@ -74,7 +78,7 @@ test('close() terminates the workers and rejects pending and queued calls with i
 });
 
 test('the in-thread adapter runs the same handlers without a worker', async () => {
-  const pool = new WorkerPool({ size: 1, spawn: () => inThreadAdapter((post) => serveJobs(post, { init })) });
+  const pool = new WorkerPool({ size: 1, spawn: () => inThreadAdapter((post) => serveJobs(post, { init, handlers: poolJobs })) });
   try {
     expect(await pool.run('pool.count', { add: 4 })).toBe(4);
     expect(await pool.run('pool.count', { add: 1 })).toBe(5);

@@ -1,6 +1,6 @@
 // A typed tour of the whole public API. It must type-check under `strict` (tests/js/package.test.js
 // runs tsc on it); each @ts-expect-error line must be an error, so types that were `any` would fail.
-import { init, writeTileset } from 'restricted-lod';
+import { init, writeTileset, tileState } from 'restricted-lod';
 import type {
   AsyncHierarchyOptions,
   BuildProgressDetail,
@@ -159,7 +159,7 @@ async function tiles(): Promise<number> {
     triangles += t.indices.length / 3 + t.samples.length + t.edges.west.length + t.level + t.x + t.y + t.geometricError + t.heights[0];
   }
   const info: TileInfo = await iterable.ready;
-  const summary = await writeTileset(lod.buildTiles('dem.tif'), 'out', { format: '3d-tiles' });
+  const summary = await writeTileset(lod.buildTiles('dem.tif', { resume: tileState('out') }), 'out', { format: '3d-tiles' });
   // @ts-expect-error the formats are '3d-tiles' and 'quantized-mesh'
   await writeTileset(iterable, 'out', { format: 'obj' });
   // @ts-expect-error tileSize is a number

@@ -320,12 +320,16 @@ export async function streamsBundledTileset(s) {
  * A GeoTIFF given to the page (the file input; a drop goes the same way) is tiled in the page's
  * workers by lod.buildTiles and streamed from memory. `bytes`: the GeoTIFF; `expected`: its tile count.
  */
+/** A check run alone (jest -t) first opens the page on the bundled tileset. */
+async function openWhenAlone(s) {
+  if (s.page.url().includes('?test')) return;
+  await s.page.goto(`${s.url}?test&sample=tileset`);
+  await s.page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+}
+
 export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   const { page } = s;
-  if (!page.url().includes('?test')) { // run alone: open the page on the bundled tileset first
-    await page.goto(`${s.url}?test&sample=tileset`);
-    await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
-  }
+  await openWhenAlone(s);
   await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
   await page.getByTestId('file-input').setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
   await page.waitForFunction(() => window.__demo.tileset?.source === 'memory' || document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 180_000, polling: 100 });
@@ -365,10 +369,7 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
  */
 export async function refusesDamagedDem(s, tiffBytes, pngBytes) {
   const { page } = s;
-  if (!page.url().includes('?test')) { // run alone: open the page on the bundled tileset first
-    await page.goto(`${s.url}?test&sample=tileset`);
-    await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
-  }
+  await openWhenAlone(s);
   await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
   const status = () => s.text('status');
   await page.getByTestId('file-input').setInputFiles({ name: 'cut.tif', mimeType: 'image/tiff', buffer: Buffer.from(tiffBytes) });
