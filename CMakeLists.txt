@@ -22,7 +22,8 @@ if(RLOD_FUZZ AND NOT EMSCRIPTEN)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+# src/ in folders by layer (docs/DESIGN.md "Where each part lives"); includes are src-relative.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(rlod_core STATIC ${CORE_SOURCES})
 target_include_directories(rlod_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 

@@ -288,7 +288,7 @@ export function createApi(Module, platform) {
     buildHierarchy,
     buildHierarchyAsync,
     weldByPosition,
-    // The defaults of buildHierarchy's options, as the core states them (src/options.h).
+    // The defaults of buildHierarchy's options, as the core states them (src/base/options.h).
     defaultOptions: () => ({ ...options.defaults, stride: 3 }),
     buildTiles: (dem, tileOptions) => buildTiles(dem, tileOptions, { platform, lod: api }), // terrain tilesets: docs/tiles.md
     // Current size of the wasm memory in bytes (it only grows, so this is also the peak).

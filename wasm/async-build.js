@@ -1,7 +1,7 @@
 // lod.buildHierarchyAsync: a build in workers (docs/DESIGN.md, "Builds in workers"). The mesh is cut
 // into regions, one per worker, whose shared vertices are locked; every worker runs its region's
 // rounds in its own wasm instance, and this thread keeps them in step: each round it picks one price
-// bound for all regions from their histograms (src/async_build.h), gathers their contractions into
+// bound for all regions from their histograms (src/build/regions/async_build.h), gathers their contractions into
 // one hierarchy, and after a few rounds cuts the mesh again across the old cuts. The coarse rounds at
 // the end run here. The result is an ordinary Hierarchy in this module.
 //

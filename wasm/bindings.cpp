@@ -20,7 +20,7 @@
 
 #include "binding_support.h"
 #include "region_bindings.h"
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 using emscripten::val;
 

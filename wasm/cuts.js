@@ -1,5 +1,5 @@
 // Cuts through a hierarchy (docs/API.md "Cuts"): the option checks of extract() and cut(), and the
-// incremental Cut object. The native side is src/cuts.h through wasm/bindings.cpp.
+// incremental Cut object. The native side is src/hierarchy/cuts.h through wasm/bindings.cpp.
 
 import { NativeHandle, disposable } from './handles.js';
 

@@ -1,6 +1,6 @@
 // Options of the public API: every check in one place.
 //
-// The core's options (src/options.h) reach JavaScript field by field under the same names; their
+// The core's options (src/base/options.h) reach JavaScript field by field under the same names; their
 // defaults come from there (Module.defaultOptions()) and their ranges are checked there
 // (Module.checkOptions), so neither is written here. This file knows only each field's JavaScript
 // type, and the wrapper's own options: how the input is laid out and the callbacks.

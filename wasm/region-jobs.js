@@ -1,5 +1,5 @@
 // The worker side of a build in workers (wasm/async-build.js): each region of a build is a session
-// in this worker's wasm instance (src/region_session.h), kept between the coordinator's calls. The
+// in this worker's wasm instance (src/build/regions/region_session.h), kept between the coordinator's calls. The
 // coordinator names a session by build and region; every call after 'region.build' finds it again.
 import { moduleOf } from './module-of.js';
 import { createHeap, sliceOut } from './heap.js';

@@ -1,13 +1,13 @@
 // The bindings of a build in workers (wasm/async-build.js): the coordinator in the caller's
 // instance, and a region in each worker's. Marshalling only: every decision is in the core
-// (src/async_build.h, src/region_session.h).
+// (src/build/regions/async_build.h, src/build/regions/region_session.h).
 #pragma once
 #include <emscripten/val.h>
 
 #include <memory>
 #include <string>
 
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 // Large results stay in the handle until the wrapper has copied them out of the heap with a slice
 // (embind's typed-array constructor copies a few megabytes in tens of milliseconds): they are

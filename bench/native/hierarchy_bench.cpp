@@ -10,7 +10,7 @@
 #include <malloc.h>
 #endif
 
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 #include "../../tests/native/test_meshes.h"
 
 using rlod::testing::Mesh;

@@ -20,7 +20,7 @@
 
 #include "fuzz_common.h"
 #include "fuzz_meshes.h"
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 using namespace rlod;
 using rlod::fuzz::Bytes;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "level_validator.h"
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 #include "surface_validator.h"
 
 namespace rlod::fuzz {

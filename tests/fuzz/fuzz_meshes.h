@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "fuzz_common.h"
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 #include "test_meshes.h"
 
 namespace rlod::fuzz {

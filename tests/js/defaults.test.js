@@ -1,4 +1,4 @@
-// Defaults are written once, in src/options.h (and the wrapper's stride); the types and the API
+// Defaults are written once, in src/base/options.h (and the wrapper's stride); the types and the API
 // document repeat them for readers. This test reads both documents and compares every default with
 // what the built module says, so that neither can drift.
 import { readFileSync } from 'node:fs';

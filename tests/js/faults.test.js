@@ -8,7 +8,7 @@
 // Out of memory: the wrapper reserves a build's measured need before it starts (wasm/api.js), so an
 // input that is simply too large is refused with an Error up front (tests/js/errors.test.js). These
 // tests reach an allocation failure past that reservation: the contraction planner's tables are
-// O(d^3) bytes for a vertex of degree d with no 1-step target (src/contraction_planner.cpp), and the
+// O(d^3) bytes for a vertex of degree d with no 1-step target (src/contraction/contraction_planner.cpp), and the
 // step-by-step API and builds with unlimited maxDegree/maxSteps plan such vertices.
 import { Worker } from 'node:worker_threads';
 

@@ -94,3 +94,33 @@ test('no module lets another set its module-level state', () => {
   const setters = modules.filter((m) => /^export\s+(async\s+)?function\s+set[A-Z]/m.test(readFileSync(m, 'utf8')) && !m.includes(`${join(root, 'web')}`));
   expect(setters.map((m) => relative(root, m))).toEqual([]);
 });
+
+// src/ in folders by layer, lowest first (docs/DESIGN.md "Where each part lives"): a file includes
+// only its own folder's headers and those of lower layers; the public header and the internal one
+// at the top may include any.
+const LAYERS = ['base', 'geometry', 'mesh', 'contraction', 'errors', 'rounds', 'hierarchy', 'build', 'build/regions', '.'];
+
+function sourcesUnder(dir) {
+  return readdirSync(dir).flatMap((name) => {
+    const path = join(dir, name);
+    return statSync(path).isDirectory() ? sourcesUnder(path) : /\.(h|cpp)$/.test(name) ? [path] : [];
+  });
+}
+
+const layerOf = (path) => LAYERS.indexOf(dirname(relative(join(root, 'src'), path)) || '.');
+
+test('every file of src/ is in a layer, and no include goes up a layer', () => {
+  const sources = sourcesUnder(join(root, 'src'));
+  expect(sources.length).toBeGreaterThan(60);
+  const unplaced = sources.filter((f) => layerOf(f) < 0).map((f) => relative(root, f));
+  expect(unplaced).toEqual([]);
+  const upward = [];
+  for (const file of sources)
+    for (const m of readFileSync(file, 'utf8').matchAll(/^#include "([^"]+)"/gm)) {
+      const target = join(root, 'src', m[1]);
+      const layer = layerOf(target);
+      if (layer < 0) upward.push(`${relative(root, file)} includes "${m[1]}", which is in no layer (includes are src-relative)`);
+      else if (layer > layerOf(file)) upward.push(`${relative(root, file)} includes "${m[1]}" (layer ${LAYERS[layer]} is above ${LAYERS[layerOf(file)]})`);
+    }
+  expect(upward).toEqual([]);
+});

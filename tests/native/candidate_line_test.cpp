@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "candidate_line.h"
+#include "rounds/candidate_line.h"
 
 namespace {
 

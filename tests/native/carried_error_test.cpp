@@ -9,11 +9,11 @@
 #include <random>
 #include <vector>
 
-#include "carried_error.h"
-#include "contraction_planner.h"
-#include "predicates.h"
-#include "planar_mode.h"
-#include "rounds.h"
+#include "errors/carried_error.h"
+#include "contraction/contraction_planner.h"
+#include "geometry/predicates.h"
+#include "rounds/planar_mode.h"
+#include "rounds/rounds.h"
 #include "test_meshes.h"
 
 using rlod::CarriedError;

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "chunked_array.h"
+#include "base/chunked_array.h"
 
 using rlod::ChunkedArray;
 

@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "contraction_log.h"
+#include "hierarchy/contraction_log.h"
 
 using rlod::ContractionLog;
 using rlod::ContractionRecord;

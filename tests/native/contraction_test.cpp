@@ -12,8 +12,8 @@
 #include <set>
 #include <array>
 
-#include "contraction.h"
-#include "predicates.h"
+#include "contraction/contraction.h"
+#include "geometry/predicates.h"
 #include "test_meshes.h"
 
 using rlod::ContractionPlanner;

@@ -11,10 +11,10 @@
 #include <set>
 #include <vector>
 
-#include "build_hierarchy.h"
-#include "cuts.h"
+#include "build/build_hierarchy.h"
+#include "hierarchy/cuts.h"
 #include "level_validator.h"
-#include "predicates.h"
+#include "geometry/predicates.h"
 #include "test_meshes.h"
 
 using rlod::Cut;

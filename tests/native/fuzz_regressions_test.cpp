@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include "build_hierarchy.h"
+#include "build/build_hierarchy.h"
 #include "test_meshes.h"
-#include "triangulation.h"
+#include "mesh/triangulation.h"
 
 using rlod::Hierarchy;
 using rlod::testing::Mesh;
@@ -30,11 +30,11 @@ void build(const Mesh& m, Hierarchy& h) {
 // coordinate to int out of range in TriangleGrid::clampCell (static_cast<int>(t) with
 // t = (x - minX) / cellW): undefined behaviour, reported by UBSan as "1e+30 is outside the range of
 // representable values of type 'int'". The JS API reached it with h.locate(1e30, 0, level). Fixed:
-// clampCell clamps in double first (src/triangle_grid.h).
+// clampCell clamps in double first (src/geometry/triangle_grid.h).
 // Non-finite coordinates failed even in a plain build: locate(INFINITY, 1) and locate(NAN, 1)
 // returned true with some triangle, because Hierarchy::contains rejected a point only when
 // orient2d(...) < 0, and orient2d of a NaN or infinite point is NaN. Fixed: locate() of a
-// non-finite point is false (src/hierarchy.cpp).
+// non-finite point is false (src/hierarchy/hierarchy.cpp).
 TEST(FuzzRegressions, LocateFarOutsideTheDomainIsNull) {
   const Mesh m = rlod::testing::grid(5, 5);
   Hierarchy h;
@@ -53,7 +53,7 @@ TEST(FuzzRegressions, LocateFarOutsideTheDomainIsNull) {
 // Finding 1, second form (hierarchy_adversarial): coordinates near the top of the double range
 // (x in [-2^1023, 2^1023], valid: every orientation is exact) make the grid's extent maxX - minX
 // overflow to infinity, so cellW is infinite, (x - minX) / cellW is NaN for the far corner, and
-// TriangleGrid's constructor (forEachCell -> cellOf -> clampCell, src/triangle_grid.h:56) converts
+// TriangleGrid's constructor (forEachCell -> cellOf -> clampCell, src/geometry/triangle_grid.h:56) converts
 // NaN to int on the first locate().
 TEST(FuzzRegressions, LocateOnADomainWhoseExtentOverflows) {
   Mesh m = rlod::testing::grid(3, 3);
@@ -89,7 +89,7 @@ TEST(FuzzRegressions, FlipRefusesAPinnedEdge) {
 // four coordinates in a point-triangle distance overflowed, inf - inf made the distance NaN, and
 // SurfaceError::deal, whose comparisons NaN fails, linked the point behind the head of a list that
 // did not exist: a crash in a plain build too. Fixed: such a distance is infinite
-// (src/surface_error.cpp), still a bound.
+// (src/errors/surface_error.cpp), still a bound.
 TEST(FuzzRegressions, SurfaceDistancesThatOverflowAreInfiniteNotNaN) {
   Mesh m;
   const double p[16][3] = {{0, 9.2008411248884854e-315, 0},

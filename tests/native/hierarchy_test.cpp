@@ -6,8 +6,8 @@
 #include <iostream>
 #include <random>
 
-#include "build_hierarchy.h"
-#include "restricted_lod.h"
+#include "build/build_hierarchy.h"
+#include "restricted_lod_internal.h"
 #include "level_validator.h"
 #include "test_meshes.h"
 

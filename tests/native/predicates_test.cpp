@@ -4,7 +4,7 @@
 // six coordinates (from the IEEE bit pattern, not frexp), then forms the differences and the
 // determinant (bx-ax)(cy-ay) - (by-ay)(cx-ax) in a small signed big-integer type. Nothing is shared
 // with the library's expansion arithmetic or its fixed-point fallback.
-#include "predicates.h"
+#include "geometry/predicates.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "radix_sort.h"
+#include "base/radix_sort.h"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 namespace rlod::testing {
 

@@ -9,11 +9,11 @@
 #include <random>
 #include <string>
 
-#include "build_hierarchy.h"
+#include "build/build_hierarchy.h"
 #include "level_validator.h"
 #include "obj_loader.h"
 #include "region_driver.h"
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 #include "surface_validator.h"
 #include "test_meshes.h"
 

@@ -3,7 +3,7 @@
 // Most polygons have small integer coordinates, which makes collinear runs, touching vertices and
 // overlaps common, and lets the brute force use exact 64-bit integer arithmetic (independent of
 // orient2d). Polygons with general double coordinates use a brute force over rlod::orientSign.
-#include "simple_polygon.h"
+#include "geometry/simple_polygon.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "predicates.h"
+#include "geometry/predicates.h"
 
 namespace {
 

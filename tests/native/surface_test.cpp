@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "build_hierarchy.h"
+#include "build/build_hierarchy.h"
 #include "obj_loader.h"
 #include "surface_validator.h"
 

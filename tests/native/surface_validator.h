@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 namespace rlod::testing {
 

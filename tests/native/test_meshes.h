@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "restricted_lod.h"
+#include "restricted_lod_internal.h"
 
 namespace rlod::testing {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "test_meshes.h"
-#include "triangulation.h"
+#include "mesh/triangulation.h"
 
 using rlod::Triangulation;
 using rlod::testing::Mesh;

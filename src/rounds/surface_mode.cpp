@@ -1,0 +1,175 @@
+#include "rounds/surface_mode.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rlod {
+
+SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
+    : t_(t), byError_(options.priority == Priority::kError), fraction_(options.roundFraction), error_(t),
+      inputVertices_(t.vertexCount()) {
+  if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
+}
+
+Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
+  Options options = given;
+  exact_ = byError_ && vertexCount < kExactShare * inputVertices_;
+  if (byError_ && vertexCount < kCoarseVertices) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
+  return options;
+}
+
+double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
+  const double stop = options.roundFraction > fraction_ ? kPressedStop : exact_ ? kExactEarlyStop : kEarlyStop;
+  return stop * levelMaxError();
+}
+
+// Locked vertices (pins, pinned edges, cut edges, split and zero-area corners) never move. Unless
+// keepBoundary, a boundary vertex may slide along the boundary onto a boundary neighbour when it is
+// not a corner: when the boundary runs on straight through it, or turns there by no more than
+// maxNormalTurn (the price then counts how far the boundary moves: boundaryTerm()).
+bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
+  if (!t_.isAlive(v) || t_.isLocked(v)) return false;
+  t_.star(v, star_);
+  if (star_.size() > options.maxDegree || star_.size() < 3) return false;
+  if (!star_.closed) {
+    if (options.keepBoundary) return false;
+    const Coordinates& xyz = t_.coordinates();
+    const uint32_t before = star_.link.back(), after = star_.link.front();
+    const bool straight = collinear3(xyz, before, v, after) && strictlyBetween(xyz, before, v, after);
+    if (!straight) {
+      const Vec3 in = pointOf(xyz, v) - pointOf(xyz, before), out = pointOf(xyz, after) - pointOf(xyz, v);
+      const double d = dot(in, out), c = std::cos(options.maxNormalTurn);
+      if (!(d > 0 && d * d >= c * c * dot(in, in) * dot(out, out))) return false;
+    }
+  }
+  if (!planner_.load(t_, star_, options.maxNormalTurn) || planner_.linkRepeatsCallerVertex(t_)) return false;
+  return true;
+}
+
+bool SurfaceMode::guess(uint32_t v, const Options& options) {
+  if (!t_.isAlive(v) || t_.isLocked(v) || (options.keepBoundary && t_.isBoundary(v))) return false;
+  int degree = 0;
+  t_.forEachNeighbour(v, [&](uint32_t) { ++degree; });
+  return degree <= options.maxDegree && degree >= 3;
+}
+
+// For a boundary star: how far the centre lies from the edge that closes the new polygon (the
+// stretch of boundary the contraction cuts off, or takes in).
+double SurfaceMode::boundaryTerm() const { return star_.closed ? 0 : planner_.centreToClosingEdge(); }
+
+bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
+  // Every target's price is at least the star's worst point plus the gap at the centre, and at
+  // least that plus its deviation: targets are taken in the first order, and validated and priced
+  // in full while the second can beat the best valid one.
+  const int L = star_.size();
+  const double worst = error_.starWorst(star_), boundary = boundaryTerm();
+  const bool fans = star_.closed;
+  byPrice_.clear();
+  fanCentres_.resize(L);
+  for (int q = 0; q < L; ++q) {
+    if (!star_.closed && q != 0 && q != L - 1) continue;
+    double gap;
+    if (fans) {
+      fanCentres_[q] = planner_.fanCentre(q);
+      gap = fanCentres_[q].gap;
+    } else {
+      ContractionPlanner::oneStepTriangles(star_, q, triangles_);
+      gap = planner_.centreGap(triangles_);
+    }
+    byPrice_.emplace_back(std::max(boundary, worst + gap), q);
+  }
+  std::sort(byPrice_.begin(), byPrice_.end());
+  double best = std::numeric_limits<double>::infinity(), bestDeviation = 0;
+  int bestTarget = -1;
+  for (const auto& [least, q] : byPrice_) {
+    if (least >= best) break;
+    if (exact_ || !fans) ContractionPlanner::oneStepTriangles(star_, q, triangles_);
+    const double d = fans ? planner_.fanDeviation(q, fanCentres_[q]) : planner_.deviation(triangles_);
+    // Validated before an exact price (the dearer of the two), after a bound.
+    double price = std::max(boundary, worst + d);
+    if (price >= best || (exact_ && !planner_.oneStepValid(t_, q))) continue;
+    if (exact_) price = priceOf(worst, d, boundary, best, fans);
+    if (price < best && (exact_ || planner_.oneStepValid(t_, q))) best = price, bestTarget = q, bestDeviation = d;
+  }
+  if (bestTarget < 0) return false;
+  cost = static_cast<float>(best);
+  deviation_[star_.center] = static_cast<float>(bestDeviation);
+  target = bestTarget < ChosenVertex::kReplan ? static_cast<uint8_t>(bestTarget) : ChosenVertex::kReplan;
+  oneStepTarget_ = bestTarget;
+  return true;
+}
+
+// The price of replacing the star by triangles_: the largest distance a point of the star (or its
+// centre) would have to the new triangles, measured exactly, or the star's worst point if that is
+// more, plus the deviation. Only points that could end beyond the star's worst are measured.
+double SurfaceMode::priceOf(double worst, double deviation, double boundary, double bound, bool fanShifts) {
+  if (!exact_) return std::max(boundary, worst + deviation);
+  // A crumpled star is no graph over its view: its deviation bounds nothing. A fan's bounds by
+  // sector are tighter than its deviation.
+  const bool crumpled = planner_.crumpled();
+  const double shift = crumpled ? std::numeric_limits<double>::infinity() : deviation;
+  const double* sectorShift = nullptr;
+  if (!crumpled && fanShifts) {
+    sectorShifts_.resize(star_.slots.size());
+    for (size_t j = 0; j < star_.slots.size(); ++j) sectorShifts_[j] = planner_.sectorDeviation(static_cast<int>(j));
+    sectorShift = sectorShifts_.data();
+  }
+  const double reach = error_.cost(star_, triangles_, shift, sectorShift, worst, bound - deviation);
+  return std::max(boundary, reach + deviation);
+}
+
+bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target) {
+  if (!mayMove(v, options)) return false;
+  if (byError) {
+    if (priceOneStep(cost, target)) return true;
+  } else {
+    // Under kIndex the first valid 1-step target is the plan.
+    for (int q = 0; q < star_.size(); ++q) {
+      if (!star_.closed && q != 0 && q != star_.size() - 1) continue;
+      if (!planner_.oneStepValid(t_, q)) continue;
+      cost = 0;
+      target = q < ChosenVertex::kReplan ? static_cast<uint8_t>(q) : ChosenVertex::kReplan;
+      oneStepTarget_ = q;
+      return true;
+    }
+  }
+  oneStepTarget_ = -1;
+  if (options.maxSteps < 2 || !planner_.plan(t_, options.maxSteps, plan_)) return false;
+  cost = 0;
+  if (byError) {
+    const double worst = error_.starWorst(star_), d = planner_.deviation(plan_.triangles);
+    triangles_ = plan_.triangles;
+    cost = static_cast<float>(priceOf(worst, d, boundaryTerm(), std::numeric_limits<double>::infinity(), false));
+    deviation_[v] = static_cast<float>(d);
+  }
+  target = ChosenVertex::kReplan;
+  return true;
+}
+
+CarriedOut SurfaceMode::carryOut(const ChosenVertex& chosen, const Star& star, const Options& options, bool byError,
+                                 bool targetChanged, std::vector<int32_t>& triangles) {
+  // The star is as it was when chosen (no neighbour of it moved), so its geometry checks stand;
+  // only the link condition, which reads the link's neighbours, is asked again.
+  if (chosen.target != ChosenVertex::kReplan) {
+    ContractionPlanner::oneStepTriangles(star, chosen.target, triangles);
+    // A plan made in this round's selection saw the surface as it is now round its target unless
+    // an earlier contraction of the round gave the target (or a copy of it) new edges: that
+    // contraction had it in its link, which changed its star.
+    const bool recheck = !chosen.fresh || t_.hasCopies(star.link[chosen.target]) || targetChanged;
+    planner_.set(star);
+    if (recheck && !planner_.fanLinkConditionHolds(t_, chosen.target)) return {false, 0, 0, 0};
+    return {true, chosen.target, 1, 0};
+  }
+  // Planned again the same way (which checks the link condition again).
+  float cost;
+  uint8_t target;
+  if (!evaluate(chosen.vertex, options, byError, cost, target)) return {false, 0, 0, 0};
+  if (oneStepTarget_ >= 0) {
+    ContractionPlanner::oneStepTriangles(star, oneStepTarget_, triangles);
+    return {true, oneStepTarget_, 1, 0};
+  }
+  triangles = plan_.triangles;
+  return {true, plan_.target, plan_.k, static_cast<int>(plan_.flipped.size())};
+}
+
+}  // namespace rlod

@@ -1,0 +1,111 @@
+// Surface mode's part of the rounds (rounds.h): which vertex may move on a surface in space, its
+// plan (surface_planner.h), and its price by the carried distance (surface_error.h).
+//
+// docs/DESIGN.md ("Surface mode") explains the price: the star's worst point plus the largest
+// height difference between old and new star along the star's view direction, and for a boundary
+// star at least how far the centre lies from the new boundary edge. A round stops early, once it
+// has removed stopFraction of the level, before a contraction dearer than kEarlyStop times the
+// level's error; levels of fewer than kCoarseVertices vertices allow degrees up to kCoarseDegree.
+// The link condition reads beyond the star, so a kept plan is checked again when carried out.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "base/options.h"
+#include "rounds/round_mode.h"
+#include "errors/surface_error.h"
+#include "contraction/surface_planner.h"
+#include "mesh/triangulation.h"
+
+namespace rlod {
+
+class SurfaceMode {
+ public:
+  // Chosen by measurement on scans, CAD parts and messy meshes (docs/DESIGN.md, "Surface mode").
+  static constexpr double kEarlyStop = 1.25;
+  // Levels of fewer than kExactShare of the input's vertices price by exact distances; their prices
+  // exceed the level's error by more, and they stop early before kExactEarlyStop times it.
+  static constexpr double kExactShare = 0.05;
+  static constexpr double kExactEarlyStop = 2.0;
+  // A round pressed for depth stops before kPressedStop times the level's error.
+  static constexpr double kPressedStop = 2.0;
+  static constexpr uint32_t kCoarseVertices = 400;
+  static constexpr int kCoarseDegree = 9;
+  // A round that stops early takes few: its line is sorted in batches from twice the fewest it
+  // may take, doubling, and at most this many times the contractions it still wants (plus 1024).
+  static constexpr size_t kBatchPerWanted = 2;
+
+  SurfaceMode(Triangulation& t, const Options& options);
+
+  // The distance is carried under either priority: it bounds every level (stats.maxError).
+  bool canCarryError() const { return true; }
+  void startErrors() {}
+  bool carriesError() const { return true; }
+  Options adjust(const Options& options, uint32_t vertexCount);
+  // Under kError a changed vertex keeps its stale price as a guess: only the cheap refusals are asked.
+  bool guess(uint32_t v, const Options& options);
+  bool evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target);
+  // The early stop: nothing dearer than kEarlyStop times the level's error, unless the builder has
+  // raised the fraction to keep within the depth budget.
+  double dearest(const Options& options, uint32_t vertexCount);
+  size_t firstBatch(size_t fewest) const { return 2 * fewest; }
+
+  void beginContract() { levelError_ = -1; }
+  CarriedOut carryOut(const ChosenVertex& chosen, const Star& star, const Options& options, bool byError,
+                      bool targetChanged, std::vector<int32_t>& triangles);
+  struct Dealt {
+    const float* starErrors;
+    double error;
+  };
+  Dealt deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
+    dealtWorst_ = error_.deal(star, triangles, newSlots);
+    return {nullptr, dealtWorst_};
+  }
+  // The link vertices' stars now hold some of the new triangles and their points: a stale price
+  // rises halfway to the worst of those plus the old price's deviation, a likelier guess of what
+  // pricing again gives (docs/DESIGN.md).
+  void raiseStale(const Star& star, std::vector<float>& cost) const {
+    if (!byError_) return;
+    for (uint32_t u : star.link) cost[u] = std::max(cost[u], 0.5f * (dealtWorst_ + deviation_[u]));
+  }
+  int32_t touch(uint32_t /*slot*/) const { return 0; }
+
+  // The bound of the current level: a scan of every triangle, once per level.
+  double levelMaxError() const {
+    if (levelError_ < 0) levelError_ = error_.maxError();
+    return levelError_;
+  }
+  double triangleError(uint32_t slot) const { return error_.triangleError(static_cast<int32_t>(slot)); }
+  void compactAlongside() { error_.compactAlongside(); }
+  PointLists* pointLists() { return &error_.lists(); }
+
+ private:
+  bool mayMove(uint32_t v, const Options& options);
+  // Under kError: v's cheapest valid 1-step target, priced; false when none is valid.
+  bool priceOneStep(float& cost, uint8_t& target);
+  double boundaryTerm() const;
+  // `fanShifts`: the planner's last fanDeviation() was of triangles_ (sector bounds are known).
+  double priceOf(double worst, double deviation, double boundary, double bound, bool fanShifts);
+
+  Triangulation& t_;
+  const bool byError_;     // priority kError
+  const double fraction_;  // the caller's roundFraction: a round given more is pressed for depth
+  SurfaceError error_;
+  std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
+  float dealtWorst_ = 0;          // the largest distance the last contraction dealt
+  const uint32_t inputVertices_;
+  bool exact_ = false;            // the current level prices by exact distances
+  mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
+  SurfacePlanner planner_;
+  Star star_;
+  ContractionPlan plan_;
+  std::vector<std::pair<double, int>> byPrice_;
+  std::vector<SurfacePlanner::FanCentre> fanCentres_;
+  std::vector<double> sectorShifts_;
+  std::vector<int32_t> triangles_;
+  int oneStepTarget_ = -1;  // evaluate()'s 1-step target (link position), -1 for a k-step plan in plan_
+};
+
+}  // namespace rlod
