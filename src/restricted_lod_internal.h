@@ -4,7 +4,7 @@
 #pragma once
 #include "restricted_lod.h"
 
-#include "build/regions/async_build.h"     // AsyncBuild: the coordinator of a build in workers
+#include "build/regions/coordinator.h"     // Coordinator: the step machine of a build in workers
 #include "build/regions/region_session.h"  // RegionSession: one region of a build in workers
 #include "build/regions/region_wire.h"     // regions and their parts as bytes, between instances
 #include "contraction/contraction.h"       // Contractor: one vertex's smallest-k plan, and carrying it out

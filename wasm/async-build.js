@@ -1,9 +1,9 @@
 // lod.buildHierarchyAsync: a build in workers (docs/DESIGN.md, "Builds in workers"). The mesh is cut
 // into regions, one per worker, whose shared vertices are locked; every worker runs its region's
-// rounds in its own wasm instance, and this thread keeps them in step: each round it picks one price
-// bound for all regions from their histograms (src/build/regions/async_build.h), gathers their contractions into
-// one hierarchy, and after a few rounds cuts the mesh again across the old cuts. The coarse rounds at
-// the end run here. The result is an ordinary Hierarchy in this module.
+// rounds in its own wasm instance, kept in step by the core's coordinator in this thread
+// (src/build/regions/coordinator.h), which picks each round's price bound for all regions, gathers
+// their contractions into one hierarchy, and after a few rounds cuts the mesh again across the old
+// cuts. The coarse rounds at the end run here. The result is an ordinary Hierarchy in this module.
 //
 // Messages to the workers (wasm/region-jobs.js) carry a region's state as one transferred buffer;
 // every decision is made in the core, here only data moves.
@@ -70,7 +70,7 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
       const { positions: p, idx, pinned, pinnedEdges, vertexCount } = input;
       const message = handOver([copyOf(p), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)], (pp, ii, pin, edges) =>
         main.start(pp, o.stride, vertexCount, p instanceof Float64Array, ii, idx.length / 3, pin, pinned.length, edges,
-          pinnedEdges.length / 2, o.core),
+          pinnedEdges.length / 2, o.core, workers),
       );
       if (message) throw new Error(`${where}: ${message}`);
       const surface = main.isSurface();
@@ -79,7 +79,8 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
       // its time (cutting, gathering, the coarse rounds) is the serial part: stats.workers.
       let waitMs = 0;
       let workerBytes = 0; // the largest wasm memory of any worker
-      const everyRegion = async (R, make) => {
+      let R = 0;
+      const everyRegion = async (make) => {
         const since = performance.now();
         try {
           return await Promise.all(Array.from({ length: R }, (_, r) => make(r)));
@@ -87,70 +88,42 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
           waitMs += performance.now() - since;
         }
       };
-      let parity = 0;
-      let regionsDone = false;
       let regionTriangles = [];
-      while (!regionsDone && main.regionsPay()) {
-        const cut = main.partition(workers, parity);
-        const regions = cut.regions.map((placed) => sliceOut(Module, placed));
-        const { locked } = cut;
-        parity ^= 1;
-        const R = regions.length;
-        regionsInUse = R;
-        const built = await everyRegion(R, (r) =>
-          call(r, 'region.build', { surface, options: o.core, bytes: regions[r] }, [regions[r].buffer]));
-        for (const b of built) workerBytes = Math.max(workerBytes, b.memoryBytes);
-        let numbers = new Array(R).fill(0);
-        let roundsInPhase = 0;
-        for (;;) {
-          const plan = main.nextRound();
-          if (!plan) {
-            regionsDone = true;
-            break;
-          }
-          if (!main.regionsPay()) break;
-          const histograms = await everyRegion(R, (r) =>
-            call(r, 'region.prepare', { options: plan.options, fewest: plan.fewest, levelVertices: main.vertexCount(), first: numbers[r] }));
-          numbers = numbers.map(() => 0);
-          main.beginChoice(histograms);
-          let admitted = new Array(R).fill(0);
-          for (let step = main.nextBound(admitted); step; step = main.nextBound(admitted))
-            admitted = await everyRegion(R, (r) => call(r, 'region.admit', { bound: step.bound, most: step.caps[r] }));
-          if (main.tooFew(admitted.reduce((a, b) => a + b, 0))) {
-            // Locked vertices hold the candidates back: a new cut, unless this one was new too.
-            if (roundsInPhase === 0) regionsDone = true;
-            break;
-          }
-          const rounds = await everyRegion(R, (r) => call(r, 'region.contract', {}));
-          let removed = 0, triangles = 0, maxError = 0;
-          const steps = [];
-          for (let r = 0; r < R; ++r) {
-            const round = rounds[r];
-            const first = handOver([copyOf(round.records)], (words) => main.appendRecords(words, round.records.length, round.recordCount));
-            if (first === 0) throw new Error(`${where}: the hierarchy outgrew its 4 GiB log`);
-            numbers[r] = first;
-            removed += round.removed;
-            triangles += round.triangles;
-            maxError = Math.max(maxError, round.maxError);
-            round.steps.forEach((n, k) => (steps[k] = (steps[k] ?? 0) + n));
+      const detail = () => ({ inWorkers: true, regions: regionTriangles.map((t) => ({ triangles: t })) });
+      // The core's coordinator says what every region does next (src/build/regions/coordinator.h);
+      // this loop only carries each step to the workers and their answers back.
+      for (let step = main.next(); step.kind !== 'finish'; step = main.next()) {
+        if (step.kind === 'build') {
+          const regions = step.regions.map((placed) => sliceOut(Module, placed));
+          R = regions.length;
+          regionsInUse = R;
+          const built = await everyRegion((r) => call(r, 'region.build', { surface, options: o.core, bytes: regions[r] }, [regions[r].buffer]));
+          for (const b of built) workerBytes = Math.max(workerBytes, b.memoryBytes);
+          main.tookBuilt();
+        } else if (step.kind === 'prepare') {
+          const { options: roundOptions, fewest, levelVertices, first } = step;
+          main.tookHistograms(await everyRegion((r) => call(r, 'region.prepare', { options: roundOptions, fewest, levelVertices, first: first[r] })));
+        } else if (step.kind === 'admit') {
+          main.tookAdmitted(await everyRegion((r) => call(r, 'region.admit', { bound: step.bound, most: step.caps[r] })));
+        } else if (step.kind === 'contract') {
+          const rounds = await everyRegion((r) => call(r, 'region.contract', {}));
+          for (const round of rounds) {
+            const error = handOver([copyOf(round.records)], (words) =>
+              main.tookRound(words, round.records.length, round.recordCount, round.removed, round.steps, round.triangles, round.maxError));
+            if (error) throw new Error(`${where}: ${error}`);
             workerBytes = Math.max(workerBytes, round.memoryBytes);
           }
           regionTriangles = rounds.map((round) => round.triangles);
-          const detail = () => ({ inWorkers: true, regions: regionTriangles.map((t) => ({ triangles: t })) });
-          const end = main.endRound(removed, Uint32Array.from(steps, (n) => n ?? 0), triangles, maxError, progressOf(detail));
-          if (end.cancelled) throw callback.thrown() ? callback.thrown().error : abortError(o.signal);
-          ++roundsInPhase;
-          if (!end.goOn) {
-            regionsDone = true;
-            break;
+          const end = main.endRound(progressOf(detail));
+          if (end === 'cancelled') throw callback.thrown() ? callback.thrown().error : abortError(o.signal);
+          if (end) throw new Error(`${where}: ${end}`);
+        } else if (step.kind === 'export') {
+          const parts = await everyRegion((r) => call(r, 'region.export', { first: step.first[r] }));
+          regionsInUse = 0;
+          for (const bytes of parts) {
+            const error = handOver([copyOf(bytes)], (pointer) => main.tookParts(pointer, bytes.byteLength));
+            if (error) throw new Error(`${where}: ${error}`);
           }
-          if (main.phaseOver(locked)) break;
-        }
-        const parts = await everyRegion(R, (r) => call(r, 'region.export', { first: numbers[r] }));
-        regionsInUse = 0;
-        for (const bytes of parts) {
-          const error = handOver([copyOf(bytes)], (pointer) => main.addParts(pointer, bytes.byteLength));
-          if (error) throw new Error(`${where}: ${error}`);
         }
       }
       if (o.signal?.aborted) throw abortError(o.signal);

@@ -36,73 +36,63 @@ val Outbox::put(std::vector<uint32_t> words) {
 
 std::string AsyncBuildHandle::start(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble,
                                     uintptr_t indices, uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount,
-                                    uintptr_t pinnedEdges, uint32_t pinnedEdgeCount, const rlod::Options& options) {
-  return messageOf(build_.start(
+                                    uintptr_t pinnedEdges, uint32_t pinnedEdgeCount, const rlod::Options& options,
+                                    int workers) {
+  return messageOf(coordinator_.start(
       inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount),
-      options));
+      options, workers));
 }
 
-val AsyncBuildHandle::nextRound() {
-  if (!build_.nextRound(plan_)) return val::null();
-  val plan = val::object();
-  plan.set("options", plan_.options);
-  plan.set("want", plan_.want);
-  plan.set("fewest", static_cast<double>(plan_.fewest));
-  plan.set("dearest", plan_.dearest);
-  return plan;
-}
-
-val AsyncBuildHandle::partition(int regions, int parity) {
-  uint32_t locked = 0;
-  std::vector<rlod::RegionMesh> meshes = build_.partition(regions, parity, locked);
+val AsyncBuildHandle::next() {
+  using Kind = rlod::RegionStep::Kind;
+  rlod::RegionStep step = coordinator_.next();
+  static const char* const kNames[] = {"build", "prepare", "admit", "contract", "export", "finish"};
   val out = val::object();
-  val list = val::array();
-  outbox_.clear();
-  for (rlod::RegionMesh& m : meshes) {
-    list.call<void>("push", outbox_.put(rlod::serializeRegion(m)));
-    m = rlod::RegionMesh();  // each region's memory goes back before the next is written out
+  out.set("kind", std::string(kNames[static_cast<int>(step.kind)]));
+  if (step.kind == Kind::kBuild) {
+    val list = val::array();
+    outbox_.clear();
+    for (std::vector<uint8_t>& bytes : step.meshes) list.call<void>("push", outbox_.put(std::move(bytes)));
+    out.set("regions", list);
   }
-  out.set("regions", list);
-  out.set("locked", locked);
+  if (step.kind == Kind::kPrepare) {
+    out.set("options", step.plan.options);
+    out.set("fewest", static_cast<double>(step.plan.fewest));
+    out.set("levelVertices", step.levelVertices);
+  }
+  if (step.kind == Kind::kAdmit) {
+    out.set("bound", step.bound);
+    out.set("caps", copyToJs("Uint32Array", step.caps));
+  }
+  if (step.kind == Kind::kPrepare || step.kind == Kind::kExport) out.set("first", copyToJs("Uint32Array", step.firstNumbers));
   return out;
 }
 
-void AsyncBuildHandle::beginChoice(val histograms) {
+void AsyncBuildHandle::tookHistograms(val histograms) {
   std::vector<std::vector<uint32_t>> lines;
   const int n = histograms["length"].as<int>();
   for (int r = 0; r < n; ++r) lines.push_back(uint32s(histograms[r]));
-  build_.beginChoice(plan_, std::move(lines));
+  coordinator_.tookHistograms(std::move(lines));
 }
 
-val AsyncBuildHandle::nextBound(val admitted) {
-  double bound;
-  std::vector<uint32_t> caps;
-  if (!build_.nextBound(uint32s(admitted), bound, caps)) return val::null();
-  val out = val::object();
-  out.set("bound", bound);
-  out.set("caps", copyToJs("Uint32Array", caps));
-  return out;
-}
+void AsyncBuildHandle::tookAdmitted(val admitted) { coordinator_.tookAdmitted(uint32s(admitted)); }
 
-double AsyncBuildHandle::appendRecords(uintptr_t words, uint32_t wordCount, uint32_t recordCount) {
+std::string AsyncBuildHandle::tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed, val steps,
+                                        uint32_t triangles, double maxError) {
   HandedOver block(words);
-  return build_.appendRecords(block.as<uint32_t>(), wordCount, recordCount);
+  return messageOf(coordinator_.tookRound(block.as<uint32_t>(), wordCount, recordCount, removed, uint32s(steps), triangles, maxError));
 }
 
-val AsyncBuildHandle::endRound(uint32_t removed, val steps, uint32_t triangles, double maxError, val onProgress) {
-  bool cancelled = false;
-  const bool goOn = build_.endRound(removed, uint32s(steps), triangles, maxError, progressOf(onProgress), cancelled);
-  val out = val::object();
-  out.set("goOn", goOn);
-  out.set("cancelled", cancelled);
-  return out;
+std::string AsyncBuildHandle::endRound(val onProgress) {
+  const rlod::Status status = coordinator_.endRound(progressOf(onProgress));
+  return status.cancelled ? "cancelled" : messageOf(status);
 }
 
-std::string AsyncBuildHandle::addParts(uintptr_t bytes, uint32_t size) {
+std::string AsyncBuildHandle::tookParts(uintptr_t bytes, uint32_t size) {
   HandedOver block(bytes);
   rlod::MeshParts parts;
   const rlod::Status status = rlod::deserializeParts(block.as<uint8_t>(), size, parts);
-  if (status.ok) build_.addParts(std::move(parts));
+  if (status.ok) coordinator_.tookParts(std::move(parts));
   return messageOf(status);
 }
 
@@ -145,18 +135,13 @@ EMSCRIPTEN_BINDINGS(region_builds) {
       .constructor<>()
       .function("start", &AsyncBuildHandle::start)
       .function("isSurface", &AsyncBuildHandle::isSurface)
-      .function("vertexCount", &AsyncBuildHandle::vertexCount)
-      .function("levelCount", &AsyncBuildHandle::levelCount)
-      .function("regionsPay", &AsyncBuildHandle::regionsPay)
-      .function("tooFew", &AsyncBuildHandle::tooFew)
-      .function("phaseOver", &AsyncBuildHandle::phaseOver)
-      .function("nextRound", &AsyncBuildHandle::nextRound)
-      .function("partition", &AsyncBuildHandle::partition)
-      .function("beginChoice", &AsyncBuildHandle::beginChoice)
-      .function("nextBound", &AsyncBuildHandle::nextBound)
-      .function("appendRecords", &AsyncBuildHandle::appendRecords)
+      .function("next", &AsyncBuildHandle::next)
+      .function("tookBuilt", &AsyncBuildHandle::tookBuilt)
+      .function("tookHistograms", &AsyncBuildHandle::tookHistograms)
+      .function("tookAdmitted", &AsyncBuildHandle::tookAdmitted)
+      .function("tookRound", &AsyncBuildHandle::tookRound)
       .function("endRound", &AsyncBuildHandle::endRound)
-      .function("addParts", &AsyncBuildHandle::addParts);
+      .function("tookParts", &AsyncBuildHandle::tookParts);
   emscripten::class_<RegionSessionHandle>("RegionSessionHandle")
       .constructor<bool, const rlod::Options&>()
       .function("build", &RegionSessionHandle::build)

@@ -1,6 +1,6 @@
 // The bindings of a build in workers (wasm/async-build.js): the coordinator in the caller's
 // instance, and a region in each worker's. Marshalling only: every decision is in the core
-// (src/build/regions/async_build.h, src/build/regions/region_session.h).
+// (src/build/regions/coordinator.h, src/build/regions/region_session.h).
 #pragma once
 #include <emscripten/val.h>
 
@@ -23,31 +23,29 @@ class Outbox {
   std::vector<std::vector<uint32_t>> words_;
 };
 
+// The coordinator of a build in workers (src/build/regions/coordinator.h): wasm/async-build.js asks
+// it for each step, carries the step to the workers and hands their answers back.
 class AsyncBuildHandle {
  public:
   std::string start(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
-                    uint32_t pinnedEdgeCount, const rlod::Options& options);
-  bool isSurface() const { return build_.isSurface(); }
-  uint32_t vertexCount() const { return build_.vertexCount(); }
-  int levelCount() const { return build_.levelCount(); }
-  bool regionsPay() const { return build_.regionsPay(); }
-  bool tooFew(uint32_t chosen) const { return build_.tooFew(chosen); }
-  bool phaseOver(uint32_t locked) const { return build_.phaseOver(locked); }
-  emscripten::val nextRound();
-  emscripten::val partition(int regions, int parity);
-  void beginChoice(emscripten::val histograms);
-  emscripten::val nextBound(emscripten::val admitted);
-  double appendRecords(uintptr_t words, uint32_t wordCount, uint32_t recordCount);
-  emscripten::val endRound(uint32_t removed, emscripten::val steps, uint32_t triangles, double maxError,
-                           emscripten::val onProgress);
-  std::string addParts(uintptr_t bytes, uint32_t size);
+                    uint32_t pinnedEdgeCount, const rlod::Options& options, int workers);
+  bool isSurface() const { return coordinator_.isSurface(); }
+  // { kind: 'build' | 'prepare' | 'admit' | 'contract' | 'export' | 'finish', ... } (RegionStep).
+  emscripten::val next();
+  void tookBuilt() { coordinator_.tookBuilt(); }
+  void tookHistograms(emscripten::val histograms);
+  void tookAdmitted(emscripten::val admitted);
+  std::string tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed, emscripten::val steps,
+                        uint32_t triangles, double maxError);
+  // '' when the build goes on, 'cancelled' when onProgress or the signal stopped it.
+  std::string endRound(emscripten::val onProgress);
+  std::string tookParts(uintptr_t bytes, uint32_t size);
   // The rounds left, in this instance; the hierarchy into `out` (HierarchyHandle::finishAsync).
-  rlod::Status finish(const rlod::Progress& progress, rlod::Hierarchy& out) { return build_.finish(progress, out); }
+  rlod::Status finish(const rlod::Progress& progress, rlod::Hierarchy& out) { return coordinator_.finish(progress, out); }
 
  private:
-  rlod::AsyncBuild build_;
-  rlod::RoundPlan plan_;
+  rlod::Coordinator coordinator_;
   Outbox outbox_;
 };
 

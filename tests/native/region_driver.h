@@ -1,13 +1,14 @@
-// A build in regions run in one process, region after region: the same calls, in the same order, as
-// wasm/async-build.js makes across workers, so that native tests can check what a build in workers
-// produces (validity, pins, cuts, quality against one instance, determinism).
+// A build in regions run in one process, region after region: it carries the core's coordinator
+// (src/build/regions/coordinator.h) to RegionSessions through the wire format, as
+// wasm/async-build.js carries it to workers, and decides nothing itself, so that native tests
+// check what a build in workers produces (validity, pins, cuts, quality against one instance,
+// determinism) from the same loop.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <map>
-#include <string>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "restricted_lod_internal.h"
@@ -29,115 +30,95 @@ inline Status buildInRegions(HierarchyInput input, const Options& options, int r
   RegionTimes local;
   RegionTimes& tm = times ? *times : local;
   auto t0 = Clock::now();
-  AsyncBuild build;
-  Status status = build.start(std::move(input), options);
+  Coordinator coordinator;
+  Status status = coordinator.start(std::move(input), options, regionCount);
   if (!status.ok) return status;
   tm.mainMs += ms(t0);
-  const bool trace = std::getenv("RLOD_TRACE") != nullptr;
-  if (trace) std::fprintf(stderr, "start %.0f ms\n", ms(t0));
-  int parity = 0;
-  bool regionsDone = false;
-  while (!regionsDone && build.regionsPay()) {
-    t0 = Clock::now();
-    uint32_t locked = 0;
-    std::vector<RegionMesh> meshes = build.partition(regionCount, parity, locked);
-    parity ^= 1;
-    tm.mainMs += ms(t0);
-    if (trace) std::fprintf(stderr, "partition %.0f ms\n", ms(t0));
-    ++tm.phases;
-    const int R = static_cast<int>(meshes.size());
-    std::vector<std::unique_ptr<RegionSession>> regions(R);
-    std::vector<double> stepMs(R, 0);
-    auto step = [&](auto work, const char* what = "") {
-      double slowest = 0;
-      for (int r = 0; r < R; ++r) {
-        const auto s = Clock::now();
-        work(r);
-        const double took = ms(s);
-        tm.regionsMs += took;
-        tm.byStep[what] += took;
-        slowest = std::max(slowest, took);
-      }
-      tm.slowestMs += slowest;
-    };
-    // Through the wire format, as between instances.
-    step([&](int r) {
-      const std::vector<uint8_t> bytes = serializeRegion(meshes[r]);
-      meshes[r] = RegionMesh();
-      RegionMesh received;
-      deserializeRegion(bytes.data(), bytes.size(), received);
-      regions[r] = RegionSession::create(build.isSurface(), options);
-      regions[r]->build(std::move(received));
-    }, "build");
-    int roundsInPhase = 0;
-    while (true) {
-      RoundPlan plan;
-      if (!build.nextRound(plan)) {
-        regionsDone = true;
-        break;
-      }
-      if (!build.regionsPay()) break;
-      std::vector<std::vector<uint32_t>> histograms(R);
-      step([&](int r) { regions[r]->prepare(plan.options, plan.fewest, build.vertexCount(), histograms[r]); }, "prepare");
-      t0 = Clock::now();
-      build.beginChoice(plan, std::move(histograms));
-      tm.mainMs += ms(t0);
-      std::vector<uint32_t> admitted(R, 0);
-      double bound;
-      if (std::getenv("RLOD_COUNT") && R == 1) admitted[0] = regions[0]->admit(1e300, plan.want);
-      else {
-        std::vector<uint32_t> caps;
-        while (build.nextBound(admitted, bound, caps)) step([&](int r) { admitted[r] = regions[r]->admit(bound, caps[r]); }, "admit");
-      }
-      uint32_t total = 0;
-      for (uint32_t a : admitted) total += a;
-      if (std::getenv("RLOD_TRACE"))
-        std::fprintf(stderr, "phase %d round %d: vertices %u want %u fewest %zu admitted %u bound %g locked %u\n", tm.phases,
-                     roundsInPhase, build.vertexCount(), plan.want, plan.fewest, total, bound, locked);
-      if (build.tooFew(total)) {
-        // Locked vertices hold the candidates back: a new cut, unless this one was new too.
-        if (roundsInPhase == 0) regionsDone = true;
-        break;
-      }
-      std::vector<RegionRound> rounds(R);
-      step([&](int r) { regions[r]->contract(rounds[r]); }, "contract");
-      t0 = Clock::now();
-      uint32_t removed = 0, triangles = 0;
-      double maxError = 0;
-      std::vector<uint32_t> steps;
-      for (int r = 0; r < R; ++r) {
-        const uint32_t first = build.appendRecords(rounds[r].records.data(), rounds[r].records.size(), rounds[r].recordCount);
-        if (first == 0) return Status::error("the hierarchy outgrew its 4 GiB log");
-        regions[r]->assignNumbers(first);
-        removed += rounds[r].removed;
-        triangles += rounds[r].triangles;
-        maxError = std::max(maxError, rounds[r].maxError);
-        if (steps.size() < rounds[r].steps.size()) steps.resize(rounds[r].steps.size(), 0);
-        for (size_t k = 0; k < rounds[r].steps.size(); ++k) steps[k] += rounds[r].steps[k];
-      }
-      bool cancelled = false;
-      const bool goOn = build.endRound(removed, steps, triangles, maxError, {}, cancelled);
-      tm.mainMs += ms(t0);
-      ++roundsInPhase;
-      if (!goOn) {
-        regionsDone = true;
-        break;
-      }
-      if (build.phaseOver(locked)) break;
+  std::vector<std::unique_ptr<RegionSession>> regions;
+  // Runs work(r) for every region, timed as if the regions ran at once.
+  auto everyRegion = [&](const char* what, auto work) {
+    double slowest = 0;
+    for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
+      const auto s = Clock::now();
+      work(r);
+      const double took = ms(s);
+      tm.regionsMs += took;
+      tm.byStep[what] += took;
+      slowest = std::max(slowest, took);
     }
+    tm.slowestMs += slowest;
+  };
+  auto assignNumbers = [&](const RegionStep& step, int r) {
+    if (step.firstNumbers[r]) regions[r]->assignNumbers(step.firstNumbers[r]);
+  };
+  for (;;) {
     t0 = Clock::now();
-    step([&](int r) {
-      const std::vector<uint8_t> bytes = serializeParts(regions[r]->exportParts());
-      MeshParts received;
-      deserializeParts(bytes.data(), bytes.size(), received);
-      build.addParts(std::move(received));
-    }, "export");
+    RegionStep step = coordinator.next();
     tm.mainMs += ms(t0);
+    using Kind = RegionStep::Kind;
+    if (step.kind == Kind::kFinish) break;
+    switch (step.kind) {
+      case Kind::kBuild:
+        ++tm.phases;
+        regions.clear();
+        regions.resize(step.meshes.size());
+        everyRegion("build", [&](int r) {
+          RegionMesh received;
+          deserializeRegion(step.meshes[r].data(), step.meshes[r].size(), received);
+          std::vector<uint8_t>().swap(step.meshes[r]);
+          regions[r] = RegionSession::create(coordinator.isSurface(), options);
+          regions[r]->build(std::move(received));
+        });
+        coordinator.tookBuilt();
+        break;
+      case Kind::kPrepare: {
+        std::vector<std::vector<uint32_t>> histograms(regions.size());
+        everyRegion("prepare", [&](int r) {
+          assignNumbers(step, r);
+          regions[r]->prepare(step.plan.options, step.plan.fewest, step.levelVertices, histograms[r]);
+        });
+        t0 = Clock::now();
+        coordinator.tookHistograms(std::move(histograms));
+        tm.mainMs += ms(t0);
+        break;
+      }
+      case Kind::kAdmit: {
+        std::vector<uint32_t> admitted(regions.size());
+        everyRegion("admit", [&](int r) { admitted[r] = regions[r]->admit(step.bound, step.caps[r]); });
+        coordinator.tookAdmitted(std::move(admitted));
+        break;
+      }
+      case Kind::kContract: {
+        std::vector<RegionRound> rounds(regions.size());
+        everyRegion("contract", [&](int r) { regions[r]->contract(rounds[r]); });
+        t0 = Clock::now();
+        for (const RegionRound& round : rounds) {
+          status = coordinator.tookRound(round.records.data(), round.records.size(), round.recordCount, round.removed,
+                                         round.steps, round.triangles, round.maxError);
+          if (!status.ok) return status;
+        }
+        status = coordinator.endRound({});
+        if (!status.ok) return status;
+        tm.mainMs += ms(t0);
+        break;
+      }
+      case Kind::kExport:
+        everyRegion("export", [&](int r) {
+          assignNumbers(step, r);
+          const std::vector<uint8_t> bytes = serializeParts(regions[r]->exportParts());
+          MeshParts received;
+          deserializeParts(bytes.data(), bytes.size(), received);
+          coordinator.tookParts(std::move(received));
+        });
+        regions.clear();
+        break;
+      case Kind::kFinish:
+        break;
+    }
   }
   t0 = Clock::now();
-  status = build.finish({}, out);
+  status = coordinator.finish({}, out);
   tm.mainMs += ms(t0);
-  if (trace) std::fprintf(stderr, "finish %.0f ms\n", ms(t0));
   return status;
 }
 
