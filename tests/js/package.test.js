@@ -95,7 +95,7 @@ describe('npm pack', () => {
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
     // The terrain tiles (docs/tiles.md) add their worker pool, the tile modules and the command line.
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers|async-build|heap|region-jobs|library-jobs|node-platform|web-platform|module-of|describe|progress)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers|async-build|heap|region-jobs|library-jobs|node-platform|web-platform|module-of|describe|progress|input-checks|memory-reserve|triangulation|hierarchy)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
     expect(extra).toEqual([]);
   });
 
