@@ -123,103 +123,112 @@ export function buildTiles(dem, userOptions, { platform, lod }) {
   return iterable;
 }
 
-// Runs the tasks on the pool: a ready parent goes first, then the next finest (or lowest-in-range)
-// tile in depth-first order; tiles are handed out as they complete.
-async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }) {
-  const { resume, shard, onProgress } = options;
-  const L = grid.finest;
-  const base = { source: sourceId, width: source.width, tileSize: grid.tileSize, edgeShare: options.edgeShare, fill: options.noDataFill };
-  const total = countTasks(grid, a, b, shard);
-  let done = 0;
+const tileKey = (l, x, y) => `${l}/${x}/${y}`;
 
-  // Depth-first walk that yields the leaves of the range (level b, or a done tile) and registers
-  // each parent with the number of children it waits for.
-  const waiting = new Map(); // key -> { level, x, y, children: [], missing }
-  const key = (l, x, y) => `${l}/${x}/${y}`;
-  const isDone = async (l, x, y) => (resume ? !!(await resume.has(l, x, y)) : false);
-  async function* leaves() {
+// The tiles of a run as a tree of tasks: tasks() walks it depth first and yields its leaves (level b,
+// or a tile already done, to load), registering each parent with the children it waits for;
+// deliver() hands a finished child to its parent and returns the parent once it has them all.
+class TaskTree {
+  #waiting = new Map(); // key -> { level, x, y, parentKey, children, slots, missing }
+
+  constructor({ grid, a, b, shard, resume }) {
+    Object.assign(this, { grid, a, b, shard, resume });
+  }
+
+  async *tasks() {
+    const { grid, a, shard } = this;
     for (const root of rangeRoots(grid, a)) {
       if (shard && (root.y * grid.count(a).nx + root.x) % shard[1] !== shard[0]) continue;
-      yield* walk(root.level, root.x, root.y, null);
+      yield* this.#walk(root.level, root.x, root.y, null);
     }
   }
-  async function* walk(l, x, y, parentKey) {
-    if (await isDone(l, x, y)) {
+
+  async *#walk(l, x, y, parentKey) {
+    if (this.resume && (await this.resume.has(l, x, y))) {
       if (parentKey) yield { kind: 'load', level: l, x, y, parentKey };
       return;
     }
-    if (l === b) {
-      yield { kind: l === L ? 'finest' : 'from-loaded', level: l, x, y, parentKey };
+    if (l === this.b) {
+      yield { kind: l === this.grid.finest ? 'finest' : 'from-loaded', level: l, x, y, parentKey };
       return;
     }
-    const children = grid.children(l, x, y);
-    const k = key(l, x, y);
-    waiting.set(k, { level: l, x, y, parentKey, children: new Array(children.length), slots: children.map((c) => key(c.level, c.x, c.y)), missing: children.length });
-    for (const c of children) yield* walk(c.level, c.x, c.y, k);
+    const children = this.grid.children(l, x, y);
+    const k = tileKey(l, x, y);
+    this.#waiting.set(k, { level: l, x, y, parentKey, children: new Array(children.length), slots: children.map((c) => tileKey(c.level, c.x, c.y)), missing: children.length });
+    for (const c of children) yield* this.#walk(c.level, c.x, c.y, k);
   }
 
+  deliver(parentKey, tile) {
+    if (!parentKey) return null;
+    const entry = this.#waiting.get(parentKey);
+    entry.children[entry.slots.indexOf(tileKey(tile.level, tile.x, tile.y))] = tile;
+    if (--entry.missing > 0) return null;
+    this.#waiting.delete(parentKey);
+    return entry;
+  }
+}
+
+// Builds one task's tile on worker i: a finest tile from the DEM, a parent from its children
+// (given, or loaded from `resume` when an earlier run built them).
+async function buildTask(pool, i, task, { grid, base, pinsIn, options }) {
+  const { level, x, y } = task;
+  const win = grid.window(level, x, y);
+  const job = { ...base, level, x, y, win, pins: pinsIn(win), budget: grid.budget(options.maxError, level) };
+  if (task.kind === 'finest') return publicTile(await pool.call(i, 'tiles.finest', job));
+  const children = task.children ?? (await loadChildren(grid, options.resume, level, x, y));
+  return publicTile(await pool.call(i, 'tiles.parent', { ...job, cutRatio: options.cutRatio, children: children.map(childInput) }));
+}
+
+async function loadChildren(grid, resume, level, x, y) {
+  return Promise.all(
+    grid.children(level, x, y).map(async (c) => {
+      const t = resume ? await resume.load(c.level, c.x, c.y) : null;
+      if (!t) throw new Error(`buildTiles: tile ${c.level}/${c.x}/${c.y} is needed for level ${level} but was not built (build levels ${c.level}..${grid.finest} first)`);
+      return t;
+    }),
+  );
+}
+
+// Runs the tasks on the pool: a ready parent goes first, then the next finest (or lowest-in-range)
+// tile in depth-first order; tiles are handed out as they complete, and no more are started while
+// the consumer has a few waiting.
+async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }) {
+  const { resume, shard, onProgress } = options;
+  const base = { source: sourceId, width: source.width, tileSize: grid.tileSize, edgeShare: options.edgeShare, fill: options.noDataFill };
+  const context = { grid, base, pinsIn, options };
+  const total = countTasks(grid, a, b, shard);
+  const tree = new TaskTree({ grid, a, b, shard, resume });
+  const tasks = tree.tasks();
   const readyParents = [];
   const output = [];
-  let failure = null;
-  let wake = null;
+  const idle = Array.from({ length: pool.size }, (_, i) => i);
+  let done = 0, running = 0, exhausted = false, failure = null, wake = null;
   const notify = () => {
     const w = wake;
     wake = null;
     w?.();
   };
   const deliver = (parentKey, tile) => {
-    if (!parentKey) return;
-    const entry = waiting.get(parentKey);
-    entry.children[entry.slots.indexOf(key(tile.level, tile.x, tile.y))] = tile;
-    if (--entry.missing === 0) {
-      waiting.delete(parentKey);
-      readyParents.push(entry);
+    const parent = tree.deliver(parentKey, tile);
+    if (parent) readyParents.push(parent);
+  };
+  const finished = (i, task, tile) => {
+    running--;
+    idle.push(i);
+    output.push(tile);
+    deliver(task.parentKey, tile);
+    done++;
+    try {
+      onProgress?.({ done, total, level: tile.level, x: tile.x, y: tile.y });
+    } catch {
+      // the caller's callback failing does not stop the build
     }
+    notify();
   };
-  const jobFor = (level, x, y) => {
-    const win = grid.window(level, x, y);
-    return { ...base, level, x, y, win, pins: pinsIn(win), budget: grid.budget(options.maxError, level) };
-  };
-  const loadChildren = async (level, x, y) =>
-    Promise.all(
-      grid.children(level, x, y).map(async (c) => {
-        const t = resume ? await resume.load(c.level, c.x, c.y) : null;
-        if (!t) throw new Error(`buildTiles: tile ${c.level}/${c.x}/${c.y} is needed for level ${level} but was not built (build levels ${c.level}..${L} first)`);
-        return t;
-      }),
-    );
-
-  const source_ = leaves();
-  let exhausted = false;
-  let running = 0;
-  const idle = Array.from({ length: pool.size }, (_, i) => i);
-
   const start = (i, task) => {
     running++;
-    (async () => {
-      let tile;
-      if (task.kind === 'finest') {
-        tile = publicTile(await pool.call(i, 'tiles.finest', jobFor(task.level, task.x, task.y)));
-      } else {
-        const children = task.children ?? (await loadChildren(task.level, task.x, task.y));
-        const job = { ...jobFor(task.level, task.x, task.y), cutRatio: options.cutRatio, children: children.map(childInput) };
-        tile = publicTile(await pool.call(i, 'tiles.parent', job));
-      }
-      return tile;
-    })().then(
-      (tile) => {
-        running--;
-        idle.push(i);
-        output.push(tile);
-        deliver(task.parentKey, tile);
-        done++;
-        try {
-          onProgress?.({ done, total, level: tile.level, x: tile.x, y: tile.y });
-        } catch {
-          // the caller's callback failing does not stop the build
-        }
-        notify();
-      },
+    buildTask(pool, i, task, context).then(
+      (tile) => finished(i, task, tile),
       (error) => {
         running--;
         failure ??= error;
@@ -238,7 +247,7 @@ async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }
         continue;
       }
       if (exhausted) break;
-      const next = await source_.next();
+      const next = await tasks.next();
       if (next.done) {
         exhausted = true;
         break;

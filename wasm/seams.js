@@ -67,6 +67,19 @@ function sectorKey(tris, byEdge, seamKeys, t, i, ccw) {
  */
 export function weldByPosition(positions, indices, { stride = 3 } = {}) {
   check(positions, indices, stride);
+  const { welded, firstOf } = weldPositions(positions, stride);
+  const outPositions = weldedPositions(positions, stride, firstOf);
+  const outIndices = Uint32Array.from(indices, (v) => welded[v]);
+  const { chart, seamKeys } = chartsAndSeams(indices, welded);
+  const { copies, halfEdgeChart } = copiesByChart(indices, welded, chart, seamKeys);
+  const sectorCopy = sectorCopies(indices, outIndices, welded, chart, seamKeys, copies);
+  const unweld = unwelder({ firstOf, seamKeys, copies, halfEdgeChart, sectorCopy });
+  return { positions: outPositions, indices: outIndices, seamEdges: seamEdgeList(seamKeys), welded, unweld };
+}
+
+// The welded id of each caller vertex (the first vertex at a position names it), and the caller
+// vertex each welded id came from.
+function weldPositions(positions, stride) {
   const n = positions.length / stride;
   if (n >= 2 ** 26) throw new RangeError('weldByPosition: at most 2^26 vertices');
   const welded = new Uint32Array(n);
@@ -82,14 +95,20 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
     }
     welded[v] = w;
   }
-  const m = firstOf.length;
-  const outPositions = new positions.constructor(3 * m);
-  for (let w = 0; w < m; w++) for (let k = 0; k < 3; k++) outPositions[3 * w + k] = positions[stride * firstOf[w] + k];
-  const triangles = indices.length / 3;
-  const outIndices = new Uint32Array(indices.length);
-  for (let i = 0; i < indices.length; i++) outIndices[i] = welded[indices[i]];
+  return { welded, firstOf };
+}
 
-  // Charts: triangles joined across edges that name the same caller vertices.
+function weldedPositions(positions, stride, firstOf) {
+  const m = firstOf.length;
+  const out = new positions.constructor(3 * m);
+  for (let w = 0; w < m; w++) for (let k = 0; k < 3; k++) out[3 * w + k] = positions[stride * firstOf[w] + k];
+  return out;
+}
+
+// Charts: triangles joined across edges that name the same caller vertices. Seams: welded edges
+// over more than one caller edge.
+function chartsAndSeams(indices, welded) {
+  const triangles = indices.length / 3;
   const parent = Int32Array.from({ length: triangles }, (_, t) => t);
   const byCallerEdge = new Map();
   // Per welded edge, the caller edges over it: more than one makes it a seam.
@@ -111,11 +130,15 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
     }
   const chart = new Int32Array(triangles);
   for (let t = 0; t < triangles; t++) chart[t] = find(parent, t);
-  // Each welded vertex's copies per chart it is in (more than one where a chart meets itself along
-  // a seam); each seam half-edge's chart.
+  return { chart, seamKeys };
+}
+
+// Each welded vertex's copies per chart it is in (more than one where a chart meets itself along
+// a seam); each seam half-edge's chart.
+function copiesByChart(indices, welded, chart, seamKeys) {
   const copies = new Map(); // welded id -> Map(chart -> [caller ids])
   const halfEdgeChart = new Map(); // `${wa},${wb}` of a seam half-edge -> chart
-  for (let t = 0; t < triangles; t++)
+  for (let t = 0; t < indices.length / 3; t++)
     for (let i = 0; i < 3; i++) {
       const v = indices[3 * t + i], w = welded[v];
       let mine = copies.get(w);
@@ -126,10 +149,14 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
       const wb = welded[indices[3 * t + ((i + 1) % 3)]];
       if (seamKeys.has(pairKey(w, wb))) halfEdgeChart.set(`${w},${wb}`, chart[t]);
     }
-  // Where a chart holds several copies of a vertex, which copy each sector round it uses.
+  return { copies, halfEdgeChart };
+}
+
+// Where a chart holds several copies of a vertex, which copy each sector round it uses.
+function sectorCopies(indices, outIndices, welded, chart, seamKeys, copies) {
   const sectorCopy = new Map(); // sectorKey -> caller id
   let inputEdges;
-  for (let t = 0; t < triangles; t++)
+  for (let t = 0; t < indices.length / 3; t++)
     for (let i = 0; i < 3; i++) {
       const v = indices[3 * t + i];
       if (copies.get(welded[v]).get(chart[t]).length < 2) continue;
@@ -139,15 +166,22 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
         if (key !== null) sectorCopy.set(key, v);
       }
     }
+  return sectorCopy;
+}
+
+function seamEdgeList(seamKeys) {
   const seamEdges = new Uint32Array(2 * seamKeys.size);
   let s = 0;
   for (const key of seamKeys) {
     seamEdges[s++] = Math.floor(key / 2 ** 26);
     seamEdges[s++] = key % 2 ** 26;
   }
+  return seamEdges;
+}
 
-  /** A level's index buffer (welded ids) as ids of the caller's vertices. */
-  function unweld(levelIndices) {
+/** unweld(levelIndices): a level's index buffer (welded ids) as ids of the caller's vertices. */
+function unwelder({ firstOf, seamKeys, copies, halfEdgeChart, sectorCopy }) {
+  return function unweld(levelIndices) {
     const count = levelIndices.length / 3;
     // Level triangles joined across edges that are not seams lie in one chart.
     const group = Int32Array.from({ length: count }, (_, t) => t);
@@ -194,7 +228,5 @@ export function weldByPosition(positions, indices, { stride = 3 } = {}) {
       }
     }
     return out;
-  }
-
-  return { positions: outPositions, indices: outIndices, seamEdges, welded, unweld };
+  };
 }

@@ -2,7 +2,7 @@
 // error, tileset.json is a 3D Tiles 1.1 quadtree with monotone errors; a run killed halfway and
 // started again, and a run split into shards and levels, end with the same files as one run.
 import { spawn, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync, existsSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync, existsSync, rmSync } from 'node:fs';
 import { files } from './dir-files.js';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -55,8 +55,13 @@ test('a run killed halfway, started again, ends with the same files as one run',
   // Kill it once some tiles are written but before the end.
   await new Promise((resolve, reject) => {
     const timer = setInterval(() => {
-      const state = join(out, '.state');
-      const n = existsSync(state) ? Object.keys(files(state)).length : 0;
+      // Counted by name only: a file the CLI renames while it is listed is counted next time.
+      let n = 0;
+      try {
+        n = readdirSync(join(out, '.state'), { recursive: true }).filter((p) => p.endsWith('.tile')).length;
+      } catch {
+        // no .state yet, or a folder renamed mid-listing
+      }
       if (n >= 20) {
         clearInterval(timer);
         child.kill('SIGKILL');
