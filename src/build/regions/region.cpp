@@ -79,104 +79,125 @@ std::vector<uint8_t> slabsOf(const MeshParts& parts, const BuildVertices& vertic
   return regionOf;
 }
 
-}  // namespace
+constexpr uint8_t kNoRegion = 0xFF, kShared = 0xFE;
 
-std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& vertices, int regionCount, int parity,
-                                  uint32_t& sharedVertices) {
+// Which regions touch each caller vertex: touchedBy[c] is its one region, kShared, or kNoRegion;
+// for the shared ones, (vertex << 8 | region) pairs, sorted. A vertex's copies are one vertex for
+// the link condition (triangulation.h), so regions meet at caller vertices.
+struct Sharing {
+  std::vector<uint8_t> touchedBy;
+  std::vector<uint64_t> sharedBy;
+
+  template <typename Visit>
+  void forRegionsTouching(uint32_t c, Visit visit) const {
+    auto it = std::lower_bound(sharedBy.begin(), sharedBy.end(), uint64_t{c} << 8);
+    for (; it != sharedBy.end() && (*it >> 8) == c; ++it) visit(static_cast<uint8_t>(*it & 0xFF));
+  }
+};
+
+template <typename CallerOf>
+Sharing sharingOf(const MeshParts& parts, const std::vector<uint8_t>& regionOf, uint32_t callerCount, CallerOf callerOf) {
+  Sharing s;
+  s.touchedBy.assign(callerCount, kNoRegion);
   const uint32_t triangles = parts.triangleCount();
-  const uint32_t R = static_cast<uint32_t>(std::max(1, regionCount));
-  // Work per triangle: the triangle itself and the points it owns, which its contractions deal.
-  std::vector<uint32_t> pointsOf(triangles, 0);
-  for (uint32_t t : parts.pointTriangle) ++pointsOf[t];
-  const std::vector<uint8_t> regionOf = slabsOf(parts, vertices, pointsOf, R, parity);
-  // Every region receives, as its halo, the triangles of other regions round each caller vertex it
-  // touches: a vertex's copies are one vertex for the link condition (triangulation.h).
-  const uint32_t C = vertices.callerVertexCount;
-  auto callerOf = [&](uint32_t v) { return v < C ? v : (*vertices.copySources)[v - C]; };
-  constexpr uint8_t kNoRegion = 0xFF, kShared = 0xFE;
-  std::vector<uint8_t> touchedBy(C, kNoRegion);
   for (uint32_t t = 0; t < triangles; ++t)
     for (int k = 0; k < 3; ++k) {
-      uint8_t& r = touchedBy[callerOf(parts.corners[3 * t + k])];
+      uint8_t& r = s.touchedBy[callerOf(parts.corners[3 * t + k])];
       if (r == kNoRegion) r = regionOf[t];
       else if (r != regionOf[t]) r = kShared;
     }
-  sharedVertices = 0;
-  for (uint32_t c = 0; c < C; ++c) sharedVertices += touchedBy[c] == kShared && !(*vertices.locked)[c];
-  // For each shared caller vertex, the regions that touch it (few): pairs sorted by vertex.
-  std::vector<uint64_t> sharedBy;
   for (uint32_t t = 0; t < triangles; ++t)
     for (int k = 0; k < 3; ++k) {
       const uint32_t c = callerOf(parts.corners[3 * t + k]);
-      if (touchedBy[c] == kShared) sharedBy.push_back(uint64_t{c} << 8 | regionOf[t]);
+      if (s.touchedBy[c] == kShared) s.sharedBy.push_back(uint64_t{c} << 8 | regionOf[t]);
     }
-  std::sort(sharedBy.begin(), sharedBy.end());
-  sharedBy.erase(std::unique(sharedBy.begin(), sharedBy.end()), sharedBy.end());
-  auto regionsTouching = [&](uint32_t c, auto visit) {
-    auto it = std::lower_bound(sharedBy.begin(), sharedBy.end(), uint64_t{c} << 8);
-    for (; it != sharedBy.end() && (*it >> 8) == c; ++it) visit(static_cast<uint8_t>(*it & 0xFF));
-  };
-  // Triangles per region: owned ones in the order of the parts (coherent: the input's, or what the
-  // regions handed back), then the halo.
-  std::vector<std::vector<uint32_t>> owned(R), halo(R);
+  std::sort(s.sharedBy.begin(), s.sharedBy.end());
+  s.sharedBy.erase(std::unique(s.sharedBy.begin(), s.sharedBy.end()), s.sharedBy.end());
+  return s;
+}
+
+// Each region's triangles: owned ones in the order of the parts (coherent: the input's, or what the
+// regions handed back), and its halo, the other regions' triangles round each caller vertex it
+// touches.
+template <typename CallerOf>
+void ownedAndHalo(const MeshParts& parts, const std::vector<uint8_t>& regionOf, const Sharing& sharing, CallerOf callerOf,
+                  std::vector<std::vector<uint32_t>>& owned, std::vector<std::vector<uint32_t>>& halo) {
+  const uint32_t triangles = parts.triangleCount();
   for (uint32_t t = 0; t < triangles; ++t) owned[regionOf[t]].push_back(t);
   for (uint32_t t = 0; t < triangles; ++t) {
     uint64_t seen = 0;  // regions this triangle already went to (R <= 64)
     for (int k = 0; k < 3; ++k) {
       const uint32_t c = callerOf(parts.corners[3 * t + k]);
-      if (touchedBy[c] != kShared) continue;
-      regionsTouching(c, [&](uint8_t r) {
+      if (sharing.touchedBy[c] != kShared) continue;
+      sharing.forRegionsTouching(c, [&](uint8_t r) {
         if (r == regionOf[t] || (seen >> r & 1)) return;
         seen |= uint64_t{1} << r;
         halo[r].push_back(t);
       });
     }
   }
-  // Points by triangle, and prices by vertex, for gathering.
-  std::vector<uint32_t> pointStart(triangles + 1, 0);
-  for (uint32_t t : parts.pointTriangle) ++pointStart[t + 1];
-  for (uint32_t t = 0; t < triangles; ++t) pointStart[t + 1] += pointStart[t];
-  std::vector<uint32_t> pointsByTriangle(parts.pointTriangle.size());
-  {
-    std::vector<uint32_t> fill(pointStart.begin(), pointStart.end() - 1);
-    for (uint32_t p = 0; p < parts.pointTriangle.size(); ++p) pointsByTriangle[fill[parts.pointTriangle[p]]++] = p;
+}
+
+// The points each triangle owns, as ranges of one array: points of t are byTriangle[start[t] ..
+// start[t + 1]).
+struct PointsByTriangle {
+  std::vector<uint32_t> start, byTriangle;
+
+  explicit PointsByTriangle(const MeshParts& parts) : start(parts.triangleCount() + 1, 0), byTriangle(parts.pointTriangle.size()) {
+    for (uint32_t t : parts.pointTriangle) ++start[t + 1];
+    for (uint32_t t = 0; t < parts.triangleCount(); ++t) start[t + 1] += start[t];
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t p = 0; p < parts.pointTriangle.size(); ++p) byTriangle[fill[parts.pointTriangle[p]]++] = p;
   }
-  const uint32_t idCount = vertices.coordinates->size();
-  std::vector<float> priceOf;
-  if (!parts.priceVertex.empty()) {
-    priceOf.assign(idCount, -1.0f);
-    for (size_t i = 0; i < parts.priceVertex.size(); ++i) priceOf[parts.priceVertex[i]] = parts.price[i];
+};
+
+// What gathering a region needs: the parts, the build's vertices, the points and prices indexed,
+// and scratch arrays over every id, reset after each region.
+struct Gatherer {
+  const MeshParts& parts;
+  const BuildVertices& vertices;
+  const PointsByTriangle& points;
+  const std::vector<float>& priceOf;  // per id, or empty
+  std::vector<uint32_t> localOf;
+  std::vector<uint8_t> seenIn;  // the region an id was last collected for
+
+  uint32_t callerOf(uint32_t v) const {
+    const uint32_t C = vertices.callerVertexCount;
+    return v < C ? v : (*vertices.copySources)[v - C];
   }
 
-  std::vector<RegionMesh> regions(R);
-  std::vector<uint32_t> localOf(idCount, 0xFFFFFFFFu);
-  std::vector<uint8_t> seenIn(idCount, 0xFF);  // the region an id was last collected for
-  for (uint32_t r = 0; r < R; ++r) {
-    RegionMesh& m = regions[r];
-    // Local ids: the caller vertices (and the callers of copies) in increasing id, then the copies.
+  // Local ids: the caller vertices (and the callers of copies) in increasing id, then the copies.
+  std::vector<uint32_t> idsOf(uint32_t r, const std::vector<uint32_t>& owned, const std::vector<uint32_t>& halo) {
     std::vector<uint32_t> ids;
     auto add = [&](uint32_t v) {
       if (seenIn[v] == r) return;
       seenIn[v] = static_cast<uint8_t>(r);
       ids.push_back(v);
     };
-    for (const auto* list : {&owned[r], &halo[r]})
+    for (const auto* list : {&owned, &halo})
       for (uint32_t t : *list)
         for (int k = 0; k < 3; ++k) {
           const uint32_t v = parts.corners[3 * t + k];
           add(v);
-          if (v >= C) add(callerOf(v));
+          if (v >= vertices.callerVertexCount) add(callerOf(v));
         }
-    for (uint32_t t : owned[r])
-      for (uint32_t i = pointStart[t]; i < pointStart[t + 1]; ++i) add(parts.pointVertex[pointsByTriangle[i]]);
+    for (uint32_t t : owned)
+      for (uint32_t i = points.start[t]; i < points.start[t + 1]; ++i) add(parts.pointVertex[points.byTriangle[i]]);
     radixSort(ids.data(), ids.data() + ids.size(), [](uint32_t v) { return v; }, 4);
+    return ids;
+  }
+
+  RegionMesh region(uint32_t r, const std::vector<uint32_t>& owned, const std::vector<uint32_t>& halo) {
+    RegionMesh m;
+    std::vector<uint32_t> ids = idsOf(r, owned, halo);
+    const uint32_t C = vertices.callerVertexCount;
     m.callerCount = static_cast<uint32_t>(std::lower_bound(ids.begin(), ids.end(), C) - ids.begin());
     for (uint32_t i = 0; i < ids.size(); ++i) localOf[ids[i]] = i;
     for (uint32_t i = m.callerCount; i < ids.size(); ++i) m.callerOf.push_back(localOf[callerOf(ids[i])]);
     m.coordinates = vertices.coordinates->gather(ids);
     m.locked.resize(ids.size());
     for (uint32_t i = 0; i < ids.size(); ++i) m.locked[i] = (*vertices.locked)[ids[i]];
-    const size_t triangleCount = owned[r].size() + halo[r].size();
+    const size_t triangleCount = owned.size() + halo.size();
     m.corners.reserve(3 * triangleCount);
     m.makers.reserve(triangleCount);
     m.noTwin.reserve(triangleCount);
@@ -185,16 +206,16 @@ std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& v
       m.makers.push_back(parts.makers[t]);
       m.noTwin.push_back(parts.noTwin[t]);
     };
-    for (uint32_t t : owned[r]) addTriangle(t);
-    m.ownedTriangles = static_cast<uint32_t>(owned[r].size());
-    for (uint32_t t : halo[r]) {
+    for (uint32_t t : owned) addTriangle(t);
+    m.ownedTriangles = static_cast<uint32_t>(owned.size());
+    for (uint32_t t : halo) {  // the halo's vertices are locked: fact 7
       addTriangle(t);
       for (int k = 0; k < 3; ++k) m.locked[localOf[parts.corners[3 * t + k]]] = 1;
     }
-    for (uint32_t i = 0; i < owned[r].size(); ++i) {
-      const uint32_t t = owned[r][i];
-      for (uint32_t j = pointStart[t]; j < pointStart[t + 1]; ++j) {
-        const uint32_t p = pointsByTriangle[j];
+    for (uint32_t i = 0; i < owned.size(); ++i) {
+      const uint32_t t = owned[i];
+      for (uint32_t j = points.start[t]; j < points.start[t + 1]; ++j) {
+        const uint32_t p = points.byTriangle[j];
         m.pointVertex.push_back(localOf[parts.pointVertex[p]]);
         m.pointTriangle.push_back(i);
         m.pointError.push_back(parts.pointError[p]);
@@ -206,7 +227,38 @@ std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& v
     }
     m.globalOf = std::move(ids);
     for (uint32_t v : m.globalOf) localOf[v] = 0xFFFFFFFFu;
+    return m;
   }
+};
+
+}  // namespace
+
+std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& vertices, int regionCount, int parity,
+                                  uint32_t& sharedVertices) {
+  const uint32_t triangles = parts.triangleCount();
+  const uint32_t R = static_cast<uint32_t>(std::max(1, regionCount));
+  // Work per triangle: the triangle itself and the points it owns, which its contractions deal.
+  std::vector<uint32_t> pointsOf(triangles, 0);
+  for (uint32_t t : parts.pointTriangle) ++pointsOf[t];
+  const std::vector<uint8_t> regionOf = slabsOf(parts, vertices, pointsOf, R, parity);
+  const uint32_t C = vertices.callerVertexCount;
+  auto callerOf = [&](uint32_t v) { return v < C ? v : (*vertices.copySources)[v - C]; };
+  const Sharing sharing = sharingOf(parts, regionOf, C, callerOf);
+  sharedVertices = 0;
+  for (uint32_t c = 0; c < C; ++c) sharedVertices += sharing.touchedBy[c] == kShared && !(*vertices.locked)[c];
+  std::vector<std::vector<uint32_t>> owned(R), halo(R);
+  ownedAndHalo(parts, regionOf, sharing, callerOf, owned, halo);
+
+  const uint32_t idCount = vertices.coordinates->size();
+  std::vector<float> priceOf;
+  if (!parts.priceVertex.empty()) {
+    priceOf.assign(idCount, -1.0f);
+    for (size_t i = 0; i < parts.priceVertex.size(); ++i) priceOf[parts.priceVertex[i]] = parts.price[i];
+  }
+  const PointsByTriangle points(parts);
+  Gatherer gather{parts, vertices, points, priceOf, std::vector<uint32_t>(idCount, 0xFFFFFFFFu), std::vector<uint8_t>(idCount, 0xFF)};
+  std::vector<RegionMesh> regions(R);
+  for (uint32_t r = 0; r < R; ++r) regions[r] = gather.region(r, owned[r], halo[r]);
   return regions;
 }
 
