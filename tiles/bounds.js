@@ -1,6 +1,8 @@
 // Bounding volumes of a tile (3D Tiles 1.1): a `region` (radians and heights) when the tileset is
 // georeferenced, else an axis-aligned `box` in the local frame; both hold the skirts.
 
+import { ecef } from './frame.js';
+
 export function tileBounds(tile, frame, width, skirtDepth) {
   let hMin = Infinity, hMax = -Infinity;
   for (const h of tile.heights) {
@@ -42,4 +44,22 @@ export function tileCentre(tile, frame, width) {
   for (const v of tile.heights) h += v;
   h /= tile.heights.length || 1;
   return frame.position((col0 + col1) / 2, (row0 + row1) / 2, Math.round(h));
+}
+
+/**
+ * The largest distance between two corners of a bounding volume (metres): what a tile's content can
+ * deviate from nothing at all, so the error of not drawing it (a tileset's top-level geometricError).
+ */
+export function volumeSize({ region, box }) {
+  if (box) {
+    const axes = [0, 1, 2].map((k) => Math.hypot(box[3 + 3 * k], box[4 + 3 * k], box[5 + 3 * k]));
+    return 2 * Math.hypot(...axes);
+  }
+  const [west, south, east, north, low, high] = region;
+  const deg = 180 / Math.PI;
+  const corners = [];
+  for (const lon of [west, east]) for (const lat of [south, north]) for (const h of [low, high]) corners.push(ecef(lon * deg, lat * deg, h));
+  let most = high - low;
+  for (const a of corners) for (const b of corners) most = Math.max(most, Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+  return most;
 }

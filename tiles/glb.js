@@ -1,7 +1,10 @@
 // A tile as a GLB (glTF 2.0 binary): one mesh of the tile's triangles plus skirts, positions relative
-// to the tile's centre in the tileset's frame (tiles/frame.js), written y-up, with vertex normals.
+// to the tile's centre in the tileset's frame (tiles/frame.js), written y-up, with vertex normals
+// from the DEM's slopes (tiles/normals.js).
 // Skirts hang from every edge vertex by `skirtDepth` (docs/tiles.md "Skirts") and close the seams
 // between tiles of different levels; the material is double-sided so that their facing does not matter.
+
+import { tileNormals } from './normals.js';
 
 const SIDES = ['west', 'south', 'east', 'north'];
 
@@ -37,31 +40,11 @@ export function tileGeometry(tile, frame, width, skirtDepth) {
     }
     k += e.length;
   }
-  // Area-weighted vertex normals of the surface; a skirt vertex takes its edge vertex's normal.
+  // Normals from the DEM's slopes (tiles/normals.js), the same in every tile that holds a vertex;
+  // a skirt vertex takes its edge vertex's, so that a skirt shades like the surface above it.
   const normals = new Float64Array(3 * total);
-  const tri = tile.indices;
-  for (let t = 0; t < tri.length; t += 3) {
-    const a = tri[t], b = tri[t + 1], c = tri[t + 2];
-    const ux = pos[3 * b] - pos[3 * a], uy = pos[3 * b + 1] - pos[3 * a + 1], uz = pos[3 * b + 2] - pos[3 * a + 2];
-    const vx = pos[3 * c] - pos[3 * a], vy = pos[3 * c + 1] - pos[3 * a + 1], vz = pos[3 * c + 2] - pos[3 * a + 2];
-    let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    // The tile's triangles are counter-clockwise seen from the north-up grid (y = -row), so their
-    // normals point up in the local frame; in ECEF, make them point away from the centre.
-    const cx = pos[3 * a], cy = pos[3 * a + 1], cz = pos[3 * a + 2];
-    if (frame.georeferenced ? nx * cx + ny * cy + nz * cz < 0 : nz < 0) (nx = -nx), (ny = -ny), (nz = -nz);
-    for (const v of [a, b, c]) {
-      normals[3 * v] += nx;
-      normals[3 * v + 1] += ny;
-      normals[3 * v + 2] += nz;
-    }
-  }
+  normals.set(tileNormals(tile, frame, width));
   edgeVertices.forEach((v, j) => normals.copyWithin(3 * (n + j), 3 * v, 3 * v + 3));
-  for (let i = 0; i < total; i++) {
-    const l = Math.hypot(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]) || 1;
-    normals[3 * i] /= l;
-    normals[3 * i + 1] /= l;
-    normals[3 * i + 2] /= l;
-  }
   return { positions: pos, normals, indices: Uint32Array.from(indices) };
 }
 

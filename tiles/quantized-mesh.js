@@ -1,15 +1,23 @@
 // The quantized-mesh writer's parts above one tile's bytes (tiles/qm-terrain.js): our tile as a
 // quantized mesh in its pyramid (tiles/qm-scheme.js), the flat filler tiles a geodetic pyramid needs
 // above our root (clients start from the two zoom-0 tiles and only refine through tiles that
-// exist), and layer.json.
+// exist), and layer.json. Availability goes in layer.json and in the metadata of every tenth zoom's
+// tiles (tiles/qm-availability.js).
 
 import { ecef } from './frame.js';
-import { tileGeometry } from './glb.js';
+import { tileNormals } from './normals.js';
+import { METADATA_AVAILABILITY, availableRanges, subtreeAvailable } from './qm-availability.js';
 
 const MAX = 32767;
 
-/** Our tile as a mesh for encodeTerrain: u, v over the tile's nominal square (clipped tiles cover part of it). */
-export function tileMesh(tile, info, frame, scheme) {
+/** Every zoom's available ranges of the pyramid (layer.json's `available`). */
+export const pyramidAvailable = (scheme) => availableRanges(scheme, fillerTiles(scheme));
+
+/**
+ * Our tile as a mesh for encodeTerrain: u, v over the tile's nominal square (clipped tiles cover
+ * part of it); available: pyramidAvailable(scheme).
+ */
+export function tileMesh(tile, info, frame, scheme, available) {
   const s = scheme.span(tile.level);
   const col0 = tile.x * s, row0 = tile.y * s;
   const n = tile.samples.length;
@@ -20,8 +28,10 @@ export function tileMesh(tile, info, frame, scheme) {
     u[i] = Math.round((MAX * (col - col0)) / s);
     v[i] = Math.round((MAX * (row0 + s - row)) / s);
   }
-  // The GLB writer's area-weighted normals (ECEF, pointing away from the Earth's centre).
-  const normals = tileGeometry(tile, frame, info.width, 0).normals.subarray(0, 3 * n);
+  // The DEM's normals (ECEF, pointing away from the Earth's centre), as the GLB writer's.
+  const normals = tileNormals(tile, frame, info.width);
+  const a = scheme.address(tile.level, tile.x, tile.y);
+  const below = subtreeAvailable(available, a.z, a.x, a.y);
   return {
     u,
     v,
@@ -29,16 +39,22 @@ export function tileMesh(tile, info, frame, scheme) {
     indices: tile.indices,
     edges: tile.edges,
     normals,
-    metadata: { geometricerror: tile.geometricError },
+    // 3d-tiles-renderer takes geometricerror as the tile's error; CesiumJS reads only `available`.
+    metadata: below ? { geometricerror: tile.geometricError, available: below } : { geometricerror: tile.geometricError },
     position: (uq, vq, h) => frame.position(col0 + (uq * s) / MAX, row0 + s - (vq * s) / MAX, h),
   };
 }
 
 const FILLER_STEPS = 4; // a 5 x 5 grid, so that a filler bends with the ellipsoid
 
-/** A flat tile on the ellipsoid (height 0) over the geodetic TMS tile z/x/y, without metadata: clients take its error from the zoom. */
-export function fillerMesh(z, x, y) {
+/**
+ * A flat tile on the ellipsoid (height 0) over the geodetic TMS tile z/x/y. Its metadata has no
+ * geometricerror (clients take a filler's error from its zoom), only `available` where its zoom
+ * carries availability; available: pyramidAvailable(scheme).
+ */
+export function fillerMesh(z, x, y, available) {
   const size = 180 / 2 ** z;
+  const below = subtreeAvailable(available, z, x, y);
   const west = -180 + x * size, south = -90 + y * size;
   const k = FILLER_STEPS + 1;
   const u = new Uint16Array(k * k), v = new Uint16Array(k * k), normals = new Float64Array(3 * k * k);
@@ -62,7 +78,7 @@ export function fillerMesh(z, x, y) {
     // the order of our tiles' lists: west and east north to south, south and north west to east
     edges: { west: line((t) => id(0, FILLER_STEPS - t)), south: line((t) => id(t, 0)), east: line((t) => id(FILLER_STEPS, FILLER_STEPS - t)), north: line((t) => id(t, FILLER_STEPS)) },
     normals,
-    metadata: null,
+    metadata: below ? { available: below } : null,
     position: (uq, vq, h) => ecef(west + (uq / MAX) * size, south + (vq / MAX) * size, h),
   };
 }
@@ -96,14 +112,7 @@ function demBounds(info, frame) {
 
 /** layer.json: the pyramid's grid, its availability (one range per zoom of ours, one per filler), extensions. */
 export function layerJson(info, frame, scheme) {
-  const { grid } = scheme;
-  const available = Array.from({ length: scheme.maxZoom + 1 }, () => []);
-  for (const f of fillerTiles(scheme)) available[f.z].push({ startX: f.x, startY: f.y, endX: f.x, endY: f.y });
-  for (let level = 0; level <= grid.finest; level++) {
-    const { nx, ny } = grid.count(level);
-    const first = scheme.address(level, 0, ny - 1), last = scheme.address(level, nx - 1, 0); // TMS y grows north
-    available[first.z].push({ startX: first.x, startY: first.y, endX: last.x, endY: last.y });
-  }
+  const available = pyramidAvailable(scheme);
   const geodetic = scheme.kind === 'geodetic';
   return {
     tilejson: '2.1.0',
@@ -123,6 +132,9 @@ export function layerJson(info, frame, scheme) {
     minzoom: 0,
     maxzoom: scheme.maxZoom,
     available,
+    // The tiles carry availability too (tiles/qm-availability.js): CesiumJS needs one or the other
+    // with tiles that have the metadata extension, and reads the tiles' once this is here.
+    metadataAvailability: METADATA_AVAILABILITY,
     extensions: ['octvertexnormals', 'metadata'],
     demGrid: {
       kind: scheme.kind,

@@ -9,6 +9,7 @@ import { fillNoData } from './nodata.js';
 import { measureError, roundErrorUp } from './measure.js';
 import { refineToTarget } from './refine.js';
 import { buildWindow, compactTile, indexInSorted } from './tile-mesh.js';
+import { vertexSlopes } from './vertex-slopes.js';
 
 export const SIDES = ['west', 'south', 'east', 'north'];
 
@@ -71,6 +72,7 @@ async function finishTile(p, built, dem, local, measureRead, { refine, started }
   if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
   tile.geometricError = roundErrorUp(error);
   tile.error = error;
+  tile.slopes = await vertexSlopes(tile, win, dem, measureRead); // the writers' normals
   tile.kept = local.kept;
   tile.profiles = local.profiles;
   const now = performance.now();
@@ -96,7 +98,7 @@ function memoryStats(lod) {
 }
 
 function transferOf(tile) {
-  const list = [tile.samples.buffer, tile.heights.buffer, tile.indices.buffer];
+  const list = [tile.samples.buffer, tile.heights.buffer, tile.indices.buffer, tile.slopes.buffer];
   for (const s of SIDES) {
     list.push(tile.edges[s].buffer, tile.kept[s].buffer, tile.profiles[s].z.buffer);
     if (tile.profiles[s].valid) list.push(tile.profiles[s].valid.buffer);

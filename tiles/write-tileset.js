@@ -9,13 +9,13 @@
 
 import { tilesetFrame } from './frame.js';
 import { tileGeometry, encodeGlb } from './glb.js';
-import { tileBounds, tileCentre } from './bounds.js';
+import { tileBounds, tileCentre, volumeSize } from './bounds.js';
 import { encodeState, decodeState, decodeHeader } from './tile-state.js';
 import { TileGrid } from './tile-grid.js';
 import { storeFor } from './tile-store.js';
 import { quantizedMeshScheme } from './qm-scheme.js';
 import { encodeTerrain } from './qm-terrain.js';
-import { tileMesh, fillerMesh, fillerTiles, layerJson } from './quantized-mesh.js';
+import { tileMesh, fillerMesh, fillerTiles, layerJson, pyramidAvailable } from './quantized-mesh.js';
 
 /** The skirt depth of a level: its budget and the next coarser level's, the largest seam they leave. */
 export function skirtDepth(info, level) {
@@ -62,10 +62,16 @@ async function readHeader(store, path) {
 }
 
 function tileContent(format, tile, info, frame, scheme) {
-  if (format === 'quantized-mesh') return encodeTerrain(tileMesh(tile, info, frame, scheme)); // clients add the skirts
+  if (format === 'quantized-mesh') return encodeTerrain(tileMesh(tile, info, frame, scheme, pyramidAvailable(scheme))); // clients add the skirts
   const depth = skirtDepth(info, tile.level);
   const geometry = tileGeometry(tile, frame, info.width, depth);
   return encodeGlb(geometry, tileCentre(tile, frame, info.width));
+}
+
+/** [lowest, highest] of the terrain under a bounding volume whose bottom is `skirt` below it. */
+function terrainHeights({ region, box }, skirt) {
+  const [low, high] = region ? [region[4], region[5]] : [box[2] - box[11], box[2] + box[11]];
+  return [low + skirt, high];
 }
 
 /** tileset.json from every tile's summary: an explicit quadtree, errors made monotone. */
@@ -90,9 +96,14 @@ function tilesetJson(info, headers) {
       levels: info.levels,
       maxError: info.maxError,
       frame: headers.frame,
+      // The terrain's height range (the root's bounds without its skirts), for clients that colour by height.
+      heights: terrainHeights(root.boundingVolume, skirtDepth(info, 0)),
       georeference: info.georeference ?? null,
     },
-    geometricError: 2 * root.geometricError,
+    // The error of drawing nothing (3D Tiles: the top-level geometricError is what is lost when no
+    // tile is drawn): the whole terrain is missing, as large as its root's bounding volume. Twice
+    // the root's error made CesiumJS skip the tileset from any view that frames it.
+    geometricError: Math.max(root.geometricError, volumeSize(root.boundingVolume)),
     root,
   };
 }
@@ -172,7 +183,8 @@ export async function writeTileset(tiles, dir, options = {}) {
   headers.frame = frame.georeferenced ? 'ecef' : 'local';
   if (complete) {
     if (format === 'quantized-mesh') {
-      for (const { z, x, y } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y)));
+      const available = pyramidAvailable(scheme);
+      for (const { z, x, y } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y, available)));
       await store.write('layer.json', JSON.stringify(layerJson(info, frame, scheme), null, 1));
     } else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }

@@ -130,6 +130,12 @@ export interface Tile {
   edges: { west: Uint32Array; south: Uint32Array; east: Uint32Array; north: Uint32Array };
   /** The tile's samples, inclusive. */
   window: { col0: number; col1: number; row0: number; row1: number };
+  /**
+   * The DEM's slope at each vertex, [dh/dcol, dh/drow] per vertex (central differences of the four
+   * samples around it, one-sided at the DEM's border and next to nodata): the writers' normals, the
+   * same in every tile holding the vertex.
+   */
+  slopes: Float32Array;
   width: number;
   stats: Record<string, unknown>;
 }

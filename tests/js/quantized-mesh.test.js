@@ -51,17 +51,25 @@ const RADII = [6378137, 6378137, 6356752.314245179];
 const scaled = (p) => p.map((c, k) => c / RADII[k]);
 const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 
-/** Unit area-weighted vertex normals of triangles over ECEF points, oriented away from the Earth's centre. */
-function areaWeightedNormals(position, indices) {
-  const sum = position.map(() => [0, 0, 0]);
-  for (let t = 0; t < indices.length; t += 3) {
-    const [a, b, c] = [position[indices[t]], position[indices[t + 1]], position[indices[t + 2]]];
-    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    const n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-    const sign = dot(n, a) < 0 ? -1 : 1;
-    for (const k of [indices[t], indices[t + 1], indices[t + 2]]) for (let j = 0; j < 3; j++) sum[k][j] += sign * n[j];
-  }
-  return sum.map((n) => n.map((x) => x / (Math.hypot(...n) || 1)));
+/**
+ * The DEM's own normal at sample (col, row) of height h, written here from docs/tiles.md "Normals":
+ * central differences of the four samples around it (one-sided off the DEM or next to nodata),
+ * the tangents along the columns and rows taken on the ellipsoid, oriented up.
+ */
+function demNormal(dem, lonLat, col, row, h) {
+  const at = (c, r) => {
+    if (c < 0 || r < 0 || c >= dem.width || r >= dem.height) return undefined;
+    const v = dem.heights[r * dem.width + c];
+    return v === dem.noData || Number.isNaN(v) ? undefined : v;
+  };
+  const slope = (before, after) => (before !== undefined && after !== undefined ? (after - before) / 2 : after !== undefined ? after - h : before !== undefined ? h - before : 0);
+  const gc = slope(at(col - 1, row), at(col + 1, row)), gr = slope(at(col, row - 1), at(col, row + 1));
+  const p = (c, r, z) => ecef(...lonLat(c, r), z);
+  const [e1, e0, n1, n0] = [p(col + 1, row, h + gc), p(col - 1, row, h - gc), p(col, row - 1, h - gr), p(col, row + 1, h + gr)];
+  const e = e1.map((x, k) => x - e0[k]), n = n1.map((x, k) => x - n0[k]);
+  const c = [e[1] * n[2] - e[2] * n[1], e[2] * n[0] - e[0] * n[2], e[0] * n[1] - e[1] * n[0]];
+  const sign = dot(c, p(col, row, h)) < 0 ? -1 : 1;
+  return c.map((x) => (sign * x) / Math.hypot(...c));
 }
 
 /** In the ellipsoid-scaled frame, whether the unit sphere hides `point` from `eye` (points under it count as on it). */
@@ -114,7 +122,7 @@ const triangleKeys = (indices, id) => {
  * Decodes a written tile both ways and checks it against `tile`. lonLat(col, row): the DEM's
  * georeference; span: cells along the tile's nominal edge. Returns a list of problems.
  */
-function checkTerrain(bytes, tile, info, { span, lonLat, random }) {
+function checkTerrain(bytes, tile, info, { span, lonLat, random, dem, zoom, maxZoom }) {
   const problems = [];
   const fail = (m) => problems.push(`tile ${tile.level}/${tile.x}/${tile.y}: ${m}`);
   const d = decodeTerrain(bytes);
@@ -169,13 +177,17 @@ function checkTerrain(bytes, tile, info, { span, lonLat, random }) {
   const horizon = checkHorizon(d.header.horizonOcclusionPoint, position, random);
   problems.push(...horizon.problems.slice(0, 3).map((p) => `tile ${tile.level}/${tile.x}/${tile.y}: ${p}`));
   if (d.extensions.metadata?.geometricerror !== tile.geometricError) fail(`metadata geometricerror ${d.extensions.metadata?.geometricerror}, the tile's ${tile.geometricError}`);
-  // Normals: unit vectors pointing up (away from the Earth's centre), each within 3 degrees of the
-  // area-weighted normal of the decoded triangles around it (oct encoding keeps about 1 degree).
-  const expected = areaWeightedNormals(position, d.indices);
+  // Availability rides only on tiles of zooms that are multiples of metadataAvailability.
+  if ((d.extensions.metadata?.available !== undefined) !== (zoom % 10 === 0 && zoom < maxZoom)) fail(`zoom ${zoom}: available ${JSON.stringify(d.extensions.metadata?.available)}`);
+  // Normals: unit vectors pointing up (away from the Earth's centre), each within 1.5 degrees of
+  // the DEM's own normal at its sample (oct encoding in two bytes keeps about 1 degree), not the
+  // tile's triangles' (those differ between tiles along a shared edge).
   d.extensions.normals.forEach((nv, i) => {
     const p = position[i];
+    const col = sampleOf[i] % info.width, row = Math.floor(sampleOf[i] / info.width);
+    const expected = demNormal(dem, lonLat, col, row, tile.heights[index.get(sampleOf[i])]);
     if (Math.abs(Math.hypot(...nv) - 1) > 1e-6 || dot(nv, p) <= 0) fail(`vertex ${i}: normal ${nv} does not point up`);
-    else if (dot(nv, expected[i]) < Math.cos((3 * Math.PI) / 180)) fail(`vertex ${i}: normal ${nv}, its triangles' ${expected[i]}`);
+    else if (dot(nv, expected) < Math.cos((1.5 * Math.PI) / 180)) fail(`vertex ${i}: normal ${nv}, the DEM's ${expected}`);
   });
   return { problems, horizon };
 }
@@ -195,6 +207,7 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
   expect(layer).toMatchObject({ tilejson: '2.1.0', format: 'quantized-mesh-1.0', projection: 'EPSG:4326', scheme: 'tms', minzoom: 0, maxzoom: Z0 + 3 });
   expect(layer.tiles).toEqual(['{z}/{x}/{y}.terrain']);
   expect(layer.extensions).toEqual(['octvertexnormals', 'metadata']);
+  expect(layer.metadataAvailability).toBe(10); // CesiumJS reads availability from the tiles then
   const [w, s, e, n] = layer.bounds;
   expect(w).toBeCloseTo(alignedAt.lon, 9);
   expect(n).toBeCloseTo(alignedAt.lat, 9);
@@ -209,7 +222,7 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
     const x = X0 * 2 ** tile.level + tile.x, y = 2 ** z - 1 - (ROW0 * 2 ** tile.level + tile.y);
     const file = join(dir, `${z}/${x}/${y}.terrain`);
     expect(existsSync(file)).toBe(true);
-    const { problems: p, horizon } = checkTerrain(new Uint8Array(readFileSync(file)), tile, info, { span, lonLat: grid(info.georeference), random });
+    const { problems: p, horizon } = checkTerrain(new Uint8Array(readFileSync(file)), tile, info, { span, lonLat: grid(info.georeference), random, dem, zoom: z, maxZoom: Z0 + 3 });
     problems.push(...p);
     hiddenEyes += horizon.hiddenCount;
     visibleEyes += horizon.visibleCount;
@@ -236,6 +249,18 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
     expect(Math.max(...filler.u)).toBe(32767);
     expect(filler.extensions.metadata).toBeUndefined(); // clients take a filler's error from its zoom
   }
+  // What the tiles that carry availability say, put together, is layer.json's list: the two zoom-0
+  // fillers for zooms 1..10 (each its own half of the world), our root (zoom 10) for 11..13.
+  const told = layer.available.map(() => []);
+  told[0] = layer.available[0];
+  for (const file of written.filter((f) => /^(0|10)\//.test(f))) {
+    const [z] = file.split('/').map(Number);
+    const metadata = decodeTerrain(new Uint8Array(readFileSync(join(dir, file)))).extensions.metadata;
+    expect(metadata.geometricerror === undefined).toBe(z === 0);
+    metadata.available.forEach((ranges, k) => told[z + k + 1].push(...ranges));
+  }
+  const cells = (list) => list.flatMap((ranges, z) => ranges.flatMap((r) => Array.from({ length: (r.endX - r.startX + 1) * (r.endY - r.startY + 1) }, (_, i) => `${z}/${r.startX + (i % (r.endX - r.startX + 1))}/${r.startY + Math.floor(i / (r.endX - r.startX + 1))}`))).sort();
+  expect(cells(told)).toEqual(cells(layer.available));
 });
 
 test("a DEM off the geodetic grid is written in its own grid, under a projection no client misreads", async () => {
@@ -252,7 +277,7 @@ test("a DEM off the geodetic grid is written in its own grid, under a projection
   for (const tile of tiles) {
     const file = join(dir, `${tile.level}/${tile.x}/${2 ** tile.level - 1 - tile.y}.terrain`);
     const span = 32 * 2 ** (info.finestLevel - tile.level);
-    problems.push(...checkTerrain(new Uint8Array(readFileSync(file)), tile, info, { span, lonLat: grid(info.georeference), random }).problems);
+    problems.push(...checkTerrain(new Uint8Array(readFileSync(file)), tile, info, { span, lonLat: grid(info.georeference), random, dem, zoom: tile.level, maxZoom: info.finestLevel }).problems);
   }
   expect(problems).toEqual([]);
   expect(Object.keys(files(dir)).filter((f) => f.endsWith('.terrain'))).toHaveLength(tiles.length); // no fillers
