@@ -48,11 +48,13 @@ export function tileMesh(tile, info, frame, scheme, available) {
 const FILLER_STEPS = 4; // a 5 x 5 grid, so that a filler bends with the ellipsoid
 
 /**
- * A flat tile on the ellipsoid (height 0) over the geodetic TMS tile z/x/y. Its metadata has no
- * geometricerror (clients take a filler's error from its zoom), only `available` where its zoom
- * carries availability; available: pyramidAvailable(scheme).
+ * A flat tile on the ellipsoid (height 0) over the geodetic TMS tile z/x/y. Its metadata's
+ * geometricerror is `error`, what the flat tile misses of the terrain under it (the error by zoom
+ * that clients assume, 77 km / 2^z, is far below a mountain's height at the zooms just above the
+ * DEM's: 3d-tiles-renderer then never refined to our root); `available` where its zoom carries
+ * availability; available: pyramidAvailable(scheme).
  */
-export function fillerMesh(z, x, y, available) {
+export function fillerMesh(z, x, y, available, error) {
   const size = 180 / 2 ** z;
   const below = subtreeAvailable(available, z, x, y);
   const west = -180 + x * size, south = -90 + y * size;
@@ -78,22 +80,25 @@ export function fillerMesh(z, x, y, available) {
     // the order of our tiles' lists: west and east north to south, south and north west to east
     edges: { west: line((t) => id(0, FILLER_STEPS - t)), south: line((t) => id(t, 0)), east: line((t) => id(FILLER_STEPS, FILLER_STEPS - t)), north: line((t) => id(t, FILLER_STEPS)) },
     normals,
-    metadata: below ? { available: below } : null,
+    metadata: below ? { geometricerror: error, available: below } : { geometricerror: error },
     position: (uq, vq, h) => ecef(west + (uq / MAX) * size, south + (vq / MAX) * size, h),
   };
 }
 
-/** The filler tiles of a geodetic pyramid: both zoom-0 tiles and every ancestor of our root, as { z, x, y }. */
+/**
+ * The filler tiles of a geodetic pyramid: both zoom-0 tiles and every ancestor of our root, as
+ * { z, x, y, over } (over: the DEM lies under it; the other zoom-0 tile has none of it).
+ */
 export function fillerTiles(scheme) {
   if (scheme.kind !== 'geodetic') return [];
   const root = scheme.address(0, 0, 0);
   const out = [];
   for (let z = 0; z < root.z; z++) {
     const shift = root.z - z;
-    if (z === 0) for (const x of [0, 1]) out.push({ z, x, y: 0 });
-    else out.push({ z, x: root.x >> shift, y: root.y >> shift });
+    if (z === 0) for (const x of [0, 1]) out.push({ z, x, y: 0, over: x === root.x >> shift });
+    else out.push({ z, x: root.x >> shift, y: root.y >> shift, over: true });
   }
-  if (root.z === 0) out.push({ z: 0, x: 1 - root.x, y: 0 }); // the root is a zoom-0 tile: the other one
+  if (root.z === 0) out.push({ z: 0, x: 1 - root.x, y: 0, over: false }); // the root is a zoom-0 tile: the other one
   return out;
 }
 

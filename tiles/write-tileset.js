@@ -184,7 +184,12 @@ export async function writeTileset(tiles, dir, options = {}) {
   if (complete) {
     if (format === 'quantized-mesh') {
       const available = pyramidAvailable(scheme);
-      for (const { z, x, y } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y, available)));
+      // A filler over the DEM misses all of it: its largest height above or below the ellipsoid,
+      // bounded by the root's heights plus the root's error.
+      const root = headers.get('0/0/0');
+      const [low, high] = terrainHeights(root.bounds, skirtDepth(info, 0));
+      const missed = Math.max(Math.abs(low), Math.abs(high)) + root.geometricError;
+      for (const { z, x, y, over } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y, available, over ? missed : 0)));
       await store.write('layer.json', JSON.stringify(layerJson(info, frame, scheme), null, 1));
     } else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }

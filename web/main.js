@@ -522,7 +522,10 @@ window.addEventListener('keydown', (e) => {
 });
 
 $('wireframe').addEventListener('change', (e) => viewer.setWireframe(e.target.checked));
-$('colour').addEventListener('change', (e) => viewer.setColourByHeight(e.target.checked));
+$('colour').addEventListener('change', (e) => {
+  viewer.setColourByHeight(e.target.checked);
+  tilesetMode.setColourByHeight(e.target.checked);
+});
 $('exaggeration').addEventListener('input', (e) => {
   const s = Number(e.target.value);
   $('exaggeration-value').textContent = `${s}\u00d7`;

@@ -7,6 +7,7 @@ import * as THREE from 'three';
 import { TilesRenderer } from '3d-tiles-renderer';
 import { ReorientationPlugin } from '3d-tiles-renderer/plugins';
 import { MemoryTilesPlugin } from './memory-tiles.js';
+import { TilesetLookPlugin } from './tileset-look.js';
 
 let opened = 0;
 
@@ -17,6 +18,7 @@ export class TilesetMode {
     this.onStats = onStats;
     this.tiles = null;
     this.errorTarget = 8;
+    this.look = null;
     // ReorientationPlugin turns a tileset to stand y-up at the origin (an ECEF one by its
     // latitude and longitude); this group turns y-up to the viewer's z-up.
     this.holder = new THREE.Group();
@@ -36,7 +38,9 @@ export class TilesetMode {
   open(source) {
     this.close();
     let url = source.url;
-    const plugins = [new ReorientationPlugin({ up: '+z', recenter: true })];
+    // The mesh mode's look (web/tileset-look.js), its colour box as the viewer has it now.
+    this.look = new TilesetLookPlugin({ colourByHeight: this.viewer.colourByHeight });
+    const plugins = [new ReorientationPlugin({ up: '+z', recenter: true }), this.look];
     if (source.files) {
       // A URL of the page's origin that never reaches the network: the plugin answers it.
       const base = new URL(`memory-tileset/${++opened}/`, location.href).href;
@@ -76,19 +80,30 @@ export class TilesetMode {
     this.viewer.requestRender();
   }
 
+  /** The "colour by height" box. */
+  setColourByHeight(on) {
+    this.look?.setColourByHeight(on);
+    this.viewer.requestRender();
+  }
+
   /** Back to the viewer's own mesh. */
   close() {
     if (!this.tiles) return;
     this.holder.remove(this.tiles.group);
     this.tiles.dispose();
     this.tiles = null;
+    this.look = null;
     this.viewer.onResize.splice(this.viewer.onResize.indexOf(this.resize), 1);
     this.viewer.terrain.visible = true;
     this.viewer.overlay.visible = true;
     this.viewer.requestRender();
   }
 
-  /** The camera over the root tile's bounding sphere, looking down from the south. */
+  /**
+   * The camera over the root tile's bounding sphere, looking down from the south, and the sun where
+   * the mesh mode puts it. Everything a previous mesh set (a model's orbit limits, its scale) is set
+   * again: after Spot, its small maxDistance held the camera inside the tileset.
+   */
   #frame() {
     const sphere = new THREE.Sphere();
     if (!this.tiles.getBoundingSphere(sphere)) return;
@@ -102,7 +117,12 @@ export class TilesetMode {
     camera.far = r * 20;
     camera.updateProjectionMatrix();
     camera.lookAt(sphere.center);
+    controls.minDistance = 0;
+    controls.maxDistance = r * 12;
     controls.update();
+    const { sun } = this.viewer;
+    sun.position.copy(sphere.center).add(new THREE.Vector3(-0.6, -0.4, 0.7).multiplyScalar(r * 3));
+    sun.target.position.copy(sphere.center);
     this.viewer.requestRender();
   }
 

@@ -6,6 +6,14 @@ import { $, fmt } from './ui.js';
 const MESH_ONLY = ['build-button', 'export-obj', 'export-glb', 'clear-pins', 'error-bound'];
 
 export function showTilesetUi(on, info = '') {
+  // The panel names the tileset only: the last mesh's line and the surface-mode note go, and the
+  // colour box works (web/tileset-look.js) whatever mesh was shown before.
+  $('mesh-info').hidden = on;
+  if (on) {
+    $('surface-note').hidden = true;
+    $('colour').disabled = false;
+    $('colour-label').classList.remove('off');
+  }
   $('mesh-figures').hidden = on;
   $('mesh-controls').hidden = on;
   $('tileset-figures').hidden = !on;

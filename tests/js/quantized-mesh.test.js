@@ -234,6 +234,7 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
   // layer.json's availability names exactly the files there: ours, the two zoom-0 fillers and
   // one filler per zoom down to our root's parent, each decoding to a flat tile on the ellipsoid.
   const written = Object.keys(files(dir)).filter((f) => f.endsWith('.terrain')).sort();
+  const highest = Math.max(...Array.from(dem.heights).filter((h) => h !== -32768).map(Math.abs));
   const listed = [];
   layer.available.forEach((ranges, z) => {
     for (const r of ranges) for (let x = r.startX; x <= r.endX; x++) for (let y = r.startY; y <= r.endY; y++) listed.push(`${z}/${x}/${y}.terrain`);
@@ -247,7 +248,9 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
     const filler = decodeTerrain(new Uint8Array(readFileSync(join(dir, file))));
     expect(filler.heights.every((h) => h === 0)).toBe(true);
     expect(Math.max(...filler.u)).toBe(32767);
-    expect(filler.extensions.metadata).toBeUndefined(); // clients take a filler's error from its zoom
+    // A flat filler's error is what it misses of the terrain: at least the DEM's largest height.
+    expect(filler.extensions.metadata.geometricerror).toBeGreaterThanOrEqual(highest);
+    expect(filler.extensions.metadata.geometricerror).toBeLessThanOrEqual(highest + tiles.find((t) => t.level === 0).geometricError + 1e-3);
   }
   // What the tiles that carry availability say, put together, is layer.json's list: the two zoom-0
   // fillers for zooms 1..10 (each its own half of the world), our root (zoom 10) for 11..13.
@@ -256,7 +259,8 @@ test('an EPSG:4326 DEM aligned on the geodetic grid: zoom 10 + level, every tile
   for (const file of written.filter((f) => /^(0|10)\//.test(f))) {
     const [z] = file.split('/').map(Number);
     const metadata = decodeTerrain(new Uint8Array(readFileSync(join(dir, file)))).extensions.metadata;
-    expect(metadata.geometricerror === undefined).toBe(z === 0);
+    if (z === 0 && file === `0/${X0 >> Z0}/0.terrain`) expect(metadata.geometricerror).toBeGreaterThanOrEqual(highest);
+    else if (z === 0) expect(metadata.geometricerror).toBe(0); // no DEM under the other half of the world
     metadata.available.forEach((ranges, k) => told[z + k + 1].push(...ranges));
   }
   const cells = (list) => list.flatMap((ranges, z) => ranges.flatMap((r) => Array.from({ length: (r.endX - r.startX + 1) * (r.endY - r.startY + 1) }, (_, i) => `${z}/${r.startX + (i % (r.endX - r.startX + 1))}/${r.startY + Math.floor(i / (r.endX - r.startX + 1))}`))).sort();

@@ -22,6 +22,7 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
   '.obj': 'text/plain; charset=utf-8',
   '.glb': 'model/gltf-binary', // the demo's bundled tileset
+  '.terrain': 'application/vnd.quantized-mesh', // quantized-mesh tiles (tests/web/clients.test.js)
 };
 
 /** The file under `root` that `pathname` names (a folder: its index.html), or null. */
