@@ -68,6 +68,25 @@ hooks.orbit = (ms = 4000, degrees = 90, { meshHidden = false } = {}) => new Prom
 /** The tileset mode's renderer has nothing queued, downloading or parsing. */
 hooks.tilesetIdle = () => Boolean(app?.tilesetMode.active && hooks.tilesetStats && hooks.tilesetStats.pending === 0);
 
+/**
+ * Where the tileset mode's camera stands against the tileset: { radius of its bounding sphere,
+ * distance of the camera from the sphere's centre, centre in normalised device coordinates,
+ * maxDistance of the orbit, coloured: tile materials with vertex colours / all of them }.
+ */
+hooks.tilesetView = () => {
+  const { camera, controls } = app.viewer;
+  const tiles = app.tilesetMode.tiles;
+  const sphere = new THREE.Sphere();
+  if (!tiles?.getBoundingSphere(sphere)) return null;
+  sphere.applyMatrix4(tiles.group.matrixWorld);
+  const ndc = sphere.center.clone().project(camera);
+  const materials = [...(app.tilesetMode.look?.materials ?? [])];
+  return {
+    radius: sphere.radius, distance: camera.position.distanceTo(sphere.center), centre: [ndc.x, ndc.y, ndc.z],
+    maxDistance: controls.maxDistance, coloured: materials.filter((m) => m.vertexColors).length, materials: materials.length,
+  };
+};
+
 /** Moves the camera to `factor` times its distance from the orbit target (a zoom without the wheel). */
 hooks.dolly = (factor) => {
   const { camera, controls } = app.viewer;

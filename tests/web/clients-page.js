@@ -117,6 +117,7 @@ window.cesiumTilesetView = async (url, farther) => {
  * Returns per phase the content URIs loaded and their tiles' geometricError, and the load errors.
  */
 window.threeStream = async (url, { quantizedMesh, lonLat: [lon, lat], range, fineTarget }) => {
+  replaceViewer(null); // a Viewer left drawing would take the page's CPU (WebGL is software here)
   const canvas = document.createElement('canvas');
   canvas.width = 480;
   canvas.height = 360;
@@ -141,7 +142,7 @@ window.threeStream = async (url, { quantizedMesh, lonLat: [lon, lat], range, fin
     let calm = 0;
     const end = performance.now() + 90_000;
     while (calm < 10) {
-      if (performance.now() > end) throw new Error(`timed out streaming ${what}`);
+      if (performance.now() > end) throw new Error(`timed out streaming ${what}: ${JSON.stringify(tiles.stats)}, ${loaded.size} loaded`);
       camera.updateMatrixWorld();
       tiles.setCamera(camera);
       tiles.setResolutionFromRenderer(camera, renderer);

@@ -5,6 +5,7 @@
 import { expect } from '@jest/globals';
 import { validateLevel } from '../js/validator.js';
 import { typed } from './page-harness.js';
+import { PNG } from 'pngjs';
 
 export const shownLevel = async (s) => Number((await s.text('level-label')).split('/')[0]);
 /** The HUD's error figure as a number; it must read "<digits> m" (thousands separated). */
@@ -356,4 +357,73 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   console.log(`GeoTIFF tiled in the page: ${tiled.tiles} tiles, ${tiled.triangles} triangles in ${tiled.workers} workers, ${tiled.ms.toFixed(0)} ms; ` +
     `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px and closer`);
   return { tiled, stats };
+}
+
+/** Mean saturation (max - min of R, G, B) of the canvas as it is on screen, from 0 to 1. */
+async function colourfulness(page) {
+  const png = PNG.sync.read(await page.getByTestId('canvas').screenshot());
+  let sum = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    sum += (Math.max(r, g, b) - Math.min(r, g, b)) / 255;
+  }
+  return sum / (png.data.length / 4);
+}
+
+/** Opens the bundled tileset from the sample picker and checks that it is framed, coloured and named alone. */
+async function tilesetAfter(s, what) {
+  const { page } = s;
+  await page.evaluate(() => { window.__demo.tileset = null; });
+  await page.getByTestId('sample-select').selectOption('tileset');
+  await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+  const stats = await waitForTilesetIdle(page);
+  const view = await page.evaluate(() => window.__demo.tilesetView());
+  // Framed: the whole bounding sphere in front of the camera, its centre near the middle of the view.
+  expect(view.distance / view.radius).toBeGreaterThan(1);
+  expect(view.distance / view.radius).toBeLessThan(4);
+  expect(view.maxDistance).toBeGreaterThan(view.distance);
+  expect(Math.abs(view.centre[0])).toBeLessThan(0.5);
+  expect(Math.abs(view.centre[1])).toBeLessThan(0.5);
+  expect(stats.shown).toBeGreaterThan(0);
+  expect(stats.triangles).toBeGreaterThan(1000);
+  // Coloured by height like the mesh mode (the box is checked), every tile.
+  expect(view.materials).toBeGreaterThan(0);
+  expect(view.coloured).toBe(view.materials);
+  // The panel names the tileset only; the colour box works.
+  expect(await page.locator('#mesh-info').isHidden()).toBe(true);
+  expect(await page.getByTestId('surface-note').isHidden()).toBe(true);
+  expect(await page.getByTestId('colour-toggle').isEnabled()).toBe(true);
+  await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(/2049 x 2049/);
+  await s.shot(`after-${what}`);
+  return { stats, view, colourfulness: await colourfulness(page) };
+}
+
+/**
+ * The tileset mode looks like the mesh mode whatever was shown before: after fuji (a terrain) and
+ * after Spot (a 3D model, whose orbit limits and panel notes used to stay), the bundled tileset is
+ * framed, coloured by height, lit by the same lights, and the panel names only it; the "colour by
+ * height" box turns its colours off and on. Returns the figures.
+ */
+export async function tilesetLooksLikeMeshMode(s) {
+  const { page } = s;
+  await page.goto(`${s.url}?test&sample=fuji`);
+  await s.waitForBuild(0);
+  const afterFuji = await tilesetAfter(s, 'fuji');
+  await page.getByTestId('colour-toggle').uncheck();
+  await page.waitForTimeout(500);
+  expect(await page.evaluate(() => window.__demo.tilesetView().coloured)).toBe(0);
+  const grey = await colourfulness(page);
+  await s.shot('uncoloured');
+  await page.getByTestId('colour-toggle').check();
+  await page.waitForTimeout(500);
+  expect(afterFuji.colourfulness).toBeGreaterThan(grey * 1.5);
+  const builds = await s.builds();
+  await page.getByTestId('sample-select').selectOption('spot');
+  await s.waitForBuild(builds);
+  const afterSpot = await tilesetAfter(s, 'spot');
+  expect(afterSpot.colourfulness).toBeGreaterThan(grey * 1.5);
+  console.log(`tileset mode: after fuji ${afterFuji.stats.shown} tiles shown, distance ${(afterFuji.view.distance / afterFuji.view.radius).toFixed(2)} radii, ` +
+    `colourfulness ${afterFuji.colourfulness.toFixed(3)} (box unchecked ${grey.toFixed(3)}); after Spot ${afterSpot.stats.shown} shown, ` +
+    `${(afterSpot.view.distance / afterSpot.view.radius).toFixed(2)} radii, colourfulness ${afterSpot.colourfulness.toFixed(3)}`);
+  return { afterFuji, afterSpot, grey };
 }

@@ -85,6 +85,8 @@ test('a GeoTIFF given to the page is tiled in its workers and streamed from memo
   await checks.tilesDroppedGeoTiff(session, new Uint8Array(bytes), 14);
 });
 
+test('the tileset mode looks like the mesh mode after fuji and after Spot: framed, coloured by height, its own text', () => checks.tilesetLooksLikeMeshMode(session));
+
 test('another sample leaves the tileset mode and builds as before', async () => {
   const { page } = session;
   const before = await session.builds();
