@@ -2,7 +2,9 @@
 // to the tile's centre in the tileset's frame (tiles/frame.js), written y-up, with vertex normals
 // from the DEM's slopes (tiles/normals.js).
 // Skirts hang from every edge vertex by `skirtDepth` (docs/tiles.md "Skirts") and close the seams
-// between tiles of different levels; the material is double-sided so that their facing does not matter.
+// between tiles of different levels, facing out of the tile. The material is single-sided: drawn
+// double-sided, the back faces beyond every ridge won depth ties along the ridge's edges and showed
+// as dotted dark lines in CesiumJS and three.js.
 
 import { tileNormals } from './normals.js';
 
@@ -34,9 +36,13 @@ export function tileGeometry(tile, frame, width, skirtDepth) {
   let k = n;
   for (const side of SIDES) {
     const e = tile.edges[side];
+    // West and south lists run with the outside on their right (north to south, west to east):
+    // (a, a2, b) then faces out; east and north lists run the other way round.
+    const outward = side === 'west' || side === 'south';
     for (let i = 0; i + 1 < e.length; i++) {
       const a = e[i], b = e[i + 1], a2 = k + i, b2 = k + i + 1;
-      indices.push(a, a2, b, b, a2, b2);
+      if (outward) indices.push(a, a2, b, b, a2, b2);
+      else indices.push(b, a2, a, b2, a2, b);
     }
     k += e.length;
   }
@@ -81,7 +87,7 @@ export function encodeGlb({ positions, normals, indices }, centre) {
     scenes: [{ nodes: [0] }],
     nodes: [{ mesh: 0, translation: [centre[0], centre[2], -centre[1]] }],
     meshes: [{ primitives: [{ attributes: { POSITION: 0, NORMAL: 1 }, indices: 2, material: 0, mode: 4 }] }],
-    materials: [{ pbrMetallicRoughness: { baseColorFactor: [0.8, 0.78, 0.72, 1], metallicFactor: 0, roughnessFactor: 1 }, doubleSided: true }],
+    materials: [{ pbrMetallicRoughness: { baseColorFactor: [0.8, 0.78, 0.72, 1], metallicFactor: 0, roughnessFactor: 1 } }],
     buffers: [{ byteLength: binLength }],
     bufferViews: [
       { buffer: 0, byteOffset: 0, byteLength: posBytes, target: 34962 },

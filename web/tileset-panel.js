@@ -3,13 +3,14 @@
 // controls (build, pins, cut modes, export) are off: they act on a mesh that is not on screen.
 import { $, fmt } from './ui.js';
 
-const MESH_ONLY = ['build-button', 'export-obj', 'export-glb', 'clear-pins', 'error-bound'];
+const MESH_ONLY = ['build-button', 'export-obj', 'export-glb', 'clear-pins', 'error-bound', 'exaggeration'];
 
 export function showTilesetUi(on, info = '') {
-  // The panel names the tileset only: the last mesh's line and the surface-mode note go, and the
-  // colour box works (web/tileset-look.js) whatever mesh was shown before.
-  $('mesh-info').hidden = on;
+  // The panel names the tileset only: the last mesh's line, its error chart and figures and the
+  // surface-mode note go, and the colour box works (web/tileset-look.js) whatever mesh was shown before.
+  for (const id of ['mesh-info', 'errors-section', 'theory-section']) $(id).hidden = on;
   if (on) {
+    $('exaggeration-row').classList.add('off'); // the tiles keep their heights (a mesh sets it again)
     $('surface-note').hidden = true;
     $('colour').disabled = false;
     $('colour-label').classList.remove('off');

@@ -390,7 +390,7 @@ async function tilesetAfter(s, what) {
   expect(view.materials).toBeGreaterThan(0);
   expect(view.coloured).toBe(view.materials);
   // The panel names the tileset only; the colour box works.
-  expect(await page.locator('#mesh-info').isHidden()).toBe(true);
+  for (const id of ['#mesh-info', '#errors-section', '#theory-section']) expect(await page.locator(id).isHidden()).toBe(true);
   expect(await page.getByTestId('surface-note').isHidden()).toBe(true);
   expect(await page.getByTestId('colour-toggle').isEnabled()).toBe(true);
   await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(/2049 x 2049/);
