@@ -65,9 +65,9 @@ window.cesiumSample = async (url, points, zooms) => {
 /**
  * A Viewer over the quantized-mesh layer (defaults, plus the vertex normals for its lighting),
  * looking at [lon, lat] obliquely from `range` metres; resolves once the globe's tiles are loaded.
- * Returns { heightAtCentre: globe.getHeight there, errors }.
+ * Returns { heightAtProbe: globe.getHeight at [probeLon, probeLat], drawnLevels, errors }.
  */
-window.cesiumTerrainView = async (url, [lon, lat], range) => {
+window.cesiumTerrainView = async (url, [lon, lat], range, [probeLon, probeLat]) => {
   const terrainProvider = await Cesium.CesiumTerrainProvider.fromUrl(url, { requestVertexNormals: true });
   const errors = [];
   terrainProvider.errorEvent.addEventListener((e) => errors.push(String(e.message ?? e)));
@@ -78,9 +78,12 @@ window.cesiumTerrainView = async (url, [lon, lat], range) => {
   v.camera.lookAt(centre, new Cesium.HeadingPitchRange(Cesium.Math.toRadians(20), Cesium.Math.toRadians(-35), range));
   await sleep(500);
   await until(() => v.scene.globe.tilesLoaded, 90_000, 'the globe to load its tiles');
-  await sleep(500);
-  const height = v.scene.globe.getHeight(Cesium.Cartographic.fromDegrees(lon, lat));
-  return { heightAtCentre: height ?? null, errors };
+  // getHeight reads the tiles drawn in the last frame: give the render loop a few frames.
+  const at = Cesium.Cartographic.fromDegrees(probeLon, probeLat);
+  await until(() => v.scene.globe.getHeight(at) !== undefined, 20_000, 'a drawn tile under the probe').catch(() => {});
+  // the levels of the tiles drawn (the globe's own list: no public API says what it drew)
+  const levels = (v.scene.globe._surface?._tilesToRender ?? []).map((t) => t.level);
+  return { heightAtProbe: v.scene.globe.getHeight(at) ?? null, drawnLevels: levels, errors };
 };
 
 /**

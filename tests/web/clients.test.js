@@ -143,14 +143,18 @@ test('CesiumJS (defaults) samples the quantized-mesh layer within maxError at th
 }, 180_000);
 
 test('a CesiumJS Viewer draws the quantized-mesh terrain', async () => {
-  const r = await page.evaluate(([url, c]) => window.cesiumTerrainView(url, c, 22_000), [`${base()}qm/`, centre]);
+  // The probe is a sample off every tile border: CesiumJS's getHeight can miss a point on a corner
+  // that several drawn tiles share.
+  const probe = [100, 150];
+  const r = await page.evaluate(([url, c, p]) => window.cesiumTerrainView(url, c, 22_000, p), [`${base()}qm/`, centre, lonLatOf(...probe)]);
   await page.screenshot({ path: `${shots}cesium-quantized-mesh.png` });
   expect(r.errors).toEqual([]);
-  const c = [(SIZE - 1) / 2, (SIZE - 1) / 2];
-  const truth = dem.heights[c[1] * SIZE + c[0]];
+  const truth = dem.heights[probe[1] * SIZE + probe[0]];
   // The globe's height there comes from a drawn tile of ours, within the coarsest zoom's error.
-  expect(r.heightAtCentre).not.toBeNull();
-  expect(Math.abs(r.heightAtCentre - truth)).toBeLessThanOrEqual(qm[Z0].error + qm[Z0].quantization + uvSlack(Z0) + 1e-3);
+  console.log(`CesiumJS Viewer: drew ${r.drawnLevels.length} tiles, zooms ${[...new Set(r.drawnLevels)].sort((a, b) => a - b).join(', ')}; height at the probe ${r.heightAtProbe}, the DEM's ${truth}`);
+  expect(r.drawnLevels.filter((z) => z >= Z0).length).toBeGreaterThan(0);
+  expect(r.heightAtProbe).not.toBeNull();
+  expect(Math.abs(r.heightAtProbe - truth)).toBeLessThanOrEqual(qm[Z0].error + qm[Z0].quantization + uvSlack(Z0) + 1e-3);
   expect(failedRequests).toEqual([]);
   expect(problems).toEqual([]);
 }, 180_000);
