@@ -9,7 +9,7 @@ import { fillNoData } from './nodata.js';
 import { measureError, roundErrorUp } from './measure.js';
 import { refineToTarget } from './refine.js';
 import { buildWindow, compactTile, indexInSorted } from './tile-mesh.js';
-import { vertexSlopes } from './vertex-slopes.js';
+import { readWithMargins, vertexSlopes } from './vertex-slopes.js';
 
 export const SIDES = ['west', 'south', 'east', 'north'];
 
@@ -59,7 +59,7 @@ function decideSide(side, win, width, profile, candidates, pins, budget) {
 // The tile's mesh at its bound, measured exactly against the DEM; a coarse tile's (bounded against
 // its children's vertices only) is refined by DEM samples until it is within the budget
 // (tiles/refine.js), which measures it on the way.
-async function finishTile(p, built, dem, local, measureRead, { refine, started }) {
+async function finishTile(p, built, dem, local, measureRead, { refine, started, around = null }) {
   const { win, width } = p;
   const measuring = performance.now();
   const isValid = (v) => dem.isValid(v);
@@ -72,13 +72,15 @@ async function finishTile(p, built, dem, local, measureRead, { refine, started }
   if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
   tile.geometricError = roundErrorUp(error);
   tile.error = error;
-  tile.slopes = await vertexSlopes(tile, win, dem, measureRead); // the writers' normals
+  const sloping = performance.now();
+  tile.slopes = await vertexSlopes(tile, win, dem, measureRead, around); // the writers' normals
+  const slopesMs = performance.now() - sloping;
   tile.kept = local.kept;
   tile.profiles = local.profiles;
   const now = performance.now();
   tile.stats = {
-    // Milliseconds: the tile's input and its simplification, then the measure (and refinement).
-    ms: { build: measuring - started, measure: now - measuring },
+    // Milliseconds: the tile's input and its simplification, the measure (and refinement), the slopes.
+    ms: { build: measuring - started, measure: now - measuring - slopesMs, slopes: slopesMs },
     cutError: built.error,
     edgeError: Math.max(...SIDES.map((s) => local.edgeErrors[s])),
     inserted: measured.inserted,
@@ -112,7 +114,7 @@ async function finest(p, { lod, state }) {
   const { win, width } = p;
   const w = win.col1 - win.col0 + 1;
   const h = win.row1 - win.row0 + 1;
-  const z = await dem.read(win);
+  const { z, around } = await readWithMargins(dem, win); // the samples around it: the slopes'
   const valid = new Uint8Array(z.length);
   let invalid = 0;
   for (let i = 0; i < z.length; i++) if (!(valid[i] = dem.isValid(z[i]) ? 1 : 0)) invalid++;
@@ -167,7 +169,7 @@ async function finest(p, { lod, state }) {
     }
   const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget, maxDegree: FINEST_MAX_DEGREE });
   const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
-  const tile = await finishTile(p, built, dem, local, read, { refine: false, started });
+  const tile = await finishTile(p, built, dem, local, read, { refine: false, started, around });
   Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };
 }

@@ -7,22 +7,49 @@
 const CHUNK_ROWS = 64; // rows of the window read at once: vertices come sorted by row
 
 /**
+ * The window's samples and those just around it (the four one-sample strips outside it, null off
+ * the DEM) in one read: a finest tile reads its window so, and a stripped GeoTIFF decodes its strips
+ * once instead of once more for each strip. Returns { z (the window, row-major), around }.
+ */
+export async function readWithMargins(dem, win) {
+  const outer = { col0: Math.max(0, win.col0 - 1), col1: Math.min(dem.width - 1, win.col1 + 1), row0: Math.max(0, win.row0 - 1), row1: Math.min(dem.height - 1, win.row1 + 1) };
+  const all = await dem.read(outer);
+  const W = outer.col1 - outer.col0 + 1;
+  const w = win.col1 - win.col0 + 1, h = win.row1 - win.row0 + 1;
+  const z = new all.constructor(w * h);
+  for (let r = 0; r < h; r++) {
+    const start = (win.row0 - outer.row0 + r) * W + win.col0 - outer.col0;
+    z.set(all.subarray(start, start + w), r * w);
+  }
+  const row = (r) => all.slice((r - outer.row0) * W + win.col0 - outer.col0, (r - outer.row0) * W + win.col0 - outer.col0 + w);
+  const column = (c) => Float64Array.from({ length: h }, (_, r) => all[(win.row0 - outer.row0 + r) * W + c - outer.col0]);
+  const around = {
+    north: win.row0 > 0 ? row(win.row0 - 1) : null,
+    south: win.row1 < dem.height - 1 ? row(win.row1 + 1) : null,
+    west: win.col0 > 0 ? column(win.col0 - 1) : null,
+    east: win.col1 < dem.width - 1 ? column(win.col1 + 1) : null,
+  };
+  return { z, around };
+}
+
+/**
  * tile: { samples (sorted ids), heights }; win: its window; dem: the worker's source ({ width,
  * height, read(window), isValid(v) }); readRows(r0, r1): rows of the window (columns col0..col1),
- * as the tile's measure reads them (unfilled). Returns a Float32Array of [dh/dcol, dh/drow] per vertex.
+ * as the tile's measure reads them (unfilled); around: readWithMargins's, or null to read the strips
+ * outside the window here. Returns a Float32Array of [dh/dcol, dh/drow] per vertex.
  */
-export async function vertexSlopes(tile, win, dem, readRows) {
+export async function vertexSlopes(tile, win, dem, readRows, around = null) {
   const { width, height } = dem;
   const w = win.col1 - win.col0 + 1;
   const strip = (col0, col1, row0, row1) =>
     col0 < 0 || row0 < 0 || col1 >= width || row1 >= height ? null : dem.read({ col0, col1, row0, row1 });
   // The samples just outside the window, where neighbours of its border vertices lie.
-  const [north, south, west, east] = await Promise.all([
-    strip(win.col0, win.col1, win.row0 - 1, win.row0 - 1),
-    strip(win.col0, win.col1, win.row1 + 1, win.row1 + 1),
-    strip(win.col0 - 1, win.col0 - 1, win.row0, win.row1),
-    strip(win.col1 + 1, win.col1 + 1, win.row0, win.row1),
-  ]);
+  const { north, south, west, east } = around ?? Object.fromEntries(await Promise.all([
+    ['north', strip(win.col0, win.col1, win.row0 - 1, win.row0 - 1)],
+    ['south', strip(win.col0, win.col1, win.row1 + 1, win.row1 + 1)],
+    ['west', strip(win.col0 - 1, win.col0 - 1, win.row0, win.row1)],
+    ['east', strip(win.col1 + 1, win.col1 + 1, win.row0, win.row1)],
+  ].map(async ([side, read]) => [side, await read])));
   const chunks = new Map();
   const ensure = async (row) => {
     const k = Math.floor((row - win.row0) / CHUNK_ROWS);
