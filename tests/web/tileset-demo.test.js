@@ -91,6 +91,8 @@ test('a damaged GeoTIFF or PNG given to the page is refused with a message; the 
   await checks.refusesDamagedDem(session, bytes.subarray(0, Math.floor(bytes.length * 0.6)), png.subarray(0, Math.floor(png.length * 0.6)));
 });
 
+test('the tileset mode looks like the mesh mode after fuji and after Spot: framed, coloured by height, its own text', () => checks.tilesetLooksLikeMeshMode(session));
+
 test('another sample leaves the tileset mode and builds as before', async () => {
   const { page } = session;
   const before = await session.builds();
