@@ -3,7 +3,10 @@
 // encodes a TIFF image directory; stripsOrTilesGeoTiff() writes a whole float32 GeoTIFF in memory
 // (header, directory, then the blocks, so that a file cut short loses blocks, not its directory).
 
-export const SHORT = 3, LONG = 4, DOUBLE = 12, ASCII = 2;
+export const SHORT = 3,
+  LONG = 4,
+  DOUBLE = 12,
+  ASCII = 2;
 const TYPE_BYTES = { [SHORT]: 2, [LONG]: 4, [DOUBLE]: 8, [ASCII]: 1 };
 
 /** The GeoTIFF tags of an EPSG:4326 grid: `step` degrees a sample, north-west sample centre at lon, lat. */
@@ -65,7 +68,20 @@ export function tiffHeader(ifdOffset) {
  * and sampleFormat only set their tags (to test how readers refuse what they cannot decode). Returns a
  * Uint8Array.
  */
-export function layoutGeoTiff(dem, { layout = 'strips', rowsPerStrip = 16, block = 64, compression = 1, sampleFormat = 3, lon = 138.5, lat = 35.5, step = 1 / 3600, noData } = {}) {
+export function layoutGeoTiff(
+  dem,
+  {
+    layout = 'strips',
+    rowsPerStrip = 16,
+    block = 64,
+    compression = 1,
+    sampleFormat = 3,
+    lon = 138.5,
+    lat = 35.5,
+    step = 1 / 3600,
+    noData,
+  } = {},
+) {
   const { width, height, heights } = dem;
   const blocks = [];
   if (layout === 'tiles') {
@@ -73,26 +89,48 @@ export function layoutGeoTiff(dem, { layout = 'strips', rowsPerStrip = 16, block
       for (let bx = 0; bx < Math.ceil(width / block); bx++) {
         const t = new Float32Array(block * block);
         for (let r = 0; r < block && by * block + r < height; r++)
-          for (let c = 0; c < block && bx * block + c < width; c++) t[r * block + c] = heights[(by * block + r) * width + bx * block + c];
+          for (let c = 0; c < block && bx * block + c < width; c++)
+            t[r * block + c] = heights[(by * block + r) * width + bx * block + c];
         blocks.push(Buffer.from(t.buffer));
       }
   } else {
     for (let row = 0; row < height; row += rowsPerStrip)
-      blocks.push(Buffer.from(Float32Array.from(heights.subarray(row * width, Math.min(height, row + rowsPerStrip) * width)).buffer));
+      blocks.push(
+        Buffer.from(
+          Float32Array.from(heights.subarray(row * width, Math.min(height, row + rowsPerStrip) * width)).buffer,
+        ),
+      );
   }
   const layoutTags = (offsets) =>
     layout === 'tiles'
-      ? [[322, LONG, [block]], [323, LONG, [block]], [324, LONG, offsets], [325, LONG, blocks.map((b) => b.length)]]
-      : [[273, LONG, offsets], [278, LONG, [rowsPerStrip]], [279, LONG, blocks.map((b) => b.length)]];
+      ? [
+          [322, LONG, [block]],
+          [323, LONG, [block]],
+          [324, LONG, offsets],
+          [325, LONG, blocks.map((b) => b.length)],
+        ]
+      : [
+          [273, LONG, offsets],
+          [278, LONG, [rowsPerStrip]],
+          [279, LONG, blocks.map((b) => b.length)],
+        ];
   const entries = (offsets) =>
     [
-      [256, LONG, [width]], [257, LONG, [height]], [258, SHORT, [32]], [259, SHORT, [compression]], [262, SHORT, [1]],
-      [277, SHORT, [1]], [284, SHORT, [1]], ...layoutTags(offsets), [339, SHORT, [sampleFormat]], ...geodeticTags({ lon, lat, step, noData }),
+      [256, LONG, [width]],
+      [257, LONG, [height]],
+      [258, SHORT, [32]],
+      [259, SHORT, [compression]],
+      [262, SHORT, [1]],
+      [277, SHORT, [1]],
+      [284, SHORT, [1]],
+      ...layoutTags(offsets),
+      [339, SHORT, [sampleFormat]],
+      ...geodeticTags({ lon, lat, step, noData }),
     ].sort((a, b) => a[0] - b[0]);
   // The directory's length does not depend on the offsets' values: measure it, then place the blocks.
   const directoryLength = ifdBytes(entries(blocks.map(() => 0)), 8).length;
   const offsets = [];
   let at = 8 + directoryLength;
-  for (const b of blocks) offsets.push(at), (at += b.length);
+  for (const b of blocks) (offsets.push(at), (at += b.length));
   return new Uint8Array(Buffer.concat([tiffHeader(8), ifdBytes(entries(offsets), 8), ...blocks]));
 }

@@ -6,7 +6,8 @@ const FLOOR = 1e-9; // errors of exactly 0 (level 0) stay finite on the log scal
 
 /** `h`'s max error at `triangles`, read log-log between the two levels that bracket it (NaN outside). */
 export function errorAtTriangles(stats, triangles) {
-  const e = stats.maxError, t = stats.levelTriangleCounts;
+  const e = stats.maxError,
+    t = stats.levelTriangleCounts;
   for (let i = 1; i < t.length; i++)
     if (triangles <= t[i - 1] && triangles >= t[i]) {
       if (t[i] === t[i - 1]) return e[i];
@@ -25,7 +26,9 @@ export function errorAtTriangles(stats, triangles) {
  */
 export function errorRatios(stats, reference, { min = 0.002, max = 0.25 } = {}) {
   const input = stats.levelTriangleCounts[0];
-  let worst = 0, logSum = 0, n = 0;
+  let worst = 0,
+    logSum = 0,
+    n = 0;
   for (let i = 1; i < stats.levelTriangleCounts.length; i++) {
     const t = stats.levelTriangleCounts[i];
     if (t < min * input || t > max * input) continue;

@@ -18,15 +18,25 @@ const INSIDE_EPS = 1e-7;
 function forEachCoveredPoint(grid, positions, indices, stride, visit) {
   const { width, height, heights, cellSize = 1, heightScale = 1 } = grid;
   if (heights.length !== width * height) {
-    throw new Error(`mesh error: expected ${width * height} heights for a ${width}x${height} grid, got ${heights.length}`);
+    throw new Error(
+      `mesh error: expected ${width * height} heights for a ${width}x${height} grid, got ${heights.length}`,
+    );
   }
   const inv = 1 / cellSize;
   for (let t = 0; t + 2 < indices.length; t += 3) {
-    const i0 = indices[t] * stride, i1 = indices[t + 1] * stride, i2 = indices[t + 2] * stride;
+    const i0 = indices[t] * stride,
+      i1 = indices[t + 1] * stride,
+      i2 = indices[t + 2] * stride;
     // Work in grid units so that grid point (col, row) is simply (col, row).
-    const x0 = positions[i0] * inv, y0 = positions[i0 + 1] * inv, z0 = positions[i0 + 2];
-    const x1 = positions[i1] * inv, y1 = positions[i1 + 1] * inv, z1 = positions[i1 + 2];
-    const x2 = positions[i2] * inv, y2 = positions[i2 + 1] * inv, z2 = positions[i2 + 2];
+    const x0 = positions[i0] * inv,
+      y0 = positions[i0 + 1] * inv,
+      z0 = positions[i0 + 2];
+    const x1 = positions[i1] * inv,
+      y1 = positions[i1 + 1] * inv,
+      z1 = positions[i1 + 2];
+    const x2 = positions[i2] * inv,
+      y2 = positions[i2 + 1] * inv,
+      z2 = positions[i2 + 2];
     const area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
     if (Math.abs(area2) < 1e-12) continue; // a degenerate triangle covers no area
     const invArea = 1 / area2; // its sign makes the weights positive for either orientation
@@ -67,7 +77,11 @@ export function verticalErrorStats(grid, positions, indices, { stride = 3 } = {}
     if (e > error[p]) error[p] = e;
   });
 
-  let max = 0, sum = 0, sumSq = 0, covered = 0, maxAt = null;
+  let max = 0,
+    sum = 0,
+    sumSq = 0,
+    covered = 0,
+    maxAt = null;
   for (let p = 0; p < error.length; p++) {
     const e = error[p];
     if (e < 0) continue;

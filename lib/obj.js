@@ -10,7 +10,8 @@
  * Returns { positions: Float32Array (x, y, z per vertex), indices: Uint32Array, uvs: Float32Array | null }.
  */
 export function parseObj(text, { split = 'position' } = {}) {
-  const v = [], vt = [];
+  const v = [],
+    vt = [];
   const corners = []; // [position, uv, normal] per triangle corner
   for (const raw of text.split('\n')) {
     const line = raw.trim();
@@ -21,11 +22,14 @@ export function parseObj(text, { split = 'position' } = {}) {
       const p = line.split(/\s+/);
       vt.push(+p[1], +p[2]);
     } else if (line.startsWith('f ')) {
-      const face = line.split(/\s+/).slice(1).map((corner) => {
-        const [p, t, n] = corner.split('/').map((s) => (s ? parseInt(s, 10) : NaN));
-        const resolve = (i, count) => (Number.isNaN(i) ? -1 : i < 0 ? count + i : i - 1);
-        return [resolve(p, v.length / 3), resolve(t, vt.length / 2), resolve(n, 0)];
-      });
+      const face = line
+        .split(/\s+/)
+        .slice(1)
+        .map((corner) => {
+          const [p, t, n] = corner.split('/').map((s) => (s ? parseInt(s, 10) : NaN));
+          const resolve = (i, count) => (Number.isNaN(i) ? -1 : i < 0 ? count + i : i - 1);
+          return [resolve(p, v.length / 3), resolve(t, vt.length / 2), resolve(n, 0)];
+        });
       for (let k = 1; k + 1 < face.length; k++) corners.push(face[0], face[k], face[k + 1]);
     }
   }
@@ -34,7 +38,8 @@ export function parseObj(text, { split = 'position' } = {}) {
   }
   if (split !== 'attributes') throw new RangeError(`parseObj: split must be 'position' or 'attributes', got ${split}`);
   const ids = new Map();
-  const positions = [], uvs = [];
+  const positions = [],
+    uvs = [];
   const indices = new Uint32Array(corners.length);
   corners.forEach((c, i) => {
     const key = `${c[0]}/${c[1]}/${c[2]}`;

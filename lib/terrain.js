@@ -32,9 +32,11 @@ export function decodeTerrainRGB(rgba, width, height) {
  * north is at the largest y. Returns a new array.
  */
 export function imageRowsToGrid(heights, width, height) {
-  if (heights.length !== width * height) throw new Error(`imageRowsToGrid: expected ${width * height} heights, got ${heights.length}`);
+  if (heights.length !== width * height)
+    throw new Error(`imageRowsToGrid: expected ${width * height} heights, got ${heights.length}`);
   const out = new heights.constructor(heights.length);
-  for (let row = 0; row < height; row++) out.set(heights.subarray(row * width, (row + 1) * width), (height - 1 - row) * width);
+  for (let row = 0; row < height; row++)
+    out.set(heights.subarray(row * width, (row + 1) * width), (height - 1 - row) * width);
   return out;
 }
 
@@ -75,7 +77,8 @@ function gridDimensions(gridSize) {
  * Returns { positions: Float32Array (x, y, z per vertex), indices: Uint32Array }.
  */
 export function gridMesh(gridSize, heights, { cellSize = 1, heightScale = 1, diagonal = 'same' } = {}) {
-  if (diagonal !== 'same' && diagonal !== 'alternate') throw new Error(`gridMesh: diagonal must be 'same' or 'alternate', got ${diagonal}`);
+  if (diagonal !== 'same' && diagonal !== 'alternate')
+    throw new Error(`gridMesh: diagonal must be 'same' or 'alternate', got ${diagonal}`);
   const { width, height } = gridDimensions(gridSize);
   if (heights && heights.length !== width * height) {
     throw new Error(`gridMesh: expected ${width * height} heights, got ${heights.length}`);
@@ -98,12 +101,20 @@ export function gridMesh(gridSize, heights, { cellSize = 1, heightScale = 1, dia
       const d = c + 1; // (col + 1, row + 1)
       if (diagonal === 'alternate' && (row + col) & 1) {
         // Diagonal b-c: (a, b, c) and (b, d, c), both counter-clockwise.
-        indices[k++] = a; indices[k++] = b; indices[k++] = c;
-        indices[k++] = b; indices[k++] = d; indices[k++] = c;
+        indices[k++] = a;
+        indices[k++] = b;
+        indices[k++] = c;
+        indices[k++] = b;
+        indices[k++] = d;
+        indices[k++] = c;
       } else {
         // (a, b, d): cross((1,0), (1,1)) = +1; (a, d, c): cross((1,1), (0,1)) = +1. Both CCW.
-        indices[k++] = a; indices[k++] = b; indices[k++] = d;
-        indices[k++] = a; indices[k++] = d; indices[k++] = c;
+        indices[k++] = a;
+        indices[k++] = b;
+        indices[k++] = d;
+        indices[k++] = a;
+        indices[k++] = d;
+        indices[k++] = c;
       }
     }
   }
@@ -155,13 +166,18 @@ export function syntheticTerrain(size, seed = 1, { maxHeight = 2500, featureCell
   const rng = createRng(seed);
   // Octaves run from the feature size down to two cells per period.
   const octaves = [];
-  let c = 1, s = 0;
+  let c = 1,
+    s = 0;
   for (let period = Math.max(featureCells, 2), amp = 1; period >= 2; period /= 2, amp *= 0.5) {
     const freq = 1 / period;
     octaves.push({
       // rotation and scale of this octave's lattice, plus a seeded offset and salt
-      a: c * freq, b: -s * freq, d: s * freq, e: c * freq,
-      dx: rng() * 1000, dy: rng() * 1000,
+      a: c * freq,
+      b: -s * freq,
+      d: s * freq,
+      e: c * freq,
+      dx: rng() * 1000,
+      dy: rng() * 1000,
       salt: Math.floor(rng() * 4294967296) | 0,
       amp,
     });
@@ -188,7 +204,8 @@ export function syntheticTerrain(size, seed = 1, { maxHeight = 2500, featureCell
     }
   }
   // Stretch to [0, 1], then square: flat valley floors, sharp peaks, the top at maxHeight.
-  let lo = Infinity, hi = -Infinity;
+  let lo = Infinity,
+    hi = -Infinity;
   for (let i = 0; i < heights.length; i++) {
     if (heights[i] < lo) lo = heights[i];
     if (heights[i] > hi) hi = heights[i];

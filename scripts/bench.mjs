@@ -33,5 +33,7 @@ function run(command, args) {
 if (!skipNative) run(process.execPath, ['bench/native-run.mjs']);
 if (!surfaceOnly) run(process.execPath, ['bench/contraction.mjs']);
 run(process.execPath, ['--expose-gc', 'bench/bench.mjs', ...forward]);
-if (!surfaceOnly) run(process.execPath, ['--expose-gc', 'bench/workers.mjs', ...(forward.includes('--large') ? ['--large'] : [])]);
-if (!surfaceOnly) run(process.execPath, ['bench/tiles.mjs', '--size', '4097', '--workers', '2', '--martini', 'both', '--record']);
+if (!surfaceOnly)
+  run(process.execPath, ['--expose-gc', 'bench/workers.mjs', ...(forward.includes('--large') ? ['--large'] : [])]);
+if (!surfaceOnly)
+  run(process.execPath, ['bench/tiles.mjs', '--size', '4097', '--workers', '2', '--martini', 'both', '--record']);

@@ -27,6 +27,11 @@ const emEnv = existsSync('/usr/share/nodejs') ? { NODE_PATH: '/usr/share/nodejs'
 run('emcmake', ['cmake', '-S', '.', '-B', 'build/wasm', '-DCMAKE_BUILD_TYPE=Release'], emEnv);
 run('cmake', ['--build', 'build/wasm', '-j', jobs], emEnv);
 mkdirSync(join(root, 'dist'), { recursive: true });
-for (const name of ['restricted-lod.node.cjs', 'restricted-lod.node.wasm', 'restricted-lod.web.js', 'restricted-lod.web.wasm'])
+for (const name of [
+  'restricted-lod.node.cjs',
+  'restricted-lod.node.wasm',
+  'restricted-lod.web.js',
+  'restricted-lod.web.wasm',
+])
   copyFileSync(join(root, 'build/wasm', name), join(root, 'dist', name));
 console.log('built dist/');

@@ -28,7 +28,10 @@ function stamp() {
 }
 
 function bytesUnder(dir) {
-  return readdirSync(dir, { withFileTypes: true }).reduce((n, e) => n + (e.isDirectory() ? bytesUnder(join(dir, e.name)) : statSync(join(dir, e.name)).size), 0);
+  return readdirSync(dir, { withFileTypes: true }).reduce(
+    (n, e) => n + (e.isDirectory() ? bytesUnder(join(dir, e.name)) : statSync(join(dir, e.name)).size),
+    0,
+  );
 }
 
 export async function ensureDemoTileset() {
@@ -41,18 +44,30 @@ export async function ensureDemoTileset() {
   // Written next to the old one and swapped in whole: a server never sees half a tileset.
   const temporary = `${out}.tmp-${process.pid}`;
   rmSync(temporary, { recursive: true, force: true });
-  const summary = await writeTileset(lod.buildTiles({ width: size, height: size, heights, cellSize }, { tileSize, maxError, workers: 2 }), temporary);
+  const summary = await writeTileset(
+    lod.buildTiles({ width: size, height: size, heights, cellSize }, { tileSize, maxError, workers: 2 }),
+    temporary,
+  );
   rmSync(join(temporary, '.state'), { recursive: true, force: true }); // for resuming only: not served
   writeFileSync(join(temporary, 'stamp.json'), want);
   mkdirSync(dirname(out), { recursive: true });
   rmSync(out, { recursive: true, force: true });
   renameSync(temporary, out);
-  return { built: true, dir: out, tiles: summary.tiles, triangles: summary.triangles, bytes: bytesUnder(out), seconds: (Date.now() - started) / 1000 };
+  return {
+    built: true,
+    dir: out,
+    tiles: summary.tiles,
+    triangles: summary.triangles,
+    bytes: bytesUnder(out),
+    seconds: (Date.now() - started) / 1000,
+  };
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const r = await ensureDemoTileset();
-  console.log(r.built
-    ? `demo tileset: ${r.tiles} tiles, ${r.triangles} triangles, ${(r.bytes / 2 ** 20).toFixed(1)} MiB in ${r.dir} (${r.seconds.toFixed(1)} s)`
-    : `demo tileset: up to date in ${r.dir}`);
+  console.log(
+    r.built
+      ? `demo tileset: ${r.tiles} tiles, ${r.triangles} triangles, ${(r.bytes / 2 ** 20).toFixed(1)} MiB in ${r.dir} (${r.seconds.toFixed(1)} s)`
+      : `demo tileset: up to date in ${r.dir}`,
+  );
 }

@@ -42,7 +42,8 @@ function parseArgs(argv) {
     else throw new Error(`fuzz: unknown argument ${a}`);
   }
   if (!Number.isFinite(args.seconds) || args.seconds <= 0) throw new Error('fuzz: --seconds needs a positive number');
-  for (const t of args.targets) if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t} (known: ${FUZZ_TARGETS.join(', ')})`);
+  for (const t of args.targets)
+    if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t} (known: ${FUZZ_TARGETS.join(', ')})`);
   if (!args.targets.length) args.targets = FUZZ_TARGETS;
   args.buildDir ??= FUZZ_BUILD_DIR;
   return args;
@@ -59,10 +60,26 @@ const FUZZ_BUILD_DIR = join(root, 'build', 'fuzz');
 /** Configures and builds build/fuzz (incremental: cheap when nothing changed); returns the directory. */
 export function buildFuzzers(targets = FUZZ_TARGETS) {
   const dir = FUZZ_BUILD_DIR;
-  run('cmake', ['-S', '.', '-B', dir, '-DCMAKE_CXX_COMPILER=clang++', '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
-    '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g', '-DCMAKE_CXX_FLAGS=',
-    '-DRLOD_SANITIZE=address,undefined', '-DRLOD_FUZZ=ON']);
-  run('cmake', ['--build', dir, '-j', String(Math.max(1, cpus().length)), '--target', ...targets.map((t) => `${t}_fuzz`)]);
+  run('cmake', [
+    '-S',
+    '.',
+    '-B',
+    dir,
+    '-DCMAKE_CXX_COMPILER=clang++',
+    '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
+    '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g',
+    '-DCMAKE_CXX_FLAGS=',
+    '-DRLOD_SANITIZE=address,undefined',
+    '-DRLOD_FUZZ=ON',
+  ]);
+  run('cmake', [
+    '--build',
+    dir,
+    '-j',
+    String(Math.max(1, cpus().length)),
+    '--target',
+    ...targets.map((t) => `${t}_fuzz`),
+  ]);
   return dir;
 }
 
@@ -92,15 +109,27 @@ export function runTarget(target, { seconds, keep = false, nice = false, extra =
   if (existsSync(seeds)) cpSync(seeds, corpus, { recursive: true });
   else mkdirSync(corpus);
   const seedCount = readdirSync(corpus).length;
-  const flags = [`-max_total_time=${seconds}`, '-max_len=4096', '-timeout=60', '-rss_limit_mb=4096', '-print_final_stats=1',
-    `-artifact_prefix=${artifacts}/`, ...extra, corpus];
+  const flags = [
+    `-max_total_time=${seconds}`,
+    '-max_len=4096',
+    '-timeout=60',
+    '-rss_limit_mb=4096',
+    '-print_final_stats=1',
+    `-artifact_prefix=${artifacts}/`,
+    ...extra,
+    corpus,
+  ];
   const [command, args] = nice ? ['nice', ['-n', '19', binary, ...flags]] : [binary, flags];
   console.log(`\n> ${target}: ${seconds} s from ${seedCount} seeds (scratch ${scratch})`);
   const started = Date.now();
   return new Promise((resolve) => {
     const child = spawn(command, args, {
       cwd: scratch,
-      env: { ...process.env, ASAN_OPTIONS: 'detect_leaks=1:abort_on_error=0', UBSAN_OPTIONS: 'print_stacktrace=1:halt_on_error=1' },
+      env: {
+        ...process.env,
+        ASAN_OPTIONS: 'detect_leaks=1:abort_on_error=0',
+        UBSAN_OPTIONS: 'print_stacktrace=1:halt_on_error=1',
+      },
       stdio: ['ignore', 'pipe', 'pipe'],
     });
     let log = '';
@@ -109,7 +138,8 @@ export function runTarget(target, { seconds, keep = false, nice = false, extra =
       log += text;
       // Progress lines are many; show the new-coverage ones sparsely and every report in full.
       for (const line of text.split('\n'))
-        if (/^#\d+\s+(INITED|DONE)|ERROR|SUMMARY|\*\*\*|runtime error|artifact|Test unit written/.test(line)) console.log(`  ${line}`);
+        if (/^#\d+\s+(INITED|DONE)|ERROR|SUMMARY|\*\*\*|runtime error|artifact|Test unit written/.test(line))
+          console.log(`  ${line}`);
     };
     child.on('error', (error) => collect(Buffer.from(`ERROR: could not start ${command}: ${error.message}\n`)));
     child.stdout.on('data', collect);
@@ -121,8 +151,18 @@ export function runTarget(target, { seconds, keep = false, nice = false, extra =
       // out-of-memory inputs are.
       const found = readdirSync(artifacts);
       const ok = code === 0 && found.every((f) => f.startsWith('slow-unit-'));
-      const result = { target, ok, code, seconds: (Date.now() - started) / 1000, ...stats, artifacts: found.map((f) => join(artifacts, f)), scratch };
-      console.log(`  ${target}: ${ok ? 'ok' : 'FAILED'} in ${result.seconds.toFixed(0)} s, ${stats.execs ?? '?'} executions, cov ${stats.cov ?? '?'}, ft ${stats.ft ?? '?'}, corpus ${stats.corpus ?? '?'} (${stats.corpusSize ?? '?'})`);
+      const result = {
+        target,
+        ok,
+        code,
+        seconds: (Date.now() - started) / 1000,
+        ...stats,
+        artifacts: found.map((f) => join(artifacts, f)),
+        scratch,
+      };
+      console.log(
+        `  ${target}: ${ok ? 'ok' : 'FAILED'} in ${result.seconds.toFixed(0)} s, ${stats.execs ?? '?'} executions, cov ${stats.cov ?? '?'}, ft ${stats.ft ?? '?'}, corpus ${stats.corpus ?? '?'} (${stats.corpusSize ?? '?'})`,
+      );
       for (const a of result.artifacts) console.log(`  input kept: ${a}`);
       if (ok && !keep) rmSync(scratch, { recursive: true, force: true });
       else console.log(`  scratch directory kept: ${scratch}`);

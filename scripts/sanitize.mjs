@@ -27,9 +27,18 @@ export function sanitize({ build = true, ctestArgs = [] } = {}) {
   const started = Date.now();
   if (build) {
     const compiler = has('clang++') ? 'clang++' : 'g++';
-    const configured = run('cmake', ['-S', '.', '-B', dir, `-DCMAKE_CXX_COMPILER=${compiler}`, '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
+    const configured = run('cmake', [
+      '-S',
+      '.',
+      '-B',
+      dir,
+      `-DCMAKE_CXX_COMPILER=${compiler}`,
+      '-DCMAKE_BUILD_TYPE=RelWithDebInfo',
       // -O1 keeps the sanitizers' reports exact and the suites fast enough; no NDEBUG.
-      '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g', '-DRLOD_SANITIZE=address,undefined', '-DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON']);
+      '-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g',
+      '-DRLOD_SANITIZE=address,undefined',
+      '-DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON',
+    ]);
     if (!configured || !run('cmake', ['--build', dir, '-j', String(Math.max(1, cpus().length))]))
       return { passed: 0, failed: 1, seconds: (Date.now() - started) / 1000, error: 'the sanitizer build failed' };
   }
@@ -49,7 +58,11 @@ export function sanitize({ build = true, ctestArgs = [] } = {}) {
   const seconds = (Date.now() - started) / 1000;
   if (!summary) return { passed: 0, failed: 1, seconds, error: 'ctest did not run' };
   const failed = Number(summary[2]);
-  return { passed: Number(summary[3]) - failed, failed: failed + (ctest.status !== 0 && failed === 0 ? 1 : 0), seconds };
+  return {
+    passed: Number(summary[3]) - failed,
+    failed: failed + (ctest.status !== 0 && failed === 0 ? 1 : 0),
+    seconds,
+  };
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {

@@ -19,6 +19,8 @@ const packages = [
   ['libbenchmark-dev', () => existsSync('/usr/include/benchmark/benchmark.h')],
 ];
 if (forTests) packages.push(['chromium', () => existsSync('/usr/bin/chromium')]);
+// clang-format: the C++ half of the style check (tests/js/format.test.js, npm run format).
+if (forTests) packages.push(['clang-format', () => has('clang-format')]);
 // clang with libFuzzer and the sanitizer runtimes: npm run fuzz, npm run test:sanitize, and npm test
 // under CI, which runs both. Debian 12's clang is clang-14, whose runtimes are libclang-rt-14-dev.
 if (forTests || process.argv.includes('--sanitizers')) {
@@ -49,7 +51,9 @@ const missing = packages.filter(([, installed]) => !installed()).map(([name]) =>
 if (missing.length) {
   const command = `apt-get install -y --no-install-recommends ${missing.join(' ')}`;
   if (process.getuid?.() !== 0) {
-    console.error(`restricted-lod needs these Debian packages: ${missing.join(', ')}.\nInstall them with:\n  sudo apt-get update && sudo ${command}`);
+    console.error(
+      `restricted-lod needs these Debian packages: ${missing.join(', ')}.\nInstall them with:\n  sudo apt-get update && sudo ${command}`,
+    );
     process.exit(1);
   }
   console.log(`installing Debian packages: ${missing.join(' ')}`);

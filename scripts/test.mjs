@@ -14,7 +14,10 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 let passed = 0;
 let failed = 0;
 
-const ctest = spawnSync('ctest', ['--test-dir', 'build/native', '--output-on-failure'], { cwd: root, encoding: 'utf8' });
+const ctest = spawnSync('ctest', ['--test-dir', 'build/native', '--output-on-failure'], {
+  cwd: root,
+  encoding: 'utf8',
+});
 process.stdout.write(ctest.stdout ?? '');
 process.stderr.write(ctest.stderr ?? '');
 const summary = /(\d+)% tests passed, (\d+) tests failed out of (\d+)/.exec(ctest.stdout ?? '');
@@ -30,7 +33,15 @@ mkdirSync(join(root, 'build'), { recursive: true });
 const report = join(root, 'build', 'jest-report.json');
 const jest = spawnSync(
   process.execPath,
-  ['--experimental-vm-modules', '--expose-gc', 'node_modules/jest/bin/jest.js', '--runInBand', '--json', `--outputFile=${report}`, ...process.argv.slice(2)],
+  [
+    '--experimental-vm-modules',
+    '--expose-gc',
+    'node_modules/jest/bin/jest.js',
+    '--runInBand',
+    '--json',
+    `--outputFile=${report}`,
+    ...process.argv.slice(2),
+  ],
   { cwd: root, stdio: 'inherit' },
 );
 try {
@@ -64,7 +75,7 @@ if (process.env.CI) {
       for (const target of FUZZ_TARGETS) {
         const r = await runTarget(target, { seconds, buildDir });
         if (r.ok) passed += 1;
-        else (failed += 1), (extraFailed += 1);
+        else ((failed += 1), (extraFailed += 1));
       }
     } catch (error) {
       console.error(error.message);

@@ -4,7 +4,8 @@
 import { ecef } from './frame.js';
 
 export function tileBounds(tile, frame, width, skirtDepth) {
-  let hMin = Infinity, hMax = -Infinity;
+  let hMin = Infinity,
+    hMax = -Infinity;
   for (const h of tile.heights) {
     if (h < hMin) hMin = h;
     if (h > hMax) hMax = h;
@@ -13,7 +14,10 @@ export function tileBounds(tile, frame, width, skirtDepth) {
   const { col0, col1, row0, row1 } = tile.window;
   if (frame.georeferenced) {
     // Edges of a UTM grid are not meridians: take the extremes over the window's border samples.
-    let west = Infinity, east = -Infinity, south = Infinity, north = -Infinity;
+    let west = Infinity,
+      east = -Infinity,
+      south = Infinity,
+      north = -Infinity;
     const visit = (c, r) => {
       const [lon, lat] = frame.lonLat(c, r);
       west = Math.min(west, lon);
@@ -23,12 +27,15 @@ export function tileBounds(tile, frame, width, skirtDepth) {
     };
     const steps = 16;
     for (let i = 0; i <= steps; i++) {
-      const c = col0 + ((col1 - col0) * i) / steps, r = row0 + ((row1 - row0) * i) / steps;
-      visit(c, row0), visit(c, row1), visit(col0, r), visit(col1, r);
+      const c = col0 + ((col1 - col0) * i) / steps,
+        r = row0 + ((row1 - row0) * i) / steps;
+      (visit(c, row0), visit(c, row1), visit(col0, r), visit(col1, r));
     }
     const rad = Math.PI / 180;
     const margin = 1e-9; // radians: rounding of the corners
-    return { region: [west * rad - margin, south * rad - margin, east * rad + margin, north * rad + margin, hMin, hMax] };
+    return {
+      region: [west * rad - margin, south * rad - margin, east * rad + margin, north * rad + margin, hMin, hMax],
+    };
   }
   const a = frame.position(col0, row1, hMin);
   const b = frame.position(col1, row0, hMax);
@@ -58,8 +65,10 @@ export function volumeSize({ region, box }) {
   const [west, south, east, north, low, high] = region;
   const deg = 180 / Math.PI;
   const corners = [];
-  for (const lon of [west, east]) for (const lat of [south, north]) for (const h of [low, high]) corners.push(ecef(lon * deg, lat * deg, h));
+  for (const lon of [west, east])
+    for (const lat of [south, north]) for (const h of [low, high]) corners.push(ecef(lon * deg, lat * deg, h));
   let most = high - low;
-  for (const a of corners) for (const b of corners) most = Math.max(most, Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+  for (const a of corners)
+    for (const b of corners) most = Math.max(most, Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
   return most;
 }

@@ -23,7 +23,14 @@ function publicTile(record) {
 
 function childInput(tile) {
   const { carry } = tile;
-  return { window: tile.window, samples: tile.samples, indices: tile.indices, heights: carry.heights, kept: carry.kept, profiles: carry.profiles };
+  return {
+    window: tile.window,
+    samples: tile.samples,
+    indices: tile.indices,
+    heights: carry.heights,
+    kept: carry.kept,
+    profiles: carry.profiles,
+  };
 }
 
 // Tiles of the level range to build, in depth-first order: each task is { level, x, y }, with its
@@ -53,7 +60,8 @@ export function buildTiles(dem, userOptions, { platform, lod }) {
     const grid = new TileGrid({ width: source.width, height: source.height, tileSize: options.tileSize });
     const L = grid.finest;
     const [a, b] = options.levels ? [Math.max(0, options.levels[0]), Math.min(L, options.levels[1])] : [0, L];
-    if (a > b) throw new RangeError(`buildTiles: option 'levels' ${options.levels.join('..')} holds no level of 0..${L}`);
+    if (a > b)
+      throw new RangeError(`buildTiles: option 'levels' ${options.levels.join('..')} holds no level of 0..${L}`);
     info = {
       width: source.width,
       height: source.height,
@@ -71,10 +79,15 @@ export function buildTiles(dem, userOptions, { platform, lod }) {
     };
     resolveReady(info);
     const pins = Array.from(options.pinned ?? []).sort((p, q) => p - q);
-    for (const s of pins) if (!(s >= 0 && s < source.width * source.height)) throw new RangeError(`buildTiles: pinned sample ${s} is out of range (the DEM has ${source.width * source.height})`);
+    for (const s of pins)
+      if (!(s >= 0 && s < source.width * source.height))
+        throw new RangeError(
+          `buildTiles: pinned sample ${s} is out of range (the DEM has ${source.width * source.height})`,
+        );
     const pinsIn = (win) =>
       pins.filter((s) => {
-        const r = Math.floor(s / source.width), c = s % source.width;
+        const r = Math.floor(s / source.width),
+          c = s % source.width;
         return r >= win.row0 && r <= win.row1 && c >= win.col0 && c <= win.col1;
       });
 
@@ -83,14 +96,19 @@ export function buildTiles(dem, userOptions, { platform, lod }) {
     const size = options.workers ?? platform.workerCount();
     const pool = new WorkerPool({
       size,
-      spawn: size === 1 ? () => inThreadAdapter((post) => serveJobs(post, { init: async () => lod, handlers: tileJobs, platform })) : platform.spawnWorker,
+      spawn:
+        size === 1
+          ? () => inThreadAdapter((post) => serveJobs(post, { init: async () => lod, handlers: tileJobs, platform }))
+          : platform.spawnWorker,
     });
     const onAbort = () => pool.close(signal.reason);
     signal?.addEventListener('abort', onAbort);
     const sourceId = nextSourceId++;
     const described = source.forWorkers();
     try {
-      await Promise.all(Array.from({ length: size }, (_, i) => pool.call(i, 'tiles.open', { id: sourceId, described })));
+      await Promise.all(
+        Array.from({ length: size }, (_, i) => pool.call(i, 'tiles.open', { id: sourceId, described })),
+      );
       yield* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options });
     } catch (error) {
       if (signal?.aborted) throw signal.reason;
@@ -154,7 +172,15 @@ class TaskTree {
     }
     const children = this.grid.children(l, x, y);
     const k = tileKey(l, x, y);
-    this.#waiting.set(k, { level: l, x, y, parentKey, children: new Array(children.length), slots: children.map((c) => tileKey(c.level, c.x, c.y)), missing: children.length });
+    this.#waiting.set(k, {
+      level: l,
+      x,
+      y,
+      parentKey,
+      children: new Array(children.length),
+      slots: children.map((c) => tileKey(c.level, c.x, c.y)),
+      missing: children.length,
+    });
     for (const c of children) yield* this.#walk(c.level, c.x, c.y, k);
   }
 
@@ -176,14 +202,19 @@ async function buildTask(pool, i, task, { grid, base, pinsIn, options }) {
   const job = { ...base, level, x, y, win, pins: pinsIn(win), budget: grid.budget(options.maxError, level) };
   if (task.kind === 'finest') return publicTile(await pool.call(i, 'tiles.finest', job));
   const children = task.children ?? (await loadChildren(grid, options.resume, level, x, y));
-  return publicTile(await pool.call(i, 'tiles.parent', { ...job, cutRatio: options.cutRatio, children: children.map(childInput) }));
+  return publicTile(
+    await pool.call(i, 'tiles.parent', { ...job, cutRatio: options.cutRatio, children: children.map(childInput) }),
+  );
 }
 
 async function loadChildren(grid, resume, level, x, y) {
   return Promise.all(
     grid.children(level, x, y).map(async (c) => {
       const t = resume ? await resume.load(c.level, c.x, c.y) : null;
-      if (!t) throw new Error(`buildTiles: tile ${c.level}/${c.x}/${c.y} is needed for level ${level} but was not built (build levels ${c.level}..${grid.finest} first)`);
+      if (!t)
+        throw new Error(
+          `buildTiles: tile ${c.level}/${c.x}/${c.y} is needed for level ${level} but was not built (build levels ${c.level}..${grid.finest} first)`,
+        );
       return t;
     }),
   );
@@ -194,7 +225,13 @@ async function loadChildren(grid, resume, level, x, y) {
 // the consumer has a few waiting.
 async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }) {
   const { resume, shard, onProgress } = options;
-  const base = { source: sourceId, width: source.width, tileSize: grid.tileSize, edgeShare: options.edgeShare, fill: options.noDataFill };
+  const base = {
+    source: sourceId,
+    width: source.width,
+    tileSize: grid.tileSize,
+    edgeShare: options.edgeShare,
+    fill: options.noDataFill,
+  };
   const context = { grid, base, pinsIn, options };
   const total = countTasks(grid, a, b, shard);
   const tree = new TaskTree({ grid, a, b, shard, resume });
@@ -202,7 +239,11 @@ async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }
   const readyParents = [];
   const output = [];
   const idle = Array.from({ length: pool.size }, (_, i) => i);
-  let done = 0, running = 0, exhausted = false, failure = null, wake = null;
+  let done = 0,
+    running = 0,
+    exhausted = false,
+    failure = null,
+    wake = null;
   const notify = () => {
     const w = wake;
     wake = null;
@@ -243,7 +284,14 @@ async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }
     while (idle.length && output.length < 2 * pool.size + 2 && !failure) {
       if (readyParents.length) {
         const p = readyParents.shift();
-        start(idle.shift(), { kind: 'parent', level: p.level, x: p.x, y: p.y, parentKey: p.parentKey, children: p.children });
+        start(idle.shift(), {
+          kind: 'parent',
+          level: p.level,
+          x: p.x,
+          y: p.y,
+          parentKey: p.parentKey,
+          children: p.children,
+        });
         continue;
       }
       if (exhausted) break;
@@ -255,7 +303,8 @@ async function* schedule({ pool, grid, source, sourceId, a, b, pinsIn, options }
       const task = next.value;
       if (task.kind === 'load') {
         const t = await resume.load(task.level, task.x, task.y);
-        if (!t) throw new Error(`buildTiles: tile ${task.level}/${task.x}/${task.y} is marked done but cannot be loaded`);
+        if (!t)
+          throw new Error(`buildTiles: tile ${task.level}/${task.x}/${task.y} is marked done but cannot be loaded`);
         deliver(task.parentKey, t);
         continue;
       }

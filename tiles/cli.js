@@ -74,8 +74,13 @@ export async function runTilesCommand(argv, { stdout = process.stdout, stderr = 
   const lines = [
     `${dem}: ${info.width} x ${info.height} samples, ${info.levels} levels of ${info.tileSize}-cell tiles`,
     `wrote ${summary.written} tiles (${summary.triangles} triangles) in ${seconds.toFixed(1)} s, ${(seconds / (samples / 1e6)).toFixed(2)} s per million samples`,
-    ...Object.entries(summary.levels).map(([l, s]) => `  level ${l}: ${s.tiles} tiles, ${s.triangles} triangles, max error ${s.maxError.toPrecision(4)} (budget ${info.maxError * 2 ** (info.finestLevel - l)})`),
-    summary.complete ? `${format === 'quantized-mesh' ? 'layer.json' : 'tileset.json'} written: ${summary.tiles} tiles in ${out}` : `tileset not complete yet (${summary.tiles} tiles so far): run the remaining levels or shards`,
+    ...Object.entries(summary.levels).map(
+      ([l, s]) =>
+        `  level ${l}: ${s.tiles} tiles, ${s.triangles} triangles, max error ${s.maxError.toPrecision(4)} (budget ${info.maxError * 2 ** (info.finestLevel - l)})`,
+    ),
+    summary.complete
+      ? `${format === 'quantized-mesh' ? 'layer.json' : 'tileset.json'} written: ${summary.tiles} tiles in ${out}`
+      : `tileset not complete yet (${summary.tiles} tiles so far): run the remaining levels or shards`,
   ];
   stdout.write(`${lines.join('\n')}\n`);
   return summary;

@@ -49,33 +49,45 @@ export async function checkGeoTiff(image, { name, fileSize }) {
   if (!DECODABLE.has(compression)) {
     const known = UNDECODABLE_NAMES.get(compression);
     const readable = [...new Set(DECODABLE.values())].join(', ');
-    throw new Error(`${name} uses ${known ? `${known} compression` : `compression ${compression}, which is not a TIFF compression restricted-lod knows`}; it reads GeoTIFFs compressed with ${readable}`);
+    throw new Error(
+      `${name} uses ${known ? `${known} compression` : `compression ${compression}, which is not a TIFF compression restricted-lod knows`}; it reads GeoTIFFs compressed with ${readable}`,
+    );
   }
   const format = first(directory.getValue('SampleFormat')) ?? 1;
   const bits = first(directory.getValue('BitsPerSample'));
   const sample = SAMPLE_BITS.get(format);
   if (!sample || !sample.bits.includes(bits))
-    throw new Error(`${name} holds ${bits}-bit samples of ${sample ? sample.kind : `sample format ${format}`}; a DEM must be 8-, 16- or 32-bit integers or 16-, 32- or 64-bit floats`);
+    throw new Error(
+      `${name} holds ${bits}-bit samples of ${sample ? sample.kind : `sample format ${format}`}; a DEM must be 8-, 16- or 32-bit integers or 16-, 32- or 64-bit floats`,
+    );
 
   const tiled = !directory.hasTag('StripOffsets');
   const block = tiled ? 'tile' : 'strip';
   if (!directory.hasTag(tiled ? 'TileOffsets' : 'StripOffsets'))
     throw new Error(`${name} is damaged: its image directory names neither strips nor tiles`);
   const offsets = await directory.loadValue(tiled ? 'TileOffsets' : 'StripOffsets');
-  const byteCounts = directory.hasTag(tiled ? 'TileByteCounts' : 'StripByteCounts') ? await directory.loadValue(tiled ? 'TileByteCounts' : 'StripByteCounts') : [];
-  const width = image.getWidth(), height = image.getHeight();
+  const byteCounts = directory.hasTag(tiled ? 'TileByteCounts' : 'StripByteCounts')
+    ? await directory.loadValue(tiled ? 'TileByteCounts' : 'StripByteCounts')
+    : [];
+  const width = image.getWidth(),
+    height = image.getHeight();
   const needed = tiled
     ? Math.ceil(width / image.getTileWidth()) * Math.ceil(height / image.getTileHeight())
     : Math.ceil(height / image.getTileHeight());
   if (offsets.length < needed || byteCounts.length < needed)
-    throw new Error(`${name} is damaged: a ${count(width)} x ${count(height)} raster needs ${count(needed)} ${block}s, but its image directory gives ${count(Math.min(offsets.length, byteCounts.length))} ${block} byte ranges`);
+    throw new Error(
+      `${name} is damaged: a ${count(width)} x ${count(height)} raster needs ${count(needed)} ${block}s, but its image directory gives ${count(Math.min(offsets.length, byteCounts.length))} ${block} byte ranges`,
+    );
 
   let end = 0;
   for (let i = 0; i < needed; i++) {
-    const offset = Number(offsets[i]), length = Number(byteCounts[i]);
+    const offset = Number(offsets[i]),
+      length = Number(byteCounts[i]);
     if (length === 0) continue; // a sparse block: the reader fills it with nodata
     if (offset + length > fileSize)
-      throw new Error(`${name} is truncated: ${block} ${count(i)} of ${count(needed)} ends at byte ${count(offset + length)} but the file has ${count(fileSize)} bytes`);
+      throw new Error(
+        `${name} is truncated: ${block} ${count(i)} of ${count(needed)} ends at byte ${count(offset + length)} but the file has ${count(fileSize)} bytes`,
+      );
     end = Math.max(end, offset + length);
   }
   return end;
@@ -87,5 +99,7 @@ const PNG_END = [0, 0, 0, 0, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82]; //
 export function checkPngEnd(bytes, name) {
   const tail = bytes.subarray(bytes.length - PNG_END.length);
   if (bytes.length < PNG_END.length + 8 || PNG_END.some((b, i) => tail[i] !== b))
-    throw new Error(`${name} is truncated: a PNG ends with an IEND chunk, and this one stops after ${count(bytes.length)} bytes without it`);
+    throw new Error(
+      `${name} is truncated: a PNG ends with an IEND chunk, and this one stops after ${count(bytes.length)} bytes without it`,
+    );
 }

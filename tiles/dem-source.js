@@ -22,10 +22,8 @@ const fastPng = () => import('fast-png');
 import { checkGeoTiff, checkPngEnd } from './dem-check.js';
 import { describe } from '../wasm/describe.js';
 
-
 const isNode = typeof process !== 'undefined' && !!process.versions?.node;
 const hasShared = typeof SharedArrayBuffer === 'function' && (isNode || globalThis.crossOriginIsolated === true);
-
 
 function cellSizePair(cellSize, where) {
   if (cellSize === undefined) return [1, 1];
@@ -35,7 +33,9 @@ function cellSizePair(cellSize, where) {
   return pair;
 }
 
-const isTiff = (b) => (b[0] === 0x49 && b[1] === 0x49 && (b[2] === 42 || b[2] === 43) && b[3] === 0) || (b[0] === 0x4d && b[1] === 0x4d && b[2] === 0 && (b[3] === 42 || b[3] === 43));
+const isTiff = (b) =>
+  (b[0] === 0x49 && b[1] === 0x49 && (b[2] === 42 || b[2] === 43) && b[3] === 0) ||
+  (b[0] === 0x4d && b[1] === 0x4d && b[2] === 0 && (b[3] === 42 || b[3] === 43));
 const isPng = (b) => b[0] === 0x89 && b[1] === 0x50 && b[2] === 0x4e && b[3] === 0x47;
 
 /** A source over heights in memory (row-major, row 0 north). */
@@ -72,7 +72,16 @@ class ArraySource {
       shared.set(heights);
       this.heights = heights = shared; // later reads here use the shared copy too
     }
-    return { kind: 'array', width: this.width, height: this.height, heights, cellSize: this.cellSize, noData: this.noData, georeference: this.georeference, dataType: this.dataType };
+    return {
+      kind: 'array',
+      width: this.width,
+      height: this.height,
+      heights,
+      cellSize: this.cellSize,
+      noData: this.noData,
+      georeference: this.georeference,
+      dataType: this.dataType,
+    };
   }
 
   close() {}
@@ -129,7 +138,8 @@ class GeoTiffSource {
     const gdal = image.getGDALNoData();
     this.noData = noData ?? (gdal === null || gdal === undefined ? null : gdal);
     this.georeference = geotiffGeoreference(image);
-    this.cellSize = this.georeference && this.georeference.resolution[0] ? metresPerSample(this.georeference, this.height) : [1, 1];
+    this.cellSize =
+      this.georeference && this.georeference.resolution[0] ? metresPerSample(this.georeference, this.height) : [1, 1];
     this.dataType = `${['', 'uint', 'int', 'float'][image.getSampleFormat?.() ?? 1] ?? 'uint'}${image.getBitsPerSample()}`;
   }
 
@@ -141,17 +151,25 @@ class GeoTiffSource {
     const where = `buildTiles: ${this.name}: rows ${row0}..${row1}, columns ${col0}..${col1}`;
     let raster;
     try {
-      raster = await this.image.readRasters({ window: [col0, row0, col1 + 1, row1 + 1], samples: [0], interleave: true });
+      raster = await this.image.readRasters({
+        window: [col0, row0, col1 + 1, row1 + 1],
+        samples: [0],
+        interleave: true,
+      });
     } catch (error) {
       throw new Error(`${where} could not be read: ${error?.message ?? error}`);
     }
     const expected = (col1 - col0 + 1) * (row1 - row0 + 1);
-    if (raster.length !== expected) throw new Error(`${where} came back with ${raster.length} samples instead of ${expected}`);
+    if (raster.length !== expected)
+      throw new Error(`${where} came back with ${raster.length} samples instead of ${expected}`);
     // A file read by path can shrink under a run, and its reads then return zeros past the new end;
     // a Blob or bytes in memory cannot.
     if (this.origin.path) {
       const size = await this.fileAccess.size(this.origin.path);
-      if (size < this.requiredBytes) throw new Error(`buildTiles: ${this.name} was cut short while it was read: it has ${size.toLocaleString('en-US')} bytes now, its raster needs ${this.requiredBytes.toLocaleString('en-US')}`);
+      if (size < this.requiredBytes)
+        throw new Error(
+          `buildTiles: ${this.name} was cut short while it was read: it has ${size.toLocaleString('en-US')} bytes now, its raster needs ${this.requiredBytes.toLocaleString('en-US')}`,
+        );
     }
     return raster instanceof Float64Array ? raster : Float64Array.from(raster);
   }
@@ -187,7 +205,9 @@ async function pngHeights(bytes, where, name) {
       heights[i] = -10000 + (data[k] * 65536 + data[k + 1] * 256 + data[k + 2]) * 0.1;
     }
   } else {
-    throw new Error(`${where}: unsupported PNG (${channels} channels of ${depth} bits): use 16-bit grey heights or 8-bit terrain-RGB`);
+    throw new Error(
+      `${where}: unsupported PNG (${channels} channels of ${depth} bits): use 16-bit grey heights or 8-bit terrain-RGB`,
+    );
   }
   return { width, height, heights, dataType: channels === 1 || channels === 2 ? `uint${depth}` : 'terrain-rgb' };
 }
@@ -203,7 +223,9 @@ async function openGeoTiff(open, origin, options, { where, name, fileSize, fileA
     image = await tiff.getImage();
   } catch (error) {
     tiff?.close?.();
-    throw new Error(`${where}: ${name} could not be opened as a GeoTIFF (its header or image directory is damaged or cut short): ${error?.message ?? error}`);
+    throw new Error(
+      `${where}: ${name} could not be opened as a GeoTIFF (its header or image directory is damaged or cut short): ${error?.message ?? error}`,
+    );
   }
   try {
     const requiredBytes = await checkGeoTiff(image, { name: `${where}: ${name}`, fileSize });
@@ -216,10 +238,23 @@ async function openGeoTiff(open, origin, options, { where, name, fileSize, fileA
 
 // name: how errors call the file (a path or a File's name); bytes without one are "the PNG" or "the GeoTIFF".
 async function fromBytes(bytes, options, where, name) {
-  if (isPng(bytes)) return new ArraySource({ ...(await pngHeights(bytes, where, name ?? 'the PNG')), cellSize: options.cellSize, noData: options.noData });
-  if (!isTiff(bytes)) throw new Error(`${where}: the DEM is neither a GeoTIFF nor a PNG (it starts with bytes ${Array.from(bytes.subarray(0, 4)).join(' ')})`);
-  const buffer = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
-  return openGeoTiff((g) => g.fromArrayBuffer(buffer), { buffer }, options, { where, name: name ?? 'the GeoTIFF', fileSize: buffer.byteLength });
+  if (isPng(bytes))
+    return new ArraySource({
+      ...(await pngHeights(bytes, where, name ?? 'the PNG')),
+      cellSize: options.cellSize,
+      noData: options.noData,
+    });
+  if (!isTiff(bytes))
+    throw new Error(
+      `${where}: the DEM is neither a GeoTIFF nor a PNG (it starts with bytes ${Array.from(bytes.subarray(0, 4)).join(' ')})`,
+    );
+  const buffer =
+    bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
+  return openGeoTiff((g) => g.fromArrayBuffer(buffer), { buffer }, options, {
+    where,
+    name: name ?? 'the GeoTIFF',
+    fileSize: buffer.byteLength,
+  });
 }
 
 /**
@@ -232,12 +267,18 @@ export async function openDem(dem, options = {}, fileAccess = null) {
   if (dem === null || dem === undefined) throw new TypeError(`${where}: no DEM given`);
   let source;
   if (typeof dem === 'string') {
-    if (!fileAccess) throw new TypeError(`${where}: a file path needs Node; in a browser pass an ArrayBuffer or a Blob`);
+    if (!fileAccess)
+      throw new TypeError(`${where}: a file path needs Node; in a browser pass an ArrayBuffer or a Blob`);
     const head = await fileAccess.head(dem, 8);
     if (isPng(head)) {
       source = await fromBytes(await fileAccess.bytes(dem), options, where, dem);
     } else if (isTiff(head)) {
-      source = await openGeoTiff((g) => g.fromFile(dem), { path: dem }, options, { where, name: dem, fileSize: await fileAccess.size(dem), fileAccess });
+      source = await openGeoTiff((g) => g.fromFile(dem), { path: dem }, options, {
+        where,
+        name: dem,
+        fileSize: await fileAccess.size(dem),
+        fileAccess,
+      });
     } else {
       throw new Error(`${where}: ${dem} is neither a GeoTIFF nor a PNG`);
     }
@@ -246,25 +287,49 @@ export async function openDem(dem, options = {}, fileAccess = null) {
     const name = dem.name ? String(dem.name) : undefined;
     // geotiff reads Blobs window by window through FileReader, which Node does not have: there the
     // Blob is read whole.
-    if (isPng(head) || (isTiff(head) && typeof FileReader === 'undefined')) source = await fromBytes(new Uint8Array(await dem.arrayBuffer()), options, where, name);
-    else if (isTiff(head)) source = await openGeoTiff((g) => g.fromBlob(dem), { blob: dem }, options, { where, name: name ?? 'the GeoTIFF Blob', fileSize: dem.size });
+    if (isPng(head) || (isTiff(head) && typeof FileReader === 'undefined'))
+      source = await fromBytes(new Uint8Array(await dem.arrayBuffer()), options, where, name);
+    else if (isTiff(head))
+      source = await openGeoTiff((g) => g.fromBlob(dem), { blob: dem }, options, {
+        where,
+        name: name ?? 'the GeoTIFF Blob',
+        fileSize: dem.size,
+      });
     else throw new Error(`${where}: ${name ?? 'the Blob'} is neither a GeoTIFF nor a PNG`);
-  } else if (dem instanceof ArrayBuffer || (typeof SharedArrayBuffer === 'function' && dem instanceof SharedArrayBuffer)) {
+  } else if (
+    dem instanceof ArrayBuffer ||
+    (typeof SharedArrayBuffer === 'function' && dem instanceof SharedArrayBuffer)
+  ) {
     source = await fromBytes(new Uint8Array(dem), options, where);
   } else if (dem instanceof Uint8Array) {
     source = await fromBytes(dem, options, where);
   } else if (typeof dem === 'object' && 'heights' in dem) {
     const { width, height, heights } = dem;
     if (!Number.isInteger(width) || !Number.isInteger(height) || width < 2 || height < 2)
-      throw new RangeError(`${where}: DEM 'width' and 'height' must be integers >= 2, got ${describe(width)} x ${describe(height)}`);
+      throw new RangeError(
+        `${where}: DEM 'width' and 'height' must be integers >= 2, got ${describe(width)} x ${describe(height)}`,
+      );
     if (!ArrayBuffer.isView(heights) || heights instanceof DataView || typeof heights[0] === 'bigint')
       throw new TypeError(`${where}: DEM 'heights' must be a typed array of numbers, got ${describe(heights)}`);
-    if (heights.length !== width * height) throw new RangeError(`${where}: DEM 'heights' has ${heights.length} values, expected width * height = ${width * height}`);
+    if (heights.length !== width * height)
+      throw new RangeError(
+        `${where}: DEM 'heights' has ${heights.length} values, expected width * height = ${width * height}`,
+      );
     const noData = options.noData ?? dem.noData;
-    if (noData !== undefined && noData !== null && typeof noData !== 'number') throw new TypeError(`${where}: DEM 'noData' must be a number, got ${describe(noData)}`);
-    source = new ArraySource({ width, height, heights, cellSize: cellSizePair(options.cellSize ?? dem.cellSize, where), noData, georeference: dem.georeference ?? null });
+    if (noData !== undefined && noData !== null && typeof noData !== 'number')
+      throw new TypeError(`${where}: DEM 'noData' must be a number, got ${describe(noData)}`);
+    source = new ArraySource({
+      width,
+      height,
+      heights,
+      cellSize: cellSizePair(options.cellSize ?? dem.cellSize, where),
+      noData,
+      georeference: dem.georeference ?? null,
+    });
   } else {
-    throw new TypeError(`${where}: the DEM must be { width, height, heights }, a GeoTIFF or PNG (ArrayBuffer, Blob or file path), got ${describe(dem)}`);
+    throw new TypeError(
+      `${where}: the DEM must be { width, height, heights }, a GeoTIFF or PNG (ArrayBuffer, Blob or file path), got ${describe(dem)}`,
+    );
   }
   if (options.cellSize !== undefined) source.cellSize = cellSizePair(options.cellSize, where);
   return source;
@@ -280,5 +345,11 @@ export async function openDescribed(d, fileAccess = null) {
   else tiff = await fromArrayBuffer(d.buffer);
   // Checked whole when the build opened it; reads here still compare the file's size with d.requiredBytes.
   const origin = d.path ? { path: d.path } : d.blob ? { blob: d.blob } : { buffer: d.buffer };
-  return new GeoTiffSource(tiff, await tiff.getImage(), origin, { noData: d.noData }, { name: d.name, requiredBytes: d.requiredBytes, fileAccess });
+  return new GeoTiffSource(
+    tiff,
+    await tiff.getImage(),
+    origin,
+    { noData: d.noData },
+    { name: d.name, requiredBytes: d.requiredBytes, fileAccess },
+  );
 }

@@ -31,7 +31,8 @@ export function segmentError(z, valid, a, b) {
 export function simplifyEdge(z, valid, candidates, keep, budget) {
   const n = candidates.length;
   const pos = Int32Array.from(candidates);
-  if (pos[0] !== 0 || pos[n - 1] !== z.length - 1) throw new Error('simplifyEdge: the candidates must include both ends');
+  if (pos[0] !== 0 || pos[n - 1] !== z.length - 1)
+    throw new Error('simplifyEdge: the candidates must include both ends');
   const prev = new Int32Array(n);
   const next = new Int32Array(n);
   for (let i = 0; i < n; i++) {
@@ -66,7 +67,8 @@ export function simplifyEdge(z, valid, candidates, keep, budget) {
   for (let i = 0; i !== n; i = next[i]) out.push(pos[i]);
   const positions = Int32Array.from(out);
   let error = 0;
-  for (let k = 1; k < positions.length; k++) error = Math.max(error, segmentError(z, valid, positions[k - 1], positions[k]));
+  for (let k = 1; k < positions.length; k++)
+    error = Math.max(error, segmentError(z, valid, positions[k - 1], positions[k]));
   return { positions, error };
 }
 

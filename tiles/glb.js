@@ -40,7 +40,10 @@ export function tileGeometry(tile, frame, width, skirtDepth) {
     // (a, a2, b) then faces out; east and north lists run the other way round.
     const outward = side === 'west' || side === 'south';
     for (let i = 0; i + 1 < e.length; i++) {
-      const a = e[i], b = e[i + 1], a2 = k + i, b2 = k + i + 1;
+      const a = e[i],
+        b = e[i + 1],
+        a2 = k + i,
+        b2 = k + i + 1;
       if (outward) indices.push(a, a2, b, b, a2, b2);
       else indices.push(b, a2, a, b2, a2, b);
     }
@@ -65,7 +68,9 @@ export function encodeGlb({ positions, normals, indices }, centre) {
   const max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < count; i++) {
     // frame (x, y, z) -> glTF y-up (x, z, -y)
-    const x = positions[3 * i] - centre[0], y = positions[3 * i + 1] - centre[1], z = positions[3 * i + 2] - centre[2];
+    const x = positions[3 * i] - centre[0],
+      y = positions[3 * i + 1] - centre[1],
+      z = positions[3 * i + 2] - centre[2];
     local[3 * i] = x;
     local[3 * i + 1] = z;
     local[3 * i + 2] = -y;
@@ -79,7 +84,9 @@ export function encodeGlb({ positions, normals, indices }, centre) {
   }
   const small = count <= 65535;
   const idx = small ? Uint16Array.from(indices) : indices;
-  const posBytes = local.byteLength, normBytes = norm.byteLength, idxBytes = idx.byteLength;
+  const posBytes = local.byteLength,
+    normBytes = norm.byteLength,
+    idxBytes = idx.byteLength;
   const binLength = pad4(posBytes) + pad4(normBytes) + pad4(idxBytes);
   const json = {
     asset: { version: '2.0', generator: 'restricted-lod tiles' },
@@ -87,7 +94,9 @@ export function encodeGlb({ positions, normals, indices }, centre) {
     scenes: [{ nodes: [0] }],
     nodes: [{ mesh: 0, translation: [centre[0], centre[2], -centre[1]] }],
     meshes: [{ primitives: [{ attributes: { POSITION: 0, NORMAL: 1 }, indices: 2, material: 0, mode: 4 }] }],
-    materials: [{ pbrMetallicRoughness: { baseColorFactor: [0.8, 0.78, 0.72, 1], metallicFactor: 0, roughnessFactor: 1 } }],
+    materials: [
+      { pbrMetallicRoughness: { baseColorFactor: [0.8, 0.78, 0.72, 1], metallicFactor: 0, roughnessFactor: 1 } },
+    ],
     buffers: [{ byteLength: binLength }],
     bufferViews: [
       { buffer: 0, byteOffset: 0, byteLength: posBytes, target: 34962 },

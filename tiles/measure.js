@@ -10,8 +10,10 @@ function rowSpan(xs, ys, y) {
   let lo = Infinity;
   let hi = -Infinity;
   for (let e = 0; e < 3; e++) {
-    const x0 = xs[e], y0 = ys[e];
-    const x1 = xs[(e + 1) % 3], y1 = ys[(e + 1) % 3];
+    const x0 = xs[e],
+      y0 = ys[e];
+    const x1 = xs[(e + 1) % 3],
+      y1 = ys[(e + 1) % 3];
     if (y0 === y1) {
       if (y0 === y) {
         lo = Math.min(lo, x0, x1);
@@ -25,7 +27,7 @@ function rowSpan(xs, ys, y) {
     // 1/|y1 - y0| away from an integer, far above the rounding).
     let num = x0 * (y1 - y0) + (y - y0) * (x1 - x0);
     let den = y1 - y0;
-    if (den < 0) (num = -num), (den = -den);
+    if (den < 0) ((num = -num), (den = -den));
     const q = num / den;
     lo = Math.min(lo, q);
     hi = Math.max(hi, q);
@@ -43,7 +45,17 @@ function rowSpan(xs, ys, y) {
  * sample visits; samples on shared edges count more than once), worst: [col, row] of the max, and
  * with perTriangle each triangle's max (triError) and where it is (triWorst: col, row, height triples) }.
  */
-export async function measureError({ cols, rows, z, indices, win, read, isValid, perTriangle = false, stripSamples = 1 << 21 }) {
+export async function measureError({
+  cols,
+  rows,
+  z,
+  indices,
+  win,
+  read,
+  isValid,
+  perTriangle = false,
+  stripSamples = 1 << 21,
+}) {
   const w = win.col1 - win.col0 + 1;
   const stripRows = Math.max(1, Math.floor(stripSamples / w));
   const triangleCount = indices.length / 3;
@@ -52,7 +64,9 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
   const top = new Int32Array(triangleCount);
   const bottom = new Int32Array(triangleCount);
   for (let t = 0; t < triangleCount; t++) {
-    const a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
+    const a = indices[3 * t],
+      b = indices[3 * t + 1],
+      c = indices[3 * t + 2];
     top[t] = Math.min(rows[a], rows[b], rows[c]);
     bottom[t] = Math.max(rows[a], rows[b], rows[c]);
     const s = Math.floor((top[t] - win.row0) / stripRows);
@@ -72,7 +86,8 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
     active = active.filter((t) => bottom[t] >= r0).concat(byStart.get(s) ?? []);
     if (!active.length) continue; // no triangle here (a measure of some triangles only)
     // Only the rows the triangles reach (a measure of a few triangles reads a few rows).
-    let ra = r1, rb = r0;
+    let ra = r1,
+      rb = r0;
     for (const t of active) {
       if (top[t] < ra) ra = top[t];
       if (bottom[t] > rb) rb = bottom[t];
@@ -81,12 +96,18 @@ export async function measureError({ cols, rows, z, indices, win, read, isValid,
     rb = Math.min(rb, r1);
     const strip = await read(ra, rb);
     for (const t of active) {
-      const a = indices[3 * t], b = indices[3 * t + 1], c = indices[3 * t + 2];
-      xs[0] = cols[a], xs[1] = cols[b], xs[2] = cols[c];
-      ys[0] = rows[a], ys[1] = rows[b], ys[2] = rows[c];
+      const a = indices[3 * t],
+        b = indices[3 * t + 1],
+        c = indices[3 * t + 2];
+      ((xs[0] = cols[a]), (xs[1] = cols[b]), (xs[2] = cols[c]));
+      ((ys[0] = rows[a]), (ys[1] = rows[b]), (ys[2] = rows[c]));
       const za = z[a];
-      const ux = xs[1] - xs[0], uy = ys[1] - ys[0], uz = z[b] - za;
-      const vx = xs[2] - xs[0], vy = ys[2] - ys[0], vz = z[c] - za;
+      const ux = xs[1] - xs[0],
+        uy = ys[1] - ys[0],
+        uz = z[b] - za;
+      const vx = xs[2] - xs[0],
+        vy = ys[2] - ys[0],
+        vz = z[c] - za;
       const den = ux * vy - vx * uy;
       const gx = (uz * vy - vz * uy) / den;
       const gy = (ux * vz - vx * uz) / den;

@@ -27,7 +27,12 @@ export async function fillNoData(z, valid, win, source, tileSize, fill) {
   const h = win.row1 - win.row0 + 1;
   const at = (c, r) => (r - win.row0) * w + (c - win.col0);
   // Corners first: the edges rely on them.
-  for (const [c, r] of [[win.col0, win.row0], [win.col1, win.row0], [win.col0, win.row1], [win.col1, win.row1]]) {
+  for (const [c, r] of [
+    [win.col0, win.row0],
+    [win.col1, win.row0],
+    [win.col0, win.row1],
+    [win.col1, win.row1],
+  ]) {
     const k = at(c, r);
     if (valid[k]) continue;
     z[k] = Math.fround(await cornerFill(c, r, source, tileSize, fill));
@@ -41,7 +46,8 @@ export async function fillNoData(z, valid, win, source, tileSize, fill) {
       if (i - lastGood > 1) {
         const za = z[first + lastGood * step];
         const zb = z[k];
-        for (let j = lastGood + 1; j < i; j++) z[first + j * step] = Math.fround(za + ((zb - za) * (j - lastGood)) / (i - lastGood));
+        for (let j = lastGood + 1; j < i; j++)
+          z[first + j * step] = Math.fround(za + ((zb - za) * (j - lastGood)) / (i - lastGood));
       }
       lastGood = i;
     }
@@ -60,9 +66,19 @@ async function cornerFill(c, r, source, tileSize, fill) {
   const arms = [];
   for (const dir of [-1, 1]) {
     const end = segmentEnd(c, dir, lastCol, tileSize);
-    if (end !== null) arms.push(await source.read(dir < 0 ? { col0: end, col1: c, row0: r, row1: r } : { col0: c, col1: end, row0: r, row1: r }).then((z) => (dir < 0 ? z.reverse() : z)));
+    if (end !== null)
+      arms.push(
+        await source
+          .read(dir < 0 ? { col0: end, col1: c, row0: r, row1: r } : { col0: c, col1: end, row0: r, row1: r })
+          .then((z) => (dir < 0 ? z.reverse() : z)),
+      );
     const endRow = segmentEnd(r, dir, lastRow, tileSize);
-    if (endRow !== null) arms.push(await source.read(dir < 0 ? { col0: c, col1: c, row0: endRow, row1: r } : { col0: c, col1: c, row0: r, row1: endRow }).then((z) => (dir < 0 ? z.reverse() : z)));
+    if (endRow !== null)
+      arms.push(
+        await source
+          .read(dir < 0 ? { col0: c, col1: c, row0: endRow, row1: r } : { col0: c, col1: c, row0: r, row1: endRow })
+          .then((z) => (dir < 0 ? z.reverse() : z)),
+      );
   }
   const longest = Math.max(0, ...arms.map((a) => a.length));
   for (let d = 1; d < longest; d++) {

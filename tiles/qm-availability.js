@@ -21,7 +21,8 @@ export function availableRanges(scheme, fillers) {
   const { grid } = scheme;
   for (let level = 0; level <= grid.finest; level++) {
     const { nx, ny } = grid.count(level);
-    const first = scheme.address(level, 0, ny - 1), last = scheme.address(level, nx - 1, 0); // TMS y grows north
+    const first = scheme.address(level, 0, ny - 1),
+      last = scheme.address(level, nx - 1, 0); // TMS y grows north
     available[first.z].push(range(first.x, first.y, last.x, last.y));
   }
   return available;
@@ -37,7 +38,10 @@ export function subtreeAvailable(available, z, x, y) {
   const out = [];
   for (let k = 1; k <= METADATA_AVAILABILITY && z + k < available.length; k++) {
     const s = 2 ** k;
-    const x0 = x * s, y0 = y * s, x1 = x0 + s - 1, y1 = y0 + s - 1;
+    const x0 = x * s,
+      y0 = y * s,
+      x1 = x0 + s - 1,
+      y1 = y0 + s - 1;
     const inside = [];
     for (const r of available[z + k]) {
       const a = range(Math.max(x0, r.startX), Math.max(y0, r.startY), Math.min(x1, r.endX), Math.min(y1, r.endY));

@@ -31,7 +31,15 @@ export function geodeticRoot(georeference, rootCells) {
   const onGrid = (value) => (Math.abs(value - Math.round(value)) * rootDeg <= 1e-6 * rx ? Math.round(value) : null);
   const x0 = onGrid((georeference.origin[0] + 180) / rootDeg);
   const rowFromNorth = onGrid((90 - georeference.origin[1]) / rootDeg);
-  if (x0 === null || rowFromNorth === null || x0 < 0 || x0 >= 2 ** (z0 + 1) || rowFromNorth < 0 || rowFromNorth >= 2 ** z0) return null;
+  if (
+    x0 === null ||
+    rowFromNorth === null ||
+    x0 < 0 ||
+    x0 >= 2 ** (z0 + 1) ||
+    rowFromNorth < 0 ||
+    rowFromNorth >= 2 ** z0
+  )
+    return null;
   return { z0, x0, rowFromNorth };
 }
 
@@ -41,7 +49,9 @@ export function geodeticRoot(georeference, rootCells) {
  */
 export function quantizedMeshScheme(info) {
   if (!lonLatOf(info.georeference))
-    throw new Error('writeTileset: quantized-mesh places tiles on the WGS84 ellipsoid, and this DEM has no georeference that tiles/frame.js converts (EPSG:4326 or a WGS84 UTM zone); give a georeferenced GeoTIFF or write 3d-tiles');
+    throw new Error(
+      'writeTileset: quantized-mesh places tiles on the WGS84 ellipsoid, and this DEM has no georeference that tiles/frame.js converts (EPSG:4326 or a WGS84 UTM zone); give a georeferenced GeoTIFF or write 3d-tiles',
+    );
   const grid = new TileGrid(info);
   const root = geodeticRoot(info.georeference, grid.span(0));
   const z0 = root ? root.z0 : 0;

@@ -42,7 +42,8 @@ export function horizonOcclusionPoint(positions, centre) {
 export function octEncode(x, y, z) {
   const sign = (v) => (v < 0 ? -1 : 1);
   const l1 = Math.abs(x) + Math.abs(y) + Math.abs(z) || 1;
-  let px = x / l1, py = y / l1;
+  let px = x / l1,
+    py = y / l1;
   if (z < 0) [px, py] = [(1 - Math.abs(py)) * sign(px), (1 - Math.abs(px)) * sign(py)];
   return [Math.round((px * 0.5 + 0.5) * 255), Math.round((py * 0.5 + 0.5) * 255)];
 }
@@ -57,19 +58,23 @@ export function encodeTerrain(mesh) {
   // High-water-mark indices need each vertex first used in order: renumber by first use.
   const order = new Int32Array(n).fill(-1);
   const oldOf = [];
-  for (const v of mesh.indices) if (order[v] < 0) (order[v] = oldOf.length), oldOf.push(v);
-  for (let v = 0; v < n; v++) if (order[v] < 0) (order[v] = oldOf.length), oldOf.push(v); // unused: last
+  for (const v of mesh.indices) if (order[v] < 0) ((order[v] = oldOf.length), oldOf.push(v));
+  for (let v = 0; v < n; v++) if (order[v] < 0) ((order[v] = oldOf.length), oldOf.push(v)); // unused: last
 
   // Heights between float32 bounds that hold them (the decoder interpolates between the stored floats).
-  let lo = Infinity, hi = -Infinity;
-  for (const h of mesh.heights) (lo = Math.min(lo, h)), (hi = Math.max(hi, h));
-  let minHeight = Math.fround(lo), maxHeight = Math.fround(hi);
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const h of mesh.heights) ((lo = Math.min(lo, h)), (hi = Math.max(hi, h)));
+  let minHeight = Math.fround(lo),
+    maxHeight = Math.fround(hi);
   if (minHeight > lo) minHeight = Math.fround(minHeight - Math.abs(minHeight) * 2 ** -23 - 2 ** -126);
   if (maxHeight < hi) maxHeight = Math.fround(maxHeight + Math.abs(maxHeight) * 2 ** -23 + 2 ** -126);
   const range = maxHeight - minHeight;
   const q = (h) => (range > 0 ? Math.min(MAX, Math.max(0, Math.round(((h - minHeight) / range) * MAX))) : 0);
 
-  const u = new Uint16Array(n), v = new Uint16Array(n), hq = new Uint16Array(n);
+  const u = new Uint16Array(n),
+    v = new Uint16Array(n),
+    hq = new Uint16Array(n);
   for (let i = 0; i < n; i++) {
     const old = oldOf[i];
     u[i] = mesh.u[old];
@@ -79,7 +84,8 @@ export function encodeTerrain(mesh) {
 
   // Bounds from the positions a client decodes, so that they hold what it draws.
   const positions = new Float64Array(3 * n);
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  const min = [Infinity, Infinity, Infinity],
+    max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < n; i++) {
     const p = mesh.position(u[i], v[i], minHeight + (hq[i] / MAX) * range);
     for (let k = 0; k < 3; k++) {
@@ -90,7 +96,11 @@ export function encodeTerrain(mesh) {
   }
   const centre = [0, 1, 2].map((k) => (min[k] + max[k]) / 2);
   let radius = 0;
-  for (let i = 0; i < n; i++) radius = Math.max(radius, Math.hypot(positions[3 * i] - centre[0], positions[3 * i + 1] - centre[1], positions[3 * i + 2] - centre[2]));
+  for (let i = 0; i < n; i++)
+    radius = Math.max(
+      radius,
+      Math.hypot(positions[3 * i] - centre[0], positions[3 * i + 1] - centre[1], positions[3 * i + 2] - centre[2]),
+    );
   radius = radius * (1 + 1e-9) + 1e-3; // rounding of the doubles
   // A tile too large for one horizon point (a filler over half the globe) is never culled by it:
   // the point is the sphere's centre pushed far out along its direction.

@@ -19,12 +19,15 @@ export const pyramidAvailable = (scheme) => availableRanges(scheme, fillerTiles(
  */
 export function tileMesh(tile, info, frame, scheme, available) {
   const s = scheme.span(tile.level);
-  const col0 = tile.x * s, row0 = tile.y * s;
+  const col0 = tile.x * s,
+    row0 = tile.y * s;
   const n = tile.samples.length;
-  const u = new Uint16Array(n), v = new Uint16Array(n);
+  const u = new Uint16Array(n),
+    v = new Uint16Array(n);
   for (let i = 0; i < n; i++) {
     const sample = tile.samples[i];
-    const col = sample % info.width, row = Math.floor(sample / info.width);
+    const col = sample % info.width,
+      row = Math.floor(sample / info.width);
     u[i] = Math.round((MAX * (col - col0)) / s);
     v[i] = Math.round((MAX * (row0 + s - row)) / s);
   }
@@ -40,7 +43,9 @@ export function tileMesh(tile, info, frame, scheme, available) {
     edges: tile.edges,
     normals,
     // 3d-tiles-renderer takes geometricerror as the tile's error; CesiumJS reads only `available`.
-    metadata: below ? { geometricerror: tile.geometricError, available: below } : { geometricerror: tile.geometricError },
+    metadata: below
+      ? { geometricerror: tile.geometricError, available: below }
+      : { geometricerror: tile.geometricError },
     position: (uq, vq, h) => frame.position(col0 + (uq * s) / MAX, row0 + s - (vq * s) / MAX, h),
   };
 }
@@ -57,20 +62,25 @@ const FILLER_STEPS = 4; // a 5 x 5 grid, so that a filler bends with the ellipso
 export function fillerMesh(z, x, y, available, error) {
   const size = 180 / 2 ** z;
   const below = subtreeAvailable(available, z, x, y);
-  const west = -180 + x * size, south = -90 + y * size;
+  const west = -180 + x * size,
+    south = -90 + y * size;
   const k = FILLER_STEPS + 1;
-  const u = new Uint16Array(k * k), v = new Uint16Array(k * k), normals = new Float64Array(3 * k * k);
+  const u = new Uint16Array(k * k),
+    v = new Uint16Array(k * k),
+    normals = new Float64Array(3 * k * k);
   const id = (i, j) => j * k + i; // i east, j north
   for (let j = 0; j < k; j++)
     for (let i = 0; i < k; i++) {
       u[id(i, j)] = Math.round((MAX * i) / FILLER_STEPS);
       v[id(i, j)] = Math.round((MAX * j) / FILLER_STEPS);
-      const lon = ((west + (size * i) / FILLER_STEPS) * Math.PI) / 180, lat = ((south + (size * j) / FILLER_STEPS) * Math.PI) / 180;
+      const lon = ((west + (size * i) / FILLER_STEPS) * Math.PI) / 180,
+        lat = ((south + (size * j) / FILLER_STEPS) * Math.PI) / 180;
       normals.set([Math.cos(lat) * Math.cos(lon), Math.cos(lat) * Math.sin(lon), Math.sin(lat)], 3 * id(i, j));
     }
   const indices = [];
   for (let j = 0; j < FILLER_STEPS; j++)
-    for (let i = 0; i < FILLER_STEPS; i++) indices.push(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    for (let i = 0; i < FILLER_STEPS; i++)
+      indices.push(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1));
   const line = (f) => Array.from({ length: k }, (_, t) => f(t));
   return {
     u,
@@ -78,7 +88,12 @@ export function fillerMesh(z, x, y, available, error) {
     heights: new Float32Array(k * k),
     indices: Uint32Array.from(indices),
     // the order of our tiles' lists: west and east north to south, south and north west to east
-    edges: { west: line((t) => id(0, FILLER_STEPS - t)), south: line((t) => id(t, 0)), east: line((t) => id(FILLER_STEPS, FILLER_STEPS - t)), north: line((t) => id(t, FILLER_STEPS)) },
+    edges: {
+      west: line((t) => id(0, FILLER_STEPS - t)),
+      south: line((t) => id(t, 0)),
+      east: line((t) => id(FILLER_STEPS, FILLER_STEPS - t)),
+      north: line((t) => id(t, FILLER_STEPS)),
+    },
     normals,
     metadata: below ? { geometricerror: error, available: below } : { geometricerror: error },
     position: (uq, vq, h) => ecef(west + (uq / MAX) * size, south + (vq / MAX) * size, h),
@@ -104,13 +119,22 @@ export function fillerTiles(scheme) {
 
 /** [west, south, east, north] in degrees over the DEM's border samples. */
 function demBounds(info, frame) {
-  let w = Infinity, s = Infinity, e = -Infinity, n = -Infinity;
+  let w = Infinity,
+    s = Infinity,
+    e = -Infinity,
+    n = -Infinity;
   const steps = 16;
-  const c1 = info.width - 1, r1 = info.height - 1;
+  const c1 = info.width - 1,
+    r1 = info.height - 1;
   for (let i = 0; i <= steps; i++)
-    for (const [c, r] of [[(c1 * i) / steps, 0], [(c1 * i) / steps, r1], [0, (r1 * i) / steps], [c1, (r1 * i) / steps]]) {
+    for (const [c, r] of [
+      [(c1 * i) / steps, 0],
+      [(c1 * i) / steps, r1],
+      [0, (r1 * i) / steps],
+      [c1, (r1 * i) / steps],
+    ]) {
       const [lon, lat] = frame.lonLat(c, r);
-      (w = Math.min(w, lon)), (e = Math.max(e, lon)), (s = Math.min(s, lat)), (n = Math.max(n, lat));
+      ((w = Math.min(w, lon)), (e = Math.max(e, lon)), (s = Math.min(s, lat)), (n = Math.max(n, lat)));
     }
   return [w, s, e, n];
 }

@@ -20,7 +20,7 @@ function twins(tris, triangleCount, vertexCount) {
   const out = new Int32Array(halfEdges);
   const fill = start.slice(0, vertexCount);
   for (let h = 0; h < halfEdges; h++) out[fill[tris[h]]++] = h;
-  const next = (h) => h - (h % 3) + ((h % 3) + 1) % 3;
+  const next = (h) => h - (h % 3) + (((h % 3) + 1) % 3);
   const twin = new Int32Array(halfEdges).fill(-1);
   for (let h = 0; h < halfEdges; h++) {
     if (twin[h] >= 0) continue;
@@ -85,7 +85,8 @@ export function insertSample(T, mesh, t, col, row, value, width, touched, change
   const X = (v) => mesh.cols[v];
   const Y = (v) => -mesh.rows[v];
   const tri = [T.tris[3 * t], T.tris[3 * t + 1], T.tris[3 * t + 2]];
-  const px = col, py = -row;
+  const px = col,
+    py = -row;
   const o = [0, 1, 2].map((e) => orient(X(tri[e]), Y(tri[e]), X(tri[(e + 1) % 3]), Y(tri[(e + 1) % 3]), px, py));
   const zeros = o.filter((v) => v === 0).length;
   if (zeros > 1 || o.some((v) => v < 0)) return false;
@@ -107,7 +108,8 @@ export function insertSample(T, mesh, t, col, row, value, width, touched, change
   if (other < 0) {
     // Inside t = (a, b, c): t = (a, b, p), then (b, c, p) and (c, a, p).
     const [a, b, c] = tri;
-    const outBC = T.twin[h0 + 1], outCA = T.twin[h0 + 2];
+    const outBC = T.twin[h0 + 1],
+      outCA = T.twin[h0 + 2];
     T.set(t, a, b, p);
     const t1 = T.add(b, c, p);
     const t2 = T.add(c, a, p);
@@ -121,13 +123,17 @@ export function insertSample(T, mesh, t, col, row, value, width, touched, change
     return true;
   }
   // On the edge u -> w of t (opposite corner q); s the other triangle's corner across it.
-  const u = tri[e], w = tri[(e + 1) % 3], q = tri[(e + 2) % 3];
+  const u = tri[e],
+    w = tri[(e + 1) % 3],
+    q = tri[(e + 2) % 3];
   const g = T.twin[h0 + e];
   const g0 = 3 * other;
   const ge = g - g0; // the other triangle's half-edge w -> u
   const s = T.tris[g0 + ((ge + 2) % 3)];
-  const outWQ = T.twin[h0 + ((e + 1) % 3)], outQU = T.twin[h0 + ((e + 2) % 3)];
-  const outUS = T.twin[g0 + ((ge + 1) % 3)], outSW = T.twin[g0 + ((ge + 2) % 3)];
+  const outWQ = T.twin[h0 + ((e + 1) % 3)],
+    outQU = T.twin[h0 + ((e + 2) % 3)];
+  const outUS = T.twin[g0 + ((ge + 1) % 3)],
+    outSW = T.twin[g0 + ((ge + 2) % 3)];
   T.set(t, u, p, q);
   const tA = T.add(p, w, q);
   T.set(other, w, p, s);
@@ -166,7 +172,16 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
     }
     const sub = new Int32Array(3 * list.length);
     list.forEach((t, i) => sub.set(T.tris.subarray(3 * t, 3 * t + 3), 3 * i));
-    const m = await measureError({ cols: mesh.cols, rows: mesh.rows, z: mesh.z, indices: sub, win, read, isValid, perTriangle: true });
+    const m = await measureError({
+      cols: mesh.cols,
+      rows: mesh.rows,
+      z: mesh.z,
+      indices: sub,
+      win,
+      read,
+      isValid,
+      perTriangle: true,
+    });
     list.forEach((t, i) => {
       triError[t] = m.triError[i];
       triWorst.set(m.triWorst.subarray(3 * i, 3 * i + 3), 3 * t);
@@ -186,7 +201,8 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
     const changed = [];
     for (const t of order) {
       if (touched[t]) continue;
-      if (insertSample(T, mesh, t, triWorst[3 * t], triWorst[3 * t + 1], triWorst[3 * t + 2], width, touched, changed)) inserted++;
+      if (insertSample(T, mesh, t, triWorst[3 * t], triWorst[3 * t + 1], triWorst[3 * t + 2], width, touched, changed))
+        inserted++;
     }
     if (!changed.length) break;
     await measure(changed);
@@ -199,5 +215,13 @@ export async function refineToTarget(mesh, indices, { win, width, read, isValid,
       error = triError[t];
       worst = [triWorst[3 * t], triWorst[3 * t + 1]];
     }
-  return { indices: Uint32Array.from(T.tris.subarray(0, 3 * T.count)), inserted, passes, error, worst, triError: triError.slice(0, T.count), triWorst: triWorst.slice(0, 3 * T.count) };
+  return {
+    indices: Uint32Array.from(T.tris.subarray(0, 3 * T.count)),
+    inserted,
+    passes,
+    error,
+    worst,
+    triError: triError.slice(0, T.count),
+    triWorst: triWorst.slice(0, 3 * T.count),
+  };
 }

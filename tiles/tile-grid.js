@@ -54,7 +54,12 @@ export class TileGrid {
   children(level, x, y) {
     const out = [];
     if (level >= this.finest) return out;
-    for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]])
+    for (const [dx, dy] of [
+      [0, 0],
+      [1, 0],
+      [0, 1],
+      [1, 1],
+    ])
       if (this.exists(level + 1, 2 * x + dx, 2 * y + dy)) out.push({ level: level + 1, x: 2 * x + dx, y: 2 * y + dy });
     return out;
   }

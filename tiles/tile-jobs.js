@@ -51,7 +51,13 @@ async function source(state, id) {
 
 // The edge rule on one side: { kept positions, their samples, error }.
 function decideSide(side, win, width, profile, candidates, pins, budget) {
-  const { positions, error } = simplifyEdge(profile.z, profile.valid, candidates, pinsOnSide(side, win, width, pins), budget);
+  const { positions, error } = simplifyEdge(
+    profile.z,
+    profile.valid,
+    candidates,
+    pinsOnSide(side, win, width, pins),
+    budget,
+  );
   const sampleAt = sideSample(side, win, width);
   return { kept: positions, samples: Array.from(positions, sampleAt), error };
 }
@@ -66,10 +72,28 @@ async function finishTile(p, built, dem, local, measureRead, { refine, started, 
   const mesh = { cols: local.cols, rows: local.rows, z: local.z, sample: local.sample };
   const measured = refine
     ? await refineToTarget(mesh, built.indices, { win, width, read: measureRead, isValid, target: p.budget })
-    : { indices: built.indices, inserted: 0, passes: 0, ...(await measureError({ ...mesh, indices: built.indices, win, read: measureRead, isValid })) };
+    : {
+        indices: built.indices,
+        inserted: 0,
+        passes: 0,
+        ...(await measureError({ ...mesh, indices: built.indices, win, read: measureRead, isValid })),
+      };
   const { error, worst } = measured;
-  const tile = compactTile({ level: p.level, x: p.x, y: p.y, win, width, localSample: local.sample, localZ: local.z, indices: measured.indices, edgeSamples: local.edgeSamples });
-  if (built.contractFailures) throw new Error(`tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`);
+  const tile = compactTile({
+    level: p.level,
+    x: p.x,
+    y: p.y,
+    win,
+    width,
+    localSample: local.sample,
+    localZ: local.z,
+    indices: measured.indices,
+    edgeSamples: local.edgeSamples,
+  });
+  if (built.contractFailures)
+    throw new Error(
+      `tile ${p.level}/${p.x}/${p.y}: ${built.contractFailures} border samples the edge rule drops could not be contracted along the border`,
+    );
   tile.geometricError = roundErrorUp(error);
   tile.error = error;
   const sloping = performance.now();
@@ -124,7 +148,16 @@ async function finest(p, { lod, state }) {
 
   const cols = new Int32Array(w * h);
   const rows = new Int32Array(w * h);
-  const local = { sample: new Float64Array(w * h), z, cols, rows, kept: {}, profiles: {}, edgeSamples: {}, edgeErrors: {} };
+  const local = {
+    sample: new Float64Array(w * h),
+    z,
+    cols,
+    rows,
+    kept: {},
+    profiles: {},
+    edgeSamples: {},
+    edgeErrors: {},
+  };
   for (let r = 0, k = 0; r < h; r++)
     for (let c = 0; c < w; c++, k++) {
       cols[k] = win.col0 + c;
@@ -163,11 +196,28 @@ async function finest(p, { lod, state }) {
   const indices = new Uint32Array((w - 1) * (h - 1) * 6);
   for (let r = 0, k = 0; r < h - 1; r++)
     for (let c = 0; c < w - 1; c++) {
-      const a = r * w + c, b = a + 1, cc = a + w, d = cc + 1;
-      indices[k++] = a; indices[k++] = cc; indices[k++] = d;
-      indices[k++] = a; indices[k++] = d; indices[k++] = b;
+      const a = r * w + c,
+        b = a + 1,
+        cc = a + w,
+        d = cc + 1;
+      indices[k++] = a;
+      indices[k++] = cc;
+      indices[k++] = d;
+      indices[k++] = a;
+      indices[k++] = d;
+      indices[k++] = b;
     }
-  const built = buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, maxError: p.budget, maxDegree: FINEST_MAX_DEGREE });
+  const built = buildWindow(lod, {
+    cols,
+    rows,
+    z,
+    indices,
+    drop,
+    pinned,
+    win,
+    maxError: p.budget,
+    maxDegree: FINEST_MAX_DEGREE,
+  });
   const read = async (r0, r1) => raw.subarray((r0 - win.row0) * w, (r1 - win.row0 + 1) * w);
   const tile = await finishTile(p, built, dem, local, read, { refine: false, started, around });
   Object.assign(tile.stats, memoryStats(lod));
@@ -206,7 +256,13 @@ function windowReader(dem, win) {
 // The children on one side of the parent, in order along it.
 function childrenOnSide(side, win, children) {
   const on = children.filter((c) =>
-    side === 'west' ? c.window.col0 === win.col0 : side === 'east' ? c.window.col1 === win.col1 : side === 'north' ? c.window.row0 === win.row0 : c.window.row1 === win.row1,
+    side === 'west'
+      ? c.window.col0 === win.col0
+      : side === 'east'
+        ? c.window.col1 === win.col1
+        : side === 'north'
+          ? c.window.row0 === win.row0
+          : c.window.row1 === win.row1,
   );
   const along = side === 'west' || side === 'east' ? (c) => c.window.row0 : (c) => c.window.col0;
   return on.sort((a, b) => along(a) - along(b));
@@ -284,7 +340,16 @@ async function parent(p, { lod, state }) {
   for (const v of kept) dropped[v] = 0; // a parent's corner is on two sides, kept by both
   const drop = [];
   for (let v = 0; v < n; v++) if (dropped[v]) drop.push(v);
-  const built = buildWindow(lod, { cols, rows, z: zs, indices, drop, pinned, win, maxError: p.budget * (p.cutRatio ?? 1) });
+  const built = buildWindow(lod, {
+    cols,
+    rows,
+    z: zs,
+    indices,
+    drop,
+    pinned,
+    win,
+    maxError: p.budget * (p.cutRatio ?? 1),
+  });
   const tile = await finishTile(p, built, dem, local, windowReader(dem, win), { refine: true, started });
   Object.assign(tile.stats, memoryStats(lod));
   return { result: tile, transfer: transferOf(tile) };

@@ -21,7 +21,8 @@ function localPositions(cols, rows, z, win) {
 
 /** The index of value in the increasing array sorted, by binary search; -1 if it is not there. */
 export function indexInSorted(sorted, value) {
-  let lo = 0, hi = sorted.length - 1;
+  let lo = 0,
+    hi = sorted.length - 1;
   while (lo <= hi) {
     const mid = (lo + hi) >> 1;
     if (sorted[mid] === value) return mid;
@@ -68,7 +69,14 @@ export function buildWindow(lod, { cols, rows, z, indices, drop, pinned, win, ma
   }
   // Rounds cheapest first, none dearer than the bound, until none is left (Options.maxError): the
   // coarsest level is the mesh at the bound, and no rounds run past it to be cut away again.
-  const hierarchy = lod.buildHierarchy(positions, current, { stride: 3, keepBoundary: true, pinned: Uint32Array.from(pinned), maxError, stopFraction: 0, maxDegree });
+  const hierarchy = lod.buildHierarchy(positions, current, {
+    stride: 3,
+    keepBoundary: true,
+    pinned: Uint32Array.from(pinned),
+    maxError,
+    stopFraction: 0,
+    maxDegree,
+  });
   try {
     const last = hierarchy.levelCount - 1;
     return { indices: hierarchy.level(last).indices, error: hierarchy.stats.maxError[last], contractFailures };
@@ -107,7 +115,8 @@ export function compactTile({ level, x, y, win, width, localSample, localZ, indi
     const e = new Uint32Array(list.length);
     for (let i = 0; i < list.length; i++) {
       const p = positionOf(list[i]);
-      if (p < 0) throw new Error(`tile ${level}/${x}/${y}: edge vertex ${list[i]} (${side}) is not a vertex of the tile`);
+      if (p < 0)
+        throw new Error(`tile ${level}/${x}/${y}: edge vertex ${list[i]} (${side}) is not a vertex of the tile`);
       e[i] = p;
     }
     edges[side] = e;

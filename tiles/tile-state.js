@@ -18,7 +18,11 @@ function arraysOf(tile) {
     ['heights64', carry.heights],
   ];
   for (const side of ['west', 'south', 'east', 'north']) {
-    list.push([`edges.${side}`, tile.edges[side]], [`kept.${side}`, Int32Array.from(carry.kept[side])], [`profile.${side}`, carry.profiles[side].z]);
+    list.push(
+      [`edges.${side}`, tile.edges[side]],
+      [`kept.${side}`, Int32Array.from(carry.kept[side])],
+      [`profile.${side}`, carry.profiles[side].z],
+    );
     if (carry.profiles[side].valid) list.push([`valid.${side}`, carry.profiles[side].valid]);
   }
   return list;
@@ -76,7 +80,9 @@ export function decodeState(bytes) {
     value: {
       heights: arrays.heights64,
       kept: Object.fromEntries(sides.map((s) => [s, arrays[`kept.${s}`]])),
-      profiles: Object.fromEntries(sides.map((s) => [s, { z: arrays[`profile.${s}`], valid: arrays[`valid.${s}`] ?? null }])),
+      profiles: Object.fromEntries(
+        sides.map((s) => [s, { z: arrays[`profile.${s}`], valid: arrays[`valid.${s}`] ?? null }]),
+      ),
     },
     enumerable: false,
   });

@@ -14,11 +14,14 @@
  */
 export function storeFor(target, where, openDirectory) {
   if (typeof target === 'string') {
-    if (!openDirectory) throw new TypeError(`${where}: writing a directory needs Node; in a browser pass a store such as memoryStore()`);
+    if (!openDirectory)
+      throw new TypeError(`${where}: writing a directory needs Node; in a browser pass a store such as memoryStore()`);
     return openDirectory(target);
   }
   if (target && typeof target.write === 'function' && typeof target.read === 'function') return target;
-  throw new TypeError(`${where}: expected a directory path or a store (memoryStore()), got ${target === null ? 'null' : typeof target}`);
+  throw new TypeError(
+    `${where}: expected a directory path or a store (memoryStore()), got ${target === null ? 'null' : typeof target}`,
+  );
 }
 
 /** A store in memory; `files` maps each path to its bytes (a page can serve them to a tile renderer). */

@@ -12,17 +12,25 @@ const CHUNK_ROWS = 64; // rows of the window read at once: vertices come sorted 
  * once instead of once more for each strip. Returns { z (the window, row-major), around }.
  */
 export async function readWithMargins(dem, win) {
-  const outer = { col0: Math.max(0, win.col0 - 1), col1: Math.min(dem.width - 1, win.col1 + 1), row0: Math.max(0, win.row0 - 1), row1: Math.min(dem.height - 1, win.row1 + 1) };
+  const outer = {
+    col0: Math.max(0, win.col0 - 1),
+    col1: Math.min(dem.width - 1, win.col1 + 1),
+    row0: Math.max(0, win.row0 - 1),
+    row1: Math.min(dem.height - 1, win.row1 + 1),
+  };
   const all = await dem.read(outer);
   const W = outer.col1 - outer.col0 + 1;
-  const w = win.col1 - win.col0 + 1, h = win.row1 - win.row0 + 1;
+  const w = win.col1 - win.col0 + 1,
+    h = win.row1 - win.row0 + 1;
   const z = new all.constructor(w * h);
   for (let r = 0; r < h; r++) {
     const start = (win.row0 - outer.row0 + r) * W + win.col0 - outer.col0;
     z.set(all.subarray(start, start + w), r * w);
   }
-  const row = (r) => all.slice((r - outer.row0) * W + win.col0 - outer.col0, (r - outer.row0) * W + win.col0 - outer.col0 + w);
-  const column = (c) => Float64Array.from({ length: h }, (_, r) => all[(win.row0 - outer.row0 + r) * W + c - outer.col0]);
+  const row = (r) =>
+    all.slice((r - outer.row0) * W + win.col0 - outer.col0, (r - outer.row0) * W + win.col0 - outer.col0 + w);
+  const column = (c) =>
+    Float64Array.from({ length: h }, (_, r) => all[(win.row0 - outer.row0 + r) * W + c - outer.col0]);
   const around = {
     north: win.row0 > 0 ? row(win.row0 - 1) : null,
     south: win.row1 < dem.height - 1 ? row(win.row1 + 1) : null,
@@ -44,12 +52,18 @@ export async function vertexSlopes(tile, win, dem, readRows, around = null) {
   const strip = (col0, col1, row0, row1) =>
     col0 < 0 || row0 < 0 || col1 >= width || row1 >= height ? null : dem.read({ col0, col1, row0, row1 });
   // The samples just outside the window, where neighbours of its border vertices lie.
-  const { north, south, west, east } = around ?? Object.fromEntries(await Promise.all([
-    ['north', strip(win.col0, win.col1, win.row0 - 1, win.row0 - 1)],
-    ['south', strip(win.col0, win.col1, win.row1 + 1, win.row1 + 1)],
-    ['west', strip(win.col0 - 1, win.col0 - 1, win.row0, win.row1)],
-    ['east', strip(win.col1 + 1, win.col1 + 1, win.row0, win.row1)],
-  ].map(async ([side, read]) => [side, await read])));
+  const { north, south, west, east } =
+    around ??
+    Object.fromEntries(
+      await Promise.all(
+        [
+          ['north', strip(win.col0, win.col1, win.row0 - 1, win.row0 - 1)],
+          ['south', strip(win.col0, win.col1, win.row1 + 1, win.row1 + 1)],
+          ['west', strip(win.col0 - 1, win.col0 - 1, win.row0, win.row1)],
+          ['east', strip(win.col1 + 1, win.col1 + 1, win.row0, win.row1)],
+        ].map(async ([side, read]) => [side, await read]),
+      ),
+    );
   const chunks = new Map();
   const ensure = async (row) => {
     const k = Math.floor((row - win.row0) / CHUNK_ROWS);
@@ -82,7 +96,8 @@ export async function vertexSlopes(tile, win, dem, readRows, around = null) {
   const out = new Float32Array(2 * n);
   for (let i = 0; i < n; i++) {
     const s = tile.samples[i];
-    const col = s % width, row = (s - col) / width;
+    const col = s % width,
+      row = (s - col) / width;
     await ensure(row - 1);
     await ensure(row);
     await ensure(row + 1);

@@ -46,7 +46,7 @@ function tileState(target, openDirectory) {
       try {
         return decodeState(bytes).tile;
       } catch {
-        return null;  // a state file from another version: the tile is built again
+        return null; // a state file from another version: the tile is built again
       }
     },
   };
@@ -83,7 +83,12 @@ function tilesetJson(info, headers) {
     const children = grid.children(level, x, y).map((c) => node(c.level, c.x, c.y));
     // A tile's error is its own when drawn instead of its children; REPLACE needs it at least theirs.
     const geometricError = Math.max(h.geometricError, ...children.map((c) => c.geometricError));
-    const out = { boundingVolume: h.bounds, geometricError, refine: 'REPLACE', content: { uri: contentPath('3d-tiles', level, x, y) } };
+    const out = {
+      boundingVolume: h.bounds,
+      geometricError,
+      refine: 'REPLACE',
+      content: { uri: contentPath('3d-tiles', level, x, y) },
+    };
     if (children.length) out.children = children;
     return out;
   };
@@ -116,7 +121,8 @@ function tilesetJson(info, headers) {
  */
 async function writeTileset(tiles, dir, options, openDirectory) {
   const { format = '3d-tiles' } = options ?? {};
-  if (format !== '3d-tiles' && format !== 'quantized-mesh') throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
+  if (format !== '3d-tiles' && format !== 'quantized-mesh')
+    throw new RangeError(`writeTileset: format must be '3d-tiles' or 'quantized-mesh', got ${format}`);
   const store = storeFor(dir, 'writeTileset', openDirectory);
   await store.clean();
   let info = options.info ?? tiles.info;
@@ -138,7 +144,10 @@ async function writeTileset(tiles, dir, options, openDirectory) {
       }
       schemeOf(info);
       const depth = skirtDepth(info, tile.level);
-      await store.write(contentPath(format, tile.level, tile.x, tile.y, scheme), tileContent(format, tile, info, frame, scheme));
+      await store.write(
+        contentPath(format, tile.level, tile.x, tile.y, scheme),
+        tileContent(format, tile, info, frame, scheme),
+      );
       const header = {
         level: tile.level,
         x: tile.x,
@@ -190,7 +199,8 @@ async function writeTileset(tiles, dir, options, openDirectory) {
       const root = headers.get('0/0/0');
       const [low, high] = terrainHeights(root.bounds, skirtDepth(info, 0));
       const missed = Math.max(Math.abs(low), Math.abs(high)) + root.geometricError;
-      for (const { z, x, y, over } of fillerTiles(scheme)) await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y, available, over ? missed : 0)));
+      for (const { z, x, y, over } of fillerTiles(scheme))
+        await store.write(`${z}/${x}/${y}.terrain`, encodeTerrain(fillerMesh(z, x, y, available, over ? missed : 0)));
       await store.write('layer.json', JSON.stringify(layerJson(info, frame, scheme), null, 1));
     } else await store.write('tileset.json', JSON.stringify(tilesetJson(info, headers), null, 1));
   }

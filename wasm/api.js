@@ -51,8 +51,20 @@ export function createApi(Module, platform) {
       // Positions go over as given, in one bulk copy; the bindings split them into what the core keeps.
       const blocks = [copyOf(positions), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)];
       message = handOver(blocks, (p, i, pin, edges) =>
-        handle.build(p, o.stride, vertexCount, positions instanceof Float64Array, i, idx.length / 3, pin, pinned.length,
-          edges, pinnedEdges.length / 2, o.core, progress),
+        handle.build(
+          p,
+          o.stride,
+          vertexCount,
+          positions instanceof Float64Array,
+          i,
+          idx.length / 3,
+          pin,
+          pinned.length,
+          edges,
+          pinnedEdges.length / 2,
+          o.core,
+          progress,
+        ),
       );
     } catch (error) {
       handle.delete();
@@ -68,7 +80,15 @@ export function createApi(Module, platform) {
   }
 
   const buildHierarchyAsync = createAsyncBuild({
-    Module, platform, options, checkInput, handOver, copyOf, buildHierarchy, abortError, wrapHierarchy: (handle) => new Hierarchy(handle),
+    Module,
+    platform,
+    options,
+    checkInput,
+    handOver,
+    copyOf,
+    buildHierarchy,
+    abortError,
+    wrapHierarchy: (handle) => new Hierarchy(handle),
   });
 
   const api = {

@@ -20,7 +20,17 @@ const MIN_TRIANGLES_IN_WORKERS = 20000;
  * start workers and how many), its option checks and heap helpers, the Hierarchy class and the
  * synchronous buildHierarchy.
  */
-export function createAsyncBuild({ Module, platform, options, checkInput, handOver, copyOf, wrapHierarchy, buildHierarchy, abortError }) {
+export function createAsyncBuild({
+  Module,
+  platform,
+  options,
+  checkInput,
+  handOver,
+  copyOf,
+  wrapHierarchy,
+  buildHierarchy,
+  abortError,
+}) {
   const where = 'buildHierarchyAsync';
   // One pool per worker count, kept between builds (a worker loads its wasm instance once).
   const pools = new Map();
@@ -51,7 +61,8 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
     const workers = workerCount(requested);
     const input = checkInput(positions, indices, buildOptions, where);
     // One worker is this thread: nothing is spawned. A small mesh builds faster here too.
-    if (workers === 1 || input.idx.length / 3 < MIN_TRIANGLES_IN_WORKERS) return buildHierarchy(positions, indices, buildOptions);
+    if (workers === 1 || input.idx.length / 3 < MIN_TRIANGLES_IN_WORKERS)
+      return buildHierarchy(positions, indices, buildOptions);
     const o = input.o;
     if (o.signal?.aborted) throw abortError(o.signal);
 
@@ -69,8 +80,20 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
     try {
       const { positions: p, idx, pinned, pinnedEdges, vertexCount } = input;
       const message = handOver([copyOf(p), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)], (pp, ii, pin, edges) =>
-        main.start(pp, o.stride, vertexCount, p instanceof Float64Array, ii, idx.length / 3, pin, pinned.length, edges,
-          pinnedEdges.length / 2, o.core, workers),
+        main.start(
+          pp,
+          o.stride,
+          vertexCount,
+          p instanceof Float64Array,
+          ii,
+          idx.length / 3,
+          pin,
+          pinned.length,
+          edges,
+          pinnedEdges.length / 2,
+          o.core,
+          workers,
+        ),
       );
       if (message) throw new Error(`${where}: ${message}`);
       const surface = main.isSurface();
@@ -97,19 +120,36 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
           const regions = step.regions.map((placed) => sliceOut(Module, placed));
           R = regions.length;
           regionsInUse = R;
-          const built = await everyRegion((r) => call(r, 'region.build', { surface, options: o.core, bytes: regions[r] }, [regions[r].buffer]));
+          const built = await everyRegion((r) =>
+            call(r, 'region.build', { surface, options: o.core, bytes: regions[r] }, [regions[r].buffer]),
+          );
           for (const b of built) workerBytes = Math.max(workerBytes, b.memoryBytes);
           main.tookBuilt();
         } else if (step.kind === 'prepare') {
           const { options: roundOptions, fewest, levelVertices, first } = step;
-          main.tookHistograms(await everyRegion((r) => call(r, 'region.prepare', { options: roundOptions, fewest, levelVertices, first: first[r] })));
+          main.tookHistograms(
+            await everyRegion((r) =>
+              call(r, 'region.prepare', { options: roundOptions, fewest, levelVertices, first: first[r] }),
+            ),
+          );
         } else if (step.kind === 'admit') {
-          main.tookAdmitted(await everyRegion((r) => call(r, 'region.admit', { bound: step.bound, most: step.caps[r] })));
+          main.tookAdmitted(
+            await everyRegion((r) => call(r, 'region.admit', { bound: step.bound, most: step.caps[r] })),
+          );
         } else if (step.kind === 'contract') {
           const rounds = await everyRegion((r) => call(r, 'region.contract', {}));
           for (const round of rounds) {
             const error = handOver([copyOf(round.records)], (words) =>
-              main.tookRound(words, round.records.length, round.recordCount, round.removed, round.steps, round.triangles, round.maxError));
+              main.tookRound(
+                words,
+                round.records.length,
+                round.recordCount,
+                round.removed,
+                round.steps,
+                round.triangles,
+                round.maxError,
+              ),
+            );
             if (error) throw new Error(`${where}: ${error}`);
             workerBytes = Math.max(workerBytes, round.memoryBytes);
           }
@@ -128,7 +168,10 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
       }
       if (o.signal?.aborted) throw abortError(o.signal);
       const handle = new Module.HierarchyHandle();
-      const finished = handle.finishAsync(main, progressOf(() => ({ inWorkers: false })));
+      const finished = handle.finishAsync(
+        main,
+        progressOf(() => ({ inWorkers: false })),
+      );
       if (finished) {
         handle.delete();
         if (callback.thrown()) throw callback.thrown().error;
@@ -137,7 +180,12 @@ export function createAsyncBuild({ Module, platform, options, checkInput, handOv
       }
       const hierarchy = wrapHierarchy(handle);
       const totalMs = performance.now() - began;
-      hierarchy.stats.workers = { count: workers, regionMs: waitMs, serialMs: totalMs - waitMs, memoryBytes: workerBytes };
+      hierarchy.stats.workers = {
+        count: workers,
+        regionMs: waitMs,
+        serialMs: totalMs - waitMs,
+        memoryBytes: workerBytes,
+      };
       return hierarchy;
     } catch (error) {
       // An abort rejects with the signal's reason. A worker that died or ran out of memory takes its

@@ -24,12 +24,18 @@ let instance;
 export function init(options = {}) {
   if (!instance) {
     // What the first init() was told, for the library's own workers (they load the module too).
-    const given = { wasmUrl: options.wasmUrl && String(options.wasmUrl), workerUrl: options.workerUrl && String(options.workerUrl) };
+    const given = {
+      wasmUrl: options.wasmUrl && String(options.wasmUrl),
+      workerUrl: options.workerUrl && String(options.workerUrl),
+    };
     const wasmUrl = options.wasmUrl ?? new URL('../dist/restricted-lod.web.wasm', import.meta.url);
     // Emscripten's own message ("both async and sync fetching of the wasm failed") names no URL.
     const failed = (err) => {
-      throw new Error(`init: could not load the WebAssembly module from ${wasmUrl} (${err?.message ?? err}); ` +
-        'a bundler that does not ship the .wasm, such as esbuild, needs it copied from the package\'s dist/ and passed as init({ wasmUrl })', { cause: err });
+      throw new Error(
+        `init: could not load the WebAssembly module from ${wasmUrl} (${err?.message ?? err}); ` +
+          "a bundler that does not ship the .wasm, such as esbuild, needs it copied from the package's dist/ and passed as init({ wasmUrl })",
+        { cause: err },
+      );
     };
     const platform = webPlatform(given);
     instance = factory({ locateFile: () => String(wasmUrl) }).then((module) => createApi(module, platform), failed);

@@ -21,7 +21,9 @@ export function createCutApi(Module, describe) {
     if (typeof value !== 'number' || Number.isNaN(value))
       throw new TypeError(`${where}: option '${name}' must be a number, got ${describe(value)}`);
     if (!(zero ? value >= 0 : value > 0) || !(value < max || (max === Infinity && value === Infinity)))
-      throw new RangeError(`${where}: option '${name}' must be ${zero ? 'at least 0' : 'positive'}${max < Infinity ? ` and below ${max}` : ''}, got ${value}`);
+      throw new RangeError(
+        `${where}: option '${name}' must be ${zero ? 'at least 0' : 'positive'}${max < Infinity ? ` and below ${max}` : ''}, got ${value}`,
+      );
   }
 
   function checkEye(eye, where) {
@@ -51,7 +53,8 @@ export function createCutApi(Module, describe) {
       positive(options.maxError, 'maxError', where, { zero: true });
       return 'error';
     }
-    if (!('eye' in options)) throw new TypeError(`${where}: give either { maxError } or { eye, fovY, viewportHeight, pixelError }`);
+    if (!('eye' in options))
+      throw new TypeError(`${where}: give either { maxError } or { eye, fovY, viewportHeight, pixelError }`);
     checkKnown(options, VIEW_FIELDS, where);
     checkEye(options.eye, where);
     checkView(options, where);
@@ -95,7 +98,9 @@ export function createCutApi(Module, describe) {
       const [x, y, z] = view.eye;
       return takeCut(this.#h.updateByView(x, y, z, view.fovY, view.viewportHeight, view.pixelError));
     }
-    delete() { this.#native.delete(); }
+    delete() {
+      this.#native.delete();
+    }
   }
   disposable(Cut);
 

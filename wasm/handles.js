@@ -9,7 +9,9 @@ const registry =
     ? new FinalizationRegistry(({ handle, kind }) => {
         if (!warned.has(kind)) {
           warned.add(kind);
-          console.warn(`restricted-lod: a ${kind} was garbage-collected without delete(); its native memory was freed now. Call delete() (or use \`using\`) to free it as soon as you are done.`);
+          console.warn(
+            `restricted-lod: a ${kind} was garbage-collected without delete(); its native memory was freed now. Call delete() (or use \`using\`) to free it as soon as you are done.`,
+          );
         }
         if (!handle.isDeleted()) handle.delete();
       })

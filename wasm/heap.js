@@ -20,14 +20,18 @@ export function sliceOut(Module, placed, Type = Uint8Array) {
 export function createHeap(Module) {
   function allocate(bytes) {
     const pointer = bytes < MAX_WASM_BYTES ? Module._malloc(Math.max(8, bytes)) >>> 0 : 0;
-    if (pointer === 0) throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 4 GiB)`);
+    if (pointer === 0)
+      throw new RangeError(`out of wasm memory: could not allocate ${bytes} bytes (the limit is 4 GiB)`);
     return pointer;
   }
 
   // A block for handOver: `bytes` long, filled by write(heapBuffer, pointer).
   const copyOf = (array) => ({
     bytes: array.byteLength,
-    write: (buffer, pointer) => new Uint8Array(buffer, pointer, array.byteLength).set(new Uint8Array(array.buffer, array.byteOffset, array.byteLength)),
+    write: (buffer, pointer) =>
+      new Uint8Array(buffer, pointer, array.byteLength).set(
+        new Uint8Array(array.buffer, array.byteOffset, array.byteLength),
+      ),
   });
 
   // Allocates and fills each block (null passes a null pointer) and calls fn(...pointers). The

@@ -7,9 +7,15 @@ export function createHierarchyClass({ cuts, describe }) {
   class Hierarchy {
     #native;
     #stats;
-    constructor(handle) { this.#native = new NativeHandle(this, handle, 'Hierarchy'); }
-    get #h() { return this.#native.get(); }
-    get levelCount() { return this.#h.levelCount(); }
+    constructor(handle) {
+      this.#native = new NativeHandle(this, handle, 'Hierarchy');
+    }
+    get #h() {
+      return this.#native.get();
+    }
+    get levelCount() {
+      return this.#h.levelCount();
+    }
     #checkLevel(i, where) {
       const n = this.#h.levelCount();
       if (typeof i !== 'number' || !Number.isInteger(i) || i < 0 || i >= n)
@@ -29,7 +35,9 @@ export function createHierarchyClass({ cuts, describe }) {
       this.#requireCuts('extract');
       if (kind === 'error') return cuts.takeCut(this.#h.extractByError(cutOptions.maxError));
       const [x, y, z] = cutOptions.eye;
-      return cuts.takeCut(this.#h.extractByView(x, y, z, cutOptions.fovY, cutOptions.viewportHeight, cutOptions.pixelError));
+      return cuts.takeCut(
+        this.#h.extractByView(x, y, z, cutOptions.fovY, cutOptions.viewportHeight, cutOptions.pixelError),
+      );
     }
     /** An incremental cut for a camera: cut.update({ eye }) moves it. */
     cut(view) {
@@ -38,18 +46,25 @@ export function createHierarchyClass({ cuts, describe }) {
       return new cuts.Cut(this.#h, () => this.#native.deleted, checked);
     }
     #requireCuts(where) {
-      if (this.#h.isSurface()) throw new Error(`${where}: cuts are planar only (this hierarchy was built in surface mode)`);
+      if (this.#h.isSurface())
+        throw new Error(`${where}: cuts are planar only (this hierarchy was built in surface mode)`);
       if (!this.#h.supportsCuts())
-        throw new Error(`${where}: needs a hierarchy built with priority 'error' (the default) from positions with heights (stride 3)`);
+        throw new Error(
+          `${where}: needs a hierarchy built with priority 'error' (the default) from positions with heights (stride 3)`,
+        );
     }
     /** 'planar' or 'surface': what the build took the input for (option 'mode'). */
-    get mode() { return this.#h.isSurface() ? 'surface' : 'planar'; }
+    get mode() {
+      return this.#h.isSurface() ? 'surface' : 'planar';
+    }
     levelForError(e) {
-      if (typeof e !== 'number' || Number.isNaN(e)) throw new TypeError(`levelForError: error bound must be a number, got ${describe(e)}`);
+      if (typeof e !== 'number' || Number.isNaN(e))
+        throw new TypeError(`levelForError: error bound must be a number, got ${describe(e)}`);
       return this.#h.levelForError(e);
     }
     levelForTriangles(n) {
-      if (typeof n !== 'number' || Number.isNaN(n)) throw new TypeError(`levelForTriangles: triangle count must be a number, got ${describe(n)}`);
+      if (typeof n !== 'number' || Number.isNaN(n))
+        throw new TypeError(`levelForTriangles: triangle count must be a number, got ${describe(n)}`);
       return this.#h.levelForTriangles(Math.min(n, Number.MAX_SAFE_INTEGER));
     }
     locate(x, y, level) {
@@ -81,7 +96,9 @@ export function createHierarchyClass({ cuts, describe }) {
       }
       return this.#stats;
     }
-    delete() { this.#native.delete(); }
+    delete() {
+      this.#native.delete();
+    }
   }
   disposable(Hierarchy);
   return Hierarchy;

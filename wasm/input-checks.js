@@ -37,8 +37,10 @@ export function createInputChecks(options, describe) {
     checkPositions(positions, o.stride, where);
     const idx = checkIndices(indices, where);
     const pinned = o.pinned === undefined ? new Uint32Array(0) : toUint32(o.pinned, "option 'pinned'", where);
-    const pinnedEdges = o.pinnedEdges === undefined ? new Uint32Array(0) : toUint32(o.pinnedEdges, "option 'pinnedEdges'", where);
-    if (pinnedEdges.length % 2) throw new RangeError(`${where}: option 'pinnedEdges' has odd length ${pinnedEdges.length}`);
+    const pinnedEdges =
+      o.pinnedEdges === undefined ? new Uint32Array(0) : toUint32(o.pinnedEdges, "option 'pinnedEdges'", where);
+    if (pinnedEdges.length % 2)
+      throw new RangeError(`${where}: option 'pinnedEdges' has odd length ${pinnedEdges.length}`);
     return { o, positions, idx, pinned, pinnedEdges, vertexCount: positions.length / o.stride };
   }
 

@@ -13,7 +13,10 @@ export function spawnNodeWorker(script = new URL('./worker-node.js', import.meta
   let why = null;
   let onExit = () => {};
   worker.on('error', (error) => {
-    why = error?.code === 'ERR_WORKER_OUT_OF_MEMORY' ? `out of memory (JS heap): ${error.message}` : String(error?.message ?? error);
+    why =
+      error?.code === 'ERR_WORKER_OUT_OF_MEMORY'
+        ? `out of memory (JS heap): ${error.message}`
+        : String(error?.message ?? error);
   });
   worker.on('exit', (code) => onExit(why ?? `exit code ${code}`));
   return {

@@ -15,13 +15,15 @@ function integerIn(min, max) {
   return (value, name, where) => {
     if (typeof value !== 'number' || !Number.isInteger(value))
       throw new TypeError(`${where}: option '${name}' must be an integer, got ${describe(value)}`);
-    if (value < min || value > max) throw new RangeError(`${where}: option '${name}' must be between ${min} and ${max}, got ${value}`);
+    if (value < min || value > max)
+      throw new RangeError(`${where}: option '${name}' must be between ${min} and ${max}, got ${value}`);
   };
 }
 
 function ofType(type, what) {
   return (value, name, where) => {
-    if (typeof value !== type) throw new TypeError(`${where}: option '${name}' must be ${what}, got ${describe(value)}`);
+    if (typeof value !== type)
+      throw new TypeError(`${where}: option '${name}' must be ${what}, got ${describe(value)}`);
   };
 }
 
@@ -56,7 +58,9 @@ export function createOptionChecks(Module) {
     if (check !== 'choice') return check(value, name, where);
     const allowed = choices[name];
     if (!allowed.includes(value))
-      throw new RangeError(`${where}: option '${name}' must be ${allowed.map((c) => `'${c}'`).join(' or ')}, got ${describe(value)}`);
+      throw new RangeError(
+        `${where}: option '${name}' must be ${allowed.map((c) => `'${c}'`).join(' or ')}, got ${describe(value)}`,
+      );
   }
 
   // Merges `options` over the defaults of the named fields, refusing unknown names and bad types.
@@ -66,7 +70,8 @@ export function createOptionChecks(Module) {
     const merged = {};
     for (const [name, value] of Object.entries(fields)) merged[name] = value;
     for (const [name, value] of Object.entries(options ?? {})) {
-      if (!(name in fields)) throw new TypeError(`${where}: unknown option '${name}' (known: ${Object.keys(fields).join(', ')})`);
+      if (!(name in fields))
+        throw new TypeError(`${where}: unknown option '${name}' (known: ${Object.keys(fields).join(', ')})`);
       if (value !== undefined) merged[name] = value;
     }
     return merged;
@@ -86,10 +91,17 @@ export function createOptionChecks(Module) {
   }
 
   function checkStride(stride, where) {
-    if (stride !== 2 && stride !== 3) throw new RangeError(`${where}: option 'stride' must be 2 or 3, got ${describe(stride)}`);
+    if (stride !== 2 && stride !== 3)
+      throw new RangeError(`${where}: option 'stride' must be 2 or 3, got ${describe(stride)}`);
   }
 
-  const HIERARCHY_OWN = { stride: 3, pinned: undefined, pinnedEdges: undefined, onProgress: undefined, signal: undefined };
+  const HIERARCHY_OWN = {
+    stride: 3,
+    pinned: undefined,
+    pinnedEdges: undefined,
+    onProgress: undefined,
+    signal: undefined,
+  };
   const TRIANGULATION_FIELDS = { stride: 3, keepBoundary: coreDefaults.keepBoundary };
   const ROUND_FIELDS = { maxDegree: coreDefaults.maxDegree, maxSteps: coreDefaults.maxSteps };
 
@@ -103,7 +115,10 @@ export function createOptionChecks(Module) {
       checkStride(merged.stride, where);
       if (merged.onProgress !== undefined && typeof merged.onProgress !== 'function')
         throw new TypeError(`${where}: option 'onProgress' must be a function, got ${describe(merged.onProgress)}`);
-      if (merged.signal !== undefined && !(typeof merged.signal === 'object' && merged.signal !== null && 'aborted' in merged.signal))
+      if (
+        merged.signal !== undefined &&
+        !(typeof merged.signal === 'object' && merged.signal !== null && 'aborted' in merged.signal)
+      )
         throw new TypeError(`${where}: option 'signal' must be an AbortSignal, got ${describe(merged.signal)}`);
       return {
         core: coreOptions(merged, where),

@@ -40,7 +40,9 @@ export const regionJobs = {
     const histogram = sessionFor(payload, state).prepare(payload.options, payload.fewest, payload.levelVertices);
     return { result: histogram, transfer: [histogram.buffer] };
   },
-  'region.admit': async (payload, { state }) => ({ result: sessionFor(payload, state).admit(payload.bound, payload.most) }),
+  'region.admit': async (payload, { state }) => ({
+    result: sessionFor(payload, state).admit(payload.bound, payload.most),
+  }),
   'region.contract': async (payload, { lod, state }) => {
     const Module = moduleOf(lod);
     const round = sessionFor(payload, state).contract();

@@ -11,13 +11,19 @@
 function check(positions, indices, stride) {
   if (!(positions instanceof Float32Array) && !(positions instanceof Float64Array))
     throw new TypeError('weldByPosition: positions must be a Float32Array or Float64Array');
-  if (!Number.isInteger(stride) || stride < 3) throw new RangeError(`weldByPosition: stride must be an integer >= 3, got ${stride}`);
-  if (positions.length % stride) throw new RangeError(`weldByPosition: positions length ${positions.length} is not a multiple of stride ${stride}`);
+  if (!Number.isInteger(stride) || stride < 3)
+    throw new RangeError(`weldByPosition: stride must be an integer >= 3, got ${stride}`);
+  if (positions.length % stride)
+    throw new RangeError(`weldByPosition: positions length ${positions.length} is not a multiple of stride ${stride}`);
   if (!(indices instanceof Uint32Array)) throw new TypeError('weldByPosition: indices must be a Uint32Array');
-  if (indices.length % 3) throw new RangeError(`weldByPosition: indices length ${indices.length} is not a multiple of 3`);
+  if (indices.length % 3)
+    throw new RangeError(`weldByPosition: indices length ${indices.length} is not a multiple of 3`);
   const n = positions.length / stride;
   for (let i = 0; i < indices.length; i++)
-    if (indices[i] >= n) throw new RangeError(`weldByPosition: index ${indices[i]} in triangle ${Math.floor(i / 3)} is out of range (there are ${n} vertices)`);
+    if (indices[i] >= n)
+      throw new RangeError(
+        `weldByPosition: index ${indices[i]} in triangle ${Math.floor(i / 3)} is out of range (there are ${n} vertices)`,
+      );
 }
 
 function find(parent, v) {
@@ -116,12 +122,14 @@ function chartsAndSeams(indices, welded) {
   const seamKeys = new Set();
   for (let t = 0; t < triangles; t++)
     for (let i = 0; i < 3; i++) {
-      const a = indices[3 * t + i], b = indices[3 * t + ((i + 1) % 3)];
+      const a = indices[3 * t + i],
+        b = indices[3 * t + ((i + 1) % 3)];
       const key = pairKey(a, b);
       const other = byCallerEdge.get(key);
       if (other === undefined) byCallerEdge.set(key, t);
       else parent[find(parent, t)] = find(parent, other);
-      const wa = welded[a], wb = welded[b];
+      const wa = welded[a],
+        wb = welded[b];
       if (wa === wb) continue;
       const weldedKey = pairKey(wa, wb);
       const seen = callerEdgeOf.get(weldedKey);
@@ -140,7 +148,8 @@ function copiesByChart(indices, welded, chart, seamKeys) {
   const halfEdgeChart = new Map(); // `${wa},${wb}` of a seam half-edge -> chart
   for (let t = 0; t < indices.length / 3; t++)
     for (let i = 0; i < 3; i++) {
-      const v = indices[3 * t + i], w = welded[v];
+      const v = indices[3 * t + i],
+        w = welded[v];
       let mine = copies.get(w);
       if (!mine) copies.set(w, (mine = new Map()));
       const inChart = mine.get(chart[t]);
@@ -200,7 +209,8 @@ function unwelder({ firstOf, seamKeys, copies, halfEdgeChart, sectorCopy }) {
       const g = find(group, t);
       if (groupChart.has(g)) continue;
       for (let i = 0; i < 3 && !groupChart.has(g); i++) {
-        const w = levelIndices[3 * t + i], wb = levelIndices[3 * t + ((i + 1) % 3)];
+        const w = levelIndices[3 * t + i],
+          wb = levelIndices[3 * t + ((i + 1) % 3)];
         const mine = copies.get(w);
         if (mine && mine.size === 1) groupChart.set(g, mine.keys().next().value);
         else if (halfEdgeChart.has(`${w},${wb}`)) groupChart.set(g, halfEdgeChart.get(`${w},${wb}`));

@@ -9,7 +9,9 @@ export function createTriangulationClass({ Module, options, describe, checks, he
 
   function checkVertex(t, v, where) {
     if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v >= t.inputVertexCount())
-      throw new RangeError(`${where}: vertex ${describe(v)} is out of range (there are ${t.inputVertexCount()} vertices)`);
+      throw new RangeError(
+        `${where}: vertex ${describe(v)} is out of range (there are ${t.inputVertexCount()} vertices)`,
+      );
   }
 
   class Triangulation {
@@ -37,14 +39,34 @@ export function createTriangulationClass({ Module, options, describe, checks, he
       }
       this.#native = new NativeHandle(this, handle, 'Triangulation');
     }
-    get #h() { return this.#native.get(); }
-    get vertexCount() { return this.#h.vertexCount(); }
-    get triangleCount() { return this.#h.triangleCount(); }
-    indices() { return this.#h.indices(); }
-    degree(v) { checkVertex(this.#h, v, 'degree'); return this.#h.degree(v); }
-    isBoundary(v) { checkVertex(this.#h, v, 'isBoundary'); return this.#h.isBoundary(v); }
-    link(v) { checkVertex(this.#h, v, 'link'); return this.#h.link(v); }
-    oneStepTargets(v) { checkVertex(this.#h, v, 'oneStepTargets'); return this.#h.oneStepTargets(v); }
+    get #h() {
+      return this.#native.get();
+    }
+    get vertexCount() {
+      return this.#h.vertexCount();
+    }
+    get triangleCount() {
+      return this.#h.triangleCount();
+    }
+    indices() {
+      return this.#h.indices();
+    }
+    degree(v) {
+      checkVertex(this.#h, v, 'degree');
+      return this.#h.degree(v);
+    }
+    isBoundary(v) {
+      checkVertex(this.#h, v, 'isBoundary');
+      return this.#h.isBoundary(v);
+    }
+    link(v) {
+      checkVertex(this.#h, v, 'link');
+      return this.#h.link(v);
+    }
+    oneStepTargets(v) {
+      checkVertex(this.#h, v, 'oneStepTargets');
+      return this.#h.oneStepTargets(v);
+    }
     contractibility(v) {
       checkVertex(this.#h, v, 'contractibility');
       return this.#h.contractibility(v);
@@ -75,8 +97,12 @@ export function createTriangulationClass({ Module, options, describe, checks, he
       const r = this.#h.round(options.round(roundOptions));
       return { contracted: r.contracted, targets: r.targets, steps: r.steps };
     }
-    validate() { return this.#h.validate(); }
-    delete() { this.#native?.delete(); }
+    validate() {
+      return this.#h.validate();
+    }
+    delete() {
+      this.#native?.delete();
+    }
   }
   disposable(Triangulation);
   return Triangulation;

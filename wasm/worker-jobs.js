@@ -34,7 +34,9 @@ export function serveJobs(post, { init, handlers, platform = null, exit }) {
       post({ id, result }, transfer);
     } catch (error) {
       const fatal = isFatal(error);
-      const text = fatal ? `out of memory (wasm memory limit 4 GiB): ${error?.message ?? error}` : String(error?.message ?? error);
+      const text = fatal
+        ? `out of memory (wasm memory limit 4 GiB): ${error?.message ?? error}`
+        : String(error?.message ?? error);
       post({ id, error: { message: text, name: error?.name, stack: error?.stack } });
       if (fatal && exit) exit(1);
     }

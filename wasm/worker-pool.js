@@ -18,7 +18,8 @@ export class WorkerPool {
   #holders = 0;
 
   constructor({ size, spawn }) {
-    if (!Number.isInteger(size) || size < 1) throw new RangeError(`WorkerPool: size must be a positive integer, got ${size}`);
+    if (!Number.isInteger(size) || size < 1)
+      throw new RangeError(`WorkerPool: size must be a positive integer, got ${size}`);
     for (let i = 0; i < size; i++) {
       const adapter = spawn(i);
       adapter.onMessage((message) => this.#receive(message));
@@ -35,7 +36,8 @@ export class WorkerPool {
   /** Runs `kind` on worker i (its handler may rely on what earlier calls on i left). */
   call(i, kind, payload, { transfer = [], onProgress } = {}) {
     if (this.#closed) return Promise.reject(this.#closed);
-    if (!(i >= 0 && i < this.#adapters.length) || !this.#adapters[i]) return Promise.reject(new Error(`WorkerPool: no worker ${i}`));
+    if (!(i >= 0 && i < this.#adapters.length) || !this.#adapters[i])
+      return Promise.reject(new Error(`WorkerPool: no worker ${i}`));
     const id = this.#nextId++;
     return new Promise((resolve, reject) => {
       this.#pending.set(id, { worker: i, resolve, reject, onProgress });
@@ -172,5 +174,7 @@ export function defaultWorkerCount(available) {
 /** Throws unless `value` (an option 'workers') is an integer from 1 to MAX_WORKERS. */
 export function checkWorkerCount(value, where, describe) {
   if (!Number.isInteger(value) || value < 1 || value > MAX_WORKERS)
-    throw new RangeError(`${where}: option 'workers' must be an integer from 1 to ${MAX_WORKERS}, got ${describe(value)}`);
+    throw new RangeError(
+      `${where}: option 'workers' must be an integer from 1 to ${MAX_WORKERS}, got ${describe(value)}`,
+    );
 }

@@ -18,9 +18,13 @@ export class BuildWorkers {
     this.builder = null;
   }
 
-  get building() { return this.builder !== null; }
+  get building() {
+    return this.builder !== null;
+  }
   /** A rebuild needs the mesh, which only the current worker has. */
-  get canRebuild() { return this.current !== null; }
+  get canRebuild() {
+    return this.current !== null;
+  }
 
   /**
    * Runs a 'load' or 'build' message in a fresh worker, ending any builder still running. A build

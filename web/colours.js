@@ -18,13 +18,20 @@ export function heightColours(positions, zMin, zMax, out) {
     const t = Math.min(Math.max((positions[i + 2] - zMin) / range, 0), 1);
     let k = 1;
     while (k < RAMP.length - 1 && RAMP[k][0] < t) k++;
-    const [t0, c0] = RAMP[k - 1], [t1, c1] = RAMP[k];
+    const [t0, c0] = RAMP[k - 1],
+      [t1, c1] = RAMP[k];
     c.copy(c0).lerp(c1, (t - t0) / (t1 - t0)); // colours are linear here (three converts hex on input)
-    out[i] = c.r; out[i + 1] = c.g; out[i + 2] = c.b;
+    out[i] = c.r;
+    out[i + 1] = c.g;
+    out[i + 2] = c.b;
   }
 }
 
 export function uniformColours(out) {
   const c = new Color(0xb8bec8);
-  for (let i = 0; i < out.length; i += 3) { out[i] = c.r; out[i + 1] = c.g; out[i + 2] = c.b; }
+  for (let i = 0; i < out.length; i += 3) {
+    out[i] = c.r;
+    out[i + 1] = c.g;
+    out[i + 2] = c.b;
+  }
 }

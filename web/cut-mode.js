@@ -42,14 +42,19 @@ export class CutMode {
     viewer.onCameraChange.push(() => this.viewChanged());
   }
 
-  get pixelError() { return Number($('pixel-error').value); }
+  get pixelError() {
+    return Number($('pixel-error').value);
+  }
 
   /** Cuts come from `worker` (which holds the hierarchy on screen), or from nowhere (null). */
   attach(worker) {
     this.worker = worker;
     this.requests.attach(worker);
     $('cut-mode').disabled = !worker;
-    if (!worker) { this.setMode('levels'); return; }
+    if (!worker) {
+      this.setMode('levels');
+      return;
+    }
     // A frozen eye belongs to the mesh it was frozen on.
     $('freeze-cut').checked = false;
     this.frozenView = null;
@@ -83,7 +88,8 @@ export class CutMode {
       return;
     }
     if (previous !== mode) {
-      for (const id of ['level-label', 'triangle-count', 'vertex-count', 'level-error', 'cut-time']) $(id).textContent = '\u2026';
+      for (const id of ['level-label', 'triangle-count', 'vertex-count', 'level-error', 'cut-time'])
+        $(id).textContent = '\u2026';
       $('cut-note').textContent = '\u00a0';
     }
     if (mode === 'error' && !$('cut-error-bound').value) this.#suggestBound();
@@ -122,7 +128,8 @@ export class CutMode {
     // three's fov is vertical and in degrees; a zoomed perspective camera narrows it.
     const fovY = 2 * Math.atan(Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2) / camera.zoom);
     return {
-      eye: [eye.x, eye.y, eye.z], fovY,
+      eye: [eye.x, eye.y, eye.z],
+      fovY,
       viewportHeight: renderer.domElement.height, // device pixels: the canvas's drawing buffer
       pixelError: this.pixelError / Math.max(exaggeration, 1),
     };
@@ -168,14 +175,19 @@ export class CutMode {
     $('level-error').textContent = formatError(answer.maxError, unit);
     $('cut-time').textContent = `${answer.ms.toFixed(1)} / ${roundTripMs.toFixed(0)} ms`;
     if (this.mode === 'view') {
-      $('cut-note').textContent = `Every triangle within ${this.pixelError} px on screen` +
-        (this.frozenView ? ' as seen from the frozen eye \u00b7 move away to see the detail around it'
+      $('cut-note').textContent =
+        `Every triangle within ${this.pixelError} px on screen` +
+        (this.frozenView
+          ? ' as seen from the frozen eye \u00b7 move away to see the detail around it'
           : `${answer.changed !== null ? ` \u00b7 ${fmt(answer.changed)} triangles changed` : ''} \u00b7 drag, right-drag and wheel: the detail follows the camera`);
     } else {
       const bound = $('cut-error-bound').valueAsNumber;
       const level = errors ? levelForError(errors, bound) : null;
-      $('cut-note').textContent = `The coarsest cut within ${formatError(bound, unit)}` + (level === null ? '' :
-        ` \u00b7 the coarsest whole level within it, level ${level}, has ${fmt(triangleCounts[level])} triangles`);
+      $('cut-note').textContent =
+        `The coarsest cut within ${formatError(bound, unit)}` +
+        (level === null
+          ? ''
+          : ` \u00b7 the coarsest whole level within it, level ${level}, has ${fmt(triangleCounts[level])} triangles`);
     }
     this.onShown({ ...answer, mode: this.mode, roundTripMs });
   }

@@ -32,7 +32,9 @@ export class CutRequests {
     if (this.inFlight) this.inFlight.wanted = false;
   }
 
-  get idle() { return !this.inFlight && !this.pending; }
+  get idle() {
+    return !this.inFlight && !this.pending;
+  }
 
   /** A { type: 'cut' } message from the worker. */
   receive(answer) {

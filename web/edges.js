@@ -5,9 +5,13 @@ export function uniqueEdges(indices) {
   let count = 0;
   for (let i = 0; i < indices.length; i += 3) {
     for (let e = 0; e < 3; e++) {
-      const a = indices[i + e], b = indices[i + (e + 1) % 3];
+      const a = indices[i + e],
+        b = indices[i + ((e + 1) % 3)];
       // Keep the copy oriented a < b; for a boundary edge seen only as b > a, keep it too (see below).
-      if (a < b) { out[count++] = a; out[count++] = b; }
+      if (a < b) {
+        out[count++] = a;
+        out[count++] = b;
+      }
     }
   }
   // Boundary edges whose only triangle lists them as (b, a) with b > a are still missing: find them.
@@ -16,7 +20,8 @@ export function uniqueEdges(indices) {
   const extra = [];
   for (let i = 0; i < indices.length; i += 3) {
     for (let e = 0; e < 3; e++) {
-      const a = indices[i + e], b = indices[i + (e + 1) % 3];
+      const a = indices[i + e],
+        b = indices[i + ((e + 1) % 3)];
       if (a > b && !seen.has(b * 4294967296 + a)) extra.push(b, a);
     }
   }
@@ -33,7 +38,14 @@ export function uniqueEdges(indices) {
  */
 export function triangleSides(indices, out) {
   for (let i = 0, j = 0; i < indices.length; i += 3, j += 6) {
-    const a = indices[i], b = indices[i + 1], c = indices[i + 2];
-    out[j] = a; out[j + 1] = b; out[j + 2] = b; out[j + 3] = c; out[j + 4] = c; out[j + 5] = a;
+    const a = indices[i],
+      b = indices[i + 1],
+      c = indices[i + 2];
+    out[j] = a;
+    out[j + 1] = b;
+    out[j + 2] = b;
+    out[j + 3] = c;
+    out[j + 4] = c;
+    out[j + 5] = a;
   }
 }

@@ -5,8 +5,12 @@
 // An error of 0 (level 0 is the input itself) has no place on a log axis, so zeros get a row of
 // their own under the axis break, labelled 0.
 
-const W = 288, H = 196; // viewBox = CSS pixels in the 320 px panel, so text stays at its font size
-const LEFT = 34, RIGHT = 8, TOP = 22, BOTTOM = 30;
+const W = 288,
+  H = 196; // viewBox = CSS pixels in the 320 px panel, so text stays at its font size
+const LEFT = 34,
+  RIGHT = 8,
+  TOP = 22,
+  BOTTOM = 30;
 const ZERO_ROW = 22; // height of the row for zero errors, between the log range and the x axis
 const CHAR_WIDTH = 5.6; // of a 10 px digit, to keep tick labels inside the chart
 const PICK_RADIUS = 12; // a click this close (in chart pixels) to one of our points selects it
@@ -31,7 +35,8 @@ function decades(values) {
   return [lo, Math.max(hi, lo + 1)];
 }
 
-const escapeXml = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+const escapeXml = (s) =>
+  String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 export class ErrorChart {
   /** svg: an empty <svg>; onSelect(level) is called when one of our points is clicked. */
@@ -67,7 +72,8 @@ export class ErrorChart {
   /** Rings level i; cheap, since it runs on every level switch. */
   setCurrent(i) {
     this.current = i;
-    for (const dot of this.svg.querySelectorAll('circle.ours')) dot.classList.toggle('current', !this.cut && Number(dot.dataset.level) === i);
+    for (const dot of this.svg.querySelectorAll('circle.ours'))
+      dot.classList.toggle('current', !this.cut && Number(dot.dataset.level) === i);
     this.#placeMarker();
   }
 
@@ -88,7 +94,10 @@ export class ErrorChart {
     const [x0, x1] = decades([...ours, ...martini].map((p) => p.triangles));
     const [y0, y1] = decades([...ours.map((p) => p.error), ...martini.map((p) => p.maxError)]);
     const hasZero = [...ours.map((p) => p.error), ...martini.map((p) => p.maxError)].some((e) => e === 0);
-    const left = LEFT, right = W - RIGHT, top = TOP, axis = H - BOTTOM;
+    const left = LEFT,
+      right = W - RIGHT,
+      top = TOP,
+      axis = H - BOTTOM;
     const logBottom = hasZero ? axis - ZERO_ROW : axis;
     const zeroY = axis - ZERO_ROW / 2 + 3;
     const x = (v) => left + ((Math.log10(v) - x0) / (x1 - x0)) * (right - left);
@@ -98,7 +107,8 @@ export class ErrorChart {
     const unit = this.unit ? ` ${escapeXml(this.unit)}` : '';
     const parts = [];
     // Decade grid and labels; labels thinned only when decades would crowd them.
-    const xStep = Math.ceil((x1 - x0) / 7), yStep = Math.ceil((y1 - y0) / 7);
+    const xStep = Math.ceil((x1 - x0) / 7),
+      yStep = Math.ceil((y1 - y0) / 7);
     for (let k = x0; k <= x1; k++) {
       parts.push(`<line class="grid" x1="${x(10 ** k)}" x2="${x(10 ** k)}" y1="${top}" y2="${axis}"/>`);
       if ((k - x0) % xStep) continue;
@@ -108,7 +118,10 @@ export class ErrorChart {
     }
     for (let k = y0; k <= y1; k++) {
       parts.push(`<line class="grid" x1="${left}" x2="${right}" y1="${y(10 ** k)}" y2="${y(10 ** k)}"/>`);
-      if ((k - y0) % yStep === 0) parts.push(`<text class="tick" x="${left - 4}" y="${y(10 ** k) + 3.5}" text-anchor="end">${decadeLabel(k)}</text>`);
+      if ((k - y0) % yStep === 0)
+        parts.push(
+          `<text class="tick" x="${left - 4}" y="${y(10 ** k) + 3.5}" text-anchor="end">${decadeLabel(k)}</text>`,
+        );
     }
     if (hasZero) {
       parts.push(`<line class="break" x1="${left}" x2="${right}" y1="${logBottom + 5}" y2="${logBottom + 5}"/>`);
@@ -132,18 +145,25 @@ export class ErrorChart {
     // Lines join positive points only: a segment into the zero row would cross the axis break.
     const line = (points, value, cls) => {
       const sorted = points.filter((p) => value(p) > 0).sort((a, b) => a.triangles - b.triangles);
-      if (sorted.length > 1) parts.push(`<polyline class="${cls}" points="${sorted.map((p) => `${x(p.triangles).toFixed(1)},${y(value(p)).toFixed(1)}`).join(' ')}"/>`);
+      if (sorted.length > 1)
+        parts.push(
+          `<polyline class="${cls}" points="${sorted.map((p) => `${x(p.triangles).toFixed(1)},${y(value(p)).toFixed(1)}`).join(' ')}"/>`,
+        );
     };
     line(martini, (p) => p.maxError, 'martini-line');
     line(ours, (p) => p.error, 'ours-line');
     for (const p of martini) {
-      parts.push(`<path class="martini" d="${diamond(x(p.triangles), y(p.maxError))}"><title>Martini, threshold ${short.format(p.threshold)}${unit}: ` +
-        `${number.format(p.triangles)} triangles, max error ${short.format(p.maxError)}${unit}</title></path>`);
+      parts.push(
+        `<path class="martini" d="${diamond(x(p.triangles), y(p.maxError))}"><title>Martini, threshold ${short.format(p.threshold)}${unit}: ` +
+          `${number.format(p.triangles)} triangles, max error ${short.format(p.maxError)}${unit}</title></path>`,
+      );
     }
     parts.push('<g class="marker"><line class="guide gx"/><line class="guide gy"/><circle class="ring" r="6"/></g>');
     for (const p of ours) {
-      parts.push(`<circle class="ours" data-level="${p.level}" cx="${x(p.triangles).toFixed(1)}" cy="${y(p.error).toFixed(1)}" r="3">` +
-        `<title>level ${p.level}: ${number.format(p.triangles)} triangles, max error ${short.format(p.error)}${unit}</title></circle>`);
+      parts.push(
+        `<circle class="ours" data-level="${p.level}" cx="${x(p.triangles).toFixed(1)}" cy="${y(p.error).toFixed(1)}" r="3">` +
+          `<title>level ${p.level}: ${number.format(p.triangles)} triangles, max error ${short.format(p.error)}${unit}</title></circle>`,
+      );
     }
     this.svg.innerHTML = parts.join('');
     this.setCurrent(this.current);
@@ -159,8 +179,11 @@ export class ErrorChart {
     if (!shown) return;
     // A cut may lie beyond the levels' and Martini's range the axes were made for: kept inside.
     const clamp = (v, lo, hi) => Math.min(Math.max(v, lo), hi);
-    const cx = clamp(this.scale.x(p.triangles), LEFT, W - RIGHT), cy = clamp(this.scale.y(p.error), TOP, H - BOTTOM);
-    const set = (el, attrs) => { for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v); };
+    const cx = clamp(this.scale.x(p.triangles), LEFT, W - RIGHT),
+      cy = clamp(this.scale.y(p.error), TOP, H - BOTTOM);
+    const set = (el, attrs) => {
+      for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+    };
     set(marker.querySelector('.ring'), { cx, cy });
     set(marker.querySelector('.gx'), { x1: cx, x2: cx, y1: cy, y2: H - BOTTOM });
     set(marker.querySelector('.gy'), { x1: LEFT, x2: cx, y1: cy, y2: cy });
@@ -169,15 +192,22 @@ export class ErrorChart {
   #click(event) {
     if (!this.scale || !this.ours) return;
     const direct = event.target.closest?.('circle.ours');
-    if (direct) { this.onSelect(Number(direct.dataset.level)); return; }
+    if (direct) {
+      this.onSelect(Number(direct.dataset.level));
+      return;
+    }
     // Otherwise the nearest of our points within reach, in chart coordinates.
     const m = this.svg.getScreenCTM();
     if (!m) return;
     const at = new DOMPoint(event.clientX, event.clientY).matrixTransform(m.inverse());
-    let best = -1, bestD = PICK_RADIUS ** 2;
+    let best = -1,
+      bestD = PICK_RADIUS ** 2;
     for (const dot of this.svg.querySelectorAll('circle.ours')) {
       const d = (dot.cx.baseVal.value - at.x) ** 2 + (dot.cy.baseVal.value - at.y) ** 2;
-      if (d < bestD) { bestD = d; best = Number(dot.dataset.level); }
+      if (d < bestD) {
+        bestD = d;
+        best = Number(dot.dataset.level);
+      }
     }
     if (best >= 0) this.onSelect(best);
   }

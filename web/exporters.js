@@ -8,7 +8,8 @@ import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 export function compactLevel(positions, colours, levelIndices) {
   const remap = new Map();
   const index = new Uint32Array(levelIndices.length);
-  const pos = [], col = [];
+  const pos = [],
+    col = [];
   for (let i = 0; i < levelIndices.length; i++) {
     const v = levelIndices[i];
     let w = remap.get(v);
@@ -41,7 +42,7 @@ function download(data, filename, type) {
 
 function levelMesh(viewer, withColours) {
   const { geometry } = viewer;
-  const colours = withColours ? geometry.attributes.color?.array ?? null : null; // a surface mesh may have none
+  const colours = withColours ? (geometry.attributes.color?.array ?? null) : null; // a surface mesh may have none
   const g = compactLevel(geometry.attributes.position.array, colours, viewer.shownIndices());
   return new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: Boolean(colours), roughness: 0.9 }));
 }

@@ -30,5 +30,7 @@ export class GrowableIndex {
   }
 
   /** The used part, as a view (no copy). */
-  get array() { return this.attribute ? this.attribute.array.subarray(0, this.count) : new Uint32Array(0); }
+  get array() {
+    return this.attribute ? this.attribute.array.subarray(0, this.count) : new Uint32Array(0);
+  }
 }

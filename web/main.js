@@ -23,7 +23,17 @@ import { TilesetMode } from './tileset-mode.js';
 import { tileDem, TILE_OPTIONS } from './tile-dem.js';
 import { showTilesetUi, renderTilesetStats } from './tileset-panel.js';
 import {
-  $, fmt, formatError, setStatus, showMessage, escapeHtml, sampleSizes, defaultSize, renderTheory, renderChart, highlightChart,
+  $,
+  fmt,
+  formatError,
+  setStatus,
+  showMessage,
+  escapeHtml,
+  sampleSizes,
+  defaultSize,
+  renderTheory,
+  renderChart,
+  highlightChart,
 } from './ui.js';
 
 const viewer = new Viewer($('canvas'));
@@ -49,8 +59,10 @@ const state = {
 const cutMode = new CutMode({
   viewer,
   context: () => ({
-    unit: state.info?.unit || '', errors: state.built?.stats?.maxError ?? null,
-    triangleCounts: state.built?.levels.triangleCounts ?? [], level: state.level,
+    unit: state.info?.unit || '',
+    errors: state.built?.stats?.maxError ?? null,
+    triangleCounts: state.built?.levels.triangleCounts ?? [],
+    level: state.level,
   }),
   onLevels: () => {
     errorChart.setCut(null);
@@ -85,8 +97,12 @@ function setBusy(busy) {
   $('cancel-build').hidden = !busy;
 }
 
-const sampleUrls = Object.fromEntries(Object.entries({ fuji: fujiUrl, bunny: bunnyUrl, spot: spotUrl, fandisk: fandiskUrl })
-  .map(([name, url]) => [name, new URL(url, location.href).href]));
+const sampleUrls = Object.fromEntries(
+  Object.entries({ fuji: fujiUrl, bunny: bunnyUrl, spot: spotUrl, fandisk: fandiskUrl }).map(([name, url]) => [
+    name,
+    new URL(url, location.href).href,
+  ]),
+);
 
 /** materials: a promise of a glTF file's own materials (web/surface-look.js), or null. */
 function loadSource(source, transfer = [], materials = null) {
@@ -105,7 +121,8 @@ function build() {
 }
 
 function onMessage(data, from) {
-  if (data.type === 'cut') { // from the current worker: it holds the hierarchy on screen
+  if (data.type === 'cut') {
+    // from the current worker: it holds the hierarchy on screen
     cutMode.requests.receive(data);
     return;
   }
@@ -141,26 +158,33 @@ function onMessage(data, from) {
     restorePickers();
     setStatus('error');
     const [headline, ...rest] = data.message.split(' Details - ');
-    showMessage(`<b>${escapeHtml(headline)}</b>${rest.length ? `<br><small>${escapeHtml(rest.join(' '))}</small>` : ''}` +
-      (state.built ? '<br><small>The previous mesh is still shown.</small>' : ''));
+    showMessage(
+      `<b>${escapeHtml(headline)}</b>${rest.length ? `<br><small>${escapeHtml(rest.join(' '))}</small>` : ''}` +
+        (state.built ? '<br><small>The previous mesh is still shown.</small>' : ''),
+    );
   }
 }
 
 /** A worker failed outside any request: it could not start (e.g. the wasm build is missing), or it crashed. */
 function onLost(from, message) {
-  if (from === 'builder') { // mid-load or mid-build: the shown mesh and its hierarchy are untouched
+  if (from === 'builder') {
+    // mid-load or mid-build: the shown mesh and its hierarchy are untouched
     setBusy(false);
     restorePickers();
     setStatus('error');
-    showMessage(`<b>The worker failed:</b> ${escapeHtml(message)}` +
-      (state.built ? '<br><small>The previous mesh is still shown; you can build again.</small>' : ''));
+    showMessage(
+      `<b>The worker failed:</b> ${escapeHtml(message)}` +
+        (state.built ? '<br><small>The previous mesh is still shown; you can build again.</small>' : ''),
+    );
     return;
   }
   // The worker holding the hierarchy: the levels stay on the page, cuts and rebuilds need a new load.
   cutMode.attach(null);
   setBusy(state.busy);
-  showMessage(`<b>The worker holding the hierarchy failed:</b> ${escapeHtml(message)}` +
-    '<br><small>The levels are still shown; load a mesh to build again.</small>');
+  showMessage(
+    `<b>The worker holding the hierarchy failed:</b> ${escapeHtml(message)}` +
+      '<br><small>The levels are still shown; load a mesh to build again.</small>',
+  );
 }
 
 /** Cancel: the builder is ended; what is shown stays, with its hierarchy. */
@@ -204,7 +228,10 @@ function showBuilt(data) {
     state.diagonal = viewer.geometry.boundingBox.getSize(new THREE.Vector3()).length();
     pins.clear();
     state.info = data.mesh.info;
-    state.baseName = (state.info.name || 'mesh').replace(/\.[^.]+$/, '').replace(/[^\w-]+/g, '-').toLowerCase();
+    state.baseName = (state.info.name || 'mesh')
+      .replace(/\.[^.]+$/, '')
+      .replace(/[^\w-]+/g, '-')
+      .toLowerCase();
     $('mesh-info').textContent = `${state.info.name} - ${state.info.kind}, ${fmt(data.figures.n)} vertices`;
     state.level = 0;
     // Martini's curve belongs to the mesh: a rebuild with other pins gets it back from the worker's cache.
@@ -215,7 +242,8 @@ function showBuilt(data) {
     $('error-bound').value = '';
     $('cut-error-bound').value = ''; // bounds are in the mesh's units
     state.shownSource = state.loading;
-    if (state.loading?.kind === 'file') { // the picker names what is shown
+    if (state.loading?.kind === 'file') {
+      // the picker names what is shown
       $('sample-select').value = 'file';
       $('size-row').hidden = true;
     }
@@ -241,9 +269,14 @@ function showBuilt(data) {
   updatePinText();
   setStatus('ready');
   testHooks.buildShown({
-    triangleCounts: data.levels.triangleCounts, mode: state.surface ? 'surface' : 'planar', pinned: data.pinned,
-    buildMs: data.figures.wallMs, extractMs: data.figures.extractMs, presenceMs: data.figures.presenceMs,
-    handOverMs: received - data.postedAt, showMs: performance.timeOrigin + performance.now() - received,
+    triangleCounts: data.levels.triangleCounts,
+    mode: state.surface ? 'surface' : 'planar',
+    pinned: data.pinned,
+    buildMs: data.figures.wallMs,
+    extractMs: data.figures.extractMs,
+    presenceMs: data.figures.presenceMs,
+    handOverMs: received - data.postedAt,
+    showMs: performance.timeOrigin + performance.now() - received,
   });
 }
 
@@ -256,7 +289,8 @@ function surfaceOf(mesh) {
   const look = surfaceLook(mesh);
   const pending = state.loading?.materials;
   pending?.then((materials) => {
-    if (materials && state.info === mesh.info) { // still the mesh on screen
+    if (materials && state.info === mesh.info) {
+      // still the mesh on screen
       viewer.setLook(surfaceLook(mesh, materials));
       testHooks.lookShown(viewer.surface);
     }
@@ -302,7 +336,10 @@ const levelErrorText = (e) => (state.surface ? formatBound(e, state.diagonal) : 
 function showLevel(i) {
   if (!state.built) return;
   $('level-slider').value = String(i);
-  if (cutMode.mode === 'levels') { selectLevel(i); return; }
+  if (cutMode.mode === 'levels') {
+    selectLevel(i);
+    return;
+  }
   state.level = i;
   cutMode.setMode('levels'); // a level was asked for: levels mode, showing it
 }
@@ -312,9 +349,13 @@ $('error-bound').addEventListener('input', (e) => {
   const bound = e.target.valueAsNumber;
   const errors = state.built?.stats?.maxError;
   const out = $('error-bound-level');
-  if (!errors || !Number.isFinite(bound) || bound < 0) { out.textContent = '\u00a0'; return; }
+  if (!errors || !Number.isFinite(bound) || bound < 0) {
+    out.textContent = '\u00a0';
+    return;
+  }
   const level = levelForError(errors, bound);
-  out.textContent = `\u2192 level ${level}: ${state.surface ? 'error bound' : 'max error'} ${levelErrorText(errors[level])}, ${fmt(state.built.levels.triangleCounts[level])} triangles` +
+  out.textContent =
+    `\u2192 level ${level}: ${state.surface ? 'error bound' : 'max error'} ${levelErrorText(errors[level])}, ${fmt(state.built.levels.triangleCounts[level])} triangles` +
     (level === errors.length - 1 ? ' (the coarsest)' : '');
   showLevel(level);
 });
@@ -333,8 +374,13 @@ function updatePinText() {
     el.textContent = `${pins.count} pinned, not built yet - press Build to apply.`;
     return;
   }
-  const p = built.pinned.length, e = built.pinnedEdges.length / 2;
-  if (!p) { el.className = 'meta'; el.textContent = 'No pins in this build.'; return; }
+  const p = built.pinned.length,
+    e = built.pinnedEdges.length / 2;
+  if (!p) {
+    el.className = 'meta';
+    el.textContent = 'No pins in this build.';
+    return;
+  }
   const levels = built.presence.length;
   const bad = built.presence.findIndex((x) => x.vertices !== p || x.edges !== e);
   if (bad < 0) {
@@ -352,7 +398,9 @@ function pointerNdc(event) {
 }
 
 let down = null;
-viewer.canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
+viewer.canvas.addEventListener('pointerdown', (e) => {
+  down = { x: e.clientX, y: e.clientY };
+});
 viewer.canvas.addEventListener('click', (event) => {
   if (!state.built || !down || tilesetMode.active) return;
   if (Math.hypot(event.clientX - down.x, event.clientY - down.y) > 4) return; // that was an orbit drag
@@ -379,11 +427,15 @@ viewer.canvas.addEventListener('click', (event) => {
 function nearestPinned(hit) {
   const corner = pins.nearestVertex(hit);
   if (pins.vertices.has(corner)) return corner;
-  let best = -1, bestD = (viewer.markerRadius * 4) ** 2;
+  let best = -1,
+    bestD = (viewer.markerRadius * 4) ** 2;
   const p = new THREE.Vector3();
   for (const v of pins.vertices) {
     const d = viewer.vertexWorld(v, p).distanceToSquared(hit.point);
-    if (d < bestD) { bestD = d; best = v; }
+    if (d < bestD) {
+      bestD = d;
+      best = v;
+    }
   }
   return best;
 }
@@ -412,8 +464,12 @@ function loadSample() {
     // origin must allow CORS) in place of the bundled one.
     const own = new URLSearchParams(location.search).get('tileset');
     if (own) openTileset({ url: new URL(own, document.baseURI).href }, `${own}, streamed by 3d-tiles-renderer`);
-    else openTileset({ url: new URL('tileset/tileset.json', document.baseURI).href }, 'Generated 2049 x 2049 terrain (10 m cells), ' +
-      '341 tiles of 128 cells, 3D Tiles built by scripts/demo-tileset.mjs and streamed by 3d-tiles-renderer');
+    else
+      openTileset(
+        { url: new URL('tileset/tileset.json', document.baseURI).href },
+        'Generated 2049 x 2049 terrain (10 m cells), ' +
+          '341 tiles of 128 cells, 3D Tiles built by scripts/demo-tileset.mjs and streamed by 3d-tiles-renderer',
+      );
     return;
   }
   loadSource({ kind: 'sample', name, size: Number($('sample-size').value) || undefined });
@@ -460,15 +516,26 @@ async function tileGeoTiff(file) {
   try {
     const result = await tileDem(file, {
       signal: controller.signal,
-      onProgress: ({ done, total }) => setStatus(`tiling ${file.name} in workers: ${done} / ${total} tiles`, done / Math.max(1, total)),
+      onProgress: ({ done, total }) =>
+        setStatus(`tiling ${file.name} in workers: ${done} / ${total} tiles`, done / Math.max(1, total)),
     });
     if (tiling !== controller) return;
     tiling = null;
     const { info, summary } = result;
     $('sample-select').value = 'file';
-    testHooks.demTiled({ name: file.name, tiles: summary.tiles, triangles: summary.triangles, workers: result.workers, ms: result.ms, files: result.files.size });
-    await openTileset({ files: result.files }, `${file.name}: ${fmt(info.width)} x ${fmt(info.height)} samples, ${fmt(summary.tiles)} tiles of ` +
-      `${TILE_OPTIONS.tileSize} cells (max error ${TILE_OPTIONS.maxError}), tiled in ${result.workers} workers in ${(result.ms / 1000).toFixed(1)} s, streamed from memory`);
+    testHooks.demTiled({
+      name: file.name,
+      tiles: summary.tiles,
+      triangles: summary.triangles,
+      workers: result.workers,
+      ms: result.ms,
+      files: result.files.size,
+    });
+    await openTileset(
+      { files: result.files },
+      `${file.name}: ${fmt(info.width)} x ${fmt(info.height)} samples, ${fmt(summary.tiles)} tiles of ` +
+        `${TILE_OPTIONS.tileSize} cells (max error ${TILE_OPTIONS.maxError}), tiled in ${result.workers} workers in ${(result.ms / 1000).toFixed(1)} s, streamed from memory`,
+    );
   } catch (error) {
     if (tiling !== controller) return;
     tiling = null;
@@ -477,7 +544,10 @@ async function tileGeoTiff(file) {
   }
 }
 
-$('sample-select').addEventListener('change', () => { fillSizes($('sample-select').value); loadSample(); });
+$('sample-select').addEventListener('change', () => {
+  fillSizes($('sample-select').value);
+  loadSample();
+});
 $('sample-size').addEventListener('change', loadSample);
 
 async function loadFile(file) {
@@ -497,8 +567,13 @@ $('file-input').addEventListener('change', (e) => {
 });
 
 const viewport = $('viewport');
-viewport.addEventListener('dragover', (e) => { e.preventDefault(); $('drop-hint').hidden = false; });
-viewport.addEventListener('dragleave', (e) => { if (e.target === viewport || !viewport.contains(e.relatedTarget)) $('drop-hint').hidden = true; });
+viewport.addEventListener('dragover', (e) => {
+  e.preventDefault();
+  $('drop-hint').hidden = false;
+});
+viewport.addEventListener('dragleave', (e) => {
+  if (e.target === viewport || !viewport.contains(e.relatedTarget)) $('drop-hint').hidden = true;
+});
 viewport.addEventListener('drop', (e) => {
   e.preventDefault();
   $('drop-hint').hidden = true;
@@ -511,7 +586,13 @@ $('level-slider').addEventListener('input', (e) => selectLevel(Number(e.target.v
 
 window.addEventListener('keydown', (e) => {
   // Controls that use arrows themselves (the slider steps itself) keep them; checkboxes and buttons don't.
-  if (!state.built || tilesetMode.active || cutMode.mode !== 'levels' || e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')) return;
+  if (
+    !state.built ||
+    tilesetMode.active ||
+    cutMode.mode !== 'levels' ||
+    e.target.closest?.('input[type=range], input[type=text], input[type=number], select, textarea')
+  )
+    return;
   const step = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[e.key];
   if (!step) return;
   e.preventDefault();

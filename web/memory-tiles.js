@@ -14,6 +14,8 @@ export class MemoryTilesPlugin {
     if (!href.startsWith(this.base)) return null;
     const path = decodeURIComponent(href.slice(this.base.length).split(/[?#]/)[0]);
     const bytes = this.files.get(path);
-    return Promise.resolve(bytes ? new Response(bytes) : new Response(null, { status: 404, statusText: `${path} is not in the tileset` }));
+    return Promise.resolve(
+      bytes ? new Response(bytes) : new Response(null, { status: 404, statusText: `${path} is not in the tileset` }),
+    );
   }
 }

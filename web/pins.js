@@ -38,9 +38,15 @@ export class Pins {
     viewer.onResize.push((w, h) => this.edgeMaterial.resolution.set(w, h));
   }
 
-  get count() { return this.vertices.size; }
-  pinnedArray() { return [...this.vertices].sort((a, b) => a - b); }
-  edgeArray() { return [...this.edges.values()].flat(); }
+  get count() {
+    return this.vertices.size;
+  }
+  pinnedArray() {
+    return [...this.vertices].sort((a, b) => a - b);
+  }
+  edgeArray() {
+    return [...this.edges.values()].flat();
+  }
 
   clear() {
     this.vertices.clear();
@@ -53,7 +59,9 @@ export class Pins {
     this.bvhs.clear();
   }
 
-  pinVertex(v) { this.vertices.add(v); }
+  pinVertex(v) {
+    this.vertices.add(v);
+  }
 
   unpinVertex(v) {
     this.vertices.delete(v);
@@ -102,11 +110,15 @@ export class Pins {
 
   /** Nearest corner of the hit triangle. */
   nearestVertex({ tri, point }) {
-    let best = -1, bestD = Infinity;
+    let best = -1,
+      bestD = Infinity;
     const p = new THREE.Vector3();
     for (const v of tri) {
       const d = this.viewer.vertexWorld(v, p).distanceToSquared(point);
-      if (d < bestD) { bestD = d; best = v; }
+      if (d < bestD) {
+        bestD = d;
+        best = v;
+      }
     }
     return best;
   }
@@ -115,14 +127,19 @@ export class Pins {
   nearestEdge({ tri, point }) {
     const seg = new THREE.Line3();
     const closest = new THREE.Vector3();
-    let best = null, bestD = Infinity;
+    let best = null,
+      bestD = Infinity;
     for (let e = 0; e < 3; e++) {
-      const a = tri[e], b = tri[(e + 1) % 3];
+      const a = tri[e],
+        b = tri[(e + 1) % 3];
       this.viewer.vertexWorld(a, seg.start);
       this.viewer.vertexWorld(b, seg.end);
       seg.closestPointToPoint(point, true, closest);
       const d = closest.distanceToSquared(point);
-      if (d < bestD) { bestD = d; best = [a, b]; }
+      if (d < bestD) {
+        bestD = d;
+        best = [a, b];
+      }
     }
     return best;
   }
@@ -139,7 +156,11 @@ export class Pins {
       let left = this.vertices.size;
       for (let i = 0; i < levelIndices.length && left > 0; i++) {
         const v = levelIndices[i];
-        if (mark[v] === 1) { mark[v] = 2; present.add(v); left--; }
+        if (mark[v] === 1) {
+          mark[v] = 2;
+          present.add(v);
+          left--;
+        }
       }
     }
     const m = new THREE.Matrix4();
@@ -159,9 +180,11 @@ export class Pins {
     if (this.markers.instanceColor) this.markers.instanceColor.needsUpdate = true;
 
     const points = [];
-    const a = new THREE.Vector3(), b = new THREE.Vector3();
+    const a = new THREE.Vector3(),
+      b = new THREE.Vector3();
     for (const [u, v] of this.edges.values()) {
-      viewer.vertexWorld(u, a); viewer.vertexWorld(v, b);
+      viewer.vertexWorld(u, a);
+      viewer.vertexWorld(v, b);
       points.push(a.x, a.y, a.z, b.x, b.y, b.z);
     }
     this.edgeLines.geometry.dispose();

@@ -15,7 +15,9 @@ const COMMON = { side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFacto
  * a seam that slid, or a triangle mapped from the wrong side of one, shows as a break in the pattern.
  */
 function checkerTexture() {
-  const size = 1024, cells = 16, cell = size / cells;
+  const size = 1024,
+    cells = 16,
+    cell = size / cells;
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = size;
   const ctx = canvas.getContext('2d');
@@ -29,8 +31,14 @@ function checkerTexture() {
   ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
   ctx.lineWidth = 3;
   for (let k = 0; k <= cells; k++) {
-    ctx.beginPath(); ctx.moveTo(k * cell, 0); ctx.lineTo(k * cell, size); ctx.stroke();
-    ctx.beginPath(); ctx.moveTo(0, k * cell); ctx.lineTo(size, k * cell); ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(k * cell, 0);
+    ctx.lineTo(k * cell, size);
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(0, k * cell);
+    ctx.lineTo(size, k * cell);
+    ctx.stroke();
   }
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
@@ -57,7 +65,10 @@ export function surfaceLook(mesh, fileMaterials = null) {
   const { attributes } = mesh;
   const flatShading = !attributes.normal;
   const owned = [];
-  const own = (m) => { owned.push(m); return m; };
+  const own = (m) => {
+    owned.push(m);
+    return m;
+  };
   let materials, source;
   if (fileMaterials && fileMaterials.length === mesh.partVertices.length) {
     source = 'file';
@@ -70,10 +81,32 @@ export function surfaceLook(mesh, fileMaterials = null) {
   } else if (attributes.uv) {
     source = 'checker';
     const map = checkerTexture();
-    materials = [own(new THREE.MeshStandardMaterial({ ...COMMON, map, flatShading, roughness: 0.75, metalness: 0, vertexColors: Boolean(attributes.color) }))];
+    materials = [
+      own(
+        new THREE.MeshStandardMaterial({
+          ...COMMON,
+          map,
+          flatShading,
+          roughness: 0.75,
+          metalness: 0,
+          vertexColors: Boolean(attributes.color),
+        }),
+      ),
+    ];
   } else {
     source = 'plain';
-    materials = [own(new THREE.MeshStandardMaterial({ ...COMMON, color: 0xd8c8b4, flatShading, roughness: 0.8, metalness: 0, vertexColors: Boolean(attributes.color) }))];
+    materials = [
+      own(
+        new THREE.MeshStandardMaterial({
+          ...COMMON,
+          color: 0xd8c8b4,
+          flatShading,
+          roughness: 0.8,
+          metalness: 0,
+          vertexColors: Boolean(attributes.color),
+        }),
+      ),
+    ];
   }
   const material = materials.length === 1 ? materials[0] : materials;
   return {

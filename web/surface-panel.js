@@ -10,14 +10,16 @@ import { $ } from './ui.js';
 const threeDigits = new Intl.NumberFormat('en-US', { maximumSignificantDigits: 3 });
 const PLANAR = {
   errorsTitle: 'Error vs triangles',
-  errorsHint: 'Both series are exact: the largest height difference between mesh and input over every input vertex. ' +
+  errorsHint:
+    'Both series are exact: the largest height difference between mesh and input over every input vertex. ' +
     'Click a point to show its level; a bound shows the coarsest level within it.',
   errorLabel: 'max vertical error',
   chartTitle: 'max vertical error',
 };
 const SURFACE = {
   errorsTitle: 'Error bound vs triangles',
-  errorsHint: 'Our levels\u2019 error bounds: no input vertex is farther than this from the level\u2019s surface (computed ' +
+  errorsHint:
+    'Our levels\u2019 error bounds: no input vertex is farther than this from the level\u2019s surface (computed ' +
     'by the build, in model units). Click a point to show its level; a bound shows the coarsest level within it.',
   errorLabel: 'error bound (% of diagonal)',
   chartTitle: 'error bound',
@@ -33,7 +35,8 @@ export function setPanelMode(surface) {
   $('errors-title').textContent = text.errorsTitle;
   $('errors-hint').textContent = text.errorsHint;
   $('level-error-label').textContent = text.errorLabel;
-  $('cut-mode').title = surface ? 'Cuts through the hierarchy need planar mode (a terrain); this model shows whole levels'
+  $('cut-mode').title = surface
+    ? 'Cuts through the hierarchy need planar mode (a terrain); this model shows whole levels'
     : 'What the view shows: whole levels, or a cut through the hierarchy (levels mixed)';
   return text.chartTitle;
 }

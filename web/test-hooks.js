@@ -8,13 +8,22 @@ import * as THREE from 'three';
 
 const enabled = new URLSearchParams(location.search).has('test');
 const hooks = {
-  builds: 0, lastBuild: null, pinned: null, levelTriangleCounts: null, switchTimes: [], maxError: null, martini: null,
+  builds: 0,
+  lastBuild: null,
+  pinned: null,
+  levelTriangleCounts: null,
+  switchTimes: [],
+  maxError: null,
+  martini: null,
   look: null, // a surface mesh's look: { source: 'file' | 'checker' | 'plain', textured }
   cuts: [], // per cut shown: { mode, triangleCount, vertexCount, maxError, ms (cut.update or extract in the worker), roundTripMs }
   orbitResult: null,
   // tileset mode: the tileset opened, the last draw's figures (web/tileset-mode.js), draws so far,
   // and a GeoTIFF tiled in the page
-  tileset: null, tilesetStats: null, tilesetDraws: 0, demTiled: null,
+  tileset: null,
+  tilesetStats: null,
+  tilesetDraws: 0,
+  demTiled: null,
 };
 let app = null; // { viewer, cutMode, workers }
 if (enabled) window.__demo = hooks;
@@ -32,38 +41,47 @@ const median = (values) => {
  * frame rate of an empty scene on the same canvas and renderer, the ceiling the machine's WebGL
  * (software GL, headless) puts on any frame rate of the page.
  */
-hooks.orbit = (ms = 4000, degrees = 90, { meshHidden = false } = {}) => new Promise((resolve) => {
-  const { camera, controls } = app.viewer;
-  const terrain = app.viewer.terrain;
-  const wasVisible = terrain.visible;
-  if (meshHidden) terrain.visible = false;
-  const axis = new THREE.Vector3(0, 0, 1);
-  const offset = new THREE.Vector3();
-  const firstCut = hooks.cuts.length;
-  let frames = 0, turned = 0;
-  const t0 = performance.now();
-  const step = (now) => {
-    const t = Math.min((now - t0) / ms, 1);
-    const angle = THREE.MathUtils.degToRad(degrees) * t - turned;
-    turned += angle;
-    offset.copy(camera.position).sub(controls.target).applyAxisAngle(axis, angle);
-    camera.position.copy(controls.target).add(offset);
-    camera.lookAt(controls.target);
-    frames++;
-    if (t < 1) { requestAnimationFrame(step); return; }
-    const seconds = (performance.now() - t0) / 1000;
-    terrain.visible = wasVisible;
-    const cuts = hooks.cuts.slice(firstCut);
-    const triangles = cuts.map((c) => c.triangleCount);
-    hooks.orbitResult = {
-      fps: frames / seconds, frames, seconds, cuts: cuts.length,
-      medianCutMs: median(cuts.map((c) => c.ms)), medianRoundTripMs: median(cuts.map((c) => c.roundTripMs)),
-      triangles: [Math.min(...triangles), Math.max(...triangles)],
+hooks.orbit = (ms = 4000, degrees = 90, { meshHidden = false } = {}) =>
+  new Promise((resolve) => {
+    const { camera, controls } = app.viewer;
+    const terrain = app.viewer.terrain;
+    const wasVisible = terrain.visible;
+    if (meshHidden) terrain.visible = false;
+    const axis = new THREE.Vector3(0, 0, 1);
+    const offset = new THREE.Vector3();
+    const firstCut = hooks.cuts.length;
+    let frames = 0,
+      turned = 0;
+    const t0 = performance.now();
+    const step = (now) => {
+      const t = Math.min((now - t0) / ms, 1);
+      const angle = THREE.MathUtils.degToRad(degrees) * t - turned;
+      turned += angle;
+      offset.copy(camera.position).sub(controls.target).applyAxisAngle(axis, angle);
+      camera.position.copy(controls.target).add(offset);
+      camera.lookAt(controls.target);
+      frames++;
+      if (t < 1) {
+        requestAnimationFrame(step);
+        return;
+      }
+      const seconds = (performance.now() - t0) / 1000;
+      terrain.visible = wasVisible;
+      const cuts = hooks.cuts.slice(firstCut);
+      const triangles = cuts.map((c) => c.triangleCount);
+      hooks.orbitResult = {
+        fps: frames / seconds,
+        frames,
+        seconds,
+        cuts: cuts.length,
+        medianCutMs: median(cuts.map((c) => c.ms)),
+        medianRoundTripMs: median(cuts.map((c) => c.roundTripMs)),
+        triangles: [Math.min(...triangles), Math.max(...triangles)],
+      };
+      resolve(hooks.orbitResult);
     };
-    resolve(hooks.orbitResult);
-  };
-  requestAnimationFrame(step);
-});
+    requestAnimationFrame(step);
+  });
 
 /** The tileset mode's renderer has nothing queued, downloading or parsing. */
 hooks.tilesetIdle = () => Boolean(app?.tilesetMode.active && hooks.tilesetStats && hooks.tilesetStats.pending === 0);
@@ -82,8 +100,12 @@ hooks.tilesetView = () => {
   const ndc = sphere.center.clone().project(camera);
   const materials = [...(app.tilesetMode.look?.materials ?? [])];
   return {
-    radius: sphere.radius, distance: camera.position.distanceTo(sphere.center), centre: [ndc.x, ndc.y, ndc.z],
-    maxDistance: controls.maxDistance, coloured: materials.filter((m) => m.vertexColors).length, materials: materials.length,
+    radius: sphere.radius,
+    distance: camera.position.distanceTo(sphere.center),
+    centre: [ndc.x, ndc.y, ndc.z],
+    maxDistance: controls.maxDistance,
+    coloured: materials.filter((m) => m.vertexColors).length,
+    materials: materials.length,
   };
 };
 
@@ -121,7 +143,8 @@ hooks.shownMesh = () => {
 hooks.levelIndices = (i) => base64(app.viewer.levelIndices(i));
 
 /** The vertex buffer's attributes on screen (float32, base64), by name: position, uv, normal, ... */
-hooks.vertexAttributes = () => Object.fromEntries(Object.entries(app.viewer.geometry.attributes).map(([name, a]) => [name, base64(a.array)]));
+hooks.vertexAttributes = () =>
+  Object.fromEntries(Object.entries(app.viewer.geometry.attributes).map(([name, a]) => [name, base64(a.array)]));
 
 /** The camera as a visitor first sees the mesh (the viewer's framing). */
 hooks.frameCamera = () => app.viewer.frame();

@@ -34,7 +34,8 @@ export class TilesetLookPlugin {
     const ecef = this.tiles.rootTileset?.extras?.frame !== 'local';
     const [low, high] = this.range();
     const ellipsoid = this.tiles.ellipsoid;
-    const p = new Vector3(), carto = {};
+    const p = new Vector3(),
+      carto = {};
     scene.updateMatrixWorld(true); // not in the scene graph yet: world is the tileset's frame here
     scene.traverse((mesh) => {
       if (!mesh.isMesh) return;

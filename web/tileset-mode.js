@@ -29,7 +29,9 @@ export class TilesetMode {
     viewer.afterRender.push(() => this.#measure());
   }
 
-  get active() { return this.tiles !== null; }
+  get active() {
+    return this.tiles !== null;
+  }
 
   /**
    * Streams a tileset: { url } of its tileset.json, or { files } (a memoryStore's path -> bytes).
@@ -53,7 +55,8 @@ export class TilesetMode {
     tiles.setCamera(this.viewer.camera);
     tiles.setResolutionFromRenderer(this.viewer.camera, this.viewer.renderer);
     const redraw = () => this.viewer.requestRender();
-    for (const type of ['needs-update', 'load-model', 'dispose-model', 'tiles-load-end']) tiles.addEventListener(type, redraw);
+    for (const type of ['needs-update', 'load-model', 'dispose-model', 'tiles-load-end'])
+      tiles.addEventListener(type, redraw);
     this.tiles = tiles;
     this.holder.add(tiles.group);
     this.viewer.terrain.visible = false;

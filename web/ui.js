@@ -57,12 +57,25 @@ export function showMessage(html) {
 }
 
 export function escapeHtml(s) {
-  return String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+  return String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 }
 
 export function sampleSizes(sample) {
-  if (sample === 'fractal') return [[129, '129 x 129'], [257, '257 x 257'], [513, '513 x 513'], [1025, '1025 x 1025'], [2049, '2049 x 2049']];
-  if (sample === 'random') return [[5000, '5,000 points'], [20000, '20,000 points'], [100000, '100,000 points'], [500000, '500,000 points']];
+  if (sample === 'fractal')
+    return [
+      [129, '129 x 129'],
+      [257, '257 x 257'],
+      [513, '513 x 513'],
+      [1025, '1025 x 1025'],
+      [2049, '2049 x 2049'],
+    ];
+  if (sample === 'random')
+    return [
+      [5000, '5,000 points'],
+      [20000, '20,000 points'],
+      [100000, '100,000 points'],
+      [500000, '500,000 points'],
+    ];
   return [];
 }
 
@@ -82,7 +95,9 @@ export function renderTheory(figures, stats) {
   $('fig-ratio').textContent = log > 0 ? fixed(levelCount / log, 2) : '-';
   $('fig-nodes').textContent = Number.isFinite(stats.dagNodes) ? fixed(stats.dagNodes / n, 2) : '-';
   $('fig-edges').textContent = Number.isFinite(stats.dagEdges) ? fixed(stats.dagEdges / n, 2) : '-';
-  $('fig-memory').textContent = Number.isFinite(stats.memoryBytes) ? `${fixed(stats.memoryBytes / 2 ** 20, 1)} MiB` : '-';
+  $('fig-memory').textContent = Number.isFinite(stats.memoryBytes)
+    ? `${fixed(stats.memoryBytes / 2 ** 20, 1)} MiB`
+    : '-';
   const ms = Number.isFinite(stats.buildMs) ? stats.buildMs : figures.wallMs;
   $('fig-build').textContent = ms >= 1000 ? `${fixed(ms / 1000, 2)} s` : `${fixed(ms, 0)} ms`;
 }
@@ -90,14 +105,18 @@ export function renderTheory(figures, stats) {
 /** Bars of vertices per level on a log scale; the shown level highlighted. */
 export function renderChart(vertexCounts, current) {
   const svg = $('level-chart');
-  const W = 280, H = 80, pad = 4;
+  const W = 280,
+    H = 80,
+    pad = 4;
   const top = Math.log10(Math.max(...vertexCounts, 10));
   const bottom = Math.max(0, Math.log10(Math.max(Math.min(...vertexCounts), 1)) - 0.3);
   const w = (W - pad * 2) / vertexCounts.length;
-  svg.innerHTML = vertexCounts.map((c, i) => {
-    const h = Math.max(2, ((Math.log10(Math.max(c, 1)) - bottom) / (top - bottom || 1)) * (H - pad * 2));
-    return `<rect class="${i === current ? 'current' : ''}" x="${(pad + i * w + w * 0.12).toFixed(2)}" y="${(H - pad - h).toFixed(2)}" width="${(w * 0.76).toFixed(2)}" height="${h.toFixed(2)}"><title>level ${i}: ${fmt(c)} vertices</title></rect>`;
-  }).join('');
+  svg.innerHTML = vertexCounts
+    .map((c, i) => {
+      const h = Math.max(2, ((Math.log10(Math.max(c, 1)) - bottom) / (top - bottom || 1)) * (H - pad * 2));
+      return `<rect class="${i === current ? 'current' : ''}" x="${(pad + i * w + w * 0.12).toFixed(2)}" y="${(H - pad - h).toFixed(2)}" width="${(w * 0.76).toFixed(2)}" height="${h.toFixed(2)}"><title>level ${i}: ${fmt(c)} vertices</title></rect>`;
+    })
+    .join('');
 }
 
 export function highlightChart(current) {

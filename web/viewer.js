@@ -28,7 +28,12 @@ function isSoftwareRenderer(gl) {
 export class Viewer {
   constructor(canvas) {
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: true, powerPreference: 'high-performance' });
+    this.renderer = new THREE.WebGLRenderer({
+      canvas,
+      antialias: true,
+      alpha: true,
+      powerPreference: 'high-performance',
+    });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.softwareRendering = isSoftwareRenderer(this.renderer.getContext());
     this.scene = new THREE.Scene();
@@ -57,9 +62,14 @@ export class Viewer {
     this.scene.add(this.overlay);
 
     this.material = new THREE.MeshStandardMaterial({
-      vertexColors: true, flatShading: true, roughness: 0.92, metalness: 0,
+      vertexColors: true,
+      flatShading: true,
+      roughness: 0.92,
+      metalness: 0,
       side: THREE.DoubleSide,
-      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1, // wireframe on top without z-fighting
+      polygonOffset: true,
+      polygonOffsetFactor: 1,
+      polygonOffsetUnits: 1, // wireframe on top without z-fighting
     });
     this.wireMaterial = new THREE.LineBasicMaterial({ color: 0x0b0d10, transparent: true, opacity: WIRE_OPACITY });
     // A cut's wireframe draws every triangle's sides, so interior edges twice (web/edges.js): at this
@@ -98,7 +108,9 @@ export class Viewer {
     requestAnimationFrame(loop);
   }
 
-  requestRender() { this.needsRender = true; }
+  requestRender() {
+    this.needsRender = true;
+  }
 
   render() {
     this.needsRender = false;
@@ -132,7 +144,8 @@ export class Viewer {
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
     if (surface) {
-      for (const [name, array] of Object.entries(surface.attributes)) geometry.setAttribute(name, new THREE.BufferAttribute(array, KEPT_ATTRIBUTES[name]));
+      for (const [name, array] of Object.entries(surface.attributes))
+        geometry.setAttribute(name, new THREE.BufferAttribute(array, KEPT_ATTRIBUTES[name]));
     } else {
       geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(positions.length), 3));
     }
@@ -169,13 +182,21 @@ export class Viewer {
     }
     for (const a of this.wireAttributes.values()) a.dispose?.();
     this.wireAttributes.clear();
-    if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
+    if (this.wire) {
+      this.terrain.remove(this.wire);
+      this.wire.geometry.dispose();
+      this.wire = null;
+    }
     this.level = -1;
     this.cutShown = false;
   }
 
-  get levelCount() { return this.levelAttributes.length; }
-  levelIndices(i) { return this.levelAttributes[i].array; }
+  get levelCount() {
+    return this.levelAttributes.length;
+  }
+  levelIndices(i) {
+    return this.levelAttributes[i].array;
+  }
 
   /**
    * Switch the shown level: only the index attribute changes (each level's was built once). The
@@ -203,7 +224,9 @@ export class Viewer {
   }
 
   /** The triangles on screen: the cut's or the level's. */
-  shownIndices() { return this.cutShown ? this.cutIndex.array : this.levelIndices(this.level); }
+  shownIndices() {
+    return this.cutShown ? this.cutIndex.array : this.levelIndices(this.level);
+  }
 
   setWireframe(on) {
     this.wireframe = on;
@@ -282,7 +305,7 @@ export class Viewer {
     const radius = Math.max(size.length() / 2, 1e-6);
     const fov = THREE.MathUtils.degToRad(this.camera.fov);
     // A terrain may fill the view (its corners are flat); a model is kept whole, clear of the HUD.
-    const distance = radius / Math.sin(fov / 2) * (this.surface ? 1.1 : 0.8);
+    const distance = (radius / Math.sin(fov / 2)) * (this.surface ? 1.1 : 0.8);
     const dir = (this.surface ? new THREE.Vector3(-0.75, -0.6, 0.35) : new THREE.Vector3(0.35, -0.8, 0.62)).normalize();
     this.camera.position.copy(centre).addScaledVector(dir, distance);
     this.camera.near = distance / 200;
@@ -304,7 +327,11 @@ export class Viewer {
     this.surface?.dispose();
     this.surface = null;
     this.levelGroups = null;
-    if (this.wire) { this.terrain.remove(this.wire); this.wire.geometry.dispose(); this.wire = null; }
+    if (this.wire) {
+      this.terrain.remove(this.wire);
+      this.wire.geometry.dispose();
+      this.wire = null;
+    }
     this.wireAttributes.clear();
     this.levelAttributes = [];
     this.cutIndex = new GrowableIndex(); // the old attributes went with the old mesh

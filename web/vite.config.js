@@ -13,12 +13,20 @@ const repo = fileURLToPath(new URL('..', import.meta.url));
 function demoTileset() {
   return {
     name: 'demo-tileset',
-    buildStart: () => new Promise((resolve, reject) => {
-      const child = spawn(process.execPath, [`${repo}scripts/demo-tileset.mjs`], { cwd: repo, stdio: ['ignore', 'inherit', 'pipe'] });
-      let stderr = '';
-      child.stderr.on('data', (chunk) => { stderr += chunk; });
-      child.on('exit', (code) => (code === 0 ? resolve() : reject(new Error(`scripts/demo-tileset.mjs failed (${code}):\n${stderr}`))));
-    }),
+    buildStart: () =>
+      new Promise((resolve, reject) => {
+        const child = spawn(process.execPath, [`${repo}scripts/demo-tileset.mjs`], {
+          cwd: repo,
+          stdio: ['ignore', 'inherit', 'pipe'],
+        });
+        let stderr = '';
+        child.stderr.on('data', (chunk) => {
+          stderr += chunk;
+        });
+        child.on('exit', (code) =>
+          code === 0 ? resolve() : reject(new Error(`scripts/demo-tileset.mjs failed (${code}):\n${stderr}`)),
+        );
+      }),
   };
 }
 
@@ -40,10 +48,19 @@ export default defineConfig({
   optimizeDeps: {
     // The worker's dependencies are found late; list them so the first visit does not reload.
     include: [
-      'three', 'three-mesh-bvh', 'delaunator', '@mapbox/martini',
-      'three/addons/loaders/OBJLoader.js', 'three/addons/loaders/PLYLoader.js', 'three/addons/loaders/STLLoader.js',
-      'three/addons/loaders/GLTFLoader.js', 'three/addons/utils/BufferGeometryUtils.js',
-      '3d-tiles-renderer', '3d-tiles-renderer/plugins', 'geotiff', 'fast-png',
+      'three',
+      'three-mesh-bvh',
+      'delaunator',
+      '@mapbox/martini',
+      'three/addons/loaders/OBJLoader.js',
+      'three/addons/loaders/PLYLoader.js',
+      'three/addons/loaders/STLLoader.js',
+      'three/addons/loaders/GLTFLoader.js',
+      'three/addons/utils/BufferGeometryUtils.js',
+      '3d-tiles-renderer',
+      '3d-tiles-renderer/plugins',
+      'geotiff',
+      'fast-png',
     ],
   },
 });

@@ -56,8 +56,14 @@ async function load(id, source, sampleUrls) {
   progress(id, source.kind === 'file' ? `parsing ${source.name}...` : `making ${source.name}...`, 0.05);
   const mesh = source.kind === 'file' ? await fileMesh(library, source) : await sampleMesh(library, source, sampleUrls);
   // A surface mesh counts its own vertices and seam corners (web/mesh/surface-mesh.js).
-  const candidate = mesh.info.mode === 'surface' ? mesh
-    : { ...mesh, n: usedVertexCount(mesh.indices, mesh.positions.length / 3), corners: boundaryCorners(mesh.positions, mesh.indices) };
+  const candidate =
+    mesh.info.mode === 'surface'
+      ? mesh
+      : {
+          ...mesh,
+          n: usedVertexCount(mesh.indices, mesh.positions.length / 3),
+          corners: boundaryCorners(mesh.positions, mesh.indices),
+        };
   await build(id, [], [], candidate, true);
   // Only a mesh that built becomes current: a failed file leaves the shown one rebuildable.
   current = candidate;
@@ -69,9 +75,14 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
   const { positions, n } = mesh;
   const surface = mesh.info.mode === 'surface';
   // Planar: the mesh as it is. Surface: welded for the build, levels named in the file's own vertices.
-  const input = surface ? surfaceBuild(library, mesh, pinned, pinnedEdges)
-    : { positions, indices: mesh.indices, shown: (level) => level,
-      options: { mode: 'planar', pinned: Uint32Array.from(pinned), pinnedEdges: Uint32Array.from(pinnedEdges) } };
+  const input = surface
+    ? surfaceBuild(library, mesh, pinned, pinnedEdges)
+    : {
+        positions,
+        indices: mesh.indices,
+        shown: (level) => level,
+        options: { mode: 'planar', pinned: Uint32Array.from(pinned), pinnedEdges: Uint32Array.from(pinnedEdges) },
+      };
   // m: what the theory's log(n/m) counts as fixed. Seam vertices of a surface mesh are pinned too.
   const m = Math.max(1, surface ? pinned.length + mesh.corners : pinned.length || mesh.corners);
   // Progress is a guess: the level count is about log(n/m), so measure how far the vertex count
@@ -92,7 +103,12 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
       lastPost = now;
       const done = Math.log(Math.max(n / Math.max(vertexCount, 1), 1)) / span;
       const where = detail?.inWorkers ? ` in ${detail.regions.length} workers` : '';
-      progress(id, `building... round ${round}${where}`, 0.08 + 0.84 * Math.min(done, 1), detail?.inWorkers ? detail.regions : null);
+      progress(
+        id,
+        `building... round ${round}${where}`,
+        0.08 + 0.84 * Math.min(done, 1),
+        detail?.inWorkers ? detail.regions : null,
+      );
     },
   });
   const wallMs = performance.now() - t0;
@@ -101,7 +117,9 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
     progress(id, 'extracting levels...', 0.94);
     const levelCount = h.levelCount;
     const parts = [];
-    const vertexCounts = [], triangleCounts = [], groups = [];
+    const vertexCounts = [],
+      triangleCounts = [],
+      groups = [];
     let total = 0;
     for (let i = 0; i < levelCount; i++) {
       const level = h.level(i);
@@ -116,18 +134,34 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
     const all = new Uint32Array(total);
     const offsets = [];
     let at = 0;
-    for (const p of parts) { offsets.push(at); all.set(p, at); at += p.length; }
+    for (const p of parts) {
+      offsets.push(at);
+      all.set(p, at);
+      at += p.length;
+    }
     offsets.push(at);
     const extractMs = performance.now() - tExtract;
     const tPresence = performance.now();
     const presence = pinPresence(parts, positions.length / 3, pinned, pinnedEdges);
     const presenceMs = performance.now() - tPresence;
-    const mSource = surface ? (mesh.corners ? (pinned.length ? 'pins and seam vertices' : 'seam vertices') : 'pins')
-      : pinned.length ? 'pins' : 'boundary corners';
+    const mSource = surface
+      ? mesh.corners
+        ? pinned.length
+          ? 'pins and seam vertices'
+          : 'seam vertices'
+        : 'pins'
+      : pinned.length
+        ? 'pins'
+        : 'boundary corners';
     const figures = { n, m, mSource, corners: mesh.corners, levelCount, wallMs, extractMs, presenceMs };
     const message = {
-      type: 'built', id, levels: { buffer: all.buffer, offsets, vertexCounts, triangleCounts, groups: groups[0] ? groups : null },
-      figures, presence, pinned, pinnedEdges,
+      type: 'built',
+      id,
+      levels: { buffer: all.buffer, offsets, vertexCounts, triangleCounts, groups: groups[0] ? groups : null },
+      figures,
+      presence,
+      pinned,
+      pinnedEdges,
     };
     const transfer = [all.buffer];
     if (withMesh) {
@@ -136,7 +170,9 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
       message.mesh = { positions: copy, info: mesh.info };
       transfer.push(copy.buffer);
       if (surface) {
-        message.mesh.attributes = Object.fromEntries(Object.entries(mesh.attributes).map(([name, a]) => [name, a.slice()]));
+        message.mesh.attributes = Object.fromEntries(
+          Object.entries(mesh.attributes).map(([name, a]) => [name, a.slice()]),
+        );
         message.mesh.partVertices = mesh.partVertices;
         transfer.push(...Object.values(message.mesh.attributes).map((a) => a.buffer));
       }
@@ -156,7 +192,10 @@ async function build(id, pinned, pinnedEdges, mesh = current, withMesh = false) 
 /** The mesh another worker sends for a rebuild (a structured clone: that worker keeps its own). */
 function receiveMesh(port) {
   return new Promise((resolve) => {
-    port.onmessage = ({ data }) => { port.close(); resolve(data.mesh); };
+    port.onmessage = ({ data }) => {
+      port.close();
+      resolve(data.mesh);
+    };
   });
 }
 
@@ -170,9 +209,14 @@ function receiveMesh(port) {
 async function postMartini(id, mesh) {
   if (id !== latestId) return; // superseded while it was building
   if (!mesh.martini) {
-    const input = mesh.grid ? martiniInput(mesh.grid)
-      : { reason: mesh.info.mode === 'surface' ? 'Martini is not shown: it compares on height grids (planar mode) only.'
-        : 'Martini is not shown: it needs a height grid, and this mesh is not one.' };
+    const input = mesh.grid
+      ? martiniInput(mesh.grid)
+      : {
+          reason:
+            mesh.info.mode === 'surface'
+              ? 'Martini is not shown: it compares on height grids (planar mode) only.'
+              : 'Martini is not shown: it needs a height grid, and this mesh is not one.',
+        };
     if (input.reason) {
       mesh.martini = { points: null, note: input.reason };
     } else {
@@ -184,7 +228,8 @@ async function postMartini(id, mesh) {
           if (id !== latestId) return;
         }
         mesh.martini = { points, note: '' };
-      } catch (err) { // e.g. out of memory on a huge grid: the build shown is still fine
+      } catch (err) {
+        // e.g. out of memory on a huge grid: the build shown is still fine
         mesh.martini = { points: null, note: `Martini failed: ${err?.message ?? err}` };
       }
     }
@@ -195,9 +240,19 @@ async function postMartini(id, mesh) {
 onmessage = async ({ data }) => {
   // Cut requests and mesh hand-overs are answered at once, between Martini's steps; they are not
   // loads or builds, so they must not stop a Martini measurement as a newer request would.
-  if (data.type === 'cut') { serveCut(data); return; }
-  if (data.type === 'release-cut') { releaseCut(); return; }
-  if (data.type === 'send-mesh') { data.port.postMessage({ mesh: current }); data.port.close(); return; }
+  if (data.type === 'cut') {
+    serveCut(data);
+    return;
+  }
+  if (data.type === 'release-cut') {
+    releaseCut();
+    return;
+  }
+  if (data.type === 'send-mesh') {
+    data.port.postMessage({ mesh: current });
+    data.port.close();
+    return;
+  }
   const { id } = data;
   latestId = id;
   try {

@@ -11,26 +11,33 @@ export function boundaryCorners(positions, indices) {
   const fill = start.slice(0, n);
   const target = new Uint32Array(indices.length);
   for (let i = 0; i < indices.length; i += 3) {
-    for (let e = 0; e < 3; e++) target[fill[indices[i + e]]++] = indices[i + (e + 1) % 3];
+    for (let e = 0; e < 3; e++) target[fill[indices[i + e]]++] = indices[i + ((e + 1) % 3)];
   }
   const hasEdge = (a, b) => {
     for (let k = start[a]; k < start[a + 1]; k++) if (target[k] === b) return true;
     return false;
   };
   // On a disk every boundary vertex has one boundary edge out and one in.
-  const next = new Int32Array(n).fill(-1), prev = new Int32Array(n).fill(-1);
+  const next = new Int32Array(n).fill(-1),
+    prev = new Int32Array(n).fill(-1);
   for (let a = 0; a < n; a++) {
     for (let k = start[a]; k < start[a + 1]; k++) {
       const b = target[k];
-      if (!hasEdge(b, a)) { next[a] = b; prev[b] = a; }
+      if (!hasEdge(b, a)) {
+        next[a] = b;
+        prev[b] = a;
+      }
     }
   }
   let corners = 0;
   for (let v = 0; v < n; v++) {
-    const p = prev[v], q = next[v];
+    const p = prev[v],
+      q = next[v];
     if (p < 0 || q < 0) continue;
-    const ux = positions[3 * p] - positions[3 * v], uy = positions[3 * p + 1] - positions[3 * v + 1];
-    const wx = positions[3 * q] - positions[3 * v], wy = positions[3 * q + 1] - positions[3 * v + 1];
+    const ux = positions[3 * p] - positions[3 * v],
+      uy = positions[3 * p + 1] - positions[3 * v + 1];
+    const wx = positions[3 * q] - positions[3 * v],
+      wy = positions[3 * q + 1] - positions[3 * v + 1];
     if (ux * wy - uy * wx !== 0) corners++;
   }
   return corners;
@@ -40,7 +47,11 @@ export function boundaryCorners(positions, indices) {
 export function usedVertexCount(indices, vertexTotal) {
   const seen = new Uint8Array(vertexTotal);
   let count = 0;
-  for (const v of indices) if (!seen[v]) { seen[v] = 1; count++; }
+  for (const v of indices)
+    if (!seen[v]) {
+      seen[v] = 1;
+      count++;
+    }
   return count;
 }
 
@@ -53,7 +64,8 @@ export function pinPresence(levels, vertexTotal, pinned, pinnedEdges) {
   for (const v of pinned) pinnedMark[v] = 1;
   const wanted = new Set();
   for (let i = 0; i < pinnedEdges.length; i += 2) {
-    const a = pinnedEdges[i], b = pinnedEdges[i + 1];
+    const a = pinnedEdges[i],
+      b = pinnedEdges[i + 1];
     wanted.add(Math.min(a, b) * 4294967296 + Math.max(a, b));
   }
   const perLevel = [];
@@ -63,7 +75,8 @@ export function pinPresence(levels, vertexTotal, pinned, pinnedEdges) {
     const edgesFound = new Set();
     for (let i = 0; i < indices.length; i += 3) {
       for (let e = 0; e < 3; e++) {
-        const a = indices[i + e], b = indices[i + (e + 1) % 3];
+        const a = indices[i + e],
+          b = indices[i + ((e + 1) % 3)];
         present[a] = 1;
         if (wanted.size && pinnedMark[a] && pinnedMark[b]) {
           const k = Math.min(a, b) * 4294967296 + Math.max(a, b);

@@ -15,26 +15,49 @@ export function diamondSquare(size, seed = 1, roughness = 0.52) {
   const h = new Float64Array(size * size);
   const at = (x, y) => y * size + x;
   let amplitude = span * 0.35;
-  for (const [x, y] of [[0, 0], [span, 0], [0, span], [span, span]]) h[at(x, y)] = (rand() - 0.5) * amplitude;
+  for (const [x, y] of [
+    [0, 0],
+    [span, 0],
+    [0, span],
+    [span, span],
+  ])
+    h[at(x, y)] = (rand() - 0.5) * amplitude;
 
   for (let step = span; step > 1; step >>= 1) {
     const half = step >> 1;
     // Diamond step: the centre of each square is the mean of its corners plus noise.
     for (let y = half; y < size; y += step) {
       for (let x = half; x < size; x += step) {
-        const mean = (h[at(x - half, y - half)] + h[at(x + half, y - half)] +
-          h[at(x - half, y + half)] + h[at(x + half, y + half)]) / 4;
+        const mean =
+          (h[at(x - half, y - half)] +
+            h[at(x + half, y - half)] +
+            h[at(x - half, y + half)] +
+            h[at(x + half, y + half)]) /
+          4;
         h[at(x, y)] = mean + (rand() - 0.5) * amplitude;
       }
     }
     // Square step: edge midpoints are the mean of their (up to four) diamond neighbours plus noise.
     for (let y = 0; y < size; y += half) {
       for (let x = (y / half) % 2 === 0 ? half : 0; x < size; x += step) {
-        let sum = 0, count = 0;
-        if (x >= half) { sum += h[at(x - half, y)]; count++; }
-        if (x + half < size) { sum += h[at(x + half, y)]; count++; }
-        if (y >= half) { sum += h[at(x, y - half)]; count++; }
-        if (y + half < size) { sum += h[at(x, y + half)]; count++; }
+        let sum = 0,
+          count = 0;
+        if (x >= half) {
+          sum += h[at(x - half, y)];
+          count++;
+        }
+        if (x + half < size) {
+          sum += h[at(x + half, y)];
+          count++;
+        }
+        if (y >= half) {
+          sum += h[at(x, y - half)];
+          count++;
+        }
+        if (y + half < size) {
+          sum += h[at(x, y + half)];
+          count++;
+        }
         h[at(x, y)] = sum / count + (rand() - 0.5) * amplitude;
       }
     }
@@ -43,8 +66,12 @@ export function diamondSquare(size, seed = 1, roughness = 0.52) {
 
   // Shape it: shift to start at 0 and raise to a power so valleys are broad and peaks sharp, which
   // reads as mountains rather than as noise.
-  let lo = Infinity, hi = -Infinity;
-  for (const v of h) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const v of h) {
+    lo = Math.min(lo, v);
+    hi = Math.max(hi, v);
+  }
   const range = hi - lo || 1;
   const out = new Float32Array(size * size);
   const relief = span * 0.3;

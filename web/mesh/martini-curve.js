@@ -17,10 +17,13 @@ const isPowerOfTwo = (n) => n >= 2 && (n & (n - 1)) === 0;
  * lib/terrain.js padTileToGrid does). Returns { size, heights } or { reason } saying why not.
  */
 export function martiniInput({ width, height, heights }) {
-  if (width !== height) return { reason: `Martini is not shown: it needs a square grid, and this one is ${width}\u00d7${height}.` };
+  if (width !== height)
+    return { reason: `Martini is not shown: it needs a square grid, and this one is ${width}\u00d7${height}.` };
   if (isPowerOfTwo(width - 1)) return { size: width, heights };
   if (isPowerOfTwo(width)) return { size: width + 1, heights: padTileToGrid(heights, width) };
-  return { reason: `Martini is not shown: it needs a 2^k or 2^k+1 square grid, and this one is ${width}\u00d7${height}.` };
+  return {
+    reason: `Martini is not shown: it needs a 2^k or 2^k+1 square grid, and this one is ${width}\u00d7${height}.`,
+  };
 }
 
 /**
@@ -29,8 +32,12 @@ export function martiniInput({ width, height, heights }) {
  * so the curve of a mesh can be kept across rebuilds with other pins.
  */
 export function martiniThresholds(heights, { decades = 4.5, perDecade = 4 } = {}) {
-  let lo = Infinity, hi = -Infinity;
-  for (const h of heights) { if (h < lo) lo = h; if (h > hi) hi = h; }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const h of heights) {
+    if (h < lo) lo = h;
+    if (h > hi) hi = h;
+  }
   const top = (hi - lo) / 2;
   if (!(top > 0)) return [0]; // flat: one mesh, error 0
   const out = [];
@@ -56,7 +63,8 @@ export function* martiniCurve(grid, input, thresholds) {
     // beyond the input, so measuring over the input's width x height samples ignores them.
     const positions = new Float32Array((vertices.length / 2) * 3);
     for (let v = 0; v < vertices.length / 2; v++) {
-      const x = vertices[2 * v], y = vertices[2 * v + 1];
+      const x = vertices[2 * v],
+        y = vertices[2 * v + 1];
       positions[3 * v] = x;
       positions[3 * v + 1] = y;
       positions[3 * v + 2] = input.heights[y * input.size + x];

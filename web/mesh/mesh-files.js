@@ -30,7 +30,11 @@ function concatPositions(parts) {
   let at = 0;
   for (const g of parts) {
     const p = g.attributes.position;
-    for (let i = 0; i < p.count; i++, at += 3) { all[at] = p.getX(i); all[at + 1] = p.getY(i); all[at + 2] = p.getZ(i); }
+    for (let i = 0; i < p.count; i++, at += 3) {
+      all[at] = p.getX(i);
+      all[at + 1] = p.getY(i);
+      all[at + 2] = p.getZ(i);
+    }
   }
   return all;
 }
@@ -55,9 +59,13 @@ export function weld(soup) {
   const indices = new Uint32Array(raw.length);
   let t = 0;
   for (let i = 0; i < raw.length; i += 3) {
-    const a = raw[i], b = raw[i + 1], c = raw[i + 2];
+    const a = raw[i],
+      b = raw[i + 1],
+      c = raw[i + 2];
     if (a === b || b === c || a === c) continue;
-    indices[t++] = a; indices[t++] = b; indices[t++] = c;
+    indices[t++] = a;
+    indices[t++] = b;
+    indices[t++] = c;
   }
   return { positions, indices: indices.slice(0, t) };
 }
@@ -88,24 +96,33 @@ function indexedParts(parts, names) {
     out.setAttribute('position', new Float32BufferAttribute(concatPositions([g]), 3));
     const count = g.attributes.position.count;
     for (const name of names) {
-      const size = KEPT_ATTRIBUTES[name], source = g.attributes[name];
+      const size = KEPT_ATTRIBUTES[name],
+        source = g.attributes[name];
       // A part without an attribute that others have gets neutral values: white, UV 0, flat normals.
       const array = new Float32Array(count * size).fill(name === 'color' ? 1 : 0);
       if (source) {
-        for (let i = 0; i < count; i++) for (let k = 0; k < size && k < source.itemSize; k++) array[i * size + k] = source.getComponent(i, k);
+        for (let i = 0; i < count; i++)
+          for (let k = 0; k < size && k < source.itemSize; k++) array[i * size + k] = source.getComponent(i, k);
       }
       out.setAttribute(name, new Float32BufferAttribute(array, size));
     }
     if (names.includes('normal') && !g.attributes.normal) out.computeVertexNormals();
     return mergeVertices(out, tolerance(out));
   });
-  let vertices = 0, corners = 0;
-  for (const g of merged) { vertices += g.attributes.position.count; corners += g.index.count; }
+  let vertices = 0,
+    corners = 0;
+  for (const g of merged) {
+    vertices += g.attributes.position.count;
+    corners += g.index.count;
+  }
   const positions = new Float32Array(vertices * 3);
-  const attributes = Object.fromEntries(names.map((name) => [name, new Float32Array(vertices * KEPT_ATTRIBUTES[name])]));
+  const attributes = Object.fromEntries(
+    names.map((name) => [name, new Float32Array(vertices * KEPT_ATTRIBUTES[name])]),
+  );
   const indices = new Uint32Array(corners);
   const partVertices = [];
-  let v0 = 0, c0 = 0;
+  let v0 = 0,
+    c0 = 0;
   for (const g of merged) {
     positions.set(g.attributes.position.array, v0 * 3);
     for (const name of names) attributes[name].set(g.attributes[name].array, v0 * KEPT_ATTRIBUTES[name]);

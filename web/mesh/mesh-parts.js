@@ -9,7 +9,12 @@ export const KEPT_ATTRIBUTES = { normal: 3, uv: 2, uv1: 2, color: 3 };
 
 export function parseGltf(buffer) {
   return new Promise((resolve, reject) => {
-    new GLTFLoader().parse(buffer, '', (gltf) => resolve(gltf.scene), (err) => reject(err instanceof Error ? err : new Error(String(err?.message ?? err))));
+    new GLTFLoader().parse(
+      buffer,
+      '',
+      (gltf) => resolve(gltf.scene),
+      (err) => reject(err instanceof Error ? err : new Error(String(err?.message ?? err))),
+    );
   });
 }
 

@@ -5,7 +5,12 @@ import { createRng } from '../../lib/random.js';
 
 /** Rolling hills: a few Gaussian bumps plus gentle waves, deterministic. */
 function hills(x, y) {
-  const bumps = [[0.3, 0.35, 0.16, 0.9], [0.7, 0.6, 0.2, 0.7], [0.45, 0.8, 0.1, 0.5], [0.8, 0.2, 0.12, 0.4]];
+  const bumps = [
+    [0.3, 0.35, 0.16, 0.9],
+    [0.7, 0.6, 0.2, 0.7],
+    [0.45, 0.8, 0.1, 0.5],
+    [0.8, 0.2, 0.12, 0.4],
+  ];
   let z = 0.06 * Math.sin(9 * x) * Math.cos(7 * y);
   for (const [cx, cy, r, a] of bumps) z += a * Math.exp(-((x - cx) ** 2 + (y - cy) ** 2) / (2 * r * r));
   return z;
@@ -29,7 +34,8 @@ export function randomPointMesh(count, seed = 7) {
   const delaunay = new Delaunator(xy);
   const positions = new Float32Array(count * 3);
   for (let i = 0; i < count; i++) {
-    const x = xy[2 * i], y = xy[2 * i + 1];
+    const x = xy[2 * i],
+      y = xy[2 * i + 1];
     positions[3 * i] = x;
     positions[3 * i + 1] = y;
     positions[3 * i + 2] = hills(x / extent, y / extent) * extent * 0.25;

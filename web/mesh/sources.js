@@ -26,7 +26,11 @@ async function imageMesh(blob, name) {
   const cellSize = grey ? 1 : FUJI_CELL_METRES;
   return {
     ...terrainMesh(imageRowsToGrid(raster, width, height), width, height, cellSize),
-    info: { name, kind: grey ? `grey-scale heightmap ${width}x${height}` : `terrain-RGB ${width}x${height}`, unit: grey ? '' : 'm' },
+    info: {
+      name,
+      kind: grey ? `grey-scale heightmap ${width}x${height}` : `terrain-RGB ${width}x${height}`,
+      unit: grey ? '' : 'm',
+    },
   };
 }
 
@@ -67,11 +71,17 @@ export async function sampleMesh(lod, { name, size }, sampleUrls) {
   if (name === 'fractal') {
     const side = Number(size) || 513;
     const heights = diamondSquare(side, 20240611);
-    return { ...terrainMesh(heights, side, side, 1), info: { name: `fractal ${side}x${side}`, kind: 'diamond-square', unit: '' } };
+    return {
+      ...terrainMesh(heights, side, side, 1),
+      info: { name: `fractal ${side}x${side}`, kind: 'diamond-square', unit: '' },
+    };
   }
   if (name === 'random') {
     const count = Number(size) || 20000;
-    return { ...randomPointMesh(count), info: { name: `${count.toLocaleString('en-US')} random points`, kind: 'Delaunay (delaunator)', unit: '' } };
+    return {
+      ...randomPointMesh(count),
+      info: { name: `${count.toLocaleString('en-US')} random points`, kind: 'Delaunay (delaunator)', unit: '' },
+    };
   }
   throw new Error(`unknown sample "${name}"`);
 }
@@ -83,11 +93,14 @@ export async function fileMesh(lod, { name, buffer }, { surface = false } = {}) 
     // The browser's decoder draws a PNG cut short as far as it goes: refuse it instead of building
     // a terrain from a partly blank image.
     const bytes = new Uint8Array(buffer);
-    if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) checkPngEnd(bytes, `"${name}"`);
+    if (bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47)
+      checkPngEnd(bytes, `"${name}"`);
     return imageMesh(new Blob([buffer]), name);
   }
   if (!MESH_EXTENSIONS.includes(ext)) {
-    throw new Error(`"${name}": unknown file type. Use a terrain-RGB or grey-scale image (PNG), or an OBJ, PLY, STL, glTF or GLB mesh.`);
+    throw new Error(
+      `"${name}": unknown file type. Use a terrain-RGB or grey-scale image (PNG), or an OBJ, PLY, STL, glTF or GLB mesh.`,
+    );
   }
   const parsed = await parseMeshFile(ext, buffer);
   // glTF is y-up by convention, so try y first there; otherwise z first (GIS, CAD, most terrain tools).
@@ -96,7 +109,11 @@ export async function fileMesh(lod, { name, buffer }, { surface = false } = {}) 
     const { positions, indices } = parsed.welded();
     try {
       const { axis, positions: projected } = findUpAxis(lod, positions, indices, order);
-      return { positions: projected, indices, info: { name, kind: `${ext.toUpperCase()} mesh, up axis ${axis}`, unit: '', axis } };
+      return {
+        positions: projected,
+        indices,
+        info: { name, kind: `${ext.toUpperCase()} mesh, up axis ${axis}`, unit: '', axis },
+      };
     } catch (err) {
       if (!err?.notHeightField) throw err;
       // Not a height field along any axis: built in space instead (surface mode).
@@ -105,5 +122,10 @@ export async function fileMesh(lod, { name, buffer }, { surface = false } = {}) 
   // Which way is up is only a matter of looking at it here: STL (3D printing, CAD) is z-up, glTF,
   // OBJ and PLY usually y-up.
   const up = ext === 'stl' ? 'z' : 'y';
-  return surfaceMesh(lod, parsed.parts(), { name, kind: `${ext.toUpperCase()} mesh, surface mode (not a height field)`, unit: '', up });
+  return surfaceMesh(lod, parsed.parts(), {
+    name,
+    kind: `${ext.toUpperCase()} mesh, surface mode (not a height field)`,
+    unit: '',
+    up,
+  });
 }

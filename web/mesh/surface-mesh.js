@@ -28,7 +28,9 @@ export function surfaceMesh(lod, display, info) {
   const split = weld.positions.length < positions.length;
   const mesh = {
     ...display,
-    build: split ? { positions: weld.positions, indices: weld.indices, seamEdges: weld.seamEdges, welded: weld.welded } : null,
+    build: split
+      ? { positions: weld.positions, indices: weld.indices, seamEdges: weld.seamEdges, welded: weld.welded }
+      : null,
     n: distinct(split ? weld.indices : indices),
     corners: split ? distinct(weld.seamEdges) : 0,
     info: { ...info, mode: 'surface', seamEdges: weld.seamEdges.length / 2 },
@@ -54,7 +56,9 @@ export function surfaceBuild(lod, mesh, pinned, pinnedEdges) {
   const { build } = mesh;
   if (!build) {
     return {
-      positions: mesh.positions, indices: mesh.indices, shown: (level) => level,
+      positions: mesh.positions,
+      indices: mesh.indices,
+      shown: (level) => level,
       options: { mode: 'surface', pinned: Uint32Array.from(pinned), pinnedEdges: Uint32Array.from(pinnedEdges) },
     };
   }
@@ -64,8 +68,14 @@ export function surfaceBuild(lod, mesh, pinned, pinnedEdges) {
   for (let i = 0; i < pinnedEdges.length; i++) edges[seamEdges.length + i] = welded[pinnedEdges[i]];
   const unweld = unwelder(lod, mesh);
   return {
-    positions: build.positions, indices: build.indices, shown: (level) => unweld(level),
-    options: { mode: 'surface', pinned: Uint32Array.from(new Set(Array.from(pinned, (v) => welded[v]))), pinnedEdges: edges },
+    positions: build.positions,
+    indices: build.indices,
+    shown: (level) => unweld(level),
+    options: {
+      mode: 'surface',
+      pinned: Uint32Array.from(new Set(Array.from(pinned, (v) => welded[v]))),
+      pinnedEdges: edges,
+    },
   };
 }
 
@@ -82,15 +92,24 @@ export function groupByPart(mesh, level) {
   const firstVertex = [0];
   for (let p = 1; p < parts.length; p++) firstVertex.push(firstVertex[p - 1] + parts[p - 1]);
   const partOf = (v) => {
-    let lo = 0, hi = parts.length - 1;
-    while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (firstVertex[mid] <= v) lo = mid; else hi = mid - 1; }
+    let lo = 0,
+      hi = parts.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (firstVertex[mid] <= v) lo = mid;
+      else hi = mid - 1;
+    }
     return lo;
   };
   const seen = new Uint8Array(parts.length);
   const count = new Uint32Array(parts.length + 1);
   const triangles = level.length / 3;
   const part = new Uint32Array(triangles);
-  for (let t = 0; t < triangles; t++) { part[t] = partOf(level[3 * t]); count[part[t] + 1]++; seen[part[t]] = 1; }
+  for (let t = 0; t < triangles; t++) {
+    part[t] = partOf(level[3 * t]);
+    count[part[t] + 1]++;
+    seen[part[t]] = 1;
+  }
   for (let p = 0; p < parts.length; p++) count[p + 1] += count[p];
   const groups = [];
   for (let p = 0; p < parts.length; p++) if (seen[p]) groups.push([3 * count[p], 3 * (count[p + 1] - count[p]), p]);
@@ -98,7 +117,9 @@ export function groupByPart(mesh, level) {
   const fill = count.slice(0, parts.length);
   for (let t = 0; t < triangles; t++) {
     const at = 3 * fill[part[t]]++;
-    out[at] = level[3 * t]; out[at + 1] = level[3 * t + 1]; out[at + 2] = level[3 * t + 2];
+    out[at] = level[3 * t];
+    out[at + 1] = level[3 * t + 1];
+    out[at + 2] = level[3 * t + 2];
   }
   level.set(out);
   return groups;

@@ -38,8 +38,8 @@ export function findUpAxis(lod, positions, indices, order = ['z', 'y', 'x']) {
   }
   const error = new Error(
     'This mesh is not a height field: seen from above along x, y or z it is never a planar triangulation ' +
-    'of a disk (no overlaps, one piece, one boundary), so planar simplification cannot run on it. ' +
-    `Details - ${reasons.join('; ')}.`,
+      'of a disk (no overlaps, one piece, one boundary), so planar simplification cannot run on it. ' +
+      `Details - ${reasons.join('; ')}.`,
   );
   error.notHeightField = true;
   throw error;
