@@ -8,7 +8,7 @@
 // wasm/hierarchy.js; native handles are owned as in wasm/handles.js.
 
 import { createOptionChecks } from './options.js';
-import { createInputChecks } from './input-checks.js';
+import { createInputChecks, handOverInput } from './input-checks.js';
 import { createReserve } from './memory-reserve.js';
 import { createTriangulationClass } from './triangulation.js';
 import { createHierarchyClass } from './hierarchy.js';
@@ -38,7 +38,8 @@ export function createApi(Module, platform) {
 
   function buildHierarchy(positions, indices, userOptions) {
     const where = 'buildHierarchy';
-    const { o, idx, pinned, pinnedEdges } = checkInput(positions, indices, userOptions, where);
+    const input = checkInput(positions, indices, userOptions, where);
+    const { o, idx } = input;
     if (o.signal?.aborted) throw abortError(o.signal);
 
     const vertexCount = positions.length / o.stride;
@@ -48,24 +49,7 @@ export function createApi(Module, platform) {
     const handle = new Module.HierarchyHandle();
     let message;
     try {
-      // Positions go over as given, in one bulk copy; the bindings split them into what the core keeps.
-      const blocks = [copyOf(positions), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)];
-      message = handOver(blocks, (p, i, pin, edges) =>
-        handle.build(
-          p,
-          o.stride,
-          vertexCount,
-          positions instanceof Float64Array,
-          i,
-          idx.length / 3,
-          pin,
-          pinned.length,
-          edges,
-          pinnedEdges.length / 2,
-          o.core,
-          progress,
-        ),
-      );
+      message = handOverInput(heap, input, (...args) => handle.build(...args, progress));
     } catch (error) {
       handle.delete();
       throw error;

@@ -11,6 +11,7 @@ import { WorkerPool, checkWorkerCount } from './worker-pool.js';
 import { sliceOut } from './heap.js';
 import { describe } from './describe.js';
 import { progressCallback } from './progress.js';
+import { handOverInput } from './input-checks.js';
 
 // Below this many triangles regions do not pay for their messages: the build runs in this thread.
 const MIN_TRIANGLES_IN_WORKERS = 20000;
@@ -78,23 +79,7 @@ export function createAsyncBuild({
     o.signal?.addEventListener('abort', onAbort);
     let regionsInUse = 0;
     try {
-      const { positions: p, idx, pinned, pinnedEdges, vertexCount } = input;
-      const message = handOver([copyOf(p), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)], (pp, ii, pin, edges) =>
-        main.start(
-          pp,
-          o.stride,
-          vertexCount,
-          p instanceof Float64Array,
-          ii,
-          idx.length / 3,
-          pin,
-          pinned.length,
-          edges,
-          pinnedEdges.length / 2,
-          o.core,
-          workers,
-        ),
-      );
+      const message = handOverInput({ copyOf, handOver }, input, (...args) => main.start(...args, workers));
       if (message) throw new Error(`${where}: ${message}`);
       const surface = main.isSurface();
       const call = (r, kind, payload, transfer) => pool.call(r, kind, { build, region: r, ...payload }, { transfer });

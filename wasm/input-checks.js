@@ -46,3 +46,28 @@ export function createInputChecks(options, describe) {
 
   return { checkPositions, toUint32, checkIndices, checkInput };
 }
+
+/**
+ * Hands a checked input (checkInput's) to a native build through the heap, in one bulk copy per
+ * array (the bindings split the positions into what the core keeps): calls call(positions, stride,
+ * vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount,
+ * coreOptions) with heap pointers and returns what it returns.
+ */
+export function handOverInput({ copyOf, handOver }, input, call) {
+  const { o, positions, idx, pinned, pinnedEdges, vertexCount } = input;
+  return handOver([copyOf(positions), copyOf(idx), copyOf(pinned), copyOf(pinnedEdges)], (p, i, pin, edges) =>
+    call(
+      p,
+      o.stride,
+      vertexCount,
+      positions instanceof Float64Array,
+      i,
+      idx.length / 3,
+      pin,
+      pinned.length,
+      edges,
+      pinnedEdges.length / 2,
+      o.core,
+    ),
+  );
+}
