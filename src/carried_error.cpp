@@ -12,6 +12,26 @@ namespace rlod {
 
 CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()), lists_(t) {}
 
+double CarriedError::maxError() const {
+  if (!indexed()) return lists_.maxError(t_);
+  float worst = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s)
+    if (t_.slotAlive(s)) worst = std::max(worst, live_.error[s]);
+  return worst;
+}
+
+void CarriedError::compactAlongside() {
+  if (!indexed()) return lists_.compactAlongside(t_);
+  uint32_t to = 0;
+  for (uint32_t s = 0; s < t_.slotCount(); ++s) {
+    if (!t_.slotAlive(s)) continue;
+    live_.error[to] = live_.error[s], live_.worst[to] = live_.worst[s], live_.count[to] = live_.count[s];
+    for (int k = 0; k < 3; ++k) live_.owns[3 * to + k] = live_.owns[3 * s + k];
+    ++to;
+  }
+  live_.error.resize(to), live_.worst.resize(to), live_.count.resize(to), live_.owns.resize(3 * size_t{to});
+}
+
 // ---- Planes ----
 
 CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2) {
@@ -46,6 +66,14 @@ void CarriedError::load(const Star& star) const {
   centre_ = {xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center), -1};
   // Read once here, not per target: each head is a likely cache miss.
   ownsNothing_ = singles_ = true;
+  if (indexed()) {
+    for (int32_t slot : star.slots) {
+      const uint8_t count = live_.count[slot];
+      if (count) ownsNothing_ = false;
+      if (count > 1) singles_ = false;
+    }
+    return;
+  }
   for (int32_t slot : star.slots) {
     const uint32_t head = lists_.head(slot);
     if (head == kNone) continue;
@@ -168,6 +196,7 @@ double CarriedError::centreError(const Star& star, int target) const {
 }
 
 double CarriedError::fanCost(const Star& star, int target, double bound) const {
+  if (indexed()) return indexedFanCost(star, target, bound);
   loadFan(star, target);
   loadPlanes();
   // The centre, then each triangle's worst point (first in its list): the likeliest maxima.
@@ -267,6 +296,7 @@ void CarriedError::loadPlanPlanes(const Star& star, const std::vector<int32_t>& 
 }
 
 double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangles) const {
+  if (indexed()) return indexedCost(star, triangles);
   loadPlanPlanes(star, triangles);
   auto errorAt = [&](uint32_t p) {
     const double x = xyz_.x(p), y = xyz_.y(p);
@@ -300,6 +330,7 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   } else {
     loadPlanPlanes(star, triangles);
   }
+  if (indexed()) return indexedDeal(star, triangles, newSlots, fan, centreCone);
   // Lists are moved, not copied (a star of a coarse level may own most of the points).
   lists_.beginDeal(count, t_.slotCount());
   auto forEachOf = [&](int32_t slot, auto visit) {

@@ -16,9 +16,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "point_lists.h"
+#include "residual_tree.h"
 #include "star.h"
 #include "triangulation.h"
 
@@ -40,7 +42,15 @@ class CarriedError {
   double centreError(const Star& star, int target) const;
   bool ownsNothing() const { return ownsNothing_; }
   // Reads the slot's list head and its first point (see Triangulation::touch); the value means nothing.
-  int32_t touch(uint32_t slot) const { return lists_.touch(slot); }
+  int32_t touch(uint32_t slot) const { return indexed() ? 0 : lists_.touch(slot); }
+
+  // From here on the lists are dropped: every measure goes through a residual tree of the samples
+  // (residual_tree.h) built now over the live vertices and the listed points, and each live triangle
+  // keeps only its error, its worst point, whether it owns none, one or more, and per edge whether
+  // the points on it are its own (carried_error_indexed.cpp). The measures are the same, bit for
+  // bit. False (nothing changed) when the lists do not give each edge's points to one side.
+  bool switchToIndex();
+  bool indexed() const { return tree_ != nullptr; }
   // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
   double cost(const Star& star, const std::vector<int32_t>& triangles) const;
 
@@ -49,16 +59,19 @@ class CarriedError {
   double deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots);
 
   // The largest error of a live triangle: the level's maximum vertical error against the input.
-  double maxError() const { return lists_.maxError(t_); }
-  // A live triangle's stored error and its points (for tests and the hierarchy's cuts).
-  double triangleError(uint32_t slot) const { return lists_.triangleError(static_cast<int32_t>(slot)); }
+  double maxError() const;
+  // A live triangle's stored error and its points (for tests and the hierarchy's cuts; no points
+  // once indexed).
+  double triangleError(uint32_t slot) const {
+    return indexed() ? live_.error[slot] : lists_.triangleError(static_cast<int32_t>(slot));
+  }
   template <typename Visit>
   void forEachPoint(uint32_t slot, Visit visit) const {
     lists_.forEachPoint(static_cast<int32_t>(slot), visit);
   }
   // Renumbers the per-triangle data as Triangulation::compact() will renumber its slots; call it
   // just before that.
-  void compactAlongside() { lists_.compactAlongside(t_); }
+  void compactAlongside();
   // The lists themselves, to hand a region's points over (region_session.h).
   PointLists& lists() { return lists_; }
   const PointLists& lists() const { return lists_; }
@@ -107,6 +120,35 @@ class CarriedError {
   // triangle holding a point.
   void loadPlanPlanes(const Star& star, const std::vector<int32_t>& triangles) const;
   int triangleOf(const Star& star, const std::vector<int32_t>& triangles, double x, double y) const;
+
+  // ---- Indexed (carried_error_indexed.cpp) ----
+  struct StarRegion;
+  struct TriangleRegion;
+  double indexedFanCost(const Star& star, int target, double bound) const;
+  double indexedCost(const Star& star, const std::vector<int32_t>& triangles) const;
+  double indexedDeal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots,
+                     bool fan, int centreCone);
+  // Whether the points on the edge of half-edge h belong to its triangle, and the same for the
+  // star's sectors: link edge j, and spoke centre -> link[j] as an edge of sector j.
+  bool ownsEdge(int32_t h) const { return live_.owns[h] != 0; }
+  bool starOwnsLinkEdge(const Star& star, int j) const { return star.outer[j] < 0 || !ownsEdge(star.outer[j]); }
+  // Per live slot once indexed: its error (as lists_ gave it: rounded up), its worst point
+  // (kNone when none), how many points it owns (0, 1, 2: more), and per half-edge owns.
+  struct Live {
+    std::vector<float> error;
+    std::vector<uint32_t> worst;
+    std::vector<uint8_t> count;
+    std::vector<uint8_t> owns;
+    void resize(size_t slots) {
+      if (slots <= error.size()) return;
+      error.resize(slots, 0), worst.resize(slots, PointLists::kNone), count.resize(slots, 0), owns.resize(3 * slots, 0);
+    }
+  };
+  Live live_;
+  std::unique_ptr<ResidualTree> tree_;
+  mutable std::vector<int32_t> sectorEdge_;       // per sector: its half-edge centre -> link[j]
+  mutable std::vector<ResidualTree::Plane> boundPlanes_;
+  mutable std::vector<double> coneBox_;           // 4 per plane: x0, y0, x1, y1
 
   const Triangulation& t_;
   const Coordinates& xyz_;

@@ -33,6 +33,16 @@ class PlanarMode {
   void startErrors();
   bool carriesError() const { return errors_ != nullptr; }
   Options adjust(const Options& options, uint32_t /*vertexCount*/) const { return options; }
+  // Lets the carried error drop its lists for the residual tree once a level has fewer than
+  // 1/kIndexFrom of the input's vertices (CarriedError::switchToIndex): the rounds of one instance
+  // allow it (round_loop.h); regions of a build in workers, which hand their points over, do not.
+  static constexpr uint32_t kIndexFrom = 16;
+  void allowIndex() { allowIndex_ = true; }
+  void startRound(uint32_t vertexCount) {
+    if (allowIndex_ && errors_ && !errors_->indexed() &&
+        static_cast<uint64_t>(vertexCount) * kIndexFrom <= t_.inputVertexCount() && !errors_->switchToIndex())
+      allowIndex_ = false;
+  }
   // A vertex whose star changed keeps its stale price until it comes up.
   bool guess(uint32_t /*v*/, const Options& /*options*/) { return true; }
   // Plans v (and under byError prices it): false when it cannot move. The plan is left in the
@@ -67,7 +77,7 @@ class PlanarMode {
     if (errors_) errors_->compactAlongside();
   }
   // The carried points, for a region's hand-over (null without carried errors).
-  PointLists* pointLists() { return errors_ ? &errors_->lists() : nullptr; }
+  PointLists* pointLists() { return errors_ && !errors_->indexed() ? &errors_->lists() : nullptr; }
 
  private:
   bool mayMove(uint32_t v, const Options& options) const;
@@ -80,6 +90,7 @@ class PlanarMode {
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of priceByError()
   std::vector<float> starErrors_;
   double contractionError_ = 0;
+  bool allowIndex_ = false;
 };
 
 }  // namespace rlod

@@ -88,6 +88,13 @@ class PointLists {
     head_[slot] = p;
   }
   void finishPlacing(const Triangulation& t);
+  // Frees every list (CarriedError::switchToIndex); nothing may be read afterwards.
+  void release() {
+    head_ = ReallocArray<uint32_t>();
+    std::vector<Point>().swap(points_);
+    std::vector<uint32_t>().swap(dealtHead_);
+    std::vector<float>().swap(dealtWorst_);
+  }
 
  private:
   // Band b holds errors in (worst / 2^(b+1), worst / 2^b], the last band everything smaller.

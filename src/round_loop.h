@@ -24,6 +24,7 @@ template <typename Mode>
 Status runRounds(Triangulation& t, Rounds<Mode>& rounds, const BuildPolicy& policy, HierarchyAssembler& assembler,
                  HierarchyRecorder& recorder, const Progress& progress) {
   int idleRounds = 0;
+  rounds.allowIndex();  // nothing hands this instance's points over any more
   while (policy.mayContinue(assembler.levelCount(), callerVertexCount(t))) {
     const uint32_t vertices = t.vertexCount();
     const uint32_t chosen = rounds.select(policy.roundFor(assembler.levelCount(), vertices));

@@ -59,6 +59,7 @@ void Rounds<Mode>::beginRound(const Options& given, uint32_t levelVertexCount) {
     aliveListed_ = true;
   }
   const Options options = mode_.adjust(given, levelVertexCount);
+  mode_.startRound(t_.vertexCount());
   const bool sameOptions = cacheValid_ && cachedFor_.maxDegree == options.maxDegree &&
                            cachedFor_.maxSteps == options.maxSteps && cachedFor_.keepBoundary == options.keepBoundary &&
                            cachedFor_.priority == options.priority && cachedFor_.maxNormalTurn == options.maxNormalTurn;

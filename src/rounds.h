@@ -74,6 +74,9 @@ class Rounds : private StarListener {
     if (cost_.empty()) cost_.assign(state_.size(), -1.0f);
   }
   PointLists* pointLists() { return mode_.pointLists(); }
+  // Lets the mode trade its lists for a static index of the input (planar_mode.h, allowIndex): for
+  // rounds whose points nobody hands over.
+  void allowIndex() { mode_.allowIndex(); }
   bool hasPrices() const { return !cost_.empty(); }
   float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }
   void setPrice(uint32_t v, float price) { cost_[v] = price; }

@@ -80,6 +80,9 @@ class SurfaceMode {
   double triangleError(uint32_t slot) const { return error_.triangleError(static_cast<int32_t>(slot)); }
   void compactAlongside() { error_.compactAlongside(); }
   PointLists* pointLists() { return &error_.lists(); }
+  // Surface errors keep their lists (planar_mode.h's residual tree is for heights over a plane).
+  void allowIndex() {}
+  void startRound(uint32_t /*vertexCount*/) {}
 
  private:
   bool mayMove(uint32_t v, const Options& options);
