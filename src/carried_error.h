@@ -147,8 +147,10 @@ class CarriedError {
   Live live_;
   std::unique_ptr<ResidualTree> tree_;
   mutable std::vector<int32_t> sectorEdge_;       // per sector: its half-edge centre -> link[j]
+  mutable std::vector<double> sectorCap_;         // per sector: a bound of its points' new errors
   mutable std::vector<ResidualTree::Plane> boundPlanes_;
-  mutable std::vector<double> coneBox_;           // 4 per plane: x0, y0, x1, y1
+  mutable std::vector<double> coneCorners_;       // 6 per plane: its triangle's x, y three times
+  mutable double coneReach_ = 0;                  // how far outside its triangle a plane may measure
 
   const Triangulation& t_;
   const Coordinates& xyz_;

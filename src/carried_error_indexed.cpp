@@ -65,6 +65,8 @@ struct CarriedError::StarRegion {
   const std::vector<int32_t>* triangles;  // kPlan
   std::vector<Corners> sectors;
   double x0, y0, x1, y1;  // the star's box
+  const double* caps = nullptr;  // per sector, when known: no point of it errs more
+  mutable uint64_t touched = 0;  // the sectors the last classified box may meet (the first 64)
 
   StarRegion(const CarriedError& owner, const Star& s, Measure m, const std::vector<int32_t>* plan)
       : e(owner), star(s), measure(m), triangles(plan) {
@@ -89,28 +91,42 @@ struct CarriedError::StarRegion {
     x0 = std::min(x0, cx), x1 = std::max(x1, cx), y0 = std::min(y0, cy), y1 = std::max(y1, cy);
   }
 
+  bool meets(const Node& n) const { return !(n.x1 < x0 || n.x0 > x1 || n.y1 < y0 || n.y0 > y1); }
   int classify(const Node& n) const {
-    if (n.x1 < x0 || n.x0 > x1 || n.y1 < y0 || n.y0 > y1) return ResidualTree::kOutside;
+    if (!meets(n)) return ResidualTree::kOutside;
+    touched = 0;
     bool apart = true;
     for (size_t j = 0; j < sectors.size(); ++j) {
       const int r = sectors[j].box(n);
       if (r > 0) return static_cast<int>(j);
-      if (r == 0) apart = false;
+      if (r == 0) apart = false, touched |= j < 64 ? uint64_t{1} << j : ~uint64_t{0};
     }
     return apart ? ResidualTree::kOutside : ResidualTree::kMixed;
   }
 
-  double bound(const Node& n, int part) const {
+  double bound(const Node& n, int part, double known) const {
+    // The sectors' caps: a box inside one sector, or meeting a few, errs no more than they allow.
+    double cap = std::numeric_limits<double>::infinity();
+    if (caps) {
+      if (part >= 0) {
+        cap = caps[part];
+      } else if (~touched != 0) {
+        cap = -std::numeric_limits<double>::infinity();
+        for (uint64_t m = touched; m; m &= m - 1) cap = std::max(cap, caps[__builtin_ctzll(m)]);
+      }
+    }
+    if (cap <= known) return cap;
+    return std::min(cap, geometric(n, part, known));
+  }
+  double geometric(const Node& n, int part, double known) const {
     // The planes a sample of the box may be measured against: its sector's cones, or any whose box
     // meets the node's.
     size_t lo = 0, hi = e.boundPlanes_.size();
     if (part >= 0 && measure == kSectorCones) lo = e.sectorLo_[part], hi = e.sectorHi_[part] + 1;
     double worst = -std::numeric_limits<double>::infinity();
-    for (size_t i = lo; i < hi; ++i) {
-      const double* box = &e.coneBox_[4 * i];
-      if (n.x1 < box[0] || n.x0 > box[2] || n.y1 < box[1] || n.y0 > box[3]) continue;
-      worst = std::max(worst, e.tree_->planeBound(n, e.boundPlanes_[i]));
-    }
+    for (size_t i = lo; i < hi; ++i)
+      worst = std::max(worst, e.tree_->planeBoundIn(n, e.boundPlanes_[i], &e.coneCorners_[6 * i], e.coneReach_,
+                                                    std::max(worst, known)));
     return worst;
   }
 
@@ -172,11 +188,15 @@ struct CarriedError::TriangleRegion {
   ResidualTree::Plane plane;
   const Plane* measured;
 
+  bool meets(const Node& n) const { return !c.boxApart(n); }
   int classify(const Node& n) const {
     const int r = c.box(n);
     return r > 0 ? 0 : r < 0 ? ResidualTree::kOutside : ResidualTree::kMixed;
   }
-  double bound(const Node& n, int /*part*/) const { return e.tree_->planeBound(n, plane); }
+  double bound(const Node& n, int /*part*/, double known) const {
+    const double corners[6] = {c.ax, c.ay, c.bx, c.by, c.cx, c.cy};
+    return e.tree_->planeBoundIn(n, plane, corners, 0, known);
+  }
   bool owns(double x, double y) const {
     const double o0 = orient2d(c.ax, c.ay, c.bx, c.by, x, y);
     if (o0 < 0) return false;
@@ -234,12 +254,6 @@ bool CarriedError::switchToIndex() {
 
 // ---- Measures ----
 
-namespace {
-void extend(double* box, double x, double y) {
-  box[0] = std::min(box[0], x), box[1] = std::min(box[1], y), box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
-}
-}  // namespace
-
 double CarriedError::indexedFanCost(const Star& star, int target, double bound) const {
   loadFan(star, target);
   loadPlanes();
@@ -256,19 +270,35 @@ double CarriedError::indexedFanCost(const Star& star, int target, double bound) 
     if (w != kNone) worst = std::max(worst, region.measureAt(static_cast<int>(j), w));
   }
   if (singles_ || worst >= bound) return worst;  // a single point per sector: all measured
-  // The cones' planes (relative to the target) and boxes, with a margin for the rounding of a
-  // point's cone.
+  // As the lists' scan bounds its points (fanCost): a point of sector j errs at most the sector's
+  // error plus the largest change of the surface along its spokes. Sectors that cannot beat the
+  // worst so far are not walked at all.
+  spokeBounds(star, centreCone, vx, vy, vz, dv);
+  double slopes = 0;
+  for (const Plane& p : planes_) slopes = std::max(slopes, std::fabs(p.gx) + std::fabs(p.gy));
+  const double margin = tree_->slack(slopes + 1);
+  const size_t sectorCount = star.slots.size();
+  sectorCap_.resize(sectorCount);
+  bool any = false;
+  for (size_t j = 0; j < sectorCount; ++j) {
+    const int32_t slot = star.slots[j];
+    const double shift = std::max(spoke_[j], spoke_[star.next(static_cast<int>(j))]);
+    sectorCap_[j] = live_.count[slot] > 1 ? live_.error[slot] + shift + margin : -std::numeric_limits<double>::infinity();
+    any |= sectorCap_[j] > worst;
+  }
+  if (!any) return worst;
+  region.caps = sectorCap_.data();
+  // The cones' planes (relative to the target) and triangles; a point's cone is chosen in floating
+  // point, so a plane may measure points a rounding away from its cone.
   const size_t cones = planes_.size();
   boundPlanes_.resize(cones);
-  coneBox_.resize(4 * cones);
-  const double slack = 1e-9 * (std::fabs(region.x1 - region.x0) + std::fabs(region.y1 - region.y0));
+  coneCorners_.resize(6 * cones);
+  coneReach_ = 1e-9 * (std::fabs(region.x1 - region.x0) + std::fabs(region.y1 - region.y0));
   for (size_t i = 0; i < cones; ++i) {
     boundPlanes_[i] = {tx_, ty_, tz_, planes_[i].gx, planes_[i].gy, planes_[i].flat};
-    double* box = &coneBox_[4 * i];
-    box[0] = box[2] = tx_, box[1] = box[3] = ty_;
-    extend(box, fan_[i].dx + tx_, fan_[i].dy + ty_);
-    extend(box, fan_[i + 1].dx + tx_, fan_[i + 1].dy + ty_);
-    box[0] -= slack, box[1] -= slack, box[2] += slack, box[3] += slack;
+    const FanVertex &a = link_[fan_[i].position], &b = link_[fan_[i + 1].position];
+    const double corners[6] = {tx_, ty_, a.dx, a.dy, b.dx, b.dy};
+    std::copy(corners, corners + 6, &coneCorners_[6 * i]);
   }
   return tree_->maxError(region, worst, bound);
 }
@@ -289,16 +319,18 @@ double CarriedError::indexedCost(const Star& star, const std::vector<int32_t>& t
     const uint32_t w = live_.worst[star.slots[j]];
     if (w != kNone) worst = std::max(worst, region.measureAt(static_cast<int>(j), w));
   }
+  // triangleOf() locates exactly: each plane measures the points of its own triangle.
   const size_t count = planes_.size();
   boundPlanes_.resize(count);
-  coneBox_.resize(4 * count);
+  coneCorners_.resize(6 * count);
+  coneReach_ = 0;
   for (size_t i = 0; i < count; ++i) {
     const FanVertex& base = planeBase_[i];
     boundPlanes_[i] = {base.dx, base.dy, base.dz, planes_[i].gx, planes_[i].gy, planes_[i].flat};
-    // Any plane may measure any point of the star (triangleOf's last resort): no box.
-    double* box = &coneBox_[4 * i];
-    box[0] = box[1] = -std::numeric_limits<double>::infinity();
-    box[2] = box[3] = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t u = star.link[triangles[3 * i + k]];
+      coneCorners_[6 * i + 2 * k] = xyz_.x(u), coneCorners_[6 * i + 2 * k + 1] = xyz_.y(u);
+    }
   }
   return tree_->maxError(region, worst, std::numeric_limits<double>::infinity());
 }

@@ -33,15 +33,16 @@ class PlanarMode {
   void startErrors();
   bool carriesError() const { return errors_ != nullptr; }
   Options adjust(const Options& options, uint32_t /*vertexCount*/) const { return options; }
-  // Lets the carried error drop its lists for the residual tree once a level has fewer than
-  // 1/kIndexFrom of the input's vertices (CarriedError::switchToIndex): the rounds of one instance
-  // allow it (round_loop.h); regions of a build in workers, which hand their points over, do not.
-  static constexpr uint32_t kIndexFrom = 16;
-  void allowIndex() { allowIndex_ = true; }
+  // Lets the carried error drop its lists for the residual tree once a level has at most
+  // 1/indexFrom of the input's vertices (CarriedError::switchToIndex; 0: kIndexFrom): the rounds of
+  // one instance allow it (round_loop.h); regions of a build in workers, which hand their points
+  // over, do not. The measures are the same either way; kIndexFrom is where the tree measured faster.
+  static constexpr uint32_t kIndexFrom = 256;
+  void allowIndex(uint32_t indexFrom) { indexFrom_ = indexFrom ? indexFrom : kIndexFrom; }
   void startRound(uint32_t vertexCount) {
-    if (allowIndex_ && errors_ && !errors_->indexed() &&
-        static_cast<uint64_t>(vertexCount) * kIndexFrom <= t_.inputVertexCount() && !errors_->switchToIndex())
-      allowIndex_ = false;
+    if (indexFrom_ && errors_ && !errors_->indexed() &&
+        static_cast<uint64_t>(vertexCount) * indexFrom_ <= t_.inputVertexCount() && !errors_->switchToIndex())
+      indexFrom_ = 0;
   }
   // A vertex whose star changed keeps its stale price until it comes up.
   bool guess(uint32_t /*v*/, const Options& /*options*/) { return true; }
@@ -71,6 +72,7 @@ class PlanarMode {
   // Reads the carried error's list of a triangle the next candidate's star holds (rounds.h, touch).
   int32_t touch(uint32_t slot) const { return errors_ ? errors_->touch(slot) : 0; }
 
+  bool indexed() const { return errors_ && errors_->indexed(); }
   double levelMaxError() const { return errors_->maxError(); }
   double triangleError(uint32_t slot) const { return errors_->triangleError(slot); }
   void compactAlongside() {
@@ -90,7 +92,7 @@ class PlanarMode {
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of priceByError()
   std::vector<float> starErrors_;
   double contractionError_ = 0;
-  bool allowIndex_ = false;
+  uint32_t indexFrom_ = 0;  // 0: keep the lists
 };
 
 }  // namespace rlod

@@ -62,12 +62,24 @@ class ResidualTree {
     return bound + kSlack * (zScale_ + slopes * xyScale_);
   }
 
+  // A margin far above the rounding of a height difference measured against planes of these slopes.
+  double slack(double slopes) const { return kSlack * (zScale_ + slopes * xyScale_); }
+  // The same over the node's samples in the (counter-clockwise) triangle `corners` (x, y three
+  // times) or within `reach` of it: Q - P is bounded over the box clipped to the triangle; -infinity
+  // when the clip is empty. A bound no more than `known` may come back as any value <= known.
+  double planeBoundIn(const Node& n, const Plane& p, const double* corners, double reach,
+                      double known = -std::numeric_limits<double>::infinity()) const;
+
   // The largest region.error(v, part) over the samples v that region counts, or some value >= stop
   // once one reaches stop; `worst` seeds it (returned when nothing beats it). The region says, per
   // node, where it lies -- region.classify(node) gives kOutside, kMixed or the part (>= 0) that holds
-  // the whole box strictly inside -- and bounds it: region.bound(node, part) (part kMixed: anywhere).
+  // the whole box strictly inside -- and bounds it: region.bound(node, part, worst) (part kMixed:
+  // anywhere; a bound no more than `worst` may come back as any value no more than it).
   // region.error(v, part) is the error of sample v, or a negative value when v does not count;
   // part kMixed asks the region to locate v itself.
+  // region.meets(node) is a cheap test (the region's box against the node's) that may answer true
+  // for a node with no counted sample, never false for one with some: the walk starts at the deepest
+  // node that alone meets the region.
   static constexpr int kOutside = -2, kMixed = -1;
   // `at` (when given) gets the sample that reached the result, left alone when none beat `worst`.
   template <typename Region>
@@ -89,6 +101,16 @@ class ResidualTree {
     double bound;
   };
   mutable std::vector<Entry> stack_;
+  template <typename Region>
+  uint32_t start(const Region& region) const {
+    uint32_t at = 0;
+    while (!isLeaf(nodes_[at])) {
+      const bool first = region.meets(nodes_[at + 1]), second = region.meets(nodes_[nodes_[at].second]);
+      if (first == second) break;
+      at = first ? at + 1 : nodes_[at].second;
+    }
+    return at;
+  }
 };
 
 template <typename Region>
@@ -96,9 +118,10 @@ double ResidualTree::maxError(Region& region, double worst, double stop, uint32_
   if (nodes_.empty() || worst >= stop) return worst;
   stack_.clear();
   {
-    const int part = region.classify(nodes_[0]);
+    const uint32_t root = start(region);
+    const int part = region.classify(nodes_[root]);
     if (part == kOutside) return worst;
-    stack_.push_back({0, part, region.bound(nodes_[0], part)});
+    stack_.push_back({root, part, region.bound(nodes_[root], part, worst)});
   }
   while (!stack_.empty()) {
     const Entry e = stack_.back();
@@ -121,7 +144,7 @@ double ResidualTree::maxError(Region& region, double worst, double stop, uint32_
     for (uint32_t c : {e.node + 1, n.second}) {
       const int part = e.part >= 0 ? e.part : region.classify(nodes_[c]);
       if (part == kOutside) continue;
-      const double bound = region.bound(nodes_[c], part);
+      const double bound = region.bound(nodes_[c], part, worst);
       if (bound > worst) child[pushed++] = {c, part, bound};
     }
     // The likelier child last, to be walked first.
@@ -137,9 +160,10 @@ uint32_t ResidualTree::countUpTo(Region& region, uint32_t most) const {
   if (nodes_.empty() || most == 0) return 0;
   stack_.clear();
   {
-    const int part = region.classify(nodes_[0]);
+    const uint32_t root = start(region);
+    const int part = region.classify(nodes_[root]);
     if (part == kOutside) return 0;
-    stack_.push_back({0, part, 0});
+    stack_.push_back({root, part, 0});
   }
   while (!stack_.empty()) {
     const Entry e = stack_.back();

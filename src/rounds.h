@@ -75,8 +75,9 @@ class Rounds : private StarListener {
   }
   PointLists* pointLists() { return mode_.pointLists(); }
   // Lets the mode trade its lists for a static index of the input (planar_mode.h, allowIndex): for
-  // rounds whose points nobody hands over.
-  void allowIndex() { mode_.allowIndex(); }
+  // rounds whose points nobody hands over. `indexFrom`: see PlanarMode::allowIndex (0: its default).
+  void allowIndex(uint32_t indexFrom = 0) { mode_.allowIndex(indexFrom); }
+  const Mode& mode() const { return mode_; }
   bool hasPrices() const { return !cost_.empty(); }
   float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }
   void setPrice(uint32_t v, float price) { cost_[v] = price; }
