@@ -13,7 +13,7 @@ namespace rlod {
 CarriedError::CarriedError(const Triangulation& t) : t_(t), xyz_(t.coordinates()), lists_(t) {}
 
 double CarriedError::maxError() const {
-  if (!indexed()) return lists_.maxError(t_);
+  if (!dropped_) return lists_.maxError(t_);
   float worst = 0;
   for (uint32_t s = 0; s < t_.slotCount(); ++s)
     if (t_.slotAlive(s)) worst = std::max(worst, live_.error[s]);
@@ -21,7 +21,8 @@ double CarriedError::maxError() const {
 }
 
 void CarriedError::compactAlongside() {
-  if (!indexed()) return lists_.compactAlongside(t_);
+  if (!dropped_) lists_.compactAlongside(t_);
+  if (!indexed()) return;
   uint32_t to = 0;
   for (uint32_t s = 0; s < t_.slotCount(); ++s) {
     if (!t_.slotAlive(s)) continue;
@@ -66,7 +67,7 @@ void CarriedError::load(const Star& star) const {
   centre_ = {xyz_.x(star.center), xyz_.y(star.center), xyz_.z(star.center), -1};
   // Read once here, not per target: each head is a likely cache miss.
   ownsNothing_ = singles_ = true;
-  if (indexed()) {
+  if (dropped_) {
     for (int32_t slot : star.slots) {
       const uint8_t count = live_.count[slot];
       if (count) ownsNothing_ = false;
@@ -296,7 +297,7 @@ void CarriedError::loadPlanPlanes(const Star& star, const std::vector<int32_t>& 
 }
 
 double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangles) const {
-  if (indexed()) return indexedCost(star, triangles);
+  if (dropped_) return indexedCost(star, triangles);
   loadPlanPlanes(star, triangles);
   auto errorAt = [&](uint32_t p) {
     const double x = xyz_.x(p), y = xyz_.y(p);
@@ -330,7 +331,8 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   } else {
     loadPlanPlanes(star, triangles);
   }
-  if (indexed()) return indexedDeal(star, triangles, newSlots, fan, centreCone);
+  if (dropped_) return indexedDeal(star, triangles, newSlots, fan, centreCone);
+  if (indexed()) setEdgeOwners(star, triangles, newSlots, fan);
   // Lists are moved, not copied (a star of a coarse level may own most of the points).
   lists_.beginDeal(count, t_.slotCount());
   auto forEachOf = [&](int32_t slot, auto visit) {

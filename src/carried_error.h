@@ -42,15 +42,18 @@ class CarriedError {
   double centreError(const Star& star, int target) const;
   bool ownsNothing() const { return ownsNothing_; }
   // Reads the slot's list head and its first point (see Triangulation::touch); the value means nothing.
-  int32_t touch(uint32_t slot) const { return indexed() ? 0 : lists_.touch(slot); }
+  int32_t touch(uint32_t slot) const { return listsDropped() ? 0 : lists_.touch(slot); }
 
-  // From here on the lists are dropped: every measure goes through a residual tree of the samples
-  // (residual_tree.h) built now over the live vertices and the listed points, and each live triangle
-  // keeps only its error, its worst point, whether it owns none, one or more, and per edge whether
-  // the points on it are its own (carried_error_indexed.cpp). The measures are the same, bit for
-  // bit. False (nothing changed) when the lists do not give each edge's points to one side.
-  bool switchToIndex();
+  // From here on contractions are priced through a residual tree of the samples (residual_tree.h)
+  // built now over the live vertices and the listed points, and per edge a flag says whether the
+  // points on it are its triangle's (carried_error_indexed.cpp). With `dropLists` the lists go too:
+  // dealing goes through the tree, and each live triangle keeps only its error, its worst point and
+  // whether it owns none, one or more; otherwise the lists still deal. The measures are the same, bit
+  // for bit. False (nothing changed) when the lists do not give each edge's points to one side.
+  // Called again with dropLists once priced by the tree, it drops the lists.
+  bool switchToIndex(bool dropLists);
   bool indexed() const { return tree_ != nullptr; }
+  bool listsDropped() const { return dropped_; }
   // The cost of replacing the star by `triangles` (link positions, three per triangle), any plan.
   double cost(const Star& star, const std::vector<int32_t>& triangles) const;
 
@@ -62,9 +65,7 @@ class CarriedError {
   double maxError() const;
   // A live triangle's stored error and its points (for tests and the hierarchy's cuts; no points
   // once indexed).
-  double triangleError(uint32_t slot) const {
-    return indexed() ? live_.error[slot] : lists_.triangleError(static_cast<int32_t>(slot));
-  }
+  double triangleError(uint32_t slot) const { return slotError(static_cast<int32_t>(slot)); }
   template <typename Visit>
   void forEachPoint(uint32_t slot, Visit visit) const {
     lists_.forEachPoint(static_cast<int32_t>(slot), visit);
@@ -145,6 +146,18 @@ class CarriedError {
     }
   };
   Live live_;
+  bool dropped_ = false;
+  // A slot's error, worst point (kNone: none) and points (0, 1, 2: more), from the lists or live_.
+  float slotError(int32_t slot) const { return dropped_ ? live_.error[slot] : lists_.triangleError(slot); }
+  uint32_t slotWorst(int32_t slot) const { return dropped_ ? live_.worst[slot] : lists_.head(slot); }
+  uint8_t slotCount(int32_t slot) const {
+    if (dropped_) return live_.count[slot];
+    const uint32_t head = lists_.head(slot);
+    return head == kNone ? 0 : lists_.next(head) == kNone ? 1 : 2;
+  }
+  // After t.replaceStar(): the edge flags of the new triangles (see carried_error_indexed.cpp).
+  void setEdgeOwners(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots,
+                     bool fan);
   std::unique_ptr<ResidualTree> tree_;
   mutable std::vector<int32_t> sectorEdge_;       // per sector: its half-edge centre -> link[j]
   mutable std::vector<double> sectorCap_;         // per sector: a bound of its points' new errors

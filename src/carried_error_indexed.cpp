@@ -32,21 +32,21 @@ struct Corners {
     return n.x1 < std::min(ax, std::min(bx, cx)) || n.x0 > std::max(ax, std::max(bx, cx)) ||
            n.y1 < std::min(ay, std::min(by, cy)) || n.y0 > std::max(ay, std::max(by, cy));
   }
-  // 1: the box lies strictly inside the (counter-clockwise) triangle; -1: strictly outside it (all
-  // four corners strictly beyond one edge line); 0: neither is sure.
+  // 1: the box lies strictly inside the (counter-clockwise) triangle; -1: strictly outside it (the
+  // whole box strictly beyond one edge line); 0: neither is sure. Each edge's signed distance is
+  // linear, so its extremes over the box are at the corners it points to; a margin far above their
+  // rounding keeps every answer certain.
   int box(const Node& n) const {
     if (boxApart(n)) return -1;
-    const double xs[4] = {n.x0, n.x1, n.x1, n.x0}, ys[4] = {n.y0, n.y0, n.y1, n.y1};
     bool inside = true;
     auto beyond = [&](double px, double py, double qx, double qy) {
-      int negative = 0, positive = 0;
-      for (int k = 0; k < 4; ++k) {
-        const double o = orient2d(px, py, qx, qy, xs[k], ys[k]);
-        negative += o < 0;
-        positive += o > 0;
-      }
-      if (positive != 4) inside = false;
-      return negative == 4;
+      const double ex = qx - px, ey = qy - py;  // v(x, y) = ex (y - py) - ey (x - px)
+      const double hiY = (ex > 0 ? n.y1 : n.y0) - py, loY = (ex > 0 ? n.y0 : n.y1) - py;
+      const double hiX = (ey < 0 ? n.x1 : n.x0) - px, loX = (ey < 0 ? n.x0 : n.x1) - px;
+      const double hi = ex * hiY - ey * hiX, lo = ex * loY - ey * loX;
+      const double margin = 1e-12 * (std::fabs(ex) * (std::fabs(hiY) + std::fabs(loY)) + std::fabs(ey) * (std::fabs(hiX) + std::fabs(loX)));
+      if (!(lo > margin)) inside = false;
+      return hi < -margin;
     };
     if (beyond(ax, ay, bx, by) || beyond(bx, by, cx, cy) || beyond(cx, cy, ax, ay)) return -1;
     return inside ? 1 : 0;
@@ -218,8 +218,21 @@ struct CarriedError::TriangleRegion {
 
 // ---- Switching ----
 
-bool CarriedError::switchToIndex() {
-  if (indexed()) return true;
+bool CarriedError::switchToIndex(bool dropLists) {
+  if (indexed()) {
+    if (dropLists && !dropped_) {
+      // The flags are kept up to date already: the rest of live_ from the lists.
+      live_.resize(t_.slotCount());
+      for (uint32_t s = 0; s < t_.slotCount(); ++s) {
+        if (!t_.slotAlive(s)) continue;
+        const int32_t slot = static_cast<int32_t>(s);
+        live_.error[s] = lists_.triangleError(slot), live_.worst[s] = lists_.head(slot), live_.count[s] = slotCount(slot);
+      }
+      dropped_ = true;
+      lists_.release();
+    }
+    return true;
+  }
   const uint32_t slots = t_.slotCount();
   Live live;
   live.resize(slots);
@@ -248,7 +261,10 @@ bool CarriedError::switchToIndex() {
     if (t_.isAlive(v)) samples.push_back(v);
   tree_ = std::make_unique<ResidualTree>(xyz_, samples);
   live_ = std::move(live);
-  lists_.release();
+  if (dropLists) {
+    dropped_ = true;
+    lists_.release();
+  }
   return true;
 }
 
@@ -266,7 +282,7 @@ double CarriedError::indexedFanCost(const Star& star, int target, double bound) 
   StarRegion region(*this, star, singles_ ? StarRegion::kAnyCone : StarRegion::kSectorCones, nullptr);
   // The likeliest maxima first, as the lists' scan takes them: each sector's worst point.
   for (size_t j = 0; j < star.slots.size(); ++j) {
-    const uint32_t w = live_.worst[star.slots[j]];
+    const uint32_t w = slotWorst(star.slots[j]);
     if (w != kNone) worst = std::max(worst, region.measureAt(static_cast<int>(j), w));
   }
   if (singles_ || worst >= bound) return worst;  // a single point per sector: all measured
@@ -283,7 +299,7 @@ double CarriedError::indexedFanCost(const Star& star, int target, double bound) 
   for (size_t j = 0; j < sectorCount; ++j) {
     const int32_t slot = star.slots[j];
     const double shift = std::max(spoke_[j], spoke_[star.next(static_cast<int>(j))]);
-    sectorCap_[j] = live_.count[slot] > 1 ? live_.error[slot] + shift + margin : -std::numeric_limits<double>::infinity();
+    sectorCap_[j] = slotCount(slot) > 1 ? slotError(slot) + shift + margin : -std::numeric_limits<double>::infinity();
     any |= sectorCap_[j] > worst;
   }
   if (!any) return worst;
@@ -316,7 +332,7 @@ double CarriedError::indexedCost(const Star& star, const std::vector<int32_t>& t
   }
   if (ownsNothing_) return worst;
   for (size_t j = 0; j < star.slots.size(); ++j) {
-    const uint32_t w = live_.worst[star.slots[j]];
+    const uint32_t w = slotWorst(star.slots[j]);
     if (w != kNone) worst = std::max(worst, region.measureAt(static_cast<int>(j), w));
   }
   // triangleOf() locates exactly: each plane measures the points of its own triangle.
@@ -335,8 +351,8 @@ double CarriedError::indexedCost(const Star& star, const std::vector<int32_t>& t
   return tree_->maxError(region, worst, std::numeric_limits<double>::infinity());
 }
 
-double CarriedError::indexedDeal(const Star& star, const std::vector<int32_t>& triangles,
-                                 const std::vector<int32_t>& newSlots, bool fan, int /*centreCone*/) {
+void CarriedError::setEdgeOwners(const Star& star, const std::vector<int32_t>& triangles,
+                                 const std::vector<int32_t>& newSlots, bool fan) {
   const size_t count = triangles.size() / 3;
   live_.resize(t_.slotCount());
   const int L = star.size();
@@ -365,6 +381,12 @@ double CarriedError::indexedDeal(const Star& star, const std::vector<int32_t>& t
       live_.owns[h] = own;
     }
   }
+}
+
+double CarriedError::indexedDeal(const Star& star, const std::vector<int32_t>& triangles,
+                                 const std::vector<int32_t>& newSlots, bool fan, int /*centreCone*/) {
+  const size_t count = triangles.size() / 3;
+  setEdgeOwners(star, triangles, newSlots, fan);
   // Seeds: the worst points of the star's sectors, one of which each new triangle may hold.
   uint32_t seeds[256];
   int seedCount = 0;

@@ -33,16 +33,25 @@ class PlanarMode {
   void startErrors();
   bool carriesError() const { return errors_ != nullptr; }
   Options adjust(const Options& options, uint32_t /*vertexCount*/) const { return options; }
-  // Lets the carried error drop its lists for the residual tree once a level has at most
-  // 1/indexFrom of the input's vertices (CarriedError::switchToIndex; 0: kIndexFrom): the rounds of
-  // one instance allow it (round_loop.h); regions of a build in workers, which hand their points
-  // over, do not. The measures are the same either way; kIndexFrom is where the tree measured faster.
-  static constexpr uint32_t kIndexFrom = 256;
-  void allowIndex(uint32_t indexFrom) { indexFrom_ = indexFrom ? indexFrom : kIndexFrom; }
+  // Lets the carried error price through the residual tree once a level has at most 1/priceFrom of
+  // the input's vertices, and drop its lists (dealing through the tree too) from 1/dropFrom
+  // (CarriedError::switchToIndex; 0: the defaults below, kNever: not at all): the rounds of one
+  // instance allow it (round_loop.h); regions of a build in workers, which hand their points over,
+  // do not. The measures are the same either way. Off by default: on fuji the tree measured slower
+  // than the lists at every level tried (docs/DESIGN.md, "The residual tree").
+  static constexpr uint32_t kNever = 0xFFFFFFFFu;
+  static constexpr uint32_t kPriceFrom = kNever, kDropFrom = kNever;
+  void allowIndex(uint32_t priceFrom, uint32_t dropFrom) {
+    priceFrom_ = priceFrom ? priceFrom : kPriceFrom;
+    dropFrom_ = dropFrom ? dropFrom : kDropFrom;
+  }
   void startRound(uint32_t vertexCount) {
-    if (indexFrom_ && errors_ && !errors_->indexed() &&
-        static_cast<uint64_t>(vertexCount) * indexFrom_ <= t_.inputVertexCount() && !errors_->switchToIndex())
-      indexFrom_ = 0;
+    if (!errors_) return;
+    const uint64_t scaled = vertexCount, n = t_.inputVertexCount();
+    const bool price = priceFrom_ != kNever && scaled * priceFrom_ <= n;
+    const bool drop = dropFrom_ != kNever && scaled * dropFrom_ <= n;
+    if ((price && !errors_->indexed()) || (drop && !errors_->listsDropped()))
+      if (!errors_->switchToIndex(drop)) priceFrom_ = dropFrom_ = kNever;
   }
   // A vertex whose star changed keeps its stale price until it comes up.
   bool guess(uint32_t /*v*/, const Options& /*options*/) { return true; }
@@ -73,13 +82,14 @@ class PlanarMode {
   int32_t touch(uint32_t slot) const { return errors_ ? errors_->touch(slot) : 0; }
 
   bool indexed() const { return errors_ && errors_->indexed(); }
+  bool listsDropped() const { return errors_ && errors_->listsDropped(); }
   double levelMaxError() const { return errors_->maxError(); }
   double triangleError(uint32_t slot) const { return errors_->triangleError(slot); }
   void compactAlongside() {
     if (errors_) errors_->compactAlongside();
   }
   // The carried points, for a region's hand-over (null without carried errors).
-  PointLists* pointLists() { return errors_ && !errors_->indexed() ? &errors_->lists() : nullptr; }
+  PointLists* pointLists() { return errors_ && !errors_->listsDropped() ? &errors_->lists() : nullptr; }
 
  private:
   bool mayMove(uint32_t v, const Options& options) const;
@@ -92,7 +102,7 @@ class PlanarMode {
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of priceByError()
   std::vector<float> starErrors_;
   double contractionError_ = 0;
-  uint32_t indexFrom_ = 0;  // 0: keep the lists
+  uint32_t priceFrom_ = kNever, dropFrom_ = kNever;
 };
 
 }  // namespace rlod

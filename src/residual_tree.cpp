@@ -78,47 +78,18 @@ ResidualTree::ResidualTree(const Coordinates& xyz, const std::vector<uint32_t>& 
 }
 
 double ResidualTree::planeBoundIn(const Node& n, const Plane& p, const double* corners, double reach,
-                                  double known) const {
+                                  double /*known*/) const {
   // Boxes apart first (the common case for a small node and a fan's many cones).
   const double tx0 = std::min(corners[0], std::min(corners[2], corners[4])) - reach,
                tx1 = std::max(corners[0], std::max(corners[2], corners[4])) + reach,
                ty0 = std::min(corners[1], std::min(corners[3], corners[5])) - reach,
                ty1 = std::max(corners[1], std::max(corners[3], corners[5])) + reach;
   if (n.x1 < tx0 || n.x0 > tx1 || n.y1 < ty0 || n.y0 > ty1) return -std::numeric_limits<double>::infinity();
-  // The whole box's bound is no less than the clip's: when it is no more than `known`, no clip.
-  if (planeBound(n, p) <= known) return known;
-  // Sutherland-Hodgman: the box, cut by each edge's half-plane pushed out by `reach`.
-  double px[16], py[16], qx[16], qy[16];
-  int count = 4;
-  px[0] = n.x0, py[0] = n.y0, px[1] = n.x1, py[1] = n.y0, px[2] = n.x1, py[2] = n.y1, px[3] = n.x0, py[3] = n.y1;
-  for (int e = 0; e < 3 && count > 0; ++e) {
-    const double ax = corners[2 * e], ay = corners[2 * e + 1];
-    const double ex = corners[2 * ((e + 1) % 3)] - ax, ey = corners[2 * ((e + 1) % 3) + 1] - ay;
-    const double push = reach > 0 ? reach * std::sqrt(ex * ex + ey * ey) : 0;
-    int out = 0;
-    for (int i = 0; i < count; ++i) {
-      const int j = i + 1 == count ? 0 : i + 1;
-      const double si = ex * (py[i] - ay) - ey * (px[i] - ax) + push, sj = ex * (py[j] - ay) - ey * (px[j] - ax) + push;
-      if (si >= 0) qx[out] = px[i], qy[out] = py[i], ++out;
-      if ((si >= 0) != (sj >= 0)) {
-        const double t = si / (si - sj);
-        qx[out] = px[i] + t * (px[j] - px[i]), qy[out] = py[i] + t * (py[j] - py[i]), ++out;
-      }
-    }
-    count = out;
-    std::copy(qx, qx + count, px);
-    std::copy(qy, qy + count, py);
-  }
-  if (count == 0) return -std::numeric_limits<double>::infinity();
-  if (p.flat) return std::numeric_limits<double>::infinity();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int i = 0; i < count; ++i) {
-    const double d = n.q0 + n.qx * (px[i] - n.x0) + n.qy * (py[i] - n.y0) - p.bz - p.gx * (px[i] - p.bx) - p.gy * (py[i] - p.by);
-    lo = std::min(lo, d), hi = std::max(hi, d);
-  }
-  const double slopes = std::fabs(p.gx) + std::fabs(p.gy) + std::fabs(n.qx) + std::fabs(n.qy);
-  // The clip's own rounding moves its corners by far less than `reach`; Q - P moves by its slopes.
-  return std::max(hi + n.rMax, -(lo + n.rMin)) + slopes * reach + kSlack * (zScale_ + slopes * xyScale_);
+  // Q - P over the box cut to the triangle's box: at the cut's corners.
+  Node cut = n;
+  cut.x0 = std::max(n.x0, tx0), cut.y0 = std::max(n.y0, ty0), cut.x1 = std::min(n.x1, tx1), cut.y1 = std::min(n.y1, ty1);
+  cut.q0 = n.q0 + n.qx * (cut.x0 - n.x0) + n.qy * (cut.y0 - n.y0);
+  return planeBound(cut, p);
 }
 
 uint32_t ResidualTree::build(const Coordinates& xyz, uint32_t first, uint32_t count) {

@@ -65,8 +65,8 @@ class ResidualTree {
   // A margin far above the rounding of a height difference measured against planes of these slopes.
   double slack(double slopes) const { return kSlack * (zScale_ + slopes * xyScale_); }
   // The same over the node's samples in the (counter-clockwise) triangle `corners` (x, y three
-  // times) or within `reach` of it: Q - P is bounded over the box clipped to the triangle; -infinity
-  // when the clip is empty. A bound no more than `known` may come back as any value <= known.
+  // times) or within `reach` of it: Q - P is bounded over the box cut to the triangle's box;
+  // -infinity when the cut is empty. A bound no more than `known` may come back as any value <= known.
   double planeBoundIn(const Node& n, const Plane& p, const double* corners, double reach,
                       double known = -std::numeric_limits<double>::infinity()) const;
 

@@ -75,8 +75,8 @@ class Rounds : private StarListener {
   }
   PointLists* pointLists() { return mode_.pointLists(); }
   // Lets the mode trade its lists for a static index of the input (planar_mode.h, allowIndex): for
-  // rounds whose points nobody hands over. `indexFrom`: see PlanarMode::allowIndex (0: its default).
-  void allowIndex(uint32_t indexFrom = 0) { mode_.allowIndex(indexFrom); }
+  // rounds whose points nobody hands over. See PlanarMode::allowIndex (0: its defaults).
+  void allowIndex(uint32_t priceFrom = 0, uint32_t dropFrom = 0) { mode_.allowIndex(priceFrom, dropFrom); }
   const Mode& mode() const { return mode_; }
   bool hasPrices() const { return !cost_.empty(); }
   float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }

@@ -81,7 +81,7 @@ class SurfaceMode {
   void compactAlongside() { error_.compactAlongside(); }
   PointLists* pointLists() { return &error_.lists(); }
   // Surface errors keep their lists (planar_mode.h's residual tree is for heights over a plane).
-  void allowIndex(uint32_t /*indexFrom*/) {}
+  void allowIndex(uint32_t /*priceFrom*/, uint32_t /*dropFrom*/) {}
   void startRound(uint32_t /*vertexCount*/) {}
 
  private:

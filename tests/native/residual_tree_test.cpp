@@ -164,9 +164,10 @@ TEST(ResidualTree, FlatPlanesAreNeverPruned) {
 
 namespace {
 
-// Rounds by error on `m`, with the carried error's lists, or switched to the tree from the first
-// round on: every level's triangles, error and the chosen vertices' prices must agree bit for bit.
-void expectSameRounds(const rlod::testing::Mesh& m, bool keepBoundary) {
+// Rounds by error on `m`, with the carried error's lists, or priced through the tree from the first
+// round on (and dealing through it from 1/dropFrom of the vertices): every level's triangles,
+// error and the chosen vertices' prices must agree bit for bit.
+void expectSameRounds(const rlod::testing::Mesh& m, bool keepBoundary, uint32_t dropFrom) {
   rlod::Triangulation a, b;
   ASSERT_TRUE(a.build(Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
   ASSERT_TRUE(b.build(Coordinates::fromDoubles(m.xy, m.z), m.indices.data(), m.triangleCount()).ok);
@@ -174,7 +175,7 @@ void expectSameRounds(const rlod::testing::Mesh& m, bool keepBoundary) {
   o.priority = rlod::Priority::kError;
   o.keepBoundary = keepBoundary;
   rlod::Rounds<rlod::PlanarMode> lists(a, o), indexed(b, o);
-  indexed.allowIndex(1);
+  indexed.allowIndex(1, dropFrom);
   std::vector<uint32_t> steps, la, lb;
   bool switched = false;
   for (int round = 0; round < 300; ++round) {
@@ -196,6 +197,9 @@ void expectSameRounds(const rlod::testing::Mesh& m, bool keepBoundary) {
     if (round % 3 == 2) lists.compact(), indexed.compact();
   }
   EXPECT_TRUE(switched);
+  if (dropFrom == 1) {
+    EXPECT_TRUE(indexed.mode().listsDropped());
+  }
   EXPECT_FALSE(lists.mode().indexed());
 }
 
@@ -210,13 +214,18 @@ rlod::testing::Mesh noisy(rlod::testing::Mesh m, uint32_t seed) {
 }  // namespace
 
 TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnAGrid) {
-  expectSameRounds(noisy(rlod::testing::grid(41, 37), 11), true);
-  expectSameRounds(noisy(rlod::testing::grid(33, 33, 1, 1, true), 12), false);
+  for (uint32_t dropFrom : {1u, 4u, rlod::PlanarMode::kNever}) {
+    expectSameRounds(noisy(rlod::testing::grid(41, 37), 11), true, dropFrom);
+    expectSameRounds(noisy(rlod::testing::grid(33, 33, 1, 1, true), 12), false, dropFrom);
+  }
 }
 
 TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnDelaunayTerrains) {
-  expectSameRounds(noisy(rlod::testing::randomDelaunay(35, 35, 13), 14), true);
-  expectSameRounds(noisy(rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(30, 30, 15), 2000, 16), 17), false);
+  for (uint32_t dropFrom : {1u, 4u, rlod::PlanarMode::kNever}) {
+    expectSameRounds(noisy(rlod::testing::randomDelaunay(35, 35, 13), 14), true, dropFrom);
+    expectSameRounds(noisy(rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(30, 30, 15), 2000, 16), 17), false,
+                     dropFrom);
+  }
 }
 
 TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnQuantizedHeights) {
@@ -226,5 +235,6 @@ TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnQuantizedHeights) {
   std::uniform_int_distribution<int> step(0, 3);
   m.z.resize(m.vertexCount());
   for (uint32_t v = 0; v < m.vertexCount(); ++v) m.z[v] = std::floor(m.xy[2 * v] / 4) + step(rng);
-  expectSameRounds(m, false);
+  expectSameRounds(m, false, 1);
+  expectSameRounds(m, false, 8);
 }
