@@ -12,7 +12,7 @@
 // sample would give, bit for bit: a node is skipped only when its bound, widened by far more than
 // any rounding, is no more than that maximum.
 //
-// Built once in O(n) after an O(n) radix sort; about 26 bytes per sample.
+// Built once in O(n) after an O(n) radix sort; about 15 bytes per sample.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,7 @@ namespace rlod {
 
 class ResidualTree {
  public:
-  static constexpr uint32_t kLeafSize = 8;
+  static constexpr uint32_t kLeafSize = 16;
   struct Node {
     double x0, y0, x1, y1;  // the box of its samples
     double q0, qx, qy;      // Q(x, y) = q0 + qx (x - x0) + qy (y - y0)
