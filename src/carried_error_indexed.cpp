@@ -259,12 +259,13 @@ bool CarriedError::switchToIndex(bool dropLists) {
     if (live.owns[h] && t_.twin(h) >= 0 && live.owns[static_cast<uint32_t>(t_.twin(h))]) return false;
   for (uint32_t v = 0; v < t_.inputVertexCount(); ++v)
     if (t_.isAlive(v)) samples.push_back(v);
-  tree_ = std::make_unique<ResidualTree>(xyz_, samples);
-  live_ = std::move(live);
+  // The lists first, when they go: the tree's build then reuses their memory.
   if (dropLists) {
     dropped_ = true;
     lists_.release();
   }
+  tree_ = std::make_unique<ResidualTree>(xyz_, samples);
+  live_ = std::move(live);
   return true;
 }
 

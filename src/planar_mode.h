@@ -35,15 +35,18 @@ class PlanarMode {
   Options adjust(const Options& options, uint32_t /*vertexCount*/) const { return options; }
   // Lets the carried error price through the residual tree once a level has at most 1/priceFrom of
   // the input's vertices, and drop its lists (dealing through the tree too) from 1/dropFrom
-  // (CarriedError::switchToIndex; 0: the defaults below, kNever: not at all): the rounds of one
-  // instance allow it (round_loop.h); regions of a build in workers, which hand their points over,
-  // do not. The measures are the same either way. Off by default: on fuji the tree measured slower
-  // than the lists at every level tried (docs/DESIGN.md, "The residual tree").
+  // (CarriedError::switchToIndex; kNever: not at all): the rounds of one instance allow it
+  // (round_loop.h); regions of a build in workers, which hand their points over, do not. The
+  // measures are the same either way. 0 asks for the defaults: from n/16384 for inputs of at least
+  // kIndexMinInput vertices, else never -- where the lists' coarse rounds cost what the whole input
+  // holds and outgrow the caches, the tree's cost what the level holds; below it the tree's O(n)
+  // build ate the gain (docs/DESIGN.md, "The residual tree").
   static constexpr uint32_t kNever = 0xFFFFFFFFu;
-  static constexpr uint32_t kPriceFrom = kNever, kDropFrom = kNever;
+  static constexpr uint32_t kIndexFrom = 16384, kIndexMinInput = 1u << 21;
   void allowIndex(uint32_t priceFrom, uint32_t dropFrom) {
-    priceFrom_ = priceFrom ? priceFrom : kPriceFrom;
-    dropFrom_ = dropFrom ? dropFrom : kDropFrom;
+    const uint32_t byDefault = t_.inputVertexCount() >= kIndexMinInput ? kIndexFrom : kNever;
+    priceFrom_ = priceFrom ? priceFrom : byDefault;
+    dropFrom_ = dropFrom ? dropFrom : byDefault;
   }
   void startRound(uint32_t vertexCount) {
     if (!errors_) return;
