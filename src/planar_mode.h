@@ -42,7 +42,7 @@ class PlanarMode {
   // holds and outgrow the caches, the tree's cost what the level holds; below it the tree's O(n)
   // build ate the gain (docs/DESIGN.md, "The residual tree").
   static constexpr uint32_t kNever = 0xFFFFFFFFu;
-  static constexpr uint32_t kIndexFrom = 16384, kIndexMinInput = 1u << 21;
+  static constexpr uint32_t kIndexFrom = 16384, kIndexMinInput = 1u << 20;
   void allowIndex(uint32_t priceFrom, uint32_t dropFrom) {
     const uint32_t byDefault = t_.inputVertexCount() >= kIndexMinInput ? kIndexFrom : kNever;
     priceFrom_ = priceFrom ? priceFrom : byDefault;
