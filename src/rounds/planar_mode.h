@@ -33,6 +33,29 @@ class PlanarMode {
   void startErrors();
   bool carriesError() const { return errors_ != nullptr; }
   Options adjust(const Options& options, uint32_t /*vertexCount*/) const { return options; }
+  // Lets the carried error price through the residual tree once a level has at most 1/priceFrom of
+  // the input's vertices, and drop its lists (dealing through the tree too) from 1/dropFrom
+  // (CarriedError::switchToIndex; kNever: not at all): the rounds of one instance allow it
+  // (round_loop.h); regions of a build in workers, which hand their points over, do not. The
+  // measures are the same either way. 0 asks for the defaults: from n/16384 for inputs of at least
+  // kIndexMinInput vertices, else never -- where the lists' coarse rounds cost what the whole input
+  // holds and outgrow the caches, the tree's cost what the level holds; below it the tree's O(n)
+  // build ate the gain (docs/DESIGN.md, "The residual tree").
+  static constexpr uint32_t kNever = 0xFFFFFFFFu;
+  static constexpr uint32_t kIndexFrom = 16384, kIndexMinInput = 1u << 20;
+  void allowIndex(uint32_t priceFrom, uint32_t dropFrom) {
+    const uint32_t byDefault = t_.inputVertexCount() >= kIndexMinInput ? kIndexFrom : kNever;
+    priceFrom_ = priceFrom ? priceFrom : byDefault;
+    dropFrom_ = dropFrom ? dropFrom : byDefault;
+  }
+  void startRound(uint32_t vertexCount) {
+    if (!errors_) return;
+    const uint64_t scaled = vertexCount, n = t_.inputVertexCount();
+    const bool price = priceFrom_ != kNever && scaled * priceFrom_ <= n;
+    const bool drop = dropFrom_ != kNever && scaled * dropFrom_ <= n;
+    if ((price && !errors_->indexed()) || (drop && !errors_->listsDropped()))
+      if (!errors_->switchToIndex(drop)) priceFrom_ = dropFrom_ = kNever;
+  }
   // A vertex whose star changed keeps its stale price until it comes up.
   bool guess(uint32_t /*v*/, const Options& /*options*/) { return true; }
   // Plans v (and under byError prices it): false when it cannot move. The plan is left in the
@@ -61,13 +84,15 @@ class PlanarMode {
   // Reads the carried error's list of a triangle the next candidate's star holds (rounds.h, touch).
   int32_t touch(uint32_t slot) const { return errors_ ? errors_->touch(slot) : 0; }
 
+  bool indexed() const { return errors_ && errors_->indexed(); }
+  bool listsDropped() const { return errors_ && errors_->listsDropped(); }
   double levelMaxError() const { return errors_->maxError(); }
   double triangleError(uint32_t slot) const { return errors_->triangleError(slot); }
   void compactAlongside() {
     if (errors_) errors_->compactAlongside();
   }
   // The carried points, for a region's hand-over (null without carried errors).
-  PointLists* pointLists() { return errors_ ? &errors_->lists() : nullptr; }
+  PointLists* pointLists() { return errors_ && !errors_->listsDropped() ? &errors_->lists() : nullptr; }
 
  private:
   bool mayMove(uint32_t v, const Options& options) const;
@@ -80,6 +105,7 @@ class PlanarMode {
   std::vector<std::pair<double, int32_t>> byCentre_;  // scratch of priceByError()
   std::vector<float> starErrors_;
   double contractionError_ = 0;
+  uint32_t priceFrom_ = kNever, dropFrom_ = kNever;
 };
 
 }  // namespace rlod
