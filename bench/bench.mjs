@@ -49,8 +49,16 @@ const PLOT_DIR = new URL('../docs/', import.meta.url);
 
 function parseArgs(argv) {
   const args = {
-    large: false, runs: undefined, priority: 'both', quality: true,
-    terrain: true, surface: true, cuts: true, surfaceMeshes: [], surfaceSamples: undefined, surfaceDir: undefined,
+    large: false,
+    runs: undefined,
+    priority: 'both',
+    quality: true,
+    terrain: true,
+    surface: true,
+    cuts: true,
+    surfaceMeshes: [],
+    surfaceSamples: undefined,
+    surfaceDir: undefined,
   };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--large') args.large = true;
@@ -64,14 +72,20 @@ function parseArgs(argv) {
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else if (argv[i] === '--priority') args.priority = argv[++i];
     else {
-      throw new Error(`unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, ` +
-        '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N, --surface-dir DIR)');
+      throw new Error(
+        `unknown argument ${argv[i]} (use --large, --runs N, --priority index|error|both, --no-quality, --no-cuts, ` +
+          '--no-surface, --surface-only, --surface-meshes a,b, --surface-samples N, --surface-dir DIR)',
+      );
     }
   }
   if (!args.terrain && !args.surface) throw new Error('--no-surface and --surface-only leave nothing to run');
-  for (const name of args.surfaceMeshes) if (!args.surfaceDir && !SURFACE_MESH_NAMES.includes(name)) throw new Error(`--surface-meshes: no mesh ${name} (${SURFACE_MESH_NAMES.join(', ')})`);
-  if (args.surfaceSamples !== undefined && !(Number.isInteger(args.surfaceSamples) && args.surfaceSamples > 0)) throw new Error('--surface-samples needs a positive integer');
-  if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0)) throw new Error('--runs needs a positive integer');
+  for (const name of args.surfaceMeshes)
+    if (!args.surfaceDir && !SURFACE_MESH_NAMES.includes(name))
+      throw new Error(`--surface-meshes: no mesh ${name} (${SURFACE_MESH_NAMES.join(', ')})`);
+  if (args.surfaceSamples !== undefined && !(Number.isInteger(args.surfaceSamples) && args.surfaceSamples > 0))
+    throw new Error('--surface-samples needs a positive integer');
+  if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0))
+    throw new Error('--runs needs a positive integer');
   if (!['index', 'error', 'both'].includes(args.priority)) throw new Error('--priority must be index, error or both');
   args.variants = args.priority === 'both' ? Object.keys(VARIANTS) : [args.priority];
   return args;
@@ -85,16 +99,38 @@ function terrainParts(result) {
   const { name, size, cellSize, triangles, runs, ours, oursErrors, meshopt, martini, quality, cuts } = result;
   const parts = {
     terrain: {
-      name, size, cellSize, triangles, runs,
+      name,
+      size,
+      cellSize,
+      triangles,
+      runs,
       ours: mapValues(ours, ({ levels, ...o }) => o),
       oursErrors,
-      meshopt: { chainMs: meshopt.chainMs, timesMs: meshopt.timesMs, calls: meshopt.levels.length - 1, coarsestTriangles: meshopt.levels.at(-1).triangleCount },
+      meshopt: {
+        chainMs: meshopt.chainMs,
+        timesMs: meshopt.timesMs,
+        calls: meshopt.levels.length - 1,
+        coarsestTriangles: meshopt.levels.at(-1).triangleCount,
+      },
       martini: { buildMs: martini.buildMs, timesMs: martini.timesMs, createTileMs: martini.createTileMs },
     },
   };
   if (quality) {
     const { band, rows, summary, timesMs, variant } = quality;
-    parts.quality = { band, dataset: { name, size, triangles, variant, label: ours[variant].label, plot: `quality-${name}.svg`, rows, summary, timesMs } };
+    parts.quality = {
+      band,
+      dataset: {
+        name,
+        size,
+        triangles,
+        variant,
+        label: ours[variant].label,
+        plot: `quality-${name}.svg`,
+        rows,
+        summary,
+        timesMs,
+      },
+    };
   }
   if (cuts) parts.cuts = { name, ...cuts };
   return parts;
@@ -137,7 +173,9 @@ async function benchTerrains(args, lod, loadError) {
     if (!Object.keys(ours).length) rows.meshopt = compareLevels(dataset, null, meshopt, martini, thresholds);
     let quality;
     if (compareQualityOf) {
-      console.log(`\n${dataset.name}: quality of ${ours[compareQualityOf].label} against Martini, Delatin and meshopt at each level's count`);
+      console.log(
+        `\n${dataset.name}: quality of ${ours[compareQualityOf].label} against Martini, Delatin and meshopt at each level's count`,
+      );
       quality = { variant: compareQualityOf, ...compareQuality(dataset, ours[compareQualityOf], martini.tile) };
     }
 
@@ -164,7 +202,8 @@ async function benchTerrains(args, lod, loadError) {
   }
   const parts = { terrain: { datasets: kept.map((k) => k.terrain) } };
   const quality = kept.filter((k) => k.quality);
-  if (quality.length) parts.quality = { band: quality[0].quality.band, datasets: quality.map((k) => k.quality.dataset) };
+  if (quality.length)
+    parts.quality = { band: quality[0].quality.band, datasets: quality.map((k) => k.quality.dataset) };
   const cuts = kept.filter((k) => k.cuts);
   if (cuts.length) parts.cuts = { datasets: cuts.map((k) => k.cuts) };
   return parts;
@@ -173,7 +212,12 @@ async function benchTerrains(args, lod, loadError) {
 /** The surface benchmark, printed; its part (the run's record is the part's meta). */
 async function runSurface(args, lod) {
   console.log('\n== surface mode against meshoptimizer ==');
-  const surface = await benchSurface(lod, { only: args.surfaceMeshes, runs: args.runs, samples: args.surfaceSamples, dir: args.surfaceDir });
+  const surface = await benchSurface(lod, {
+    only: args.surfaceMeshes,
+    runs: args.runs,
+    samples: args.surfaceSamples,
+    dir: args.surfaceDir,
+  });
   console.log(`\n${surfaceMarkdown(surface)}`);
   const { meta, ...part } = surface;
   return part;

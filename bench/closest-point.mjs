@@ -16,41 +16,72 @@ const MEDIAN_DEPTH = 64;
 function segmentDistanceSq(ax, ay, az, ux, uy, uz, px, py, pz) {
   const len = ux * ux + uy * uy + uz * uz;
   const s = len > 0 ? Math.min(1, Math.max(0, ((px - ax) * ux + (py - ay) * uy + (pz - az) * uz) / len)) : 0;
-  const dx = px - ax - s * ux, dy = py - ay - s * uy, dz = pz - az - s * uz;
+  const dx = px - ax - s * ux,
+    dy = py - ay - s * uy,
+    dz = pz - az - s * uz;
   return dx * dx + dy * dy + dz * dz;
 }
 
 /** The squared distance from p to triangle (a, b, c), all given as coordinates in `t` at `o`. */
 function triangleDistanceSq(t, o, px, py, pz) {
-  const ax = t[o], ay = t[o + 1], az = t[o + 2];
-  const abx = t[o + 3] - ax, aby = t[o + 4] - ay, abz = t[o + 5] - az;
-  const acx = t[o + 6] - ax, acy = t[o + 7] - ay, acz = t[o + 8] - az;
-  const apx = px - ax, apy = py - ay, apz = pz - az;
+  const ax = t[o],
+    ay = t[o + 1],
+    az = t[o + 2];
+  const abx = t[o + 3] - ax,
+    aby = t[o + 4] - ay,
+    abz = t[o + 5] - az;
+  const acx = t[o + 6] - ax,
+    acy = t[o + 7] - ay,
+    acz = t[o + 8] - az;
+  const apx = px - ax,
+    apy = py - ay,
+    apz = pz - az;
   // Which of the seven regions (three corners, three edges, the face) holds the closest point, from
   // the dot products of p's offsets with the edges (Voronoi regions of the triangle's features).
-  const d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
+  const d1 = abx * apx + aby * apy + abz * apz,
+    d2 = acx * apx + acy * apy + acz * apz;
   let qx, qy, qz;
   if (d1 <= 0 && d2 <= 0) {
-    qx = ax; qy = ay; qz = az; // corner a
+    qx = ax;
+    qy = ay;
+    qz = az; // corner a
   } else {
-    const bpx = apx - abx, bpy = apy - aby, bpz = apz - abz;
-    const d3 = abx * bpx + aby * bpy + abz * bpz, d4 = acx * bpx + acy * bpy + acz * bpz;
-    const cpx = apx - acx, cpy = apy - acy, cpz = apz - acz;
-    const d5 = abx * cpx + aby * cpy + abz * cpz, d6 = acx * cpx + acy * cpy + acz * cpz;
-    const vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+    const bpx = apx - abx,
+      bpy = apy - aby,
+      bpz = apz - abz;
+    const d3 = abx * bpx + aby * bpy + abz * bpz,
+      d4 = acx * bpx + acy * bpy + acz * bpz;
+    const cpx = apx - acx,
+      cpy = apy - acy,
+      cpz = apz - acz;
+    const d5 = abx * cpx + aby * cpy + abz * cpz,
+      d6 = acx * cpx + acy * cpy + acz * cpz;
+    const vc = d1 * d4 - d3 * d2,
+      vb = d5 * d2 - d1 * d6,
+      va = d3 * d6 - d5 * d4;
     if (d3 >= 0 && d4 <= d3) {
-      qx = ax + abx; qy = ay + aby; qz = az + abz; // corner b
+      qx = ax + abx;
+      qy = ay + aby;
+      qz = az + abz; // corner b
     } else if (d6 >= 0 && d5 <= d6) {
-      qx = ax + acx; qy = ay + acy; qz = az + acz; // corner c
+      qx = ax + acx;
+      qy = ay + acy;
+      qz = az + acz; // corner c
     } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
       const s = d1 / (d1 - d3); // edge ab
-      qx = ax + s * abx; qy = ay + s * aby; qz = az + s * abz;
+      qx = ax + s * abx;
+      qy = ay + s * aby;
+      qz = az + s * abz;
     } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
       const s = d2 / (d2 - d6); // edge ac
-      qx = ax + s * acx; qy = ay + s * acy; qz = az + s * acz;
+      qx = ax + s * acx;
+      qy = ay + s * acy;
+      qz = az + s * acz;
     } else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
       const s = (d4 - d3) / (d4 - d3 + (d5 - d6)); // edge bc
-      qx = ax + abx + s * (acx - abx); qy = ay + aby + s * (acy - aby); qz = az + abz + s * (acz - abz);
+      qx = ax + abx + s * (acx - abx);
+      qy = ay + aby + s * (acy - aby);
+      qz = az + abz + s * (acz - abz);
     } else {
       const sum = va + vb + vc; // the face
       if (!(sum > 0)) {
@@ -61,11 +92,16 @@ function triangleDistanceSq(t, o, px, py, pz) {
           segmentDistanceSq(ax + abx, ay + aby, az + abz, acx - abx, acy - aby, acz - abz, px, py, pz),
         );
       }
-      const v = vb / sum, w = vc / sum;
-      qx = ax + v * abx + w * acx; qy = ay + v * aby + w * acy; qz = az + v * abz + w * acz;
+      const v = vb / sum,
+        w = vc / sum;
+      qx = ax + v * abx + w * acx;
+      qy = ay + v * aby + w * acy;
+      qz = az + v * abz + w * acz;
     }
   }
-  const dx = px - qx, dy = py - qy, dz = pz - qz;
+  const dx = px - qx,
+    dy = py - qy,
+    dz = pz - qz;
   return dx * dx + dy * dy + dz * dz;
 }
 
@@ -87,11 +123,16 @@ export function closestPointTree(positions, indices) {
   const count = indices.length / 3;
   if (!count) throw new Error('closestPointTree: no triangles');
   // Each triangle's box (min x, y, z, max x, y, z) and centroid, read by every level of the build.
-  const triBox = new Float64Array(6 * count), centroid = new Float64Array(3 * count);
+  const triBox = new Float64Array(6 * count),
+    centroid = new Float64Array(3 * count);
   for (let t = 0; t < count; t++) {
-    const a = 3 * indices[3 * t], b = 3 * indices[3 * t + 1], c = 3 * indices[3 * t + 2];
+    const a = 3 * indices[3 * t],
+      b = 3 * indices[3 * t + 1],
+      c = 3 * indices[3 * t + 2];
     for (let i = 0; i < 3; i++) {
-      const pa = positions[a + i], pb = positions[b + i], pc = positions[c + i];
+      const pa = positions[a + i],
+        pb = positions[b + i],
+        pc = positions[c + i];
       triBox[6 * t + i] = Math.min(pa, pb, pc);
       triBox[6 * t + 3 + i] = Math.max(pa, pb, pc);
       centroid[3 * t + i] = (pa + pb + pc) / 3;
@@ -104,7 +145,8 @@ export function closestPointTree(positions, indices) {
   const first = new Int32Array(maxNodes); // leaf: first triangle (in order); internal: -1
   const size = new Int32Array(maxNodes); // leaf: triangle count; internal: right child (left = node + 1)
   let nodes = 0;
-  const lo = new Float64Array(3), hi = new Float64Array(3); // the current run's centroid extent
+  const lo = new Float64Array(3),
+    hi = new Float64Array(3); // the current run's centroid extent
 
   const build = (start, end, depth) => {
     const node = nodes++;
@@ -134,13 +176,17 @@ export function closestPointTree(positions, indices) {
     let split = start;
     for (let k = start; k < end; k++) {
       if (centroid[3 * order[k] + axis] < middle) {
-        const swap = order[k]; order[k] = order[split]; order[split] = swap;
+        const swap = order[k];
+        order[k] = order[split];
+        order[split] = swap;
         split++;
       }
     }
     if (split === start || split === end || depth >= MEDIAN_DEPTH) {
       // A side empty (centroids equal along the axis), or deep: halve by sorting this run.
-      const run = Array.from(order.subarray(start, end)).sort((a, b) => centroid[3 * a + axis] - centroid[3 * b + axis]);
+      const run = Array.from(order.subarray(start, end)).sort(
+        (a, b) => centroid[3 * a + axis] - centroid[3 * b + axis],
+      );
       order.set(run, start);
       split = (start + end) >> 1;
     }
@@ -165,7 +211,8 @@ export function closestPointTree(positions, indices) {
   const stack = new Int32Array(256); // holds at most depth + 1 nodes
   return {
     distanceSq(px, py, pz, stopBelowSq = 0) {
-      let best = Infinity, top = 0;
+      let best = Infinity,
+        top = 0;
       stack[top++] = 0;
       while (top) {
         const node = stack[--top];
@@ -179,9 +226,17 @@ export function closestPointTree(positions, indices) {
           continue;
         }
         // Nearer child on top of the stack: it is searched first and shrinks `best` for the other.
-        const left = node + 1, right = size[node];
-        const dl = boxDistanceSq(boxes, 6 * left, px, py, pz), dr = boxDistanceSq(boxes, 6 * right, px, py, pz);
-        if (dl <= dr) { stack[top++] = right; stack[top++] = left; } else { stack[top++] = left; stack[top++] = right; }
+        const left = node + 1,
+          right = size[node];
+        const dl = boxDistanceSq(boxes, 6 * left, px, py, pz),
+          dr = boxDistanceSq(boxes, 6 * right, px, py, pz);
+        if (dl <= dr) {
+          stack[top++] = right;
+          stack[top++] = left;
+        } else {
+          stack[top++] = left;
+          stack[top++] = right;
+        }
       }
       return best;
     },

@@ -21,8 +21,11 @@ function measure(grid, positions, indices) {
 function notCounterClockwise(positions, indices) {
   let count = 0;
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t] * 3, b = indices[t + 1] * 3, c = indices[t + 2] * 3;
-    const area2 = (positions[b] - positions[a]) * (positions[c + 1] - positions[a + 1]) -
+    const a = indices[t] * 3,
+      b = indices[t + 1] * 3,
+      c = indices[t + 2] * 3;
+    const area2 =
+      (positions[b] - positions[a]) * (positions[c + 1] - positions[a + 1]) -
       (positions[b + 1] - positions[a + 1]) * (positions[c] - positions[a]);
     if (!(area2 > 0)) count++;
   }

@@ -62,7 +62,11 @@ export async function benchContractions() {
   for (const h of handles) h.contract(0);
   const contract20 = ((performance.now() - t2) * 1e6) / handles.length;
   for (const h of handles) h.delete();
-  rows.push({ case: `degree 20 pinwheel, k = ${Math.min(...ks)}..${Math.max(...ks)}`, contractibilityNs: median(plan20), contractNs: contract20 });
+  rows.push({
+    case: `degree 20 pinwheel, k = ${Math.min(...ks)}..${Math.max(...ks)}`,
+    contractibilityNs: median(plan20),
+    contractNs: contract20,
+  });
   return rows;
 }
 
@@ -70,6 +74,9 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const meta = runInfo();
   const rows = await benchContractions();
   console.log('\nSingle operations through wasm in Node (ns per call, includes the JS/embind call):');
-  for (const r of rows) console.log(`  ${r.case.padEnd(36)} contractibility ${r.contractibilityNs.toFixed(0).padStart(7)} ns   contract ${r.contractNs.toFixed(0).padStart(7)} ns`);
+  for (const r of rows)
+    console.log(
+      `  ${r.case.padEnd(36)} contractibility ${r.contractibilityNs.toFixed(0).padStart(7)} ns   contract ${r.contractNs.toFixed(0).padStart(7)} ns`,
+    );
   recordParts({ contraction: { rows } }, meta);
 }

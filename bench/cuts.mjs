@@ -44,14 +44,21 @@ function percentile(values, p) {
 function orbit(h, grid) {
   const side = (grid.width - 1) * grid.cellSize;
   const centre = [side / 2, side / 2, 0];
-  const radius = side, height = side / 2;
+  const radius = side,
+    height = side / 2;
   const distance = Math.hypot(radius, height);
   const stepAngle = (0.01 * distance) / radius;
   const view = { fovY: Math.PI / 4, viewportHeight: 1080, pixelError: PIXEL_ERROR };
-  const eyeAt = (k) => [centre[0] + radius * Math.cos(k * stepAngle), centre[1] + radius * Math.sin(k * stepAngle), height];
+  const eyeAt = (k) => [
+    centre[0] + radius * Math.cos(k * stepAngle),
+    centre[1] + radius * Math.sin(k * stepAngle),
+    height,
+  ];
   const cut = h.cut({ ...view });
   cut.update({ eye: eyeAt(0) });
-  const updateMs = [], changed = [], triangles = [];
+  const updateMs = [],
+    changed = [],
+    triangles = [];
   for (let k = 1; k <= ORBIT_STEPS; k++) {
     const t0 = nowMs();
     const r = cut.update({ eye: eyeAt(k) });
@@ -85,7 +92,12 @@ export function compareCuts(dataset, lod) {
     for (let i = 0; i < h.levelCount; i++) if (errors[i] <= bound) level = i;
     rows.push({
       bound,
-      ours: { triangles: cut.triangleCount, max: measured(grid, positions, cut.indices), reported: cut.maxError, extractMs: timed.medianMs },
+      ours: {
+        triangles: cut.triangleCount,
+        max: measured(grid, positions, cut.indices),
+        reported: cut.maxError,
+        extractMs: timed.medianMs,
+      },
       level: { level, triangles: h.level(level).triangleCount, max: errors[level] },
       martini: martiniWithin(tile, grid, bound),
     });

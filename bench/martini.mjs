@@ -17,7 +17,8 @@ export function gridCoordsToPositions(coords, grid) {
   const { width, heights, cellSize } = grid;
   const positions = new Float32Array((coords.length / 2) * 3);
   for (let v = 0; v < coords.length / 2; v++) {
-    const x = coords[2 * v], y = coords[2 * v + 1];
+    const x = coords[2 * v],
+      y = coords[2 * v + 1];
     positions[3 * v] = x * cellSize;
     positions[3 * v + 1] = y * cellSize;
     positions[3 * v + 2] = heights[y * width + x];
@@ -47,11 +48,13 @@ export function martiniThresholds(tile) {
  */
 export function martiniMeshNear(tile, thresholds, targetTriangles) {
   const count = (k) => tile.getMesh(thresholds[k]).triangles.length / 3;
-  let lo = 0, hi = thresholds.length - 1; // find the first k with count(k) <= target
+  let lo = 0,
+    hi = thresholds.length - 1; // find the first k with count(k) <= target
   if (count(hi) > targetTriangles) lo = hi;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
-    if (count(mid) <= targetTriangles) hi = mid; else lo = mid + 1;
+    if (count(mid) <= targetTriangles) hi = mid;
+    else lo = mid + 1;
   }
   let best = lo;
   if (lo > 0 && Math.abs(count(lo - 1) - targetTriangles) < Math.abs(count(lo) - targetTriangles)) best = lo - 1;

@@ -16,9 +16,25 @@ export const NATIVE_BINARIES = ['predicates_bench', 'hierarchy_bench'];
 // first touch of fresh pages (see hierarchy_bench.cpp).
 const ARGS = ['--benchmark_min_time=0.2', '--benchmark_repetitions=3', '--benchmark_report_aggregates_only=true'];
 // Fields of a Google Benchmark JSON entry that are not user counters.
-const STANDARD_FIELDS = new Set(['name', 'family_index', 'per_family_instance_index', 'run_name', 'run_type', 'repetitions',
-  'repetition_index', 'threads', 'aggregate_name', 'aggregate_unit', 'iterations', 'real_time', 'cpu_time', 'time_unit',
-  'label', 'error_occurred', 'error_message']);
+const STANDARD_FIELDS = new Set([
+  'name',
+  'family_index',
+  'per_family_instance_index',
+  'run_name',
+  'run_type',
+  'repetitions',
+  'repetition_index',
+  'threads',
+  'aggregate_name',
+  'aggregate_unit',
+  'iterations',
+  'real_time',
+  'cpu_time',
+  'time_unit',
+  'label',
+  'error_occurred',
+  'error_message',
+]);
 
 /**
  * One row per benchmark from Google Benchmark's JSON: the median aggregate (or the single run
@@ -48,7 +64,13 @@ export function parseBenchmarkJson(text) {
 
 function contextOf({ context: c }) {
   // No host name: the document is committed, and the CPU line says what matters.
-  return { numCpus: c.num_cpus, mhzPerCpu: c.mhz_per_cpu, loadAvg: c.load_avg ?? [], libraryBuildType: c.library_build_type, cpuScalingEnabled: c.cpu_scaling_enabled };
+  return {
+    numCpus: c.num_cpus,
+    mhzPerCpu: c.mhz_per_cpu,
+    loadAvg: c.load_avg ?? [],
+    libraryBuildType: c.library_build_type,
+    cpuScalingEnabled: c.cpu_scaling_enabled,
+  };
 }
 
 function runBinary(name, filter) {
@@ -60,7 +82,12 @@ function runBinary(name, filter) {
   const out = join(ROOT, 'build/bench', `${name}.json`);
   mkdirSync(join(ROOT, 'build/bench'), { recursive: true });
   rmSync(out, { force: true }); // a filter matching nothing writes no file: never read an old one
-  const args = [...ARGS, ...(filter ? [`--benchmark_filter=${filter}`] : []), `--benchmark_out=${out}`, '--benchmark_out_format=json'];
+  const args = [
+    ...ARGS,
+    ...(filter ? [`--benchmark_filter=${filter}`] : []),
+    `--benchmark_out=${out}`,
+    '--benchmark_out_format=json',
+  ];
   console.log(`\n> ${binary} ${args.join(' ')}`);
   const r = spawnSync(binary, args, { cwd: ROOT, stdio: 'inherit' });
   if (r.status !== 0) throw new Error(`${name} exited with ${r.status ?? r.signal}`);
@@ -74,7 +101,8 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const argv = process.argv.slice(2);
   const i = argv.indexOf('--filter');
   const filter = i >= 0 ? argv[i + 1] : undefined;
-  if (argv.length !== (i >= 0 ? 2 : 0) || (i >= 0 && !filter)) throw new Error('usage: node bench/native-run.mjs [--filter REGEX]');
+  if (argv.length !== (i >= 0 ? 2 : 0) || (i >= 0 && !filter))
+    throw new Error('usage: node bench/native-run.mjs [--filter REGEX]');
   const meta = runInfo();
   const binaries = NATIVE_BINARIES.map((name) => runBinary(name, filter));
   recordParts({ native: { filter, binaries } }, meta);

@@ -71,7 +71,9 @@ export function benchOurs(lod, dataset, options) {
       heapPeakBytes,
       // Peak heap beyond the input arrays (positions and indices as passed), per input vertex.
       peakBytesPerVertex:
-        heapPeakBytes === undefined ? undefined : (heapPeakBytes - positions.byteLength - indices.byteLength) / vertices,
+        heapPeakBytes === undefined
+          ? undefined
+          : (heapPeakBytes - positions.byteLength - indices.byteLength) / vertices,
     };
   } finally {
     h.delete();

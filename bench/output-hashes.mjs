@@ -44,18 +44,29 @@ export function hashHierarchy(h, positions) {
       hash.update(bytesOf(Float64Array.of(cut.maxError)));
       cuts++;
     }
-    let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+    let lo = [Infinity, Infinity, Infinity],
+      hi = [-Infinity, -Infinity, -Infinity];
     for (let v = 0; v < positions.length; v += 3)
-      for (let a = 0; a < 3; a++) (lo[a] = Math.min(lo[a], positions[v + a])), (hi[a] = Math.max(hi[a], positions[v + a]));
+      for (let a = 0; a < 3; a++)
+        ((lo[a] = Math.min(lo[a], positions[v + a])), (hi[a] = Math.max(hi[a], positions[v + a])));
     const span = Math.max(hi[0] - lo[0], hi[1] - lo[1]);
-    for (const [fx, fy, fz] of [[0.5, 0.5, 0.3], [0.1, 0.2, 0.05], [1.2, -0.3, 0.5]]) {
+    for (const [fx, fy, fz] of [
+      [0.5, 0.5, 0.3],
+      [0.1, 0.2, 0.05],
+      [1.2, -0.3, 0.5],
+    ]) {
       const eye = [lo[0] + fx * (hi[0] - lo[0]), lo[1] + fy * (hi[1] - lo[1]), hi[2] + fz * span];
       const cut = h.extract({ eye, fovY: 0.8, viewportHeight: 1080, pixelError: 1 });
       hash.update(bytesOf(cut.indices));
       cuts++;
     }
   }
-  return { hash: hash.digest('hex').slice(0, 16), levels: h.levelCount, cuts, coarsestTriangles: h.level(h.levelCount - 1).triangleCount };
+  return {
+    hash: hash.digest('hex').slice(0, 16),
+    levels: h.levelCount,
+    cuts,
+    coarsestTriangles: h.level(h.levelCount - 1).triangleCount,
+  };
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
@@ -65,7 +76,9 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     const { positions, indices } = MESHES[name]();
     const h = lod.buildHierarchy(positions, indices, { stride: 3 });
     const r = hashHierarchy(h, positions);
-    console.log(`${name.padEnd(15)} ${r.hash}  ${h.mode}, ${r.levels} levels, coarsest ${r.coarsestTriangles} triangles, ${r.cuts} cuts`);
+    console.log(
+      `${name.padEnd(15)} ${r.hash}  ${h.mode}, ${r.levels} levels, coarsest ${r.coarsestTriangles} triangles, ${r.cuts} cuts`,
+    );
     h.delete();
   }
 }

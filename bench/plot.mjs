@@ -59,7 +59,9 @@ function axes(xRange, yRange, sx, sy, box) {
       out.push(`<line x1="${box.left}" y1="${ym}" x2="${box.left + 4}" y2="${ym}" stroke="#888"/>`);
     }
   }
-  out.push(`<rect x="${box.left}" y="${box.top}" width="${box.right - box.left}" height="${box.bottom - box.top}" fill="none" stroke="#444"/>`);
+  out.push(
+    `<rect x="${box.left}" y="${box.top}" width="${box.right - box.left}" height="${box.bottom - box.top}" fill="none" stroke="#444"/>`,
+  );
   return out;
 }
 
@@ -83,12 +85,15 @@ function legend(series, box) {
   const rowHeight = 18;
   const w = 22 + 7 * Math.max(...series.map((s) => s.name.length)) + 16;
   const h = rowHeight * series.length + 8;
-  const x0 = box.left + 8, y0 = box.bottom - h - 8;
+  const x0 = box.left + 8,
+    y0 = box.bottom - h - 8;
   const out = [`<rect x="${x0}" y="${y0}" width="${w}" height="${h}" fill="#fff" fill-opacity="0.9" stroke="#bbb"/>`];
   series.forEach((s, i) => {
     const y = y0 + 4 + rowHeight * (i + 0.5);
     const dash = s.dash ? ` stroke-dasharray="${s.dash}"` : '';
-    out.push(`<line x1="${x0 + 8}" y1="${y}" x2="${x0 + 30}" y2="${y}" stroke="${s.color}" stroke-width="${s.width ?? 1.5}"${dash}/>`);
+    out.push(
+      `<line x1="${x0 + 8}" y1="${y}" x2="${x0 + 30}" y2="${y}" stroke="${s.color}" stroke-width="${s.width ?? 1.5}"${dash}/>`,
+    );
     if (s.markers) out.push(`<circle cx="${x0 + 19}" cy="${y}" r="2.5" fill="${s.color}"/>`);
     out.push(`<text x="${x0 + 36}" y="${y + 4}">${escapeXml(s.name)}</text>`);
   });
@@ -113,12 +118,16 @@ export function logLogSvg({ title, notes = [], xLabel, yLabel, series }) {
   const yRange = decadeRange(all.map((p) => p[1]));
   const sx = logScale(xRange, box.left, box.right);
   const sy = logScale(yRange, box.bottom, box.top);
-  const midX = (box.left + box.right) / 2, midY = (box.top + box.bottom) / 2;
+  const midX = (box.left + box.right) / 2,
+    midY = (box.top + box.bottom) / 2;
   return [
     `<svg xmlns="http://www.w3.org/2000/svg" width="${WIDTH}" height="${height}" viewBox="0 0 ${WIDTH} ${height}" ${FONT} font-size="12">`,
     `<rect width="${WIDTH}" height="${height}" fill="#fff"/>`,
     `<text x="${midX}" y="20" text-anchor="middle" font-size="15" font-weight="bold">${escapeXml(title)}</text>`,
-    ...notes.map((line, i) => `<text x="${midX}" y="${36 + NOTE_LINE * i}" text-anchor="middle" font-size="11" fill="#555">${escapeXml(line)}</text>`),
+    ...notes.map(
+      (line, i) =>
+        `<text x="${midX}" y="${36 + NOTE_LINE * i}" text-anchor="middle" font-size="11" fill="#555">${escapeXml(line)}</text>`,
+    ),
     ...axes(xRange, yRange, sx, sy, box),
     ...series.flatMap((s) => seriesPath(s, sx, sy)),
     ...legend(series, box),

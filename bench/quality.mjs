@@ -57,10 +57,12 @@ function measure(grid, positions, indices) {
 
 /** The index of the largest threshold <= bound: getMesh(bound) is getMesh(thresholds[k]). */
 function thresholdIndex(thresholds, bound) {
-  let lo = 0, hi = thresholds.length - 1;
+  let lo = 0,
+    hi = thresholds.length - 1;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
-    if (thresholds[mid] <= bound) lo = mid; else hi = mid - 1;
+    if (thresholds[mid] <= bound) lo = mid;
+    else hi = mid - 1;
   }
   return lo;
 }
@@ -90,8 +92,9 @@ export function martiniCurve(tile, grid) {
 
   for (let extra = 0; extra < MARTINI_MAX_FILL; extra++) {
     const points = [...byIndex.values()].sort((a, b) => b.k - a.k); // fewest triangles first
-    const gap = points.findIndex((p, i) => i > 0 && points[i - 1].k - p.k > 1 &&
-      p.triangles > MARTINI_LADDER_RATIO * points[i - 1].triangles);
+    const gap = points.findIndex(
+      (p, i) => i > 0 && points[i - 1].k - p.k > 1 && p.triangles > MARTINI_LADDER_RATIO * points[i - 1].triangles,
+    );
     if (gap < 0) break;
     at((points[gap - 1].k + points[gap].k) >> 1);
   }
@@ -117,7 +120,8 @@ export function interpolateCurve(curve, triangles) {
   if (!curve.length || triangles < curve[0].triangles || triangles > curve[curve.length - 1].triangles) return null;
   const hi = curve.findIndex((p) => p.triangles >= triangles);
   const lo = curve[hi].triangles === triangles ? hi : hi - 1;
-  const a = curve[lo], b = curve[hi];
+  const a = curve[lo],
+    b = curve[hi];
   return {
     triangles,
     max: lerpLogLog(a.triangles, a.max, b.triangles, b.max, triangles),
@@ -177,9 +181,7 @@ export function hierarchyShape(ours, vertexCount) {
   return {
     levels: counts.length,
     dagNodesPerVertex: ours.stats.dagNodes / vertexCount,
-    stepRatio: ratios.length
-      ? { min: Math.min(...ratios), median: median(ratios), max: Math.max(...ratios) }
-      : null,
+    stepRatio: ratios.length ? { min: Math.min(...ratios), median: median(ratios), max: Math.max(...ratios) } : null,
   };
 }
 
@@ -226,10 +228,14 @@ export function compareQuality(dataset, ours, tile, { log = console.log } = {}) 
   log(`  quality: martini curve of ${curve.length} meshes (${(timesMs.martini / 1000).toFixed(1)} s)`);
   const delatinTargets = targets.filter((t) => t <= BAND.max * inputTriangles);
   const delatin = timed('delatin', () => delatinSnapshots(grid, delatinTargets, { log }));
-  log(`  quality: delatin ${delatinTargets.length} snapshots (refinement ${(delatin.refineMs / 1000).toFixed(1)} s, ` +
-    `${(timesMs.delatin / 1000).toFixed(1)} s with measuring)`);
+  log(
+    `  quality: delatin ${delatinTargets.length} snapshots (refinement ${(delatin.refineMs / 1000).toFixed(1)} s, ` +
+      `${(timesMs.delatin / 1000).toFixed(1)} s with measuring)`,
+  );
   const meshopt = timed('meshopt', () => meshoptAtCounts(dataset, targets, { log }));
-  log(`  quality: meshopt ${new Set(targets).size} simplify calls (${(timesMs.meshopt / 1000).toFixed(1)} s with measuring)`);
+  log(
+    `  quality: meshopt ${new Set(targets).size} simplify calls (${(timesMs.meshopt / 1000).toFixed(1)} s with measuring)`,
+  );
 
   const rows = targets.map((t, level) => {
     const o = oursMeasured[level];
@@ -289,7 +295,9 @@ export function qualitySvg(name, size, label, quality) {
     notes: [
       `Measured at every grid sample; one point per level of ours; Delatin up to ${BAND.max * 100}% of the input's triangles.`,
       ...(cut.length
-        ? [`meshoptimizer leaves grid points uncovered at ${Math.max(...cut).toLocaleString('en-US')} triangles and fewer (max over the covered ones).`]
+        ? [
+            `meshoptimizer leaves grid points uncovered at ${Math.max(...cut).toLocaleString('en-US')} triangles and fewer (max over the covered ones).`,
+          ]
         : []),
     ],
     xLabel: 'triangles',

@@ -18,36 +18,51 @@ function errCell(m) {
 function printRows(title, rows) {
   const head = ['level', 'ours tris', 'ours err', 'mopt lvl', 'mopt tris', 'mopt err', 'martini tris', 'martini err'];
   const widths = [5, 10, 24, 8, 10, 20, 12, 12];
-  console.log(`${title}: max vertical error in metres against the input grid (uncov = grid points outside the mesh, cw = our triangles not counter-clockwise)`);
+  console.log(
+    `${title}: max vertical error in metres against the input grid (uncov = grid points outside the mesh, cw = our triangles not counter-clockwise)`,
+  );
   console.log(pad(head, widths));
   for (const r of rows) {
-    console.log(pad([
-      r.level,
-      r.ours ? fmtInt(r.ours.triangles) : '-',
-      r.ours ? errCell(r.ours) : '-',
-      r.meshopt.level,
-      fmtInt(r.meshopt.triangles),
-      errCell(r.meshopt),
-      fmtInt(r.martini.triangles),
-      errCell(r.martini),
-    ], widths));
+    console.log(
+      pad(
+        [
+          r.level,
+          r.ours ? fmtInt(r.ours.triangles) : '-',
+          r.ours ? errCell(r.ours) : '-',
+          r.meshopt.level,
+          fmtInt(r.meshopt.triangles),
+          errCell(r.meshopt),
+          fmtInt(r.martini.triangles),
+          errCell(r.martini),
+        ],
+        widths,
+      ),
+    );
   }
 }
 
 export function printDataset(result) {
   const { name, size, triangles, runs, ours, oursErrors, meshopt, martini, rows } = result;
-  console.log(`\n== ${name}: ${size}x${size} grid, ${fmtInt(triangles)} triangles, cell ${result.cellSize} m; median of ${runs} runs ==`);
-  console.log(`meshopt  LOD chain ${fmtMs(meshopt.chainMs)} ms (${meshopt.levels.length - 1} simplify calls, ` +
-    `down to ${fmtInt(meshopt.levels[meshopt.levels.length - 1].triangleCount)} triangles)`);
-  console.log(`martini  new Martini + createTile ${fmtMs(martini.buildMs)} ms (createTile alone ${fmtMs(martini.createTileMs)} ms)`);
+  console.log(
+    `\n== ${name}: ${size}x${size} grid, ${fmtInt(triangles)} triangles, cell ${result.cellSize} m; median of ${runs} runs ==`,
+  );
+  console.log(
+    `meshopt  LOD chain ${fmtMs(meshopt.chainMs)} ms (${meshopt.levels.length - 1} simplify calls, ` +
+      `down to ${fmtInt(meshopt.levels[meshopt.levels.length - 1].triangleCount)} triangles)`,
+  );
+  console.log(
+    `martini  new Martini + createTile ${fmtMs(martini.buildMs)} ms (createTile alone ${fmtMs(martini.createTileMs)} ms)`,
+  );
   for (const message of Object.values(oursErrors)) console.log(`ours: ${message}`);
   for (const o of Object.values(ours)) {
-    console.log(`${o.label}: buildHierarchy ${fmtMs(o.buildMs)} ms (stats.buildMs ${fmtMs(o.stats.buildMs)}), ` +
-      `${o.levelCount} levels, ${fmtInt(o.stats.dagNodes)} DAG nodes, all level(i) ${fmtMs(o.levelsMs)} ms, ` +
-      `wasm memory ${fmtBytes(o.memoryBytes)}, heap peak ${fmtBytes(o.heapPeakBytes)}` +
-      (o.peakBytesPerVertex === undefined ? '' : ` (${o.peakBytesPerVertex.toFixed(0)} B/vertex beyond the input)`) +
-      `; ours/meshopt ${fmtRatio(o.buildMs, meshopt.chainMs)}, ` +
-      `ours/martini ${fmtRatio(o.buildMs, martini.buildMs)}`);
+    console.log(
+      `${o.label}: buildHierarchy ${fmtMs(o.buildMs)} ms (stats.buildMs ${fmtMs(o.stats.buildMs)}), ` +
+        `${o.levelCount} levels, ${fmtInt(o.stats.dagNodes)} DAG nodes, all level(i) ${fmtMs(o.levelsMs)} ms, ` +
+        `wasm memory ${fmtBytes(o.memoryBytes)}, heap peak ${fmtBytes(o.heapPeakBytes)}` +
+        (o.peakBytesPerVertex === undefined ? '' : ` (${o.peakBytesPerVertex.toFixed(0)} B/vertex beyond the input)`) +
+        `; ours/meshopt ${fmtRatio(o.buildMs, meshopt.chainMs)}, ` +
+        `ours/martini ${fmtRatio(o.buildMs, martini.buildMs)}`,
+    );
     if (o.shape) printShape(o.shape);
   }
   for (const [key, r] of Object.entries(rows)) printRows(ours[key]?.label ?? 'meshopt levels (ours not built)', r);
@@ -72,9 +87,13 @@ export function pct(share) {
 // What a row's numbers do not show: a tool that stopped short of the count or cut into the domain.
 export function rowNotes(r) {
   const notes = [];
-  for (const [name, m] of [['delatin', r.delatin], ['meshopt', r.meshopt]]) {
+  for (const [name, m] of [
+    ['delatin', r.delatin],
+    ['meshopt', r.meshopt],
+  ]) {
     if (!m) continue;
-    if (Math.abs(m.triangles - r.triangles) > Math.max(2, 0.01 * r.triangles)) notes.push(`${name} ${fmtInt(m.triangles)} tris`);
+    if (Math.abs(m.triangles - r.triangles) > Math.max(2, 0.01 * r.triangles))
+      notes.push(`${name} ${fmtInt(m.triangles)} tris`);
     if (m.uncovered) notes.push(`${name} ${fmtInt(m.uncovered)} uncov`);
   }
   if (r.ours.uncovered) notes.push(`ours ${fmtInt(r.ours.uncovered)} uncov`);
@@ -84,36 +103,62 @@ export function rowNotes(r) {
 function printQuality(label, quality, inputTriangles) {
   const { rows, summary, band } = quality;
   const inBand = (t) => t >= band.min * inputTriangles && t <= band.max * inputTriangles;
-  console.log(`\nQuality of ${label} at equal triangle counts: measured |interpolated - true height| over every grid sample, metres`);
-  console.log(`(Martini read log-log between its two bracketing meshes; Delatin refined to the count, up to ${pct(band.max)} of the input; ` +
-    `meshopt one simplify of the full grid; ratios are ours / theirs; * = in the summary band)`);
-  const head = ['level', 'triangles', 'ours max', 'ours rms', 'mart max', 'mart rms', 'max/mart', 'del max', 'max/del', 'mopt max', 'mopt rms', 'rms/mopt', ' '];
+  console.log(
+    `\nQuality of ${label} at equal triangle counts: measured |interpolated - true height| over every grid sample, metres`,
+  );
+  console.log(
+    `(Martini read log-log between its two bracketing meshes; Delatin refined to the count, up to ${pct(band.max)} of the input; ` +
+      `meshopt one simplify of the full grid; ratios are ours / theirs; * = in the summary band)`,
+  );
+  const head = [
+    'level',
+    'triangles',
+    'ours max',
+    'ours rms',
+    'mart max',
+    'mart rms',
+    'max/mart',
+    'del max',
+    'max/del',
+    'mopt max',
+    'mopt rms',
+    'rms/mopt',
+    ' ',
+  ];
   const widths = [6, 10, 9, 9, 9, 9, 8, 9, 8, 9, 9, 8, 0];
   console.log(pad(head, widths));
   for (const r of rows) {
-    console.log(pad([
-      `${r.level}${inBand(r.triangles) ? '*' : ' '}`,
-      fmtInt(r.triangles),
-      fmtErr(r.ours.max),
-      fmtErr(r.ours.rms),
-      fmtErr(r.martini?.max),
-      fmtErr(r.martini?.rms),
-      fmtX(r.ratios.maxVsMartini),
-      fmtErr(r.delatin?.max),
-      fmtX(r.ratios.maxVsDelatin),
-      fmtErr(r.meshopt.max),
-      fmtErr(r.meshopt.rms),
-      fmtX(r.ratios.rmsVsMeshopt),
-      rowNotes(r),
-    ], widths).trimEnd());
+    console.log(
+      pad(
+        [
+          `${r.level}${inBand(r.triangles) ? '*' : ' '}`,
+          fmtInt(r.triangles),
+          fmtErr(r.ours.max),
+          fmtErr(r.ours.rms),
+          fmtErr(r.martini?.max),
+          fmtErr(r.martini?.rms),
+          fmtX(r.ratios.maxVsMartini),
+          fmtErr(r.delatin?.max),
+          fmtX(r.ratios.maxVsDelatin),
+          fmtErr(r.meshopt.max),
+          fmtErr(r.meshopt.rms),
+          fmtX(r.ratios.rmsVsMeshopt),
+          rowNotes(r),
+        ],
+        widths,
+      ).trimEnd(),
+    );
   }
   console.log(summaryLine(summary, band));
 }
 
 function summaryLine({ levels, maxVsMartini, rmsVsMeshopt, maxVsDelatin }, band) {
   if (!levels.length) return `summary: no level holds ${pct(band.min)}-${pct(band.max)} of the input's triangles`;
-  const part = (name, s) => (s ? `${name} worst ${s.worst.toFixed(2)} (geo mean ${s.geoMean.toFixed(2)})` : `${name} -`);
-  return `summary over levels ${levels[0]}-${levels[levels.length - 1]} (${levels.length} levels holding ${pct(band.min)}-${pct(band.max)} ` +
+  const part = (name, s) =>
+    s ? `${name} worst ${s.worst.toFixed(2)} (geo mean ${s.geoMean.toFixed(2)})` : `${name} -`;
+  return (
+    `summary over levels ${levels[0]}-${levels[levels.length - 1]} (${levels.length} levels holding ${pct(band.min)}-${pct(band.max)} ` +
     `of the input's triangles): ${part('max/Martini', maxVsMartini)}, ${part('rms/meshopt', rmsVsMeshopt)}, ` +
-    `${part('max/Delatin', maxVsDelatin)}`;
+    `${part('max/Delatin', maxVsDelatin)}`
+  );
 }

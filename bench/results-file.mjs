@@ -9,7 +9,11 @@ import { renderDocument } from './doc/document.mjs';
 import { headlineMarkdown, replaceHeadline } from './doc/headline.mjs';
 
 const file = (relative) => fileURLToPath(new URL(relative, import.meta.url));
-export const DEFAULT_PATHS = { json: file('../docs/benchmarks.json'), doc: file('../docs/benchmarks.md'), readme: file('../README.md') };
+export const DEFAULT_PATHS = {
+  json: file('../docs/benchmarks.json'),
+  doc: file('../docs/benchmarks.md'),
+  readme: file('../README.md'),
+};
 
 // Five significant digits are more than any table shows, and keep the file small and its diffs short.
 const SIGNIFICANT = 5;
@@ -24,7 +28,11 @@ export function mergeParts(previous, parts, meta) {
 }
 
 function round(value) {
-  return JSON.parse(JSON.stringify(value, (_, v) => (typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(SIGNIFICANT)) : v)));
+  return JSON.parse(
+    JSON.stringify(value, (_, v) =>
+      typeof v === 'number' && !Number.isInteger(v) ? Number(v.toPrecision(SIGNIFICANT)) : v,
+    ),
+  );
 }
 
 // Like JSON.stringify(value, null, 1), but whatever fits on a line stays on one: a table row per line.
@@ -60,6 +68,8 @@ export function recordParts(parts, meta, paths = DEFAULT_PATHS) {
   const readme = replaceHeadline(readFileSync(paths.readme, 'utf8'), headlineMarkdown(results));
   if (readme === null) console.warn(`${paths.readme} has no headline markers: left as it is`);
   else writeFileSync(paths.readme, readme);
-  console.log(`\nwrote ${paths.json} (${Object.keys(parts).join(', ')}), ${paths.doc} and the headline of ${paths.readme}`);
+  console.log(
+    `\nwrote ${paths.json} (${Object.keys(parts).join(', ')}), ${paths.doc} and the headline of ${paths.readme}`,
+  );
   return results;
 }

@@ -26,19 +26,26 @@ export function loopSubdivide(positions, indices) {
   };
   const triangleEdges = [];
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t], b = indices[t + 1], c = indices[t + 2];
+    const a = indices[t],
+      b = indices[t + 1],
+      c = indices[t + 2];
     triangleEdges.push(addEdge(a, b, c), addEdge(b, c, a), addEdge(c, a, b));
   }
 
   const out = new Float32Array((n + edges.size) * 3);
   const p = (v, i) => positions[3 * v + i];
   // Old vertices: neighbour sums, valences and boundary neighbours.
-  const sum = new Float64Array(3 * n), valence = new Uint32Array(n), special = new Uint8Array(n);
+  const sum = new Float64Array(3 * n),
+    valence = new Uint32Array(n),
+    special = new Uint8Array(n);
   const boundaryNeighbours = Array.from({ length: n }, () => []);
   let next = n;
   for (const e of edges.values()) {
     e.id = next++;
-    for (const [v, w] of [[e.a, e.b], [e.b, e.a]]) {
+    for (const [v, w] of [
+      [e.a, e.b],
+      [e.b, e.a],
+    ]) {
       valence[v]++;
       for (let i = 0; i < 3; i++) sum[3 * v + i] += p(w, i);
     }
@@ -49,13 +56,15 @@ export function loopSubdivide(positions, indices) {
       special[e.a] = special[e.b] = 1;
     }
     for (let i = 0; i < 3; i++) {
-      out[3 * e.id + i] = e.uses === 2
-        ? 0.375 * (p(e.a, i) + p(e.b, i)) + 0.125 * (p(e.opposite[0], i) + p(e.opposite[1], i))
-        : 0.5 * (p(e.a, i) + p(e.b, i));
+      out[3 * e.id + i] =
+        e.uses === 2
+          ? 0.375 * (p(e.a, i) + p(e.b, i)) + 0.125 * (p(e.opposite[0], i) + p(e.opposite[1], i))
+          : 0.5 * (p(e.a, i) + p(e.b, i));
     }
   }
   for (let v = 0; v < n; v++) {
-    const k = valence[v], bn = boundaryNeighbours[v];
+    const k = valence[v],
+      bn = boundaryNeighbours[v];
     for (let i = 0; i < 3; i++) {
       if (k === 0 || special[v] || (bn.length !== 0 && bn.length !== 2)) out[3 * v + i] = p(v, i);
       else if (bn.length === 2) out[3 * v + i] = 0.75 * p(v, i) + 0.125 * (p(bn[0], i) + p(bn[1], i));
@@ -68,8 +77,12 @@ export function loopSubdivide(positions, indices) {
 
   const result = new Uint32Array(indices.length * 4);
   for (let t = 0, o = 0; t < indices.length; t += 3) {
-    const a = indices[t], b = indices[t + 1], c = indices[t + 2];
-    const ab = triangleEdges[t].id, bc = triangleEdges[t + 1].id, ca = triangleEdges[t + 2].id;
+    const a = indices[t],
+      b = indices[t + 1],
+      c = indices[t + 2];
+    const ab = triangleEdges[t].id,
+      bc = triangleEdges[t + 1].id,
+      ca = triangleEdges[t + 2].id;
     result.set([a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca], o);
     o += 12;
   }

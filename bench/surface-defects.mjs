@@ -20,7 +20,9 @@ export const INVARIANTS = { euler: 'χ', boundaryLoops: 'loops', components: 'co
 export function surfaceSummary(positions, indices) {
   let repeated = 0;
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t], b = indices[t + 1], c = indices[t + 2];
+    const a = indices[t],
+      b = indices[t + 1],
+      c = indices[t + 2];
     if (a === b || b === c || a === c) repeated++;
   }
   return { ...summarizeSurface(positions, indices), repeatedVertexTriangles: repeated };
@@ -33,7 +35,8 @@ export function surfaceSummary(positions, indices) {
  */
 export function levelDefects(positions, input, levelIndices) {
   const s = surfaceSummary(positions, levelIndices);
-  const added = {}, changed = {};
+  const added = {},
+    changed = {};
   let total = 0;
   for (const kind of Object.keys(DEFECT_KINDS)) {
     const extra = Math.max(0, s[kind] - input[kind]);

@@ -27,7 +27,8 @@ export function usedVertices(indices) {
 
 /** The diagonal of the bounding box of the vertices the triangles use. */
 export function boundingDiagonal(positions, indices) {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
   for (const v of usedVertices(indices)) {
     for (let i = 0; i < 3; i++) {
       lo[i] = Math.min(lo[i], positions[3 * v + i]);
@@ -46,9 +47,15 @@ export function samplePoints(positions, indices, count, seed) {
   const cumulative = new Float64Array(triangles);
   let total = 0;
   for (let t = 0; t < triangles; t++) {
-    const a = 3 * indices[3 * t], b = 3 * indices[3 * t + 1], c = 3 * indices[3 * t + 2];
-    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
-    const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
+    const a = 3 * indices[3 * t],
+      b = 3 * indices[3 * t + 1],
+      c = 3 * indices[3 * t + 2];
+    const ux = positions[b] - positions[a],
+      uy = positions[b + 1] - positions[a + 1],
+      uz = positions[b + 2] - positions[a + 2];
+    const vx = positions[c] - positions[a],
+      vy = positions[c + 1] - positions[a + 1],
+      vz = positions[c + 2] - positions[a + 2];
     total += 0.5 * Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
     cumulative[t] = total;
   }
@@ -56,18 +63,28 @@ export function samplePoints(positions, indices, count, seed) {
   // The area positions in ascending order: the points come out in triangle order, and neighbouring
   // queries then walk the same parts of the trees (several times faster than a random order).
   const targets = Float64Array.from({ length: count }, () => rng() * total).sort();
-  const points = new Float64Array(3 * count), triangle = new Uint32Array(count), weights = new Float64Array(2 * count);
+  const points = new Float64Array(3 * count),
+    triangle = new Uint32Array(count),
+    weights = new Float64Array(2 * count);
   for (let k = 0; k < count; k++) {
     const target = targets[k];
-    let lo = 0, hi = triangles - 1;
+    let lo = 0,
+      hi = triangles - 1;
     while (lo < hi) {
       const mid = (lo + hi) >> 1;
-      if (cumulative[mid] > target) hi = mid; else lo = mid + 1;
+      if (cumulative[mid] > target) hi = mid;
+      else lo = mid + 1;
     }
-    const s = Math.sqrt(rng()), r = rng();
-    const wa = 1 - s, wb = s * (1 - r), wc = s * r;
-    const a = 3 * indices[3 * lo], b = 3 * indices[3 * lo + 1], c = 3 * indices[3 * lo + 2];
-    for (let i = 0; i < 3; i++) points[3 * k + i] = wa * positions[a + i] + wb * positions[b + i] + wc * positions[c + i];
+    const s = Math.sqrt(rng()),
+      r = rng();
+    const wa = 1 - s,
+      wb = s * (1 - r),
+      wc = s * r;
+    const a = 3 * indices[3 * lo],
+      b = 3 * indices[3 * lo + 1],
+      c = 3 * indices[3 * lo + 2];
+    for (let i = 0; i < 3; i++)
+      points[3 * k + i] = wa * positions[a + i] + wb * positions[b + i] + wc * positions[c + i];
     triangle[k] = lo;
     weights[2 * k] = wb;
     weights[2 * k + 1] = wc;
@@ -77,7 +94,8 @@ export function samplePoints(positions, indices, count, seed) {
 
 /** { max, sumSq, count, distSq (each point's) } of the distances from the points to the tree's surface. */
 function distancesFromPoints({ points }, tree) {
-  let maxSq = 0, sumSq = 0;
+  let maxSq = 0,
+    sumSq = 0;
   const count = points.length / 3;
   const distSq = new Float64Array(count);
   for (let k = 0; k < count; k++) {
@@ -92,8 +110,16 @@ function distancesFromPoints({ points }, tree) {
 // in one triangle climb to the same spot), and the climb's steps in barycentric weights: from an
 // eighth of the triangle down to 2^-12 of it, six directions at each.
 const CLIMBED = 64;
-const FIRST_STEP = 1 / 8, LAST_STEP = 1 / 4096;
-const DIRECTIONS = [[1, 0], [-1, 0], [0, 1], [0, -1], [1, -1], [-1, 1]];
+const FIRST_STEP = 1 / 8,
+  LAST_STEP = 1 / 4096;
+const DIRECTIONS = [
+  [1, 0],
+  [-1, 0],
+  [0, 1],
+  [0, -1],
+  [1, -1],
+  [-1, 1],
+];
 
 /**
  * The farthest samples of the CLIMBED triangles whose farthest samples are farthest, looked for
@@ -105,7 +131,8 @@ function farthestPerTriangle(sample, distSq) {
   const byDistance = [];
   for (let k = 0; k < distSq.length; k++) if (distSq[k] >= cutoff) byDistance.push(k);
   byDistance.sort((p, q) => distSq[q] - distSq[p]);
-  const chosen = [], seen = new Set();
+  const chosen = [],
+    seen = new Set();
   for (const k of byDistance) {
     if (chosen.length === CLIMBED) break;
     if (seen.has(sample.triangle[k])) continue;
@@ -125,17 +152,28 @@ function climbedMax(positions, indices, sample, distances, tree) {
   let maxSq = distances.max * distances.max;
   for (const k of farthestPerTriangle(sample, distances.distSq)) {
     const t = sample.triangle[k];
-    const a = 3 * indices[3 * t], b = 3 * indices[3 * t + 1], c = 3 * indices[3 * t + 2];
-    const at = (u, v, i) => positions[a + i] + u * (positions[b + i] - positions[a + i]) + v * (positions[c + i] - positions[a + i]);
-    let u = sample.weights[2 * k], v = sample.weights[2 * k + 1], best = distances.distSq[k];
+    const a = 3 * indices[3 * t],
+      b = 3 * indices[3 * t + 1],
+      c = 3 * indices[3 * t + 2];
+    const at = (u, v, i) =>
+      positions[a + i] + u * (positions[b + i] - positions[a + i]) + v * (positions[c + i] - positions[a + i]);
+    let u = sample.weights[2 * k],
+      v = sample.weights[2 * k + 1],
+      best = distances.distSq[k];
     for (let step = FIRST_STEP; step >= LAST_STEP; step /= 2) {
-      for (let moved = true; moved; ) {
+      for (let moved = true; moved;) {
         moved = false;
         for (const [du, dv] of DIRECTIONS) {
-          const nu = u + step * du, nv = v + step * dv;
+          const nu = u + step * du,
+            nv = v + step * dv;
           if (nu < 0 || nv < 0 || nu + nv > 1) continue;
           const d = tree.distanceSq(at(nu, nv, 0), at(nu, nv, 1), at(nu, nv, 2));
-          if (d > best) { best = d; u = nu; v = nv; moved = true; }
+          if (d > best) {
+            best = d;
+            u = nu;
+            v = nv;
+            moved = true;
+          }
         }
       }
     }
@@ -192,7 +230,10 @@ export function surfaceDistance(input, levelIndices, seed = 2) {
     max: Math.max(climbedMax(positions, input.indices, input.sample, forward, tree), vertexMax),
     rms: Math.sqrt(forward.sumSq / forward.count),
   };
-  const toInput = { max: climbedMax(positions, levelIndices, levelSample, backward, input.tree), rms: Math.sqrt(backward.sumSq / backward.count) };
+  const toInput = {
+    max: climbedMax(positions, levelIndices, levelSample, backward, input.tree),
+    rms: Math.sqrt(backward.sumSq / backward.count),
+  };
   return {
     hausdorff: Math.max(toLevel.max, toInput.max),
     rms: Math.sqrt((forward.sumSq + backward.sumSq) / (forward.count + backward.count)),

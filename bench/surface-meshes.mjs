@@ -30,7 +30,12 @@ const BIG = { runs: 5, samples: 100_000 };
 const MESHES = [
   { name: 'spot', note: 'closed, genus 0', load: () => fixture('web-spot.obj'), ...SMALL },
   { name: 'fandisk', note: 'CAD, sharp features', load: () => fixture('fandisk.obj'), ...SMALL },
-  { name: 'bunny', note: 'Stanford bunny, holes in its base, unused vertices', load: () => fixture('stanford-bunny.obj'), ...MEDIUM },
+  {
+    name: 'bunny',
+    note: 'Stanford bunny, holes in its base, unused vertices',
+    load: () => fixture('stanford-bunny.obj'),
+    ...MEDIUM,
+  },
   {
     name: 'bunny-noisy',
     note: 'the bunny with uniform noise of up to 0.16% of its diagonal on every coordinate, like a raw scan',
@@ -65,7 +70,12 @@ function folderMeshes(dir) {
   return readdirSync(dir)
     .filter((f) => f.endsWith('.obj'))
     .sort()
-    .map((f) => ({ name: f.slice(0, -4), note: `${f} from ${dir}`, load: () => parseObj(readFileSync(join(dir, f), 'utf8')), ...MEDIUM }));
+    .map((f) => ({
+      name: f.slice(0, -4),
+      note: `${f} from ${dir}`,
+      load: () => parseObj(readFileSync(join(dir, f), 'utf8')),
+      ...MEDIUM,
+    }));
 }
 
 /**

@@ -19,10 +19,22 @@ const worst = (values) => (values.length ? Math.max(...values) : NaN);
 const levelsWithDefects = (levels, pick) => levels.filter((l) => pick(l).defects.total > 0).length;
 
 function summaryTable(meshes) {
-  const head = ['mesh', 'triangles', 'ours ms', 'meshopt chain ms', 'time ratio', 'peak B/vertex',
-    'levels compared', 'H ratio median / worst', 'RMS ratio median / worst', 'levels with defects: ours / meshopt / chain', 'bound violations'];
+  const head = [
+    'mesh',
+    'triangles',
+    'ours ms',
+    'meshopt chain ms',
+    'time ratio',
+    'peak B/vertex',
+    'levels compared',
+    'H ratio median / worst',
+    'RMS ratio median / worst',
+    'levels with defects: ours / meshopt / chain',
+    'bound violations',
+  ];
   const rows = meshes.map((m) => {
-    const h = m.levels.map((l) => l.ratio.hausdorff), r = m.levels.map((l) => l.ratio.rms);
+    const h = m.levels.map((l) => l.ratio.hausdorff),
+      r = m.levels.map((l) => l.ratio.rms);
     return [
       m.name,
       fmtInt(m.triangles),
@@ -62,8 +74,19 @@ function meshSection(m) {
       `(heap top +${(m.memory.peakBytes / 1048576).toFixed(1)} MiB).`,
     '',
   ];
-  const head = ['level', 'triangles ours / meshopt', 'share', 'H ours', 'H meshopt', 'H ratio', 'RMS ours', 'RMS meshopt',
-    'RMS ratio', 'maxError bound / measured', 'defects ours / meshopt'];
+  const head = [
+    'level',
+    'triangles ours / meshopt',
+    'share',
+    'H ours',
+    'H meshopt',
+    'H ratio',
+    'RMS ours',
+    'RMS meshopt',
+    'RMS ratio',
+    'maxError bound / measured',
+    'defects ours / meshopt',
+  ];
   const rows = m.levels.map((l) => [
     l.level,
     `${fmtInt(l.triangles)} / ${fmtInt(l.meshopt.triangles)}${l.meshopt.reachedCount ? '' : ' (not reached)'}`,
@@ -92,7 +115,9 @@ export function surfaceTables({ meshes }) {
 export function surfaceMarkdown(result) {
   const { meta, band } = result;
   const { commit, sourceModified, moduleBuilt } = meta.build ?? {};
-  const build = commit ? `library at ${commit}${sourceModified ? ' with uncommitted changes in src/ or wasm/' : ''}, ` : '';
+  const build = commit
+    ? `library at ${commit}${sourceModified ? ' with uncommitted changes in src/ or wasm/' : ''}, `
+    : '';
   return [
     `Run ${meta.date}, Node ${meta.node}, ${meta.platform}; ${build}module built ${moduleBuilt ?? '?'}; ` +
       `levels holding ${100 * band.min}%–${100 * band.max}% of the input's triangles.`,

@@ -44,7 +44,9 @@ function timeBoth(lod, { positions, indices, runs }) {
   warm.delete();
   buildChain(positions, indices, coarsest);
 
-  const oursMs = [], coreMs = [], chainMs = [];
+  const oursMs = [],
+    coreMs = [],
+    chainMs = [];
   let hierarchy, chain;
   const ours = (keep) => {
     gc();
@@ -63,7 +65,13 @@ function timeBoth(lod, { positions, indices, runs }) {
   };
   for (let r = 0; r < runs; r++) {
     const last = r === runs - 1;
-    if (r % 2) { meshopt(); ours(last); } else { ours(last); meshopt(); }
+    if (r % 2) {
+      meshopt();
+      ours(last);
+    } else {
+      ours(last);
+      meshopt();
+    }
   }
   return {
     time: {
@@ -91,7 +99,14 @@ const normalised = (d, diagonal) => ({
 /** Our level against meshopt simplify at its count: distances (normalised), defects, bound. */
 function compareLevel(input, inputSummary, level, triangles, indices, maxError) {
   const { positions, diagonal } = input;
-  const [simplified, meshoptError] = MeshoptSimplifier.simplify(input.indices, positions, 3, 3 * triangles, MESHOPT_TARGET_ERROR, []);
+  const [simplified, meshoptError] = MeshoptSimplifier.simplify(
+    input.indices,
+    positions,
+    3,
+    3 * triangles,
+    MESHOPT_TARGET_ERROR,
+    [],
+  );
   const ours = surfaceDistance(input, indices);
   const theirs = surfaceDistance(input, simplified);
   return {
@@ -121,8 +136,10 @@ async function benchMesh(lod, mesh, log) {
   const t0 = nowMs();
   const { time, hierarchy: h, chain } = timeBoth(lod, mesh);
   time.ratio = time.oursMs / time.meshoptChainMs;
-  log(`${mesh.name}: ours ${time.oursMs.toFixed(0)} ms, meshopt chain ${time.meshoptChainMs.toFixed(0)} ms ` +
-    `(medians of ${mesh.runs}; timing took ${((nowMs() - t0) / 1000).toFixed(1)} s)`);
+  log(
+    `${mesh.name}: ours ${time.oursMs.toFixed(0)} ms, meshopt chain ${time.meshoptChainMs.toFixed(0)} ms ` +
+      `(medians of ${mesh.runs}; timing took ${((nowMs() - t0) / 1000).toFixed(1)} s)`,
+  );
 
   const input = prepareInput(positions, indices, mesh.samples);
   const inputSummary = surfaceSummary(positions, indices);
@@ -142,11 +159,15 @@ async function benchMesh(lod, mesh, log) {
     h.delete();
   }
   // The chain's own levels (its first is the input): what a user of the chain would render.
-  const chainLevels = chain.slice(1).map((l) => ({ triangles: l.triangleCount, defects: levelDefects(positions, inputSummary, l.indices) }));
+  const chainLevels = chain
+    .slice(1)
+    .map((l) => ({ triangles: l.triangleCount, defects: levelDefects(positions, inputSummary, l.indices) }));
   const t1 = nowMs();
   const memory = await measureSurfaceMemory(positions, indices, SURFACE_OPTIONS);
-  log(`${mesh.name}: ${levels.length} levels compared; memory took ${((nowMs() - t1) / 1000).toFixed(1)} s, ` +
-    `the mesh ${((nowMs() - t0) / 1000).toFixed(1)} s in all`);
+  log(
+    `${mesh.name}: ${levels.length} levels compared; memory took ${((nowMs() - t1) / 1000).toFixed(1)} s, ` +
+      `the mesh ${((nowMs() - t0) / 1000).toFixed(1)} s in all`,
+  );
 
   return {
     name: mesh.name,
@@ -176,7 +197,12 @@ export async function benchSurface(lod, { only = [], runs, samples, dir, log = c
   const meshes = [];
   for (const mesh of surfaceMeshes({ only, runs, samples, dir })) meshes.push(await benchMesh(lod, mesh, log));
   return {
-    meta: { date: new Date().toISOString(), node: process.version, platform: `${process.platform} ${process.arch}`, build },
+    meta: {
+      date: new Date().toISOString(),
+      node: process.version,
+      platform: `${process.platform} ${process.arch}`,
+      build,
+    },
     options: SURFACE_OPTIONS,
     band: SURFACE_BAND,
     meshes,

@@ -52,7 +52,9 @@ async function martiniWithin(grid, n, error, win) {
   const measure = (threshold) => {
     const { vertices, triangles } = tile.getMesh(threshold);
     const count = vertices.length / 2;
-    const cols = new Int32Array(count), rows = new Int32Array(count), z = new Float64Array(count);
+    const cols = new Int32Array(count),
+      rows = new Int32Array(count),
+      z = new Float64Array(count);
     for (let i = 0; i < count; i++) {
       cols[i] = win.col0 + vertices[2 * i];
       rows[i] = win.row0 + vertices[2 * i + 1];
@@ -61,12 +63,16 @@ async function martiniWithin(grid, n, error, win) {
     return { cols, rows, z, triangles, count: triangles.length / 3 };
   };
   const read = async (r0, r1) => grid.subarray((r0 - win.row0) * n, (r1 - win.row0 + 1) * n);
-  const errorOf = async (m) => (await measureError({ cols: m.cols, rows: m.rows, z: m.z, indices: m.triangles, win, read, isValid: () => true })).error;
-  let lo = 0, hi = error * 4, best = measure(0);
+  const errorOf = async (m) =>
+    (await measureError({ cols: m.cols, rows: m.rows, z: m.z, indices: m.triangles, win, read, isValid: () => true }))
+      .error;
+  let lo = 0,
+    hi = error * 4,
+    best = measure(0);
   for (let i = 0; i < 14; i++) {
     const mid = (lo + hi) / 2;
     const m = measure(mid);
-    if ((await errorOf(m)) <= error) (best = m), (lo = mid);
+    if ((await errorOf(m)) <= error) ((best = m), (lo = mid));
     else hi = mid;
   }
   return best.count;
@@ -77,30 +83,42 @@ const forMartini = (t) => ({ level: t.level, window: t.window, triangles: t.indi
 
 // The finest tiles with a full (2^k+1)^2 window (what Martini needs): window, triangles and error.
 function finestWindows(tiles, info, size) {
-  return tiles.filter((t) => t.level === info.finestLevel && t.window.col1 - t.window.col0 === size && t.window.row1 - t.window.row0 === size);
+  return tiles.filter(
+    (t) =>
+      t.level === info.finestLevel && t.window.col1 - t.window.col0 === size && t.window.row1 - t.window.row0 === size,
+  );
 }
 
 async function compareWithMartini(dem, finest, label, size) {
-  let ours = 0, theirs = 0;
+  let ours = 0,
+    theirs = 0;
   for (const t of finest) {
     const { col0, row0 } = t.window;
     const n = size + 1;
     const grid = new Float32Array(n * n);
-    for (let r = 0; r < n; r++) grid.set(dem.heights.subarray((row0 + r) * dem.width + col0, (row0 + r) * dem.width + col0 + n), r * n);
+    for (let r = 0; r < n; r++)
+      grid.set(dem.heights.subarray((row0 + r) * dem.width + col0, (row0 + r) * dem.width + col0 + n), r * n);
     ours += t.triangles;
     theirs += await martiniWithin(grid, n, t.error, t.window);
   }
-  console.log(`${label}: finest level, ${finest.length} tiles of ${size} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`);
+  console.log(
+    `${label}: finest level, ${finest.length} tiles of ${size} cells: ours ${ours} triangles, Martini within the same measured error ${theirs}: ${(ours / theirs).toFixed(3)}x`,
+  );
   return { dem: label, tileSize: size, tiles: finest.length, ours, martini: theirs, ratio: ours / theirs };
 }
 
 // One build, timed: the DEM is an array in memory, or (--geotiff) a file path read window by window.
 async function timedBuild(lod, dem, samples, label) {
   const started = performance.now();
-  let tiles = 0, triangles = 0, wasmBytes = 0, heapBytes = 0, bufferBytes = 0;
+  let tiles = 0,
+    triangles = 0,
+    wasmBytes = 0,
+    heapBytes = 0,
+    bufferBytes = 0;
   const perLevel = {};
   const kept = [];
-  let reported = 0, info = null;
+  let reported = 0,
+    info = null;
   const onProgress = ({ done, total }) => {
     if (done < total && done < reported + total / 20) return;
     reported = done;
@@ -125,11 +143,26 @@ async function timedBuild(lod, dem, samples, label) {
   }
   const seconds = (performance.now() - started) / 1000;
   const MiB = (b) => (b / 2 ** 20).toFixed(0);
-  console.log(`${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap and ${MiB(bufferBytes)} MiB of array buffers (after each tile); peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`);
+  console.log(
+    `${label}, ${workers} workers, tile size ${tileSize}, max error ${maxError}: ${tiles} tiles, ${triangles} triangles in ${seconds.toFixed(1)} s (${(seconds / (samples / 1e6)).toFixed(2)} s per million samples); per worker at most ${MiB(wasmBytes)} MiB of wasm memory and ${MiB(heapBytes)} MiB of JavaScript heap and ${MiB(bufferBytes)} MiB of array buffers (after each tile); peak RSS of the process (main thread and all workers) ${peakRssMiB().toFixed(0)} MiB`,
+  );
   console.log(JSON.stringify(perLevel));
   return {
-    result: { dem: label, size: typeof dem === 'string' ? size : dem.width, samples, workers, tileSize, maxError, seconds, secondsPerMillion: seconds / (samples / 1e6), tiles, triangles,
-      perWorker: { wasmBytes, heapBytes, arrayBufferBytes: bufferBytes }, peakRssBytes: peakRssMiB() * 2 ** 20, perLevel },
+    result: {
+      dem: label,
+      size: typeof dem === 'string' ? size : dem.width,
+      samples,
+      workers,
+      tileSize,
+      maxError,
+      seconds,
+      secondsPerMillion: seconds / (samples / 1e6),
+      tiles,
+      triangles,
+      perWorker: { wasmBytes, heapBytes, arrayBufferBytes: bufferBytes },
+      peakRssBytes: peakRssMiB() * 2 ** 20,
+      perLevel,
+    },
     finest: finestWindows(kept, info, tileSize),
   };
 }
@@ -147,12 +180,17 @@ async function fujiAgainstMartini(lod) {
 const lod = await init();
 const meta = runInfo();
 const geotiff = arg('geotiff', null);
-let build, martini = [];
+let build,
+  martini = [];
 if (geotiff) {
   // A generated DEM on disk (written first if the file is not there), never held whole here.
   if (!existsSync(geotiff)) {
     const t = performance.now();
-    writeTiledGeoTiff(geotiff, { width: size, height: size, heightAt: windowedTerrain({ seed: 7, featureCells: size / 4 }) });
+    writeTiledGeoTiff(geotiff, {
+      width: size,
+      height: size,
+      heightAt: windowedTerrain({ seed: 7, featureCells: size / 4 }),
+    });
     console.log(`wrote ${geotiff} (${size}^2, tiled float32) in ${((performance.now() - t) / 1000).toFixed(0)} s`);
   }
   build = (await timedBuild(lod, geotiff, size * size, `GeoTIFF ${geotiff} (${size}^2)`)).result;
@@ -162,7 +200,8 @@ if (geotiff) {
   const label = `generated ${size}^2`;
   const timed = await timedBuild(lod, dem, size * size, `${label} DEM`);
   build = timed.result;
-  if (martiniOn === 'generated' || martiniOn === 'both') martini.push(await compareWithMartini(dem, timed.finest, label, tileSize));
+  if (martiniOn === 'generated' || martiniOn === 'both')
+    martini.push(await compareWithMartini(dem, timed.finest, label, tileSize));
   if (martiniOn === 'fuji' || martiniOn === 'both') martini.push(await fujiAgainstMartini(lod));
 }
 if (record) recordParts({ tiles: { build, martini } }, meta);

@@ -26,7 +26,8 @@ function parseArgs(argv) {
     else if (argv[i] === '--runs') args.runs = Number(argv[++i]);
     else throw new Error(`unknown argument ${argv[i]} (use --large, --runs N)`);
   }
-  if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0)) throw new Error('--runs needs a positive integer');
+  if (args.runs !== undefined && !(Number.isInteger(args.runs) && args.runs > 0))
+    throw new Error('--runs needs a positive integer');
   return args;
 }
 
@@ -39,9 +40,13 @@ async function timed(build) {
 
 /** One input: `runs` pairs of builds (1 worker, then 2), alternating so that drift hits both alike. */
 export async function benchWorkers(lod, { name, kind, positions, indices }, runs) {
-  const single = [], multi = [], serial = [], region = [];
+  const single = [],
+    multi = [],
+    serial = [],
+    region = [];
   let workerBytes = 0;
-  let quality = { worst: NaN, geoMean: NaN }, levels = {};
+  let quality = { worst: NaN, geoMean: NaN },
+    levels = {};
   for (let run = 0; run < runs; run++) {
     const one = await timed(() => lod.buildHierarchyAsync(positions, indices, { workers: 1 }));
     const two = await timed(() => lod.buildHierarchyAsync(positions, indices, { workers: WORKERS }));
@@ -59,26 +64,47 @@ export async function benchWorkers(lod, { name, kind, positions, indices }, runs
     one.h.delete();
     two.h.delete();
   }
-  const singleMs = median(single), workersMs = median(multi);
-  const serialMs = median(serial), regionMs = median(region);
+  const singleMs = median(single),
+    workersMs = median(multi);
+  const serialMs = median(serial),
+    regionMs = median(region);
   // Amdahl with what the 2-worker build measured: the serial part stays, the regions' part divides.
-  const projected = Object.fromEntries(PROJECTED_CORES.map((n) => [n, (serialMs + (regionMs * WORKERS) / n) / singleMs]));
+  const projected = Object.fromEntries(
+    PROJECTED_CORES.map((n) => [n, (serialMs + (regionMs * WORKERS) / n) / singleMs]),
+  );
   return {
-    name, kind, triangles: indices.length / 3, runs, singleMs, workersMs, ratio: workersMs / singleMs,
-    serialMs, regionMs, serialShare: serialMs / (serialMs + regionMs), projected, errorRatio: quality, levels, workerMemoryBytes: workerBytes, mainMemoryBytes: lod.memoryBytes(),
+    name,
+    kind,
+    triangles: indices.length / 3,
+    runs,
+    singleMs,
+    workersMs,
+    ratio: workersMs / singleMs,
+    serialMs,
+    regionMs,
+    serialShare: serialMs / (serialMs + regionMs),
+    projected,
+    errorRatio: quality,
+    levels,
+    workerMemoryBytes: workerBytes,
+    mainMemoryBytes: lod.memoryBytes(),
     timesMs: { single, workers: multi },
   };
 }
 
 function* inputs({ large, runs }) {
-  for (const d of datasets({ large, runs })) yield { name: d.name, kind: 'terrain grid', positions: d.positions, indices: d.indices, runs: runs ?? d.runs };
-  for (const m of surfaceMeshes({ only: [SURFACE], runs })) yield { name: m.name, kind: 'surface', positions: m.positions, indices: m.indices, runs: runs ?? 3 };
+  for (const d of datasets({ large, runs }))
+    yield { name: d.name, kind: 'terrain grid', positions: d.positions, indices: d.indices, runs: runs ?? d.runs };
+  for (const m of surfaceMeshes({ only: [SURFACE], runs }))
+    yield { name: m.name, kind: 'surface', positions: m.positions, indices: m.indices, runs: runs ?? 3 };
 }
 
 function printRow(r) {
   const proj = PROJECTED_CORES.map((n) => `${n} cores ${r.projected[n].toFixed(2)}×`).join(', ');
-  console.log(`${r.name.padEnd(16)} 1 worker ${fmtMs(r.singleMs)} ms, ${WORKERS} workers ${fmtMs(r.workersMs)} ms (${r.ratio.toFixed(2)}×); ` +
-    `serial ${fmtMs(r.serialMs)} ms = ${(100 * r.serialShare).toFixed(0)}%; projected ${proj}; max error / single worst ${r.errorRatio.worst.toFixed(3)}, geometric mean ${r.errorRatio.geoMean.toFixed(3)}`);
+  console.log(
+    `${r.name.padEnd(16)} 1 worker ${fmtMs(r.singleMs)} ms, ${WORKERS} workers ${fmtMs(r.workersMs)} ms (${r.ratio.toFixed(2)}×); ` +
+      `serial ${fmtMs(r.serialMs)} ms = ${(100 * r.serialShare).toFixed(0)}%; projected ${proj}; max error / single worst ${r.errorRatio.worst.toFixed(3)}, geometric mean ${r.errorRatio.geoMean.toFixed(3)}`,
+  );
 }
 
 async function main() {
@@ -92,7 +118,10 @@ async function main() {
     printRow(row);
     rows.push(row);
   }
-  recordParts({ workers: { workers: WORKERS, cores: availableParallelism(), projectedCores: PROJECTED_CORES, rows } }, meta);
+  recordParts(
+    { workers: { workers: WORKERS, cores: availableParallelism(), projectedCores: PROJECTED_CORES, rows } },
+    meta,
+  );
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) await main();

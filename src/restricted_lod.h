@@ -28,11 +28,11 @@
 //
 // docs/API.md describes the same interface as JavaScript sees it; docs/DESIGN.md how it works.
 #pragma once
-#include "base/options.h"            // Options and their defaults
-#include "base/status.h"             // Status: ok, or what is wrong
-#include "build/build_hierarchy.h"   // buildHierarchy, HierarchyInput, Progress
-#include "hierarchy/cuts.h"          // extractCut, IncrementalCut, CutCriterion
-#include "hierarchy/hierarchy.h"     // Hierarchy: levels, errors, locate
+#include "base/options.h"           // Options and their defaults
+#include "base/status.h"            // Status: ok, or what is wrong
+#include "build/build_hierarchy.h"  // buildHierarchy, HierarchyInput, Progress
+#include "hierarchy/cuts.h"         // extractCut, IncrementalCut, CutCriterion
+#include "hierarchy/hierarchy.h"    // Hierarchy: levels, errors, locate
 
 namespace rlod {
 

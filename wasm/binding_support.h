@@ -23,7 +23,9 @@ class HandedOver {
   HandedOver& operator=(const HandedOver&) = delete;
   ~HandedOver() { free(); }
   template <typename T>
-  const T* as() const { return static_cast<const T*>(p_); }
+  const T* as() const {
+    return static_cast<const T*>(p_);
+  }
   bool isNull() const { return p_ == nullptr; }
   void free() {
     std::free(p_);
@@ -83,9 +85,9 @@ inline val uint32Array(const std::vector<uint32_t>& data) { return copyToJs("Uin
 inline std::string messageOf(const rlod::Status& s) { return s.ok ? std::string() : s.message; }
 
 // A build's input from the blocks the wrapper handed over (each freed, or kept by the input).
-inline rlod::HierarchyInput inputOf(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
-                                    uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
-                                    uint32_t pinnedEdgeCount) {
+inline rlod::HierarchyInput inputOf(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble,
+                                    uintptr_t indices, uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount,
+                                    uintptr_t pinnedEdges, uint32_t pinnedEdgeCount) {
   HandedOver p(positions), i(indices), pins(pinned), edges(pinnedEdges);
   rlod::HierarchyInput input;
   input.coordinates = adoptPositions(p, stride, vertexCount, isDouble);

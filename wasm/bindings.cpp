@@ -189,8 +189,8 @@ class HierarchyHandle {
   std::string build(uintptr_t positions, int stride, uint32_t vertexCount, bool isDouble, uintptr_t indices,
                     uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount, uintptr_t pinnedEdges,
                     uint32_t pinnedEdgeCount, const rlod::Options& options, val onProgress) {
-    rlod::HierarchyInput input =
-        inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount);
+    rlod::HierarchyInput input = inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned,
+                                         pinnedCount, pinnedEdges, pinnedEdgeCount);
     const rlod::Status status = rlod::buildHierarchy(std::move(input), options, h_, progressOf(onProgress));
     return status.cancelled ? std::string("cancelled") : messageOf(status);
   }

@@ -38,9 +38,9 @@ std::string AsyncBuildHandle::start(uintptr_t positions, int stride, uint32_t ve
                                     uintptr_t indices, uint32_t triangleCount, uintptr_t pinned, uint32_t pinnedCount,
                                     uintptr_t pinnedEdges, uint32_t pinnedEdgeCount, const rlod::Options& options,
                                     int workers) {
-  return messageOf(coordinator_.start(
-      inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned, pinnedCount, pinnedEdges, pinnedEdgeCount),
-      options, workers));
+  return messageOf(coordinator_.start(inputOf(positions, stride, vertexCount, isDouble, indices, triangleCount, pinned,
+                                              pinnedCount, pinnedEdges, pinnedEdgeCount),
+                                      options, workers));
 }
 
 val AsyncBuildHandle::next() {
@@ -64,7 +64,8 @@ val AsyncBuildHandle::next() {
     out.set("bound", step.bound);
     out.set("caps", copyToJs("Uint32Array", step.caps));
   }
-  if (step.kind == Kind::kPrepare || step.kind == Kind::kExport) out.set("first", copyToJs("Uint32Array", step.firstNumbers));
+  if (step.kind == Kind::kPrepare || step.kind == Kind::kExport)
+    out.set("first", copyToJs("Uint32Array", step.firstNumbers));
   return out;
 }
 
@@ -77,10 +78,11 @@ void AsyncBuildHandle::tookHistograms(val histograms) {
 
 void AsyncBuildHandle::tookAdmitted(val admitted) { coordinator_.tookAdmitted(uint32s(admitted)); }
 
-std::string AsyncBuildHandle::tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed, val steps,
-                                        uint32_t triangles, double maxError) {
+std::string AsyncBuildHandle::tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed,
+                                        val steps, uint32_t triangles, double maxError) {
   HandedOver block(words);
-  return messageOf(coordinator_.tookRound(block.as<uint32_t>(), wordCount, recordCount, removed, uint32s(steps), triangles, maxError));
+  return messageOf(coordinator_.tookRound(block.as<uint32_t>(), wordCount, recordCount, removed, uint32s(steps),
+                                          triangles, maxError));
 }
 
 std::string AsyncBuildHandle::endRound(val onProgress) {

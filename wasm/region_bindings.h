@@ -36,13 +36,15 @@ class AsyncBuildHandle {
   void tookBuilt() { coordinator_.tookBuilt(); }
   void tookHistograms(emscripten::val histograms);
   void tookAdmitted(emscripten::val admitted);
-  std::string tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed, emscripten::val steps,
-                        uint32_t triangles, double maxError);
+  std::string tookRound(uintptr_t words, uint32_t wordCount, uint32_t recordCount, uint32_t removed,
+                        emscripten::val steps, uint32_t triangles, double maxError);
   // '' when the build goes on, 'cancelled' when onProgress or the signal stopped it.
   std::string endRound(emscripten::val onProgress);
   std::string tookParts(uintptr_t bytes, uint32_t size);
   // The rounds left, in this instance; the hierarchy into `out` (HierarchyHandle::finishAsync).
-  rlod::Status finish(const rlod::Progress& progress, rlod::Hierarchy& out) { return coordinator_.finish(progress, out); }
+  rlod::Status finish(const rlod::Progress& progress, rlod::Hierarchy& out) {
+    return coordinator_.finish(progress, out);
+  }
 
  private:
   rlod::Coordinator coordinator_;
@@ -51,7 +53,8 @@ class AsyncBuildHandle {
 
 class RegionSessionHandle {
  public:
-  RegionSessionHandle(bool surface, const rlod::Options& options) : session_(rlod::RegionSession::create(surface, options)) {}
+  RegionSessionHandle(bool surface, const rlod::Options& options)
+      : session_(rlod::RegionSession::create(surface, options)) {}
   std::string build(uintptr_t bytes, uint32_t size);
   emscripten::val prepare(const rlod::Options& options, double fewest, uint32_t levelVertexCount);
   uint32_t admit(double bound, uint32_t most) { return session_->admit(bound, most); }

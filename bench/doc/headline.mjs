@@ -33,7 +33,14 @@ function surfaceRow({ meshes }) {
   const [low, high] = [Math.min(...times).toFixed(1), Math.max(...times).toFixed(1)];
   const range = !times.length ? '–' : low === high ? `${low}×` : `${low}–${high}×`;
   const count = `${meshes.length} mesh${meshes.length === 1 ? '' : 'es'}`;
-  return [`surface mode, ${count}`, range, '–', fixed(worst((l) => l.ratio.rms)), '–', fixed(worst((l) => l.ratio.hausdorff))];
+  return [
+    `surface mode, ${count}`,
+    range,
+    '–',
+    fixed(worst((l) => l.ratio.rms)),
+    '–',
+    fixed(worst((l) => l.ratio.hausdorff)),
+  ];
 }
 
 /** The block's Markdown (without the markers). */
@@ -41,14 +48,25 @@ export function headlineMarkdown({ terrain, quality, surface }) {
   const names = [...new Set([...(terrain?.datasets ?? []), ...(quality?.datasets ?? [])].map((d) => d.name))];
   const rows = names.map((name) => terrainRow(name, terrain, quality));
   if (surface) rows.push(surfaceRow(surface));
-  const bands = [quality && `${pct(quality.band.min)}–${pct(quality.band.max)} (terrains)`, surface && `${pct(surface.band.min)}–${pct(surface.band.max)} (surfaces)`]
-    .filter(Boolean).join(' or ');
-  const sentence = `Default builds against the peers: build time against meshoptimizer's LOD chain in the same run, and ` +
+  const bands = [
+    quality && `${pct(quality.band.min)}–${pct(quality.band.max)} (terrains)`,
+    surface && `${pct(surface.band.min)}–${pct(surface.band.max)} (surfaces)`,
+  ]
+    .filter(Boolean)
+    .join(' or ');
+  const sentence =
+    `Default builds against the peers: build time against meshoptimizer's LOD chain in the same run, and ` +
     `the worst error ratio over the levels holding ${bands || 'a useful share'} of the input's triangles, below 1 where ours ` +
     `is closer ([every table, and how it is measured](docs/benchmarks.md)):`;
   if (!rows.length) return `${sentence.replace(/:$/, '.')} Nothing measured yet.`;
-  const head = ['input', "our build / meshoptimizer's LOD chain", "max error / Martini's", "RMS / meshoptimizer's", "max error / Delatin's",
-    "Hausdorff / meshoptimizer's"];
+  const head = [
+    'input',
+    "our build / meshoptimizer's LOD chain",
+    "max error / Martini's",
+    "RMS / meshoptimizer's",
+    "max error / Delatin's",
+    "Hausdorff / meshoptimizer's",
+  ];
   return `${sentence}\n\n${table(head, rows)}`;
 }
 

@@ -34,9 +34,17 @@ function counterText(name, value) {
 function binarySection(b) {
   if (b.missing) return `### ${b.name}\n\nNo figures: ${b.missing}.`;
   const c = b.context;
-  const context = `${c.numCpus} CPUs at ${c.mhzPerCpu} MHz, load average ${c.loadAvg.map((x) => x.toFixed(2)).join(' / ')} when it started; ` +
+  const context =
+    `${c.numCpus} CPUs at ${c.mhzPerCpu} MHz, load average ${c.loadAvg.map((x) => x.toFixed(2)).join(' / ')} when it started; ` +
     `the Google Benchmark library itself was built as ${c.libraryBuildType}${c.cpuScalingEnabled ? '; CPU frequency scaling was on' : ''}.`;
-  const head = ['benchmark', 'wall time per iteration', 'CPU time per iteration', 'wall-time cv', 'ns per vertex', 'counters'];
+  const head = [
+    'benchmark',
+    'wall time per iteration',
+    'CPU time per iteration',
+    'wall-time cv',
+    'ns per vertex',
+    'counters',
+  ];
   const rows = b.benchmarks.map((r) => {
     const { time_per_vertex: perVertex, ...others } = r.counters;
     return [
@@ -45,7 +53,9 @@ function binarySection(b) {
       `${sig(r.cpuTime)} ${UNITS[r.timeUnit] ?? r.timeUnit}`,
       Number.isFinite(r.cv) ? `${(100 * r.cv).toFixed(1)}%` : '-',
       Number.isFinite(perVertex) ? (perVertex * 1e9).toFixed(0) : '',
-      Object.entries(others).map(([k, v]) => counterText(k, v)).join(', '),
+      Object.entries(others)
+        .map(([k, v]) => counterText(k, v))
+        .join(', '),
     ];
   });
   return `### ${b.name}\n\n${context}\n\n${table(head, rows)}`;

@@ -29,36 +29,60 @@ tool that stopped short of the count or left grid points uncovered.`;
 const worstAndMean = (s) => (s ? `${s.worst.toFixed(2)} (${s.geoMean.toFixed(2)})` : '-');
 
 function summaryTable(datasets) {
-  const head = ['terrain', 'levels in the band', 'max / Martini worst (geo mean)', 'RMS / meshopt worst (geo mean)',
-    'max / Delatin worst (geo mean)'];
-  return table(head, datasets.map(({ name, summary: s }) => [
-    name,
-    s.levels.length ? `${s.levels.length} (${s.levels[0]}–${s.levels[s.levels.length - 1]})` : 'none',
-    worstAndMean(s.maxVsMartini),
-    worstAndMean(s.rmsVsMeshopt),
-    worstAndMean(s.maxVsDelatin),
-  ]));
+  const head = [
+    'terrain',
+    'levels in the band',
+    'max / Martini worst (geo mean)',
+    'RMS / meshopt worst (geo mean)',
+    'max / Delatin worst (geo mean)',
+  ];
+  return table(
+    head,
+    datasets.map(({ name, summary: s }) => [
+      name,
+      s.levels.length ? `${s.levels.length} (${s.levels[0]}–${s.levels[s.levels.length - 1]})` : 'none',
+      worstAndMean(s.maxVsMartini),
+      worstAndMean(s.rmsVsMeshopt),
+      worstAndMean(s.maxVsDelatin),
+    ]),
+  );
 }
 
 function levelTable(d, band) {
   const inBand = (t) => t >= band.min * d.triangles && t <= band.max * d.triangles;
-  const head = ['level', 'triangles', 'ours max', 'ours RMS', 'Martini max', 'Martini RMS', 'max / Martini', 'Delatin max',
-    'max / Delatin', 'meshopt max', 'meshopt RMS', 'RMS / meshopt', 'notes'];
-  return table(head, d.rows.map((r) => [
-    `${r.level}${inBand(r.triangles) ? '*' : ''}`,
-    fmtInt(r.triangles),
-    fmtErr(r.ours.max),
-    fmtErr(r.ours.rms),
-    fmtErr(r.martini?.max),
-    fmtErr(r.martini?.rms),
-    fmtX(r.ratios.maxVsMartini),
-    fmtErr(r.delatin?.max),
-    fmtX(r.ratios.maxVsDelatin),
-    fmtErr(r.meshopt?.max),
-    fmtErr(r.meshopt?.rms),
-    fmtX(r.ratios.rmsVsMeshopt),
-    rowNotes(r),
-  ]));
+  const head = [
+    'level',
+    'triangles',
+    'ours max',
+    'ours RMS',
+    'Martini max',
+    'Martini RMS',
+    'max / Martini',
+    'Delatin max',
+    'max / Delatin',
+    'meshopt max',
+    'meshopt RMS',
+    'RMS / meshopt',
+    'notes',
+  ];
+  return table(
+    head,
+    d.rows.map((r) => [
+      `${r.level}${inBand(r.triangles) ? '*' : ''}`,
+      fmtInt(r.triangles),
+      fmtErr(r.ours.max),
+      fmtErr(r.ours.rms),
+      fmtErr(r.martini?.max),
+      fmtErr(r.martini?.rms),
+      fmtX(r.ratios.maxVsMartini),
+      fmtErr(r.delatin?.max),
+      fmtX(r.ratios.maxVsDelatin),
+      fmtErr(r.meshopt?.max),
+      fmtErr(r.meshopt?.rms),
+      fmtX(r.ratios.rmsVsMeshopt),
+      rowNotes(r),
+    ]),
+  );
 }
 
 function datasetSection(d, band) {
@@ -70,5 +94,7 @@ ${levelTable(d, band)}`;
 }
 
 export function qualitySection(part) {
-  return [how(part.band), summaryTable(part.datasets), ...part.datasets.map((d) => datasetSection(d, part.band))].join('\n\n');
+  return [how(part.band), summaryTable(part.datasets), ...part.datasets.map((d) => datasetSection(d, part.band))].join(
+    '\n\n',
+  );
 }

@@ -40,16 +40,47 @@ function oursRow(o, d) {
 function datasetRows(d) {
   const rows = Object.values(d.ours).map((o) => oursRow(o, d));
   for (const message of Object.values(d.oursErrors ?? {})) rows.push(['ours', message, '', '', '', '', '', '', '', '']);
-  rows.push([`meshoptimizer LOD chain (${d.meshopt.calls} simplify calls, to ${fmtInt(d.meshopt.coarsestTriangles)} triangles)`,
-    fmtMs(d.meshopt.chainMs), '-', '1.00', fmtRatio(d.meshopt.chainMs, d.martini.buildMs), d.meshopt.calls + 1, '-', '-', '-', '-']);
-  rows.push([`Martini (createTile alone ${fmtMs(d.martini.createTileMs)} ms)`, fmtMs(d.martini.buildMs), '-',
-    fmtRatio(d.martini.buildMs, d.meshopt.chainMs), '1.00', '-', '-', '-', '-', '-']);
-  const where = `${d.name}, ${d.size}², ${fmtInt(d.triangles)} triangles, cell ${d.cellSize} m, ${d.runs} run${d.runs === 1 ? "" : "s"}`;
+  rows.push([
+    `meshoptimizer LOD chain (${d.meshopt.calls} simplify calls, to ${fmtInt(d.meshopt.coarsestTriangles)} triangles)`,
+    fmtMs(d.meshopt.chainMs),
+    '-',
+    '1.00',
+    fmtRatio(d.meshopt.chainMs, d.martini.buildMs),
+    d.meshopt.calls + 1,
+    '-',
+    '-',
+    '-',
+    '-',
+  ]);
+  rows.push([
+    `Martini (createTile alone ${fmtMs(d.martini.createTileMs)} ms)`,
+    fmtMs(d.martini.buildMs),
+    '-',
+    fmtRatio(d.martini.buildMs, d.meshopt.chainMs),
+    '1.00',
+    '-',
+    '-',
+    '-',
+    '-',
+    '-',
+  ]);
+  const where = `${d.name}, ${d.size}², ${fmtInt(d.triangles)} triangles, cell ${d.cellSize} m, ${d.runs} run${d.runs === 1 ? '' : 's'}`;
   return rows.map((r, i) => [i ? '' : where, ...r]);
 }
 
 export function terrainSection(part) {
-  const head = ['terrain', 'build', 'ms', 'stats.buildMs', '/ meshopt chain', '/ Martini', 'levels', 'DAG nodes / n',
-    'level ratio min / median / max', 'peak B / vertex', 'all level(i) ms'];
+  const head = [
+    'terrain',
+    'build',
+    'ms',
+    'stats.buildMs',
+    '/ meshopt chain',
+    '/ Martini',
+    'levels',
+    'DAG nodes / n',
+    'level ratio min / median / max',
+    'peak B / vertex',
+    'all level(i) ms',
+  ];
   return `${HOW}\n\n${table(head, part.datasets.flatMap(datasetRows))}`;
 }

@@ -18,13 +18,39 @@ same window whose error, measured exactly against every sample (tiles/measure.js
 export function tilesSection(part) {
   const b = part.build;
   const build = table(
-    ['DEM', 'workers', 'tiles', 'triangles', 'seconds', 's / M samples', 'per worker: wasm / heap / buffers', 'peak RSS'],
-    [[b.dem, String(b.workers), b.tiles.toLocaleString('en-US'), b.triangles.toLocaleString('en-US'), b.seconds.toFixed(1), b.secondsPerMillion.toFixed(2),
-      `${mib(b.perWorker.wasmBytes)} / ${mib(b.perWorker.heapBytes)} / ${mib(b.perWorker.arrayBufferBytes)}`, mib(b.peakRssBytes)]],
+    [
+      'DEM',
+      'workers',
+      'tiles',
+      'triangles',
+      'seconds',
+      's / M samples',
+      'per worker: wasm / heap / buffers',
+      'peak RSS',
+    ],
+    [
+      [
+        b.dem,
+        String(b.workers),
+        b.tiles.toLocaleString('en-US'),
+        b.triangles.toLocaleString('en-US'),
+        b.seconds.toFixed(1),
+        b.secondsPerMillion.toFixed(2),
+        `${mib(b.perWorker.wasmBytes)} / ${mib(b.perWorker.heapBytes)} / ${mib(b.perWorker.arrayBufferBytes)}`,
+        mib(b.peakRssBytes),
+      ],
+    ],
   );
   const martini = table(
     ['DEM', 'tile size', 'finest tiles', 'ours', 'Martini', 'ratio'],
-    part.martini.map((m) => [m.dem, String(m.tileSize), String(m.tiles), m.ours.toLocaleString('en-US'), m.martini.toLocaleString('en-US'), `${m.ratio.toFixed(3)}×`]),
+    part.martini.map((m) => [
+      m.dem,
+      String(m.tileSize),
+      String(m.tiles),
+      m.ours.toLocaleString('en-US'),
+      m.martini.toLocaleString('en-US'),
+      `${m.ratio.toFixed(3)}×`,
+    ]),
   );
   return `${how(b)}\n\n${build}\n\n${martini}`;
 }

@@ -23,11 +23,27 @@ the whole run).`;
 }
 
 export function workersSection(part) {
-  const head = ['input', 'triangles', '1 worker ms', `${part.workers} workers ms`, 'ratio', 'serial', ...part.projectedCores.map((n) => `projected ${n} cores`), 'error ratio worst (mean)', 'memory: worker / caller'];
+  const head = [
+    'input',
+    'triangles',
+    '1 worker ms',
+    `${part.workers} workers ms`,
+    'ratio',
+    'serial',
+    ...part.projectedCores.map((n) => `projected ${n} cores`),
+    'error ratio worst (mean)',
+    'memory: worker / caller',
+  ];
   const rows = part.rows.map((r) => [
-    `${r.name} (${r.kind})`, r.triangles.toLocaleString('en-US'), ms(r.singleMs), ms(r.workersMs), `${r.ratio.toFixed(2)}×`,
-    `${ms(r.serialMs)} ms (${(100 * r.serialShare).toFixed(0)}%)`, ...part.projectedCores.map((n) => `${r.projected[n].toFixed(2)}×`),
-    `${r.errorRatio.worst.toFixed(3)} (${r.errorRatio.geoMean.toFixed(3)})`, `${mib(r.workerMemoryBytes)} / ${mib(r.mainMemoryBytes)}`,
+    `${r.name} (${r.kind})`,
+    r.triangles.toLocaleString('en-US'),
+    ms(r.singleMs),
+    ms(r.workersMs),
+    `${r.ratio.toFixed(2)}×`,
+    `${ms(r.serialMs)} ms (${(100 * r.serialShare).toFixed(0)}%)`,
+    ...part.projectedCores.map((n) => `${r.projected[n].toFixed(2)}×`),
+    `${r.errorRatio.worst.toFixed(3)} (${r.errorRatio.geoMean.toFixed(3)})`,
+    `${mib(r.workerMemoryBytes)} / ${mib(r.mainMemoryBytes)}`,
   ]);
   return `${how(part)}\n\n${table(head, rows)}`;
 }

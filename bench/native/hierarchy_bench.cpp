@@ -10,8 +10,8 @@
 #include <malloc.h>
 #endif
 
-#include "restricted_lod_internal.h"
 #include "../../tests/native/test_meshes.h"
+#include "restricted_lod_internal.h"
 
 using rlod::testing::Mesh;
 
@@ -45,7 +45,9 @@ void BM_BuildHierarchy(benchmark::State& state) {
   for (auto _ : state) {
     rlod::Hierarchy h;
     rlod::buildHierarchy({rlod::Coordinates::fromDoubles(m.xy, m.z),
-                          rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()), {}, {}},
+                          rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()),
+                          {},
+                          {}},
                          rlod::Options{}, h);
     benchmark::DoNotOptimize(h.levelCount());
   }
@@ -114,8 +116,8 @@ void BM_ContractGridVertex(benchmark::State& state) {
         ++contractions;
       }
   }
-  state.counters["time_per_contract"] = benchmark::Counter(static_cast<double>(contractions),
-                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_contract"] =
+      benchmark::Counter(static_cast<double>(contractions), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContractGridVertex)->Unit(benchmark::kMillisecond);
 

@@ -14,7 +14,7 @@ namespace {
 constexpr size_t kTriangles = 4096;  // power of two; small enough to stay in cache
 
 struct Triangles {
-  std::vector<double> v;  // ax, ay, bx, by, cx, cy per triangle
+  std::vector<double> v;    // ax, ay, bx, by, cx, cy per triangle
   double slowFraction = 0;  // share of triangles the floating-point filter cannot decide
 };
 
@@ -76,7 +76,10 @@ BENCHMARK(BM_Orient2dNaive_NearDegenerate);
 void BM_SimplePolygon_GridBoundary8192(benchmark::State& state) {
   const int side = 2048;
   std::vector<double> xy;
-  auto add = [&xy](double x, double y) { xy.push_back(x); xy.push_back(y); };
+  auto add = [&xy](double x, double y) {
+    xy.push_back(x);
+    xy.push_back(y);
+  };
   for (int i = 0; i < side; ++i) add(i, 0);
   for (int i = 0; i < side; ++i) add(side, i);
   for (int i = side; i > 0; --i) add(i, side);

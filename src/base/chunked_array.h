@@ -41,8 +41,10 @@ class ChunkedArray {
     const size_t capacity = firstCapacity_ == 0 ? std::min<size_t>(256, kBlock) : 2 * firstCapacity_;
     std::unique_ptr<T[]> grown = std::make_unique<T[]>(capacity);
     for (size_t i = 0; i < size_; ++i) grown[i] = blocks_[0][i];
-    if (blocks_.empty()) blocks_.push_back(std::move(grown));
-    else blocks_[0] = std::move(grown);
+    if (blocks_.empty())
+      blocks_.push_back(std::move(grown));
+    else
+      blocks_[0] = std::move(grown);
     firstCapacity_ = capacity;
   }
 

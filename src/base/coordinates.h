@@ -59,13 +59,17 @@ class Coordinates {
   uint32_t size() const { return vertices_; }
   bool hasHeights() const { return isFloat_ ? !fz_.empty() : !dz_.empty(); }
   double x(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v}]) : dxy_[2 * size_t{v}]; }
-  double y(uint32_t v) const { return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v} + 1]) : dxy_[2 * size_t{v} + 1]; }
+  double y(uint32_t v) const {
+    return isFloat_ ? static_cast<double>(fxy_[2 * size_t{v} + 1]) : dxy_[2 * size_t{v} + 1];
+  }
   double z(uint32_t v) const { return isFloat_ ? static_cast<double>(fz_[v]) : dz_[v]; }
   // Appends a copy of each vertex in `sources`, in order: new ids size(), size() + 1, ...
   void appendCopies(const std::vector<uint32_t>& sources) {
     if (sources.empty()) return;
-    if (isFloat_) appendTo(fxy_, fz_, sources);
-    else appendTo(dxy_, dz_, sources);
+    if (isFloat_)
+      appendTo(fxy_, fz_, sources);
+    else
+      appendTo(dxy_, dz_, sources);
     vertices_ += static_cast<uint32_t>(sources.size());
   }
   size_t memoryBytes() const { return dxy_.size() * 8 + dz_.size() * 8 + fxy_.size() * 4 + fz_.size() * 4; }

@@ -20,9 +20,9 @@ struct ModeName {
 constexpr ModeName kModeNames[] = {{Mode::kAuto, "auto"}, {Mode::kPlanar, "planar"}, {Mode::kSurface, "surface"}};
 
 Status outOfRange(const char* name, double value, double min, double max) {
-  return Status::error(std::string("option '") + name + "' must be between " + std::to_string(static_cast<int64_t>(min)) +
-                       " and " + std::to_string(static_cast<int64_t>(max)) + ", got " +
-                       std::to_string(static_cast<int64_t>(value)));
+  return Status::error(std::string("option '") + name + "' must be between " +
+                       std::to_string(static_cast<int64_t>(min)) + " and " + std::to_string(static_cast<int64_t>(max)) +
+                       ", got " + std::to_string(static_cast<int64_t>(value)));
 }
 
 }  // namespace
@@ -37,8 +37,10 @@ Status checkOptions(const Options& o) {
   if (!(o.stopFraction >= 0 && o.stopFraction <= 1))
     return Status::error("option 'stopFraction' must be a number in [0, 1], got " + std::to_string(o.stopFraction));
   if (!(o.maxNormalTurn > 0 && o.maxNormalTurn <= 3.14159265358979323846))
-    return Status::error("option 'maxNormalTurn' must be an angle in (0, pi] radians, got " + std::to_string(o.maxNormalTurn));
-  if (!(o.maxError > 0)) return Status::error("option 'maxError' must be a positive number, got " + std::to_string(o.maxError));
+    return Status::error("option 'maxNormalTurn' must be an angle in (0, pi] radians, got " +
+                         std::to_string(o.maxNormalTurn));
+  if (!(o.maxError > 0))
+    return Status::error("option 'maxError' must be a positive number, got " + std::to_string(o.maxError));
   return Status::success();
 }
 

@@ -8,20 +8,17 @@
 
 #include "build/build_hierarchy.h"
 #include "build/build_policy.h"
-#include "hierarchy/hierarchy_assembler.h"
 #include "build/hierarchy_recorder.h"
-#include "rounds/planar_mode.h"
 #include "build/round_loop.h"
+#include "hierarchy/hierarchy_assembler.h"
+#include "mesh/triangulation.h"
+#include "rounds/planar_mode.h"
 #include "rounds/rounds.h"
 #include "rounds/surface_mode.h"
-#include "mesh/triangulation.h"
 
 namespace rlod {
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 Status triangulateInput(HierarchyInput& input, const Options& options, Triangulation& t, SurfaceRepairs& repairs) {
   Status status = checkOptions(options);

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "base/coordinates.h"
-#include "hierarchy/hierarchy.h"
 #include "base/options.h"
 #include "base/realloc_array.h"
 #include "base/status.h"
+#include "hierarchy/hierarchy.h"
 
 namespace rlod {
 
@@ -42,7 +42,6 @@ struct HierarchyInput {
     return in;
   }
 };
-
 
 // Builds the hierarchy into `out`. Bad input or options give an error naming the offending item (an
 // index out of range, a zero-area triangle, a hole, a pinned edge that is not an edge, an option out

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "hierarchy/hierarchy_assembler.h"
-#include "rounds/round_mode.h"
 #include "mesh/triangulation.h"
+#include "rounds/round_mode.h"
 
 namespace rlod {
 

@@ -5,13 +5,13 @@
 #include <chrono>
 #include <functional>
 
+#include "base/status.h"
 #include "build/build_hierarchy.h"
 #include "build/build_policy.h"
-#include "hierarchy/hierarchy_assembler.h"
 #include "build/hierarchy_recorder.h"
-#include "rounds/rounds.h"
-#include "base/status.h"
+#include "hierarchy/hierarchy_assembler.h"
 #include "mesh/triangulation.h"
+#include "rounds/rounds.h"
 
 namespace rlod {
 
@@ -76,8 +76,8 @@ Status roundsToHierarchy(Triangulation& t, Rounds<Mode>& rounds, const BuildPoli
   // measures them when first asked. Without a round the input is the coarsest level and every
   // error is 0.
   const bool carried = rounds.carriesError();
-  const bool supportsCuts = planarWithHeights && policy.options().priority == Priority::kError &&
-                            (carried || assembler.levelCount() == 1);
+  const bool supportsCuts =
+      planarWithHeights && policy.options().priority == Priority::kError && (carried || assembler.levelCount() == 1);
   std::function<float(uint32_t)> coarsestError;
   if (carried) coarsestError = [&](uint32_t slot) { return static_cast<float>(rounds.triangleError(slot)); };
   out = recorder.finish(carried, supportsCuts, coarsestError, buildMs);

@@ -14,13 +14,20 @@ bool onStraightBoundary(const Triangulation& t, const Star& star) {
 std::string immovableReason(uint32_t v, Immovable why) {
   const std::string name = "vertex " + std::to_string(v);
   switch (why) {
-    case Immovable::kMovable: return name + " can move";
-    case Immovable::kRemoved: return name + " is not in the triangulation (removed or unused)";
-    case Immovable::kPinned: return name + " is pinned";
-    case Immovable::kBoundaryCorner: return name + " is a boundary corner";
-    case Immovable::kKeptBoundary: return name + " is on the boundary and keepBoundary is set";
-    case Immovable::kTooHighDegree: return name + " has too high a degree";
-    case Immovable::kNoPlan: break;
+    case Immovable::kMovable:
+      return name + " can move";
+    case Immovable::kRemoved:
+      return name + " is not in the triangulation (removed or unused)";
+    case Immovable::kPinned:
+      return name + " is pinned";
+    case Immovable::kBoundaryCorner:
+      return name + " is a boundary corner";
+    case Immovable::kKeptBoundary:
+      return name + " is on the boundary and keepBoundary is set";
+    case Immovable::kTooHighDegree:
+      return name + " has too high a degree";
+    case Immovable::kNoPlan:
+      break;
   }
   return name + " has no contraction plan";
 }

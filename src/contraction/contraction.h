@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "contraction/contraction_planner.h"
 #include "base/options.h"
+#include "contraction/contraction_planner.h"
 #include "mesh/triangulation.h"
 
 namespace rlod {

@@ -1,7 +1,7 @@
 // Plans k-step contractions: the smallest k, the flips, the merge target and the triangles that result.
 //
-// A k-step contraction of v is k-1 split-and-merge operations followed by a merge (the paper, section 2; docs/DESIGN.md).
-// A split-and-merge removes one or two consecutive neighbours w (w') of v by flipping the edges (v, w)
+// A k-step contraction of v is k-1 split-and-merge operations followed by a merge (the paper, section 2;
+// docs/DESIGN.md). A split-and-merge removes one or two consecutive neighbours w (w') of v by flipping the edges (v, w)
 // (then (v, w')) around one pivot neighbour (docs/DESIGN.md, fact 2); each flip must sit in a strictly
 // convex quadrilateral. The final merge moves v onto a neighbour u that sees the whole remaining link:
 // every triangle (u, a, b) over a remaining link edge (a, b) not incident to u is strictly
@@ -25,8 +25,8 @@
 namespace rlod {
 
 struct ContractionPlan {
-  int k = 0;            // 0: no plan
-  int target = -1;      // link position of the neighbour v is merged onto
+  int k = 0;        // 0: no plan
+  int target = -1;  // link position of the neighbour v is merged onto
   // For k == 1: every link position v is 1-step contractible onto, in link order (target is the first).
   std::vector<int32_t> oneStepTargets;
   // Link positions of the neighbours whose edge to v is flipped away, in the order of the flips.
@@ -42,11 +42,10 @@ class ContractionPlanner {
   // star (only with an unlimited maxDegree) is planned for 1-step contractions alone.
   static constexpr int kMaxKStepLink = 256;
 
-  // The smallest-k plan with k <= maxSteps (k = 1 only past kMaxKStepLink), or false. For a boundary star (star.closed == false) the
-  // target must be one of the two boundary neighbours; the caller decides whether the centre may move
-  // at all (it must lie on the straight segment between them). With several 1-step targets the first
-  // in link order is chosen; all of them are listed in out.oneStepTargets for a caller that chooses
-  // by another measure.
+  // The smallest-k plan with k <= maxSteps (k = 1 only past kMaxKStepLink), or false. For a boundary star (star.closed
+  // == false) the target must be one of the two boundary neighbours; the caller decides whether the centre may move at
+  // all (it must lie on the straight segment between them). With several 1-step targets the first in link order is
+  // chosen; all of them are listed in out.oneStepTargets for a caller that chooses by another measure.
   bool plan(const Coordinates& xy, const Star& star, int maxSteps, ContractionPlan& out);
 
   // All link positions onto which the centre is 1-step contractible.
@@ -59,7 +58,9 @@ class ContractionPlanner {
   // One at a time: load() the star, then ask whether a fan from link position `target` is valid (a
   // boundary star's target must be one of its two boundary neighbours).
   void load(const Coordinates& xy, const Star& star);
-  bool isOneStepTarget(int target) { return (closed_ || target == 0 || target == L_ - 1) && L_ >= 3 && fanValid(target); }
+  bool isOneStepTarget(int target) {
+    return (closed_ || target == 0 || target == L_ - 1) && L_ >= 3 && fanValid(target);
+  }
 
   // The triangles of the 1-step contraction onto link position `target` (a fan from it), exactly as
   // plan() lists them, so that a caller keeping many plans need not store them.

@@ -93,15 +93,19 @@ bool SurfacePlanner::oneStepValid(const Triangulation& t, int target) {
 bool SurfacePlanner::fanLinkConditionHolds(const Triangulation& t, int target) {
   const Star& star = *star_;
   const int L = star.size();
-  if (star.closed && L == 3) return !triangleExists(t, star.link[0], star.link[1], star.link[2]) && !allLockedInRegion(t, star.link);
+  if (star.closed && L == 3)
+    return !triangleExists(t, star.link[0], star.link[1], star.link[2]) && !allLockedInRegion(t, star.link);
   markNeighbours(t, star.link[target]);
   const bool lockedTarget = t.isRegion() && t.isLocked(star.link[target]);
   // Closed: chords to every link vertex but the target's two link neighbours. Open (target 0 or
   // L - 1): chords to all but the target's one link neighbour, the closing edge included.
   int first, last;
-  if (star.closed) first = target + 2, last = target + L - 2;
-  else if (target == 0) first = 2, last = L - 1;
-  else first = 0, last = L - 3;
+  if (star.closed)
+    first = target + 2, last = target + L - 2;
+  else if (target == 0)
+    first = 2, last = L - 1;
+  else
+    first = 0, last = L - 3;
   for (int j = first; j <= last; ++j)
     if (marked(t, star.link[j % L]) || (lockedTarget && t.isLocked(star.link[j % L]))) return false;
   return true;
@@ -202,7 +206,8 @@ bool SurfacePlanner::triangleExists(const Triangulation& t, uint32_t a, uint32_t
 bool SurfacePlanner::linkConditionHolds(const Triangulation& t, const std::vector<int32_t>& triangles) {
   const Star& star = *star_;
   const int L = star.size();
-  if (star.closed && L == 3) return !triangleExists(t, star.link[0], star.link[1], star.link[2]) && !allLockedInRegion(t, star.link);
+  if (star.closed && L == 3)
+    return !triangleExists(t, star.link[0], star.link[1], star.link[2]) && !allLockedInRegion(t, star.link);
   // The new edges: chords of the polygon (each in two new triangles; taken once, from its smaller
   // end), and for a boundary star the edge that closes its polygon. Grouped by their first end so
   // that a fan marks its target's neighbours once.
@@ -315,23 +320,24 @@ double SurfacePlanner::deviation(const std::vector<int32_t>& triangles) const {
   // Crossings of old spokes (origin to link point k) with new chords (a, b), the closing edge of a
   // boundary star's polygon included.
   auto crossings = [&](int a, int b) {
-      const double dx = px_[b] - px_[a], dy = py_[b] - py_[a];
-      for (int k = 0; k < L; ++k) {
-        if (k == a || k == b) continue;
-        const double denominator = px_[k] * dy - py_[k] * dx;
-        if (denominator == 0) continue;
-        const double sNumerator = px_[a] * dy - py_[a] * dx, uNumerator = px_[a] * py_[k] - py_[a] * px_[k];
-        // Most spokes miss the chord: a quotient in (0, 1) needs its numerator strictly between 0
-        // and the denominator, and rounding is monotonic, so the spokes skipped here are only ones
-        // the test below refuses -- without its two divisions.
-        const bool inside = denominator > 0 ? sNumerator > 0 && sNumerator < denominator && uNumerator > 0 && uNumerator < denominator
-                                            : sNumerator < 0 && sNumerator > denominator && uNumerator < 0 && uNumerator > denominator;
-        if (!inside) continue;
-        const double s = sNumerator / denominator;  // along the spoke
-        const double u = uNumerator / denominator;  // along the chord
-        if (!(s > 0 && s < 1 && u > 0 && u < 1)) continue;
-        worst = std::max(worst, std::fabs(s * height_[k] - ((1 - u) * height_[a] + u * height_[b])));
-      }
+    const double dx = px_[b] - px_[a], dy = py_[b] - py_[a];
+    for (int k = 0; k < L; ++k) {
+      if (k == a || k == b) continue;
+      const double denominator = px_[k] * dy - py_[k] * dx;
+      if (denominator == 0) continue;
+      const double sNumerator = px_[a] * dy - py_[a] * dx, uNumerator = px_[a] * py_[k] - py_[a] * px_[k];
+      // Most spokes miss the chord: a quotient in (0, 1) needs its numerator strictly between 0
+      // and the denominator, and rounding is monotonic, so the spokes skipped here are only ones
+      // the test below refuses -- without its two divisions.
+      const bool inside =
+          denominator > 0 ? sNumerator > 0 && sNumerator < denominator && uNumerator > 0 && uNumerator < denominator
+                          : sNumerator < 0 && sNumerator > denominator && uNumerator < 0 && uNumerator > denominator;
+      if (!inside) continue;
+      const double s = sNumerator / denominator;  // along the spoke
+      const double u = uNumerator / denominator;  // along the chord
+      if (!(s > 0 && s < 1 && u > 0 && u < 1)) continue;
+      worst = std::max(worst, std::fabs(s * height_[k] - ((1 - u) * height_[a] + u * height_[b])));
+    }
   };
   for (size_t i = 0; i < triangles.size(); i += 3)
     for (int e = 0; e < 3; ++e) {

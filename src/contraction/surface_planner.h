@@ -9,9 +9,9 @@
 //   - the link condition, on the caller's vertex ids: no edge the contraction makes (a chord of the
 //     link polygon, or the edge that closes a boundary star's polygon) is already an edge, and a
 //     three-vertex link is not already a triangle (in a region of a build in workers, also no new
-//     edge or triangle between locked vertices only: another region may make it out of sight). Replacing a disk by a disk with the same boundary
-//     and no new simplex equal to an old one keeps the mesh a simplicial 2-manifold with the same
-//     topology: Euler characteristic, boundary loops and components stay as they are;
+//     edge or triangle between locked vertices only: another region may make it out of sight). Replacing a disk by a
+//     disk with the same boundary and no new simplex equal to an old one keeps the mesh a simplicial 2-manifold with
+//     the same topology: Euler characteristic, boundary loops and components stay as they are;
 //   - no new triangle is zero-area, exactly (space_geometry.h);
 //   - no new triangle's normal turns by more than Options::maxNormalTurn against the triangle it
 //     replaces over the same link edge (the star's mean normal for one with no link edge).
@@ -102,10 +102,10 @@ class SurfacePlanner {
   std::vector<Vec3> sectorNormals_;  // per sector: area normal of (centre, link[j], link[j + 1])
   double cosMaxTurn_ = 0;
   double turnOfCos_ = std::numeric_limits<double>::quiet_NaN();  // the maxNormalTurn cosMaxTurn_ is of
-  std::vector<double> px_, py_;      // the projection (the centre at 0, 0)
-  std::vector<double> height_;       // per link point: its height above the centre along the mean normal
+  std::vector<double> px_, py_;                                  // the projection (the centre at 0, 0)
+  std::vector<double> height_;  // per link point: its height above the centre along the mean normal
   ContractionPlanner planar_;
-  std::vector<uint32_t> stamp_;      // per caller vertex: == mark_ when a neighbour of the marked vertex
+  std::vector<uint32_t> stamp_;  // per caller vertex: == mark_ when a neighbour of the marked vertex
   uint32_t mark_ = 0;
   // Scratch, kept to avoid allocations.
   std::vector<int32_t> fan_;

@@ -35,7 +35,8 @@ void CarriedError::compactAlongside() {
 
 // ---- Planes ----
 
-CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double dz1, double dx2, double dy2, double dz2) {
+CarriedError::Plane CarriedError::Plane::through(double dx1, double dy1, double dz1, double dx2, double dy2,
+                                                 double dz2) {
   Plane p;
   const double inverse = 1.0 / (dx1 * dy2 - dx2 * dy1);
   p.gx = (dz1 * dy2 - dz2 * dy1) * inverse;
@@ -165,9 +166,12 @@ void CarriedError::sectorCones(const Star& star, int target, int centreCone) con
   for (int j = 0; j < sectors; ++j) {
     const int a = j, b = star.next(j);
     int lo, hi;
-    if (a == target) lo = 0, hi = centreCone;
-    else if (b == target) lo = centreCone, hi = lastCone;
-    else lo = std::min(fanIndex_[a], centreCone), hi = std::max(fanIndex_[a], centreCone);
+    if (a == target)
+      lo = 0, hi = centreCone;
+    else if (b == target)
+      lo = centreCone, hi = lastCone;
+    else
+      lo = std::min(fanIndex_[a], centreCone), hi = std::max(fanIndex_[a], centreCone);
     sectorLo_[j] = lo;
     sectorHi_[j] = hi;
   }
@@ -236,8 +240,8 @@ double CarriedError::fanCost(const Star& star, int target, double bound) const {
     if (head == kNone) continue;
     const double shift = std::max(spoke_[j], spoke_[star.next(j)]);
     const double top = lists_.error(head), last = PointLists::lastBand(top);
-    for (uint32_t p = lists_.next(head); p != kNone && PointLists::scanBound(lists_.error(p), top, last) + shift > worst;
-         p = lists_.next(p))
+    for (uint32_t p = lists_.next(head);
+         p != kNone && PointLists::scanBound(lists_.error(p), top, last) + shift > worst; p = lists_.next(p))
       worst = std::max(worst, errorAt(j, p));
     if (worst >= bound) return worst;
   }
@@ -274,7 +278,8 @@ int CarriedError::triangleOf(const Star& star, const std::vector<int32_t>& trian
   // The first of the plan's triangles that contains the point (closed): exactly one owner.
   const size_t count = triangles.size() / 3;
   for (size_t i = 0; i + 1 < count; ++i) {
-    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]], c = star.link[triangles[3 * i + 2]];
+    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]],
+                   c = star.link[triangles[3 * i + 2]];
     if (orient2d(xyz_.x(a), xyz_.y(a), xyz_.x(b), xyz_.y(b), x, y) >= 0 &&
         orient2d(xyz_.x(b), xyz_.y(b), xyz_.x(c), xyz_.y(c), x, y) >= 0 &&
         orient2d(xyz_.x(c), xyz_.y(c), xyz_.x(a), xyz_.y(a), x, y) >= 0)
@@ -288,10 +293,11 @@ void CarriedError::loadPlanPlanes(const Star& star, const std::vector<int32_t>& 
   planes_.clear();
   planeBase_.clear();
   for (size_t i = 0; 3 * i < triangles.size(); ++i) {
-    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]], c = star.link[triangles[3 * i + 2]];
+    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]],
+                   c = star.link[triangles[3 * i + 2]];
     const double ax = xyz_.x(a), ay = xyz_.y(a), az = xyz_.z(a);
-    planes_.push_back(Plane::through(xyz_.x(b) - ax, xyz_.y(b) - ay, xyz_.z(b) - az, xyz_.x(c) - ax, xyz_.y(c) - ay,
-                                     xyz_.z(c) - az));
+    planes_.push_back(
+        Plane::through(xyz_.x(b) - ax, xyz_.y(b) - ay, xyz_.z(b) - az, xyz_.x(c) - ax, xyz_.y(c) - ay, xyz_.z(c) - az));
     planeBase_.push_back({ax, ay, az, 0});
   }
 }
@@ -306,14 +312,14 @@ double CarriedError::cost(const Star& star, const std::vector<int32_t>& triangle
     return planes_[i].error(x - base.dx, y - base.dy, xyz_.z(p) - base.dz);
   };
   double worst = errorAt(star.center);
-  for (int32_t slot : star.slots)
-    lists_.forEachPoint(slot, [&](uint32_t p) { worst = std::max(worst, errorAt(p)); });
+  for (int32_t slot : star.slots) lists_.forEachPoint(slot, [&](uint32_t p) { worst = std::max(worst, errorAt(p)); });
   return worst;
 }
 
 // ---- Dealing ----
 
-double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
+double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangles,
+                          const std::vector<int32_t>& newSlots) {
   // A fan (every 1-step contraction) is located by its chords; other plans triangle by triangle.
   const size_t count = triangles.size() / 3;
   bool fan = true;
@@ -342,12 +348,15 @@ double CarriedError::deal(const Star& star, const std::vector<int32_t>& triangle
   if (fan) {
     // Exactly: the centre's cone by the exact predicate, and each sector's cones from it (see
     // sectorCones), with exact tests between them. Most sectors lie within one cone: no test.
-    lists_.keep(star.center, centreCone, planes_[centreCone].error(centre_.dx - tx_, centre_.dy - ty_, centre_.dz - tz_));
+    lists_.keep(star.center, centreCone,
+                planes_[centreCone].error(centre_.dx - tx_, centre_.dy - ty_, centre_.dz - tz_));
     for (int j = 0; j < sectors; ++j) {
       const int lo = sectorLo_[j], hi = sectorHi_[j];
       if (lo == hi) {
         const Plane& plane = planes_[lo];
-        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) { lists_.keep(p, lo, plane.error(x - tx_, y - ty_, z - tz_)); });
+        forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) {
+          lists_.keep(p, lo, plane.error(x - tx_, y - ty_, z - tz_));
+        });
       } else {
         forEachOf(star.slots[j], [&](uint32_t p, double x, double y, double z) {
           const int at = coneBetweenExactly(lo, hi, x, y);

@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "errors/point_lists.h"
+#include "errors/residual_tree.h"
 #include "mesh/star.h"
 #include "mesh/triangulation.h"
-#include "errors/residual_tree.h"
 
 namespace rlod {
 
@@ -159,11 +159,11 @@ class CarriedError {
   void setEdgeOwners(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots,
                      bool fan);
   std::unique_ptr<ResidualTree> tree_;
-  mutable std::vector<int32_t> sectorEdge_;       // per sector: its half-edge centre -> link[j]
-  mutable std::vector<double> sectorCap_;         // per sector: a bound of its points' new errors
+  mutable std::vector<int32_t> sectorEdge_;  // per sector: its half-edge centre -> link[j]
+  mutable std::vector<double> sectorCap_;    // per sector: a bound of its points' new errors
   mutable std::vector<ResidualTree::Plane> boundPlanes_;
-  mutable std::vector<double> coneCorners_;       // 6 per plane: its triangle's x, y three times
-  mutable double coneReach_ = 0;                  // how far outside its triangle a plane may measure
+  mutable std::vector<double> coneCorners_;  // 6 per plane: its triangle's x, y three times
+  mutable double coneReach_ = 0;             // how far outside its triangle a plane may measure
 
   const Triangulation& t_;
   const Coordinates& xyz_;

@@ -16,8 +16,8 @@
 #include <cmath>
 #include <limits>
 
-#include "errors/carried_error.h"
 #include "base/float_bound.h"
+#include "errors/carried_error.h"
 #include "geometry/predicates.h"
 
 namespace rlod {
@@ -44,7 +44,8 @@ struct Corners {
       const double hiY = (ex > 0 ? n.y1 : n.y0) - py, loY = (ex > 0 ? n.y0 : n.y1) - py;
       const double hiX = (ey < 0 ? n.x1 : n.x0) - px, loX = (ey < 0 ? n.x0 : n.x1) - px;
       const double hi = ex * hiY - ey * hiX, lo = ex * loY - ey * loX;
-      const double margin = 1e-12 * (std::fabs(ex) * (std::fabs(hiY) + std::fabs(loY)) + std::fabs(ey) * (std::fabs(hiX) + std::fabs(loX)));
+      const double margin = 1e-12 * (std::fabs(ex) * (std::fabs(hiY) + std::fabs(loY)) +
+                                     std::fabs(ey) * (std::fabs(hiX) + std::fabs(loX)));
       if (!(lo > margin)) inside = false;
       return hi < -margin;
     };
@@ -64,7 +65,7 @@ struct CarriedError::StarRegion {
   Measure measure;
   const std::vector<int32_t>* triangles;  // kPlan
   std::vector<Corners> sectors;
-  double x0, y0, x1, y1;  // the star's box
+  double x0, y0, x1, y1;         // the star's box
   const double* caps = nullptr;  // per sector, when known: no point of it errs more
   mutable uint64_t touched = 0;  // the sectors the last classified box may meet (the first 64)
 
@@ -226,7 +227,8 @@ bool CarriedError::switchToIndex(bool dropLists) {
       for (uint32_t s = 0; s < t_.slotCount(); ++s) {
         if (!t_.slotAlive(s)) continue;
         const int32_t slot = static_cast<int32_t>(s);
-        live_.error[s] = lists_.triangleError(slot), live_.worst[s] = lists_.head(slot), live_.count[s] = slotCount(slot);
+        live_.error[s] = lists_.triangleError(slot), live_.worst[s] = lists_.head(slot),
+        live_.count[s] = slotCount(slot);
       }
       dropped_ = true;
       lists_.release();
@@ -401,11 +403,18 @@ double CarriedError::indexedDeal(const Star& star, const std::vector<int32_t>& t
   std::vector<uint32_t> worstAt(count, kNone);
   std::vector<uint8_t> counts(count);
   for (size_t i = 0; i < count; ++i) {
-    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]], c = star.link[triangles[3 * i + 2]];
-    TriangleRegion region{*this, {xyz_.x(a), xyz_.y(a), xyz_.x(b), xyz_.y(b), xyz_.x(c), xyz_.y(c)},
-                          static_cast<int32_t>(3 * static_cast<uint32_t>(newSlots[i])), {}, &planes_[i]};
-    if (fan) region.plane = {tx_, ty_, tz_, planes_[i].gx, planes_[i].gy, planes_[i].flat};
-    else region.plane = {planeBase_[i].dx, planeBase_[i].dy, planeBase_[i].dz, planes_[i].gx, planes_[i].gy, planes_[i].flat};
+    const uint32_t a = star.link[triangles[3 * i]], b = star.link[triangles[3 * i + 1]],
+                   c = star.link[triangles[3 * i + 2]];
+    TriangleRegion region{*this,
+                          {xyz_.x(a), xyz_.y(a), xyz_.x(b), xyz_.y(b), xyz_.x(c), xyz_.y(c)},
+                          static_cast<int32_t>(3 * static_cast<uint32_t>(newSlots[i])),
+                          {},
+                          &planes_[i]};
+    if (fan)
+      region.plane = {tx_, ty_, tz_, planes_[i].gx, planes_[i].gy, planes_[i].flat};
+    else
+      region.plane = {planeBase_[i].dx, planeBase_[i].dy, planeBase_[i].dz,
+                      planes_[i].gx,    planes_[i].gy,    planes_[i].flat};
     counts[i] = static_cast<uint8_t>(tree_->countUpTo(region, 2));
     if (counts[i] == 0) continue;
     double worst = -1;

@@ -68,7 +68,8 @@ ResidualTree::ResidualTree(const Coordinates& xyz, const std::vector<uint32_t>& 
     keyed[i] = (static_cast<uint64_t>(spread(qx) | (spread(qy) << 1)) << 32) | v;
   }
   // By the code alone (samples with one code may come in any order).
-  radixSort(keyed.data(), keyed.data() + keyed.size(), [](uint64_t k) { return static_cast<uint32_t>(k >> 32); }, 4);
+  radixSort(
+      keyed.data(), keyed.data() + keyed.size(), [](uint64_t k) { return static_cast<uint32_t>(k >> 32); }, 4);
   order_.resize(keyed.size());
   for (size_t i = 0; i < keyed.size(); ++i) order_[i] = static_cast<uint32_t>(keyed[i]);
   std::vector<uint64_t>().swap(keyed);
@@ -87,7 +88,8 @@ double ResidualTree::planeBoundIn(const Node& n, const Plane& p, const double* c
   if (n.x1 < tx0 || n.x0 > tx1 || n.y1 < ty0 || n.y0 > ty1) return -std::numeric_limits<double>::infinity();
   // Q - P over the box cut to the triangle's box: at the cut's corners.
   Node cut = n;
-  cut.x0 = std::max(n.x0, tx0), cut.y0 = std::max(n.y0, ty0), cut.x1 = std::min(n.x1, tx1), cut.y1 = std::min(n.y1, ty1);
+  cut.x0 = std::max(n.x0, tx0), cut.y0 = std::max(n.y0, ty0), cut.x1 = std::min(n.x1, tx1),
+  cut.y1 = std::min(n.y1, ty1);
   cut.q0 = n.q0 + n.qx * (cut.x0 - n.x0) + n.qy * (cut.y0 - n.y0);
   return planeBound(cut, p);
 }

@@ -110,8 +110,10 @@ double SurfaceError::cost(const Star& star, const std::vector<int32_t>& triangle
   // convex, so no point of the sector lies farther from the new triangle on its link edge than the
   // sector's corners do, and of those only the centre is off that triangle.
   const size_t sectors = star.slots.size();
-  if (sectorShift) shifts_.assign(sectorShift, sectorShift + sectors);
-  else shifts_.assign(sectors, shift);
+  if (sectorShift)
+    shifts_.assign(sectorShift, sectorShift + sectors);
+  else
+    shifts_.assign(sectors, shift);
   if (!sectorShift && !std::isfinite(shift))
     for (size_t j = 0; j < sectors; ++j) {
       const Corners& c = triangles_[onLinkEdge_[j]];
@@ -121,22 +123,24 @@ double SurfaceError::cost(const Star& star, const std::vector<int32_t>& triangle
   // point within its error plus the shift of the largest so far is passed over.
   for (size_t j = 0; j < sectors; ++j) {
     const uint32_t head = lists_.head(star.slots[j]);
-    if (head != PointLists::kNone && lists_.error(head) + shifts_[j] > worst) worst = std::max(worst, distance(head, onLinkEdge_[j], worst));
+    if (head != PointLists::kNone && lists_.error(head) + shifts_[j] > worst)
+      worst = std::max(worst, distance(head, onLinkEdge_[j], worst));
   }
   if (worst >= bound) return worst;
   for (size_t j = 0; j < sectors; ++j) {
     const uint32_t head = lists_.head(star.slots[j]);
     if (head == PointLists::kNone) continue;
     const double top = lists_.error(head), last = PointLists::lastBand(top), move = shifts_[j];
-    for (uint32_t p = lists_.next(head); p != PointLists::kNone && PointLists::scanBound(lists_.error(p), top, last) + move > worst;
-         p = lists_.next(p))
+    for (uint32_t p = lists_.next(head);
+         p != PointLists::kNone && PointLists::scanBound(lists_.error(p), top, last) + move > worst; p = lists_.next(p))
       if (lists_.error(p) + move > worst) worst = std::max(worst, distance(p, onLinkEdge_[j], worst));
     if (worst >= bound) return worst;
   }
   return worst;
 }
 
-float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles, const std::vector<int32_t>& newSlots) {
+float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles,
+                         const std::vector<int32_t>& newSlots) {
   // Each point goes to its nearest new triangle: a point of sector j tries the new triangle on link
   // edge j first, the centre the first new triangle.
   loadTriangles(star, triangles);
@@ -147,7 +151,8 @@ float SurfaceError::deal(const Star& star, const std::vector<int32_t>& triangles
     lists_.keep(p, at, std::sqrt(squared));
   };
   dealTo(star.center, 0);
-  for (size_t j = 0; j < star.slots.size(); ++j) lists_.takeList(star.slots[j], [&](uint32_t p) { dealTo(p, onLinkEdge_[j]); });
+  for (size_t j = 0; j < star.slots.size(); ++j)
+    lists_.takeList(star.slots[j], [&](uint32_t p) { dealTo(p, onLinkEdge_[j]); });
   return lists_.endDeal(newSlots);
 }
 

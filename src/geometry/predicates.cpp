@@ -264,10 +264,17 @@ void addShifted(uint32_t* acc, const uint32_t v[4], int shift) {
 
 RLOD_NOINLINE double wideOrient(double ax, double ay, double bx, double by, double cx, double cy) {
   // (bx-ax)(cy-ay) - (by-ay)(cx-ax), expanded; the ax*ay terms cancel.
-  struct Term { double p, q; bool negate; };
-  const Term terms[6] = {{bx, cy, false}, {bx, ay, true}, {ax, cy, true},
+  struct Term {
+    double p, q;
+    bool negate;
+  };
+  const Term terms[6] = {{bx, cy, false}, {bx, ay, true},  {ax, cy, true},
                          {by, cx, true},  {by, ax, false}, {ay, cx, false}};
-  struct Product { bool negative; uint32_t limbs[4]; int exponent; };
+  struct Product {
+    bool negative;
+    uint32_t limbs[4];
+    int exponent;
+  };
   Product prods[6];
   int count = 0, minExp = 0;
   for (const Term& t : terms) {
@@ -341,8 +348,8 @@ double detail::orient2dExact(double ax, double ay, double bx, double by, double 
   const int maxExp = std::ilogb(maxAbs), minExp = std::ilogb(minAbs);
   if (maxExp - minExp <= kSafeMaxExp - kSafeMinExp) {
     const int k = kSafeMaxExp - maxExp;
-    const double d = adaptiveOrient(std::ldexp(ax, k), std::ldexp(ay, k), std::ldexp(bx, k),
-                                    std::ldexp(by, k), std::ldexp(cx, k), std::ldexp(cy, k));
+    const double d = adaptiveOrient(std::ldexp(ax, k), std::ldexp(ay, k), std::ldexp(bx, k), std::ldexp(by, k),
+                                    std::ldexp(cx, k), std::ldexp(cy, k));
     return scaleKeepingSign(d, -2 * k);  // the determinant scaled by 2^(2k)
   }
   return wideOrient(ax, ay, bx, by, cx, cy);

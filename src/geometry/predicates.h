@@ -27,7 +27,8 @@ inline double orient2d(double ax, double ay, double bx, double by, double cx, do
   const double detRight = (ay - cy) * (bx - cx);
   const double det = detLeft - detRight;
   // inf or NaN anywhere makes this comparison false and sends the case to the exact path.
-  const double bound = detail::kOrientErrorBound * (std::fabs(detLeft) + std::fabs(detRight)) + detail::kOrientUnderflowSlack;
+  const double bound =
+      detail::kOrientErrorBound * (std::fabs(detLeft) + std::fabs(detRight)) + detail::kOrientUnderflowSlack;
   if (std::fabs(det) > bound) return det;
   return detail::orient2dExact(ax, ay, bx, by, cx, cy);
 }

@@ -62,13 +62,9 @@ class Sweep {
   uint32_t next(uint32_t pos) const { return pos + 1 == n_ ? 0 : pos + 1; }
   uint32_t prev(uint32_t pos) const { return pos == 0 ? static_cast<uint32_t>(n_ - 1) : pos - 1; }
 
-  bool lexLess(uint32_t a, uint32_t b) const {
-    return x(a) < x(b) || (x(a) == x(b) && y(a) < y(b));
-  }
+  bool lexLess(uint32_t a, uint32_t b) const { return x(a) < x(b) || (x(a) == x(b) && y(a) < y(b)); }
   bool samePoint(uint32_t a, uint32_t b) const { return x(a) == x(b) && y(a) == y(b); }
-  int orient(uint32_t a, uint32_t b, uint32_t c) const {
-    return orientSign(x(a), y(a), x(b), y(b), x(c), y(c));
-  }
+  int orient(uint32_t a, uint32_t b, uint32_t c) const { return orientSign(x(a), y(a), x(b), y(b), x(c), y(c)); }
 
   static PolygonIntersection hit(size_t a, size_t b) {
     PolygonIntersection r;

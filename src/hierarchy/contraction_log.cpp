@@ -32,15 +32,16 @@ int64_t unzigzag(uint64_t z) { return (z & 1) ? -static_cast<int64_t>(z >> 1) - 
 
 }  // namespace
 
-uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<uint32_t>& link,
-                                const uint32_t* makers, const float* errors) {
+uint32_t ContractionLog::append(uint32_t center, bool closed, const std::vector<uint32_t>& link, const uint32_t* makers,
+                                const float* errors) {
   const uint32_t number = size() + 1;
   if (number == 1) withErrors_ = errors != nullptr;
   const size_t degree = link.size();
   const size_t sectors = closed ? degree : degree - 1;
   // At most 5 bytes per value (the zigzagged link differences 5 too: 33 bits): centre, header,
   // link, makers; then 4 bytes per error.
-  if (scratch_.size() < 5 * (2 + degree + sectors) + 4 * sectors) scratch_.resize(5 * (2 + degree + sectors) + 4 * sectors);
+  if (scratch_.size() < 5 * (2 + degree + sectors) + 4 * sectors)
+    scratch_.resize(5 * (2 + degree + sectors) + 4 * sectors);
   uint8_t* out = scratch_.data();
   out = putVarint(out, center);
   out = putVarint(out, static_cast<uint64_t>(degree) << 1 | (closed ? 1 : 0));

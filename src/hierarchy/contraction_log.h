@@ -26,9 +26,9 @@ namespace rlod {
 
 struct ContractionRecord {
   uint32_t center = 0;
-  bool closed = true;             // an interior vertex; false: a boundary vertex (its link is a path)
-  std::vector<uint32_t> link;     // counter-clockwise
-  std::vector<uint32_t> makers;   // per sector j (link.size() of them, or one fewer when open)
+  bool closed = true;            // an interior vertex; false: a boundary vertex (its link is a path)
+  std::vector<uint32_t> link;    // counter-clockwise
+  std::vector<uint32_t> makers;  // per sector j (link.size() of them, or one fewer when open)
   // Per sector j, the vertical error its triangle carried (when the build measured errors; else
   // empty).
   std::vector<float> errors;
@@ -56,7 +56,7 @@ class ContractionLog {
  private:
   static constexpr uint32_t kBlockBits = 14;  // 16 KiB blocks
   std::vector<std::vector<uint8_t>> blocks_;  // block b holds virtual offsets [b, b + 1) << kBlockBits
-  uint64_t end_ = 0;                // virtual offset where the next record goes
+  uint64_t end_ = 0;                          // virtual offset where the next record goes
   // Virtual offset of record c at starts_[c - 1]: in chunks of 1024 (4 KiB), so that they are never
   // copied while they grow (a vector reserved round by round was) and fit into small holes.
   ChunkedArray<uint32_t, 10> starts_;

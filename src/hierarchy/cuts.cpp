@@ -65,8 +65,10 @@ void walkDown(const Hierarchy& h, const CutCriterion& criterion, std::vector<uin
     ++outstanding;
   };
   for (size_t k = 0; k < makers.size(); ++k) {
-    if (criterion.accepts(h, makers[k])) emit(&corners[3 * k], finalErrors[k], 0u, static_cast<int>(k));
-    else expand(makers[k]);
+    if (criterion.accepts(h, makers[k]))
+      emit(&corners[3 * k], finalErrors[k], 0u, static_cast<int>(k));
+    else
+      expand(makers[k]);
   }
   ContractionRecord record;
   uint32_t sector[3];
@@ -159,7 +161,8 @@ void IncrementalCut::start(const CutCriterion& criterion) {
   // The first cut from the coarsest level down, as extractCut() finds it; then the fronts.
   std::vector<uint8_t> expanded;
   walkDown(h_, criterion, expanded, [&](const uint32_t corners[3], float error, uint32_t record, int j) {
-    expose(record == 0 ? finalId(static_cast<uint32_t>(j)) : sectorBase_[record] + static_cast<uint32_t>(j), corners, error);
+    expose(record == 0 ? finalId(static_cast<uint32_t>(j)) : sectorBase_[record] + static_cast<uint32_t>(j), corners,
+           error);
   });
   for (uint32_t c = 1; c < applied_.size(); ++c) applied_[c] = !expanded[c];
   for (uint32_t c = 1; c < applied_.size(); ++c) refreshFronts(c);
@@ -305,7 +308,5 @@ double IncrementalCut::maxError() const {
   for (float e : errors_) worst = std::max(worst, e);
   return worst;
 }
-
-
 
 }  // namespace rlod

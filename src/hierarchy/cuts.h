@@ -106,14 +106,14 @@ class IncrementalCut {
   void refreshFronts(uint32_t c);
 
   const Hierarchy& h_;
-  std::vector<uint32_t> sectorBase_;        // per record (index c), and the total at the end
+  std::vector<uint32_t> sectorBase_;            // per record (index c), and the total at the end
   std::vector<uint32_t> makerOf_, consumerOf_;  // per triangle id (consumer kNone: coarsest level)
-  std::vector<uint32_t> madeStart_, made_;  // per contraction: the triangle ids it made (CSR)
-  std::vector<uint8_t> applied_;            // per contraction (index c); 0 is the input, applied
-  std::vector<uint32_t> position_;          // per triangle id: its place in the cut, or kNone
-  std::vector<uint32_t> ids_, corners_;     // the cut: ids, and three corners each
+  std::vector<uint32_t> madeStart_, made_;      // per contraction: the triangle ids it made (CSR)
+  std::vector<uint8_t> applied_;                // per contraction (index c); 0 is the input, applied
+  std::vector<uint32_t> position_;              // per triangle id: its place in the cut, or kNone
+  std::vector<uint32_t> ids_, corners_;         // the cut: ids, and three corners each
   std::vector<float> errors_;
-  std::vector<uint16_t> uses_;              // per vertex: triangles of the cut at it
+  std::vector<uint16_t> uses_;  // per vertex: triangles of the cut at it
   uint32_t vertices_ = 0;
   Front undoable_, applicable_;
   std::vector<uint32_t> work_;

@@ -105,8 +105,8 @@ uint64_t overlappedSectors(const Coordinates& xy, const uint32_t corners[3], con
   // The chain of inner edges runs from corner `from` to corner `to`, counter-clockwise.
   int from = 0, to = 0;
   for (int i = 0; i < 3; ++i) {
-    if (inner[i] && !inner[(i + 2) % 3]) from = i;                // an inner edge after an outer one
-    if (inner[i] && !inner[(i + 1) % 3]) to = (i + 1) % 3;        // an inner edge before an outer one
+    if (inner[i] && !inner[(i + 2) % 3]) from = i;          // an inner edge after an outer one
+    if (inner[i] && !inner[(i + 1) % 3]) to = (i + 1) % 3;  // an inner edge before an outer one
   }
   int span = position[to] - position[from];
   if (span <= 0) span += L;

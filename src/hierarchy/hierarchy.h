@@ -18,14 +18,14 @@
 #include <vector>
 
 #include "base/chunked_array.h"
-#include "hierarchy/contraction_log.h"
 #include "base/coordinates.h"
-#include "hierarchy/cut_bounds.h"
 #include "base/options.h"
 #include "base/realloc_array.h"
-#include "mesh/surface_repairs.h"
 #include "base/status.h"
 #include "geometry/triangle_grid.h"
+#include "hierarchy/contraction_log.h"
+#include "hierarchy/cut_bounds.h"
+#include "mesh/surface_repairs.h"
 
 namespace rlod {
 
@@ -136,9 +136,9 @@ class Hierarchy {
 
   HierarchyParts p_;
   mutable std::unique_ptr<TriangleGrid> coarsest_;  // over the coarsest level, made by the first locate()
-  mutable std::vector<double> levelErrors_;          // levelMaxErrors(), measured when first asked
+  mutable std::vector<double> levelErrors_;         // levelMaxErrors(), measured when first asked
   mutable bool errorsReady_ = false;
-  mutable int64_t edges_ = -1;                       // edgeCount(), -1 until asked
+  mutable int64_t edges_ = -1;  // edgeCount(), -1 until asked
 };
 
 template <typename Visit>
@@ -147,8 +147,10 @@ void Hierarchy::forEachTriangle(int level, Visit visit) const {
     // The input triangles, in input order (counter-clockwise if the input was flipped).
     for (size_t t = 0; 3 * t < p_.inputIndices.size(); ++t) {
       const uint32_t* c = &p_.inputIndices[3 * t];
-      if (p_.flippedInput) visit(c[0], c[2], c[1]);
-      else visit(c[0], c[1], c[2]);
+      if (p_.flippedInput)
+        visit(c[0], c[2], c[1]);
+      else
+        visit(c[0], c[1], c[2]);
     }
     return;
   }

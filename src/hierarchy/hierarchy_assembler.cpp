@@ -56,7 +56,8 @@ Hierarchy HierarchyAssembler::finish(Coordinates coordinates, std::vector<uint32
   parts_.coarsestCorners = std::move(coarsestCorners);
   parts_.coarsestMakers = std::move(coarsestMakers);
   if (measureCuts_)
-    for (size_t t = 0; t < parts_.coarsestMakers.size(); ++t) parts_.cuts.keepCoarsest(t < coarsestErrors.size() ? coarsestErrors[t] : 0.0f);
+    for (size_t t = 0; t < parts_.coarsestMakers.size(); ++t)
+      parts_.cuts.keepCoarsest(t < coarsestErrors.size() ? coarsestErrors[t] : 0.0f);
   if (!errorsCarried) parts_.levelErrors.clear();
   parts_.supportsCuts = supportsCuts;
   parts_.coordinates = std::move(coordinates);

@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
-#include "hierarchy/hierarchy.h"
 #include "base/realloc_array.h"
+#include "hierarchy/hierarchy.h"
 #include "mesh/triangulation.h"
 
 namespace rlod {

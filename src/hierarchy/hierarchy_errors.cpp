@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include "hierarchy/hierarchy.h"
 #include "geometry/triangle_grid.h"
+#include "hierarchy/hierarchy.h"
 
 namespace rlod {
 
@@ -60,11 +60,12 @@ void sortByBucket(std::vector<Item>& items, uint32_t begin, uint32_t end, uint32
   for (uint32_t b = 0; b < buckets; ++b)
     while (next[b] < ends[b]) {
       const uint32_t k = items[next[b]].bucket;
-      if (k == b) ++next[b];
-      else std::swap(items[next[b]], items[next[k]++]);
+      if (k == b)
+        ++next[b];
+      else
+        std::swap(items[next[b]], items[next[k]++]);
     }
 }
-
 
 }  // namespace
 
@@ -112,14 +113,17 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
   struct Node {
     uint32_t corners[3];
     uint32_t maker;
-    int aliveUntil;  // the triangle is alive on levels [roundOf(maker), aliveUntil)
+    int aliveUntil;       // the triangle is alive on levels [roundOf(maker), aliveUntil)
     uint32_t begin, end;  // its points
   };
   std::vector<Node> stack;
   for (size_t t = 0, from = 0; t < p_.coarsestMakers.size(); from = end[t++]) {
     if (from == end[t]) continue;
-    stack.push_back({{p_.coarsestCorners[3 * t], p_.coarsestCorners[3 * t + 1], p_.coarsestCorners[3 * t + 2]}, p_.coarsestMakers[t], levels,
-                     static_cast<uint32_t>(from), end[t]});
+    stack.push_back({{p_.coarsestCorners[3 * t], p_.coarsestCorners[3 * t + 1], p_.coarsestCorners[3 * t + 2]},
+                     p_.coarsestMakers[t],
+                     levels,
+                     static_cast<uint32_t>(from),
+                     end[t]});
   }
   ContractionRecord record;
   while (!stack.empty()) {
@@ -133,8 +137,10 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
       double w[3];
       // A triangle that rounding makes flat (it is exactly valid) cannot weigh the point: its
       // levels go without this point's measure rather than take a meaningless one.
-      if (barycentric(p_.coordinates, node.corners, p_.coordinates.x(u), p_.coordinates.y(u), w) > -std::numeric_limits<double>::infinity()) {
-        const double z = w[0] * p_.coordinates.z(node.corners[0]) + w[1] * p_.coordinates.z(node.corners[1]) + w[2] * p_.coordinates.z(node.corners[2]);
+      if (barycentric(p_.coordinates, node.corners, p_.coordinates.x(u), p_.coordinates.y(u), w) >
+          -std::numeric_limits<double>::infinity()) {
+        const double z = w[0] * p_.coordinates.z(node.corners[0]) + w[1] * p_.coordinates.z(node.corners[1]) +
+                         w[2] * p_.coordinates.z(node.corners[2]);
         const double error = std::fabs(z - p_.coordinates.z(u));
         for (int level = std::max(born, point.removedAt); level < node.aliveUntil; ++level)
           levelErrors_[level] = std::max(levelErrors_[level], error);
@@ -145,7 +151,8 @@ const std::vector<double>& Hierarchy::levelMaxErrors() const {
     p_.log.read(node.maker, record);
     for (uint32_t p = node.begin; p < onward; ++p) {
       const uint32_t u = points[p].vertex;
-      points[p].bucket = static_cast<uint32_t>(sectorOf(p_.coordinates, record, p_.coordinates.x(u), p_.coordinates.y(u)));
+      points[p].bucket =
+          static_cast<uint32_t>(sectorOf(p_.coordinates, record, p_.coordinates.x(u), p_.coordinates.y(u)));
     }
     const int sectors = record.sectors();
     sortByBucket(points, node.begin, onward, static_cast<uint32_t>(sectors), end);

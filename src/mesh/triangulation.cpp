@@ -35,8 +35,7 @@ void Triangulation::clear() {
   flippedInput_ = false;
 }
 
-Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32_t* indices,
-                            uint32_t triangleCount) {
+Status Triangulation::build(const double* xy, uint32_t vertexCount, const uint32_t* indices, uint32_t triangleCount) {
   return build(Coordinates::fromDoubles(std::vector<double>(xy, xy + 2 * static_cast<size_t>(vertexCount))), indices,
                triangleCount);
 }
@@ -110,9 +109,9 @@ Status Triangulation::storeCounterClockwise(const uint32_t* indices, uint32_t tr
       firstSign = s;
       firstTriangle = t;
     } else if (s != firstSign) {
-      return Status::error("mixed orientation: " + triangleName(t) + " is " + (s > 0 ? "counter-clockwise" : "clockwise") +
-                           " but " + triangleName(firstTriangle) + " is " +
-                           (firstSign > 0 ? "counter-clockwise" : "clockwise"));
+      return Status::error("mixed orientation: " + triangleName(t) + " is " +
+                           (s > 0 ? "counter-clockwise" : "clockwise") + " but " + triangleName(firstTriangle) +
+                           " is " + (firstSign > 0 ? "counter-clockwise" : "clockwise"));
     }
   }
   flippedInput_ = firstSign < 0;
@@ -198,7 +197,8 @@ Status Triangulation::findBoundary() {
       if (boundary_[a] && corner_[next(h)] == corner_[next(static_cast<uint32_t>(out_[a]))])
         return edgeConflict(std::min<uint32_t>(a, corner_[next(h)]), std::max<uint32_t>(a, corner_[next(h)]));
       if (boundary_[a])
-        return Status::error("vertex " + std::to_string(a) + " is non-manifold: the boundary passes through it more than once");
+        return Status::error("vertex " + std::to_string(a) +
+                             " is non-manifold: the boundary passes through it more than once");
       boundary_[a] = 1;
       out_[a] = static_cast<int32_t>(h);
     } else if (out_[a] < 0) {
@@ -357,8 +357,7 @@ void Triangulation::repairOutgoing(uint32_t v, uint32_t outgoing) {
   out_[v] = static_cast<int32_t>(h);
 }
 
-void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& triangles,
-                                StarListener* listener) {
+void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& triangles, StarListener* listener) {
   for (int32_t slot : star.slots) releaseSlot(slot);
   const size_t count = triangles.size() / 3;
   std::vector<int32_t>& newSlots = newSlotsScratch_;
@@ -402,7 +401,8 @@ void Triangulation::replaceStar(const Star& star, const std::vector<int32_t>& tr
 bool Triangulation::isPinnedEdge(uint32_t a, uint32_t b) const {
   if (!isAlive(a) || !isAlive(b) || !isLocked(a) || !isLocked(b)) return false;
   for (size_t i = 0; i < pinnedEdges_.size(); i += 2)
-    if ((pinnedEdges_[i] == a && pinnedEdges_[i + 1] == b) || (pinnedEdges_[i] == b && pinnedEdges_[i + 1] == a)) return true;
+    if ((pinnedEdges_[i] == a && pinnedEdges_[i + 1] == b) || (pinnedEdges_[i] == b && pinnedEdges_[i + 1] == a))
+      return true;
   return false;
 }
 
@@ -438,8 +438,10 @@ bool Triangulation::flip(uint32_t a, uint32_t b) {
   // diagonal is the first half-edge of each.
   const int32_t tQR = twin_[hn], tRP = twin_[hp], tPS = twin_[gn], tSQ = twin_[gp];
   const uint32_t H = h - h % 3, G = g - g % 3;
-  corner_[H] = static_cast<int32_t>(r), corner_[H + 1] = static_cast<int32_t>(s), corner_[H + 2] = static_cast<int32_t>(q);
-  corner_[G] = static_cast<int32_t>(s), corner_[G + 1] = static_cast<int32_t>(r), corner_[G + 2] = static_cast<int32_t>(p);
+  corner_[H] = static_cast<int32_t>(r), corner_[H + 1] = static_cast<int32_t>(s),
+  corner_[H + 2] = static_cast<int32_t>(q);
+  corner_[G] = static_cast<int32_t>(s), corner_[G + 1] = static_cast<int32_t>(r),
+  corner_[G + 2] = static_cast<int32_t>(p);
   auto link = [&](uint32_t e, int32_t o) {
     twin_[e] = o;
     if (o >= 0) twin_[o] = static_cast<int32_t>(e);

@@ -217,17 +217,17 @@ class Triangulation {
   ReallocArray<int32_t> corner_;
   ReallocArray<int32_t> twin_;     // 3 per slot
   ReallocArray<uint32_t> tag_;     // per slot when enabled, else empty
-  std::vector<int32_t> out_;      // per vertex: an outgoing half-edge (the boundary one on the boundary), -1 if absent
-  std::vector<uint8_t> boundary_; // per vertex
-  int32_t freeHead_ = -1;         // first free slot, -1 when none
+  std::vector<int32_t> out_;       // per vertex: an outgoing half-edge (the boundary one on the boundary), -1 if absent
+  std::vector<uint8_t> boundary_;  // per vertex
+  int32_t freeHead_ = -1;          // first free slot, -1 when none
   std::vector<int32_t> newSlotsScratch_;
-  std::vector<uint8_t> locked_;   // per vertex: kLocked (pinned, or an endpoint of a pinned or cut edge), kSplit
+  std::vector<uint8_t> locked_;  // per vertex: kLocked (pinned, or an endpoint of a pinned or cut edge), kSplit
   bool surface_ = false;
   bool region_ = false;
   uint32_t callerVertexCount_ = 0;
-  std::vector<uint32_t> callerOf_;  // per copy
+  std::vector<uint32_t> callerOf_;                         // per copy
   std::vector<std::pair<uint32_t, uint32_t>> copyGroups_;  // (caller id, id), sorted: every id of a split vertex
-  std::vector<uint32_t> pinnedEdges_;  // pairs
+  std::vector<uint32_t> pinnedEdges_;                      // pairs
   uint32_t aliveVertices_ = 0;
   uint32_t aliveTriangles_ = 0;
   bool flippedInput_ = false;

@@ -78,8 +78,7 @@ Status Triangulation::checkTopology() const {
   // Euler characteristic of a disk.
   const int64_t edges = (3 * static_cast<int64_t>(aliveTriangles_) + boundaryHalfEdges) / 2;
   const int64_t euler = static_cast<int64_t>(aliveVertices_) - edges + aliveTriangles_;
-  if (euler != 1)
-    return Status::error("the mesh is not a disk (Euler characteristic " + std::to_string(euler) + ")");
+  if (euler != 1) return Status::error("the mesh is not a disk (Euler characteristic " + std::to_string(euler) + ")");
 
   // The sweep reads doubles: the loop's own coordinates, renumbered along it (O(boundary) memory).
   std::vector<double> loopXy(2 * loop.size());
@@ -95,8 +94,8 @@ Status Triangulation::checkTopology() const {
     auto edgeName = [&](size_t i) {
       return "(" + std::to_string(loop[i]) + ", " + std::to_string(loop[(i + 1) % n]) + ")";
     };
-    return Status::error("the boundary is not a simple polygon: boundary edges " + edgeName(crossing.edgeA) +
-                         " and " + edgeName(crossing.edgeB) + " meet");
+    return Status::error("the boundary is not a simple polygon: boundary edges " + edgeName(crossing.edgeA) + " and " +
+                         edgeName(crossing.edgeB) + " meet");
   }
   return Status::success();
 }
@@ -113,8 +112,8 @@ Status Triangulation::validate() const {
       return Status::error("triangle slot " + std::to_string(s) + " uses a removed or unknown vertex");
     if (a == b || b == c || a == c) return Status::error("triangle slot " + std::to_string(s) + " repeats a vertex");
     if (orientSign(x(a), y(a), x(b), y(b), x(c), y(c)) <= 0)
-      return Status::error("triangle (" + std::to_string(a) + ", " + std::to_string(b) + ", " +
-                           std::to_string(c) + ") is not strictly counter-clockwise");
+      return Status::error("triangle (" + std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) +
+                           ") is not strictly counter-clockwise");
     for (int i = 0; i < 3; ++i) {
       const uint32_t h = 3 * s + i;
       ++incident[corner(h)];
@@ -141,8 +140,7 @@ Status Triangulation::validate() const {
     const int32_t o = out_[v];
     if (!slotAlive(static_cast<uint32_t>(o) / 3) || corner(static_cast<uint32_t>(o)) != v)
       return Status::error(vertexName(v) + " has a stale outgoing half-edge");
-    if ((twin_[o] < 0) != (boundary_[v] != 0))
-      return Status::error(vertexName(v) + " has a wrong boundary flag");
+    if ((twin_[o] < 0) != (boundary_[v] != 0)) return Status::error(vertexName(v) + " has a wrong boundary flag");
     // Guard the sweep against a broken cycle before trusting star().
     uint32_t steps = 0;
     uint32_t h = static_cast<uint32_t>(o);
@@ -164,7 +162,8 @@ Status Triangulation::validate() const {
   for (uint32_t v = 0; v < vertices; ++v)
     if (isLocked(v) && !isAlive(v)) return Status::error("pinned " + vertexName(v) + " is missing");
   for (size_t i = 0; i < pinnedEdges_.size(); i += 2)
-    if (findHalfEdge(pinnedEdges_[i], pinnedEdges_[i + 1]) < 0 && findHalfEdge(pinnedEdges_[i + 1], pinnedEdges_[i]) < 0)
+    if (findHalfEdge(pinnedEdges_[i], pinnedEdges_[i + 1]) < 0 &&
+        findHalfEdge(pinnedEdges_[i + 1], pinnedEdges_[i]) < 0)
       return Status::error("pinned edge (" + std::to_string(pinnedEdges_[i]) + ", " +
                            std::to_string(pinnedEdges_[i + 1]) + ") is missing");
   return checkTopology();

@@ -28,7 +28,8 @@ inline uint32_t vertexOf(uint64_t entry) { return static_cast<uint32_t>(entry); 
 // Sorts [first, last) ascending, in the order std::sort gives (entries are whole numbers: equal ones
 // are the same).
 inline void sortLine(uint64_t* first, uint64_t* last) {
-  radixSort(first, last, [](uint64_t entry) { return entry; }, 8);
+  radixSort(
+      first, last, [](uint64_t entry) { return entry; }, 8);
 }
 
 }  // namespace rlod

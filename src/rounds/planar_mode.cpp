@@ -16,15 +16,18 @@ bool PlanarMode::mayMove(uint32_t v, const Options& options) const {
 
 bool PlanarMode::evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target) {
   if (byError) return priceByError(v, options, cost, target);
-  if (!mayMove(v, options) || contractor_.plan(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
+  if (!mayMove(v, options) || contractor_.plan(t_, v, ContractionRules::of(options)) != Immovable::kMovable)
+    return false;
   const ContractionPlan& plan = contractor_.plan();
   cost = 0;
-  target = plan.k == 1 && plan.target < ChosenVertex::kReplan ? static_cast<uint8_t>(plan.target) : ChosenVertex::kReplan;
+  target =
+      plan.k == 1 && plan.target < ChosenVertex::kReplan ? static_cast<uint8_t>(plan.target) : ChosenVertex::kReplan;
   return true;
 }
 
 bool PlanarMode::priceByError(uint32_t v, const Options& options, float& cost, uint8_t& target) {
-  if (!mayMove(v, options) || contractor_.check(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
+  if (!mayMove(v, options) || contractor_.check(t_, v, ContractionRules::of(options)) != Immovable::kMovable)
+    return false;
   const Star& star = contractor_.star();
   // 1-step targets, those whose centre alone errs least first: a target whose centre error cannot
   // beat the best cost so far is not even validated, and a measuring scan stops once it cannot beat
@@ -52,8 +55,10 @@ bool PlanarMode::priceByError(uint32_t v, const Options& options, float& cost, u
   }
   target = ChosenVertex::kReplan;
   if (bestTarget >= 0) {
-    if (bestTarget < ChosenVertex::kReplan) target = static_cast<uint8_t>(bestTarget);
-    else contractor_.setOneStepPlan(bestTarget);  // kept for carryOut()
+    if (bestTarget < ChosenVertex::kReplan)
+      target = static_cast<uint8_t>(bestTarget);
+    else
+      contractor_.setOneStepPlan(bestTarget);  // kept for carryOut()
   } else {
     // No 1-step target: the smallest-k plan, measured over its triangles.
     if (contractor_.plan(t_, v, ContractionRules::of(options)) != Immovable::kMovable) return false;
@@ -87,7 +92,8 @@ PlanarMode::Dealt PlanarMode::deal(const Star& star, const std::vector<int32_t>&
   if (!errors_) return {nullptr, 0};
   // The star's triangles are about to give their points away: their errors first.
   starErrors_.resize(star.slots.size());
-  for (size_t j = 0; j < star.slots.size(); ++j) starErrors_[j] = static_cast<float>(errors_->triangleError(star.slots[j]));
+  for (size_t j = 0; j < star.slots.size(); ++j)
+    starErrors_[j] = static_cast<float>(errors_->triangleError(star.slots[j]));
   contractionError_ = errors_->deal(star, triangles, newSlots);
   return {starErrors_.data(), contractionError_};
 }

@@ -12,11 +12,11 @@
 #include <utility>
 #include <vector>
 
-#include "errors/carried_error.h"
-#include "contraction/contraction.h"
 #include "base/options.h"
-#include "rounds/round_mode.h"
+#include "contraction/contraction.h"
+#include "errors/carried_error.h"
 #include "mesh/triangulation.h"
+#include "rounds/round_mode.h"
 
 namespace rlod {
 
@@ -62,7 +62,9 @@ class PlanarMode {
   // contractor for carryOut().
   bool evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target);
   // Rounds never stop early: the whole share of the level is taken.
-  double dearest(const Options& /*options*/, uint32_t /*vertexCount*/) { return std::numeric_limits<double>::infinity(); }
+  double dearest(const Options& /*options*/, uint32_t /*vertexCount*/) {
+    return std::numeric_limits<double>::infinity();
+  }
   size_t firstBatch(size_t /*fewest*/) const { return std::numeric_limits<size_t>::max(); }
 
   void beginContract() {}

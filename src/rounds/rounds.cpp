@@ -158,7 +158,8 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
     later_.push_back(entry);
     std::push_heap(later_.begin(), later_.end(), cheapestFirst);
   };
-  if (chosen_.capacity() < std::min<size_t>(want, order_.size())) chosen_.reserve(std::min<size_t>(want, order_.size()));
+  if (chosen_.capacity() < std::min<size_t>(want, order_.size()))
+    chosen_.reserve(std::min<size_t>(want, order_.size()));
   while (chosen_.size() < want) {
     if (next_ == batchEnd_ && next_ < order_.size()) {
       const size_t left = want - chosen_.size();
@@ -191,7 +192,8 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
       fresh = true;
       // Next in line: in the batch, or past it (nth_element left the least of the rest at batchEnd).
       const float inLine = next_ < order_.size() ? costOf(order_[next_]) : std::numeric_limits<float>::infinity();
-      const float ahead = std::min(inLine, later_.empty() ? std::numeric_limits<float>::infinity() : costOf(later_.front()));
+      const float ahead =
+          std::min(inLine, later_.empty() ? std::numeric_limits<float>::infinity() : costOf(later_.front()));
       if (cost_[v] > ahead) {
         sendBack(lineEntry(cost_[v], v));
         continue;
@@ -209,12 +211,14 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
 template <typename Mode>
 uint32_t Rounds<Mode>::finishSelection() {
   // Independent contractions commute: carried out in id order, they walk the mesh coherently.
-  radixSort(chosen_.data(), chosen_.data() + chosen_.size(), [](const ChosenVertex& c) { return c.vertex; }, 4);
+  radixSort(
+      chosen_.data(), chosen_.data() + chosen_.size(), [](const ChosenVertex& c) { return c.vertex; }, 4);
   return static_cast<uint32_t>(chosen_.size());
 }
 
 template <typename Mode>
-void Rounds<Mode>::contract(ContractionRecorder* recorder, std::vector<uint32_t>& steps, std::vector<Contraction>* done) {
+void Rounds<Mode>::contract(ContractionRecorder* recorder, std::vector<uint32_t>& steps,
+                            std::vector<Contraction>* done) {
   steps.clear();
   if (done) done->clear();
   mode_.beginContract();
@@ -240,7 +244,8 @@ void Rounds<Mode>::contract(ContractionRecorder* recorder, std::vector<uint32_t>
   chosen_.clear();
   recorder_ = nullptr;
   if (aliveListed_)
-    alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }), alive_.end());
+    alive_.erase(std::remove_if(alive_.begin(), alive_.end(), [&](uint32_t v) { return !t_.isAlive(v); }),
+                 alive_.end());
   contracted_ = true;
 }
 

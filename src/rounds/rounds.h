@@ -17,17 +17,17 @@
 //           priced again when it comes up; one found dearer goes back in line.
 // Without a carried error (planar mode without heights) kError rounds are kIndex rounds.
 #pragma once
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
-#include "rounds/candidate_line.h"
 #include "base/options.h"
 #include "errors/point_lists.h"
-#include "rounds/round_mode.h"
 #include "mesh/triangulation.h"
+#include "rounds/candidate_line.h"
+#include "rounds/round_mode.h"
 
 namespace rlod {
 
@@ -129,8 +129,8 @@ class Rounds : private StarListener {
   Triangulation& t_;
   Mode mode_;
   std::vector<uint8_t> state_;
-  std::vector<uint8_t> target_;  // per vertex: its plan's 1-step target (link position), or kReplan
-  std::vector<float> cost_;      // per vertex under kError: its price (see State), -1 before the first
+  std::vector<uint8_t> target_;   // per vertex: its plan's 1-step target (link position), or kReplan
+  std::vector<float> cost_;       // per vertex under kError: its price (see State), -1 before the first
   std::vector<uint8_t> blocked_;  // == stamp_: chosen or next to a chosen vertex this round
   uint8_t stamp_ = 0;
   float cap_ = std::numeric_limits<float>::infinity();  // priceCap(Options::maxError)
@@ -141,7 +141,7 @@ class Rounds : private StarListener {
   // so the list does not add to the peak.
   std::vector<uint32_t> alive_;
   bool aliveListed_ = false, contracted_ = false;
-  std::vector<uint64_t> order_, later_;  // the line (candidate_line.h), and the entries priced again
+  std::vector<uint64_t> order_, later_;         // the line (candidate_line.h), and the entries priced again
   size_t next_ = 0, batchEnd_ = 0, batch_ = 0;  // order_[next_, batchEnd_) is sorted and unread
   std::vector<ChosenVertex> chosen_;
   Star star_;

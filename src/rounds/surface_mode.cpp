@@ -6,7 +6,10 @@
 namespace rlod {
 
 SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
-    : t_(t), byError_(options.priority == Priority::kError), fraction_(options.roundFraction), error_(t),
+    : t_(t),
+      byError_(options.priority == Priority::kError),
+      fraction_(options.roundFraction),
+      error_(t),
       inputVertices_(t.vertexCount()) {
   if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
 }

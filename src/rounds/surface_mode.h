@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "base/options.h"
-#include "rounds/round_mode.h"
-#include "errors/surface_error.h"
 #include "contraction/surface_planner.h"
+#include "errors/surface_error.h"
 #include "mesh/triangulation.h"
+#include "rounds/round_mode.h"
 
 namespace rlod {
 
@@ -99,7 +99,7 @@ class SurfaceMode {
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   const uint32_t inputVertices_;
-  bool exact_ = false;            // the current level prices by exact distances
+  bool exact_ = false;              // the current level prices by exact distances
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   SurfacePlanner planner_;
   Star star_;

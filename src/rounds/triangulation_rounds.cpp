@@ -5,7 +5,8 @@
 
 namespace rlod {
 
-TriangulationRounds::TriangulationRounds(Triangulation& t) : rounds_(std::make_unique<Rounds<PlanarMode>>(t, Options{})) {}
+TriangulationRounds::TriangulationRounds(Triangulation& t)
+    : rounds_(std::make_unique<Rounds<PlanarMode>>(t, Options{})) {}
 
 TriangulationRounds::~TriangulationRounds() = default;
 

@@ -114,7 +114,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           FUZZ_CHECK(t.isAlive(v) && !pinned[v], "round: chose a removed or pinned vertex");
           FUZZ_CHECK(t.degree(v) <= o.maxDegree, "round: chose a vertex above maxDegree");
           if (keepBoundary) FUZZ_CHECK(!t.isBoundary(v), "round: chose a boundary vertex under keepBoundary");
-          t.forEachNeighbour(v, [&](uint32_t u) { FUZZ_CHECK(!set.count(u), "round: two chosen vertices are adjacent"); });
+          t.forEachNeighbour(v,
+                             [&](uint32_t u) { FUZZ_CHECK(!set.count(u), "round: two chosen vertices are adjacent"); });
         }
         std::vector<Contraction> done;
         runner->contract(done);

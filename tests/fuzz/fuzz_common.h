@@ -28,8 +28,8 @@ namespace rlod::fuzz {
   std::fflush(stderr);
   std::abort();
 }
-#define FUZZ_CHECK(condition, what)                                  \
-  do {                                                               \
+#define FUZZ_CHECK(condition, what)                                   \
+  do {                                                                \
     if (!(condition)) ::rlod::fuzz::fail(__FILE__, __LINE__, (what)); \
   } while (0)
 
@@ -123,7 +123,8 @@ inline std::vector<std::array<double, 2>> queryPoints(const Expected& e, Bytes& 
   for (size_t t = 0; t < e.level0.size() && q.size() < 64; t += 3) {
     const uint32_t a = e.level0[t], b = e.level0[t + 1], c = e.level0[t + 2];
     q.push_back({e.xy[2 * a], e.xy[2 * a + 1]});
-    q.push_back({(e.xy[2 * a] + e.xy[2 * b] + e.xy[2 * c]) / 3, (e.xy[2 * a + 1] + e.xy[2 * b + 1] + e.xy[2 * c + 1]) / 3});
+    q.push_back(
+        {(e.xy[2 * a] + e.xy[2 * b] + e.xy[2 * c]) / 3, (e.xy[2 * a + 1] + e.xy[2 * b + 1] + e.xy[2 * c + 1]) / 3});
     q.push_back({0.5 * e.xy[2 * a] + 0.5 * e.xy[2 * b], 0.5 * e.xy[2 * a + 1] + 0.5 * e.xy[2 * b + 1]});
   }
   const double w = hi[0] - lo[0], h = hi[1] - lo[1];
@@ -158,8 +159,10 @@ inline std::string validate(const testing::LevelCheck& check, const std::vector<
     area = magnitude = 0;
     for (size_t t = 0; t + 2 < tris.size(); t += 3) {
       const uint32_t a = tris[t], b = tris[t + 1], c = tris[t + 2];
-      const long double l = (static_cast<long double>(xy[2 * b]) - xy[2 * a]) * (static_cast<long double>(xy[2 * c + 1]) - xy[2 * a + 1]);
-      const long double r = (static_cast<long double>(xy[2 * b + 1]) - xy[2 * a + 1]) * (static_cast<long double>(xy[2 * c]) - xy[2 * a]);
+      const long double l =
+          (static_cast<long double>(xy[2 * b]) - xy[2 * a]) * (static_cast<long double>(xy[2 * c + 1]) - xy[2 * a + 1]);
+      const long double r =
+          (static_cast<long double>(xy[2 * b + 1]) - xy[2 * a + 1]) * (static_cast<long double>(xy[2 * c]) - xy[2 * a]);
       area += l - r;
       magnitude += std::fabs(l) + std::fabs(r);
     }
@@ -199,7 +202,8 @@ inline void checkLocate(const Hierarchy& h, const Expected& e, int level, const 
     const bool found = h.locate(p[0], p[1], level, corners);
     bool inside = false;
     const bool finite = std::isfinite(p[0]) && std::isfinite(p[1]);  // a non-finite point is nowhere
-    for (size_t t = 0; t < indices.size() && !inside && finite; t += 3) inside = containsClosed(e.xy, &indices[t], p[0], p[1]);
+    for (size_t t = 0; t < indices.size() && !inside && finite; t += 3)
+      inside = containsClosed(e.xy, &indices[t], p[0], p[1]);
     char what[200];
     std::snprintf(what, sizeof what, "locate(%.17g, %.17g, level %d): found %d, brute force %d", p[0], p[1], level,
                   found, inside);
@@ -240,7 +244,8 @@ inline void checkCuts(const Hierarchy& h, const Expected& e, Bytes& in) {
       FUZZ_CHECK(cut.indices.size() / 3 == h.levelTriangleCount(h.levelCount() - 1), what + ": not the coarsest level");
     if (k % 2 == 0 || k + 1 == bounds.size()) {
       incremental.update(CutCriterion::byError(bound));
-      FUZZ_CHECK(triangleSet(incremental.indices()) == triangleSet(cut.indices), what + ": incremental differs from scratch");
+      FUZZ_CHECK(triangleSet(incremental.indices()) == triangleSet(cut.indices),
+                 what + ": incremental differs from scratch");
       FUZZ_CHECK(incremental.maxError() == cut.maxError, what + ": incremental max error differs");
       FUZZ_CHECK(incremental.vertexCount() == cut.vertexCount, what + ": incremental vertex count differs");
     }
@@ -290,7 +295,8 @@ inline void checkSurfaceHierarchy(const Hierarchy& h, const Expected& e) {
   std::multiset<std::array<uint32_t, 3>> given = triangleSet(e.level0);
   for (size_t t = 0; t < level0.size(); t += 3) {
     auto found = given.find(rotated(&level0[t]));
-    FUZZ_CHECK(found != given.end(), "surface level 0: triangle " + std::to_string(t / 3) + " is not an input triangle");
+    FUZZ_CHECK(found != given.end(),
+               "surface level 0: triangle " + std::to_string(t / 3) + " is not an input triangle");
     given.erase(found);
   }
   for (const auto& t : given)
@@ -299,17 +305,22 @@ inline void checkSurfaceHierarchy(const Hierarchy& h, const Expected& e) {
   previous = level0;
   for (int i = 1; i < h.levelCount(); ++i) {
     h.level(i, current);
-    FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)), "surface level " + std::to_string(i) + " triangle count");
-    FUZZ_CHECK(h.levelVertexCount(i) < h.levelVertexCount(i - 1), "surface level " + std::to_string(i) + " removed nothing");
+    FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)),
+               "surface level " + std::to_string(i) + " triangle count");
+    FUZZ_CHECK(h.levelVertexCount(i) < h.levelVertexCount(i - 1),
+               "surface level " + std::to_string(i) + " removed nothing");
     const std::string error = testing::checkSurfaceLevel(positions, summary, current, e.pinned, e.pinnedEdges);
     FUZZ_CHECK(error.empty(), "surface level " + std::to_string(i) + ": " + error);
     const std::set<uint32_t> before(previous.begin(), previous.end());
     for (uint32_t v : current)
-      FUZZ_CHECK(before.count(v), "surface level " + std::to_string(i) + ": vertex " + std::to_string(v) + " is not in the previous level");
+      FUZZ_CHECK(before.count(v), "surface level " + std::to_string(i) + ": vertex " + std::to_string(v) +
+                                      " is not in the previous level");
     previous.swap(current);
   }
   uint32_t corners[3];
-  if (!level0.empty()) FUZZ_CHECK(!h.locate(positions[3 * level0[0]], positions[3 * level0[0] + 1], 0, corners), "locate() in surface mode");
+  if (!level0.empty())
+    FUZZ_CHECK(!h.locate(positions[3 * level0[0]], positions[3 * level0[0] + 1], 0, corners),
+               "locate() in surface mode");
   const std::vector<double>& errors = h.levelMaxErrors();
   FUZZ_CHECK(static_cast<int>(errors.size()) == h.levelCount(), "surface: one max error per level");
   for (double err : errors) FUZZ_CHECK(err >= 0 && !std::isnan(err), "surface: a level's max error is negative or NaN");
@@ -331,7 +342,8 @@ inline void checkHierarchy(const Hierarchy& h, const Expected& e, Bytes& in) {
   checkLocate(h, e, 0, previous, points);
   for (int i = 1; i < h.levelCount(); ++i) {
     h.level(i, current);
-    FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)), "level " + std::to_string(i) + " triangle count");
+    FUZZ_CHECK(current.size() == 3 * static_cast<size_t>(h.levelTriangleCount(i)),
+               "level " + std::to_string(i) + " triangle count");
     FUZZ_CHECK(h.levelVertexCount(i) == distinctVertices(current), "level " + std::to_string(i) + " vertex count");
     FUZZ_CHECK(h.levelVertexCount(i) < h.levelVertexCount(i - 1), "level " + std::to_string(i) + " removed nothing");
     const std::string error = validate(check, current, &previous);

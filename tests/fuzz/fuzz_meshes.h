@@ -62,8 +62,10 @@ inline Mesh pinwheelMesh(int d, bool pinwheel, int rings, double twist, std::mt1
     for (int i = 0; i < d; ++i) {
       const uint32_t a = inner + i, b = inner + (i + 1) % d, c = outer + (i + 1) % d, e = outer + i;
       // The quadrilateral a, e, c, b (outer side counter-clockwise): one of its diagonals splits it.
-      if (positive(m, a, e, c) && positive(m, a, c, b)) m.indices.insert(m.indices.end(), {a, e, c, a, c, b});
-      else m.indices.insert(m.indices.end(), {a, e, b, e, c, b});
+      if (positive(m, a, e, c) && positive(m, a, c, b))
+        m.indices.insert(m.indices.end(), {a, e, c, a, c, b});
+      else
+        m.indices.insert(m.indices.end(), {a, e, b, e, c, b});
     }
     inner = outer;
   }
@@ -104,14 +106,30 @@ inline Mesh generateMesh(Bytes& in) {
   std::mt19937 rng(seedLow | (seedHigh << 8));
   Mesh m;
   switch (kind) {
-    case 0: m = testing::grid(w, h, 1 + a % 3, 1 + b % 3, c & 1); break;
-    case 1: m = testing::randomDelaunay(std::max(w, 3), std::max(h, 3), rng(), 0.1 + a / 640.0); break;
-    case 2: m = testing::nearCollinear(std::max(w, 3), std::max(h, 3), rng()); break;
-    case 3: m = pinwheelMesh(6, true, a % 4, b / 255.0, rng); break;  // Figure 5
-    case 4: m = pinwheelMesh(6 + 2 * (a % 18), true, b % 3, c / 255.0, rng); break;  // k-step pinwheels
-    case 5: m = pinwheelMesh(3 + a % 60, b & 1, c % 2, w / 16.0, rng); break;  // high degree
-    case 6: m = testing::grid(w, h, 1, 1, true); break;
-    default: m = testing::randomDelaunay(std::max(w, 3), std::max(h, 3), rng(), 0.45); break;
+    case 0:
+      m = testing::grid(w, h, 1 + a % 3, 1 + b % 3, c & 1);
+      break;
+    case 1:
+      m = testing::randomDelaunay(std::max(w, 3), std::max(h, 3), rng(), 0.1 + a / 640.0);
+      break;
+    case 2:
+      m = testing::nearCollinear(std::max(w, 3), std::max(h, 3), rng());
+      break;
+    case 3:
+      m = pinwheelMesh(6, true, a % 4, b / 255.0, rng);
+      break;  // Figure 5
+    case 4:
+      m = pinwheelMesh(6 + 2 * (a % 18), true, b % 3, c / 255.0, rng);
+      break;  // k-step pinwheels
+    case 5:
+      m = pinwheelMesh(3 + a % 60, b & 1, c % 2, w / 16.0, rng);
+      break;  // high degree
+    case 6:
+      m = testing::grid(w, h, 1, 1, true);
+      break;
+    default:
+      m = testing::randomDelaunay(std::max(w, 3), std::max(h, 3), rng(), 0.45);
+      break;
   }
   const uint8_t shape = in.byte();
   const uint32_t insertions = in.choice(64), flips = 40 * in.choice(50);

@@ -36,7 +36,10 @@ function grid(w, h, alternate = false) {
   for (let r = 0; r < h; r++) for (let c = 0; c < w; c++) xy.push([c, r]);
   for (let r = 0; r + 1 < h; r++)
     for (let c = 0; c + 1 < w; c++) {
-      const a = r * w + c, b = a + 1, d = a + w, e = d + 1;
+      const a = r * w + c,
+        b = a + 1,
+        d = a + w,
+        e = d + 1;
       if (alternate && (r + c) % 2) tris.push([a, b, d], [b, e, d]);
       else tris.push([a, b, e], [a, e, d]);
     }
@@ -44,10 +47,18 @@ function grid(w, h, alternate = false) {
 }
 
 // One build input. `mesh`: { xy: [[x, y]], tris: [[a, b, c]] }, heights from z(v) when stride 3.
-function buildInput(mesh, {
-  flags = F.quantCoords | F.quantIndices, optionBytes = [0], scale = 0, z = (v) => (v * 7) % 11,
-  pins = [], edges = [], queries = [17, 200, 128, 128, 5, 250, 90, 30, 3, 4, 5, 6, 7, 8, 9, 10],
-} = {}) {
+function buildInput(
+  mesh,
+  {
+    flags = F.quantCoords | F.quantIndices,
+    optionBytes = [0],
+    scale = 0,
+    z = (v) => (v * 7) % 11,
+    pins = [],
+    edges = [],
+    queries = [17, 200, 128, 128, 5, 250, 90, 30, 3, 4, 5, 6, 7, 8, 9, 10],
+  } = {},
+) {
   const stride = flags & F.stride3 ? 3 : 2;
   const out = [flags, mesh.xy.length, mesh.tris.length, pins.length, edges.length, ...optionBytes, scale];
   mesh.xy.forEach(([x, y], v) => {
@@ -71,15 +82,30 @@ function triangulationBuildSeeds() {
   write(t, 'grid-3x3-stride2', buildInput(grid(3, 3)));
   write(t, 'grid-5x5-heights', buildInput(grid(5, 5), { flags: Q | F.stride3 }));
   write(t, 'grid-11x11-heights', buildInput(grid(11, 11), { flags: Q | F.stride3, z: (v) => ((v * 37) % 23) - 11 }));
-  write(t, 'grid-8x8-alternate-pins-edges', buildInput(grid(8, 8, true), {
-    flags: Q | F.stride3 | F.edgesFromTriangles, pins: [0, 9, 27, 63], edges: [[3, 0], [40, 1], [77, 2]],
-  }));
+  write(
+    t,
+    'grid-8x8-alternate-pins-edges',
+    buildInput(grid(8, 8, true), {
+      flags: Q | F.stride3 | F.edgesFromTriangles,
+      pins: [0, 9, 27, 63],
+      edges: [
+        [3, 0],
+        [40, 1],
+        [77, 2],
+      ],
+    }),
+  );
   // Options byte: 1 maxDegree, 2 maxSteps, 4 keepBoundary, 8 priority index, 16 roundFraction,
   // 32 stopFraction, 64 minVertices, 128 maxLevels; a choice byte follows each set bit that has one.
   write(t, 'grid-9x7-keep-boundary-index', buildInput(grid(9, 7), { flags: Q | F.stride3, optionBytes: [4 | 8] }));
-  write(t, 'grid-9x9-all-options', buildInput(grid(9, 9), {
-    flags: Q | F.stride3, optionBytes: [1 | 2 | 16 | 32 | 64 | 128, 4, 2, 1, 1, 1, 3],
-  }));
+  write(
+    t,
+    'grid-9x9-all-options',
+    buildInput(grid(9, 9), {
+      flags: Q | F.stride3,
+      optionBytes: [1 | 2 | 16 | 32 | 64 | 128, 4, 2, 1, 1, 1, 3],
+    }),
+  );
   write(t, 'grid-6x6-bad-options', buildInput(grid(6, 6), { flags: Q | F.stride3, optionBytes: [1 | 2, 8, 6] }));
   write(t, 'grid-7x7-clockwise', buildInput(grid(7, 7), { flags: Q | F.stride3 | F.clockwise }));
   write(t, 'grid-6x6-scale-2p100', buildInput(grid(6, 6), { flags: Q | F.stride3, scale: 3 }));
@@ -92,7 +118,11 @@ function triangulationBuildSeeds() {
   const g = grid(4, 4);
   write(t, 'bad-index-out-of-range', buildInput({ xy: g.xy, tris: [...g.tris.slice(1), [0, 1, 200]] }));
   write(t, 'bad-duplicate-triangle', buildInput({ xy: g.xy, tris: [...g.tris, g.tris[4]] }));
-  write(t, 'bad-flipped-triangle', buildInput({ xy: g.xy, tris: g.tris.map((tri, i) => (i === 5 ? [tri[0], tri[2], tri[1]] : tri)) }));
+  write(
+    t,
+    'bad-flipped-triangle',
+    buildInput({ xy: g.xy, tris: g.tris.map((tri, i) => (i === 5 ? [tri[0], tri[2], tri[1]] : tri)) }),
+  );
   write(t, 'bad-hole', buildInput({ xy: g.xy, tris: g.tris.filter((_, i) => i !== 8 && i !== 9) }));
   write(t, 'bad-nan', buildInput(g, { flags: F.double | F.stride3, z: (v) => (v === 5 ? NaN : 1) }));
   write(t, 'bad-pin-out-of-range', buildInput(g, { pins: [3, 99] }));
@@ -112,14 +142,27 @@ function triangulationBuildSeeds() {
 // kind 0 grid, 1 jittered Delaunay, 2 near-collinear, 3 Figure 5 hexagon in rings, 4 k-step
 // pinwheel, 5 high-degree star, 6 alternating grid, 7 jittered Delaunay; w, h in 2..15 / 2..13.
 // shape: 1 insert points, 2 random flips, 4 decimal factor, 8 heights scaled too, 16 no heights.
-function meshBytes({ kind, w = 8, h = 7, seed = 1, a = 0, b = 0, c = 0, shape = 0, insert = 0, flips = 0, exponent = 0, factor = 0 }) {
+function meshBytes({
+  kind,
+  w = 8,
+  h = 7,
+  seed = 1,
+  a = 0,
+  b = 0,
+  c = 0,
+  shape = 0,
+  insert = 0,
+  flips = 0,
+  exponent = 0,
+  factor = 0,
+}) {
   return [kind, w - 2, h - 2, seed & 255, seed >> 8, a, b, c, shape, insert, flips, exponent, factor];
 }
 
 const MESHES = {
-  'grid': { kind: 0, w: 9, h: 8 },
+  grid: { kind: 0, w: 9, h: 8 },
   'grid-alternate': { kind: 6, w: 10, h: 9 },
-  'delaunay': { kind: 1, w: 10, h: 9, seed: 7, a: 200 },
+  delaunay: { kind: 1, w: 10, h: 9, seed: 7, a: 200 },
   'near-collinear': { kind: 2, w: 12, h: 9, seed: 3 },
   'figure5-rings': { kind: 3, seed: 5, a: 2, b: 40 },
   'pinwheel-k-step': { kind: 4, seed: 11, a: 7, b: 1, c: 80 },
@@ -140,14 +183,70 @@ function contractSequenceSeeds() {
   // steps, fraction, minVertices? (+ byte), compact?], 4 flip at [vertex u16, neighbour], 5 flip any
   // [u16, u16], 6 pin [vertex u16, vertex? , neighbour], 7 compact.
   const ops = [
-    0, 12, 0, 0, 30, 0, 1, 45, 0,          // contractions
-    4, 20, 0, 2, 4, 33, 0, 5,              // flips at vertices
-    2, 1, 0, 0, 0, 0, 0,                   // a round by index, defaults
-    3, 0, 0, 0, 0, 0, 1,                   // a round by error, then compact the runner
-    6, 7, 0, 1, 6, 9, 0, 0, 2,             // a pin and a pinned edge
-    2, 0, 4, 4, 1, 1, 20, 0,               // a round: degree 8, 100 steps, fraction 1, minVertices 20
-    7, 0, 50, 0, 5, 3, 0, 9, 0,            // compact, contract, flip of a pair
-    2, 1, 6, 2, 2, 0, 0,                   // degree 64, 3 steps
+    0,
+    12,
+    0,
+    0,
+    30,
+    0,
+    1,
+    45,
+    0, // contractions
+    4,
+    20,
+    0,
+    2,
+    4,
+    33,
+    0,
+    5, // flips at vertices
+    2,
+    1,
+    0,
+    0,
+    0,
+    0,
+    0, // a round by index, defaults
+    3,
+    0,
+    0,
+    0,
+    0,
+    0,
+    1, // a round by error, then compact the runner
+    6,
+    7,
+    0,
+    1,
+    6,
+    9,
+    0,
+    0,
+    2, // a pin and a pinned edge
+    2,
+    0,
+    4,
+    4,
+    1,
+    1,
+    20,
+    0, // a round: degree 8, 100 steps, fraction 1, minVertices 20
+    7,
+    0,
+    50,
+    0,
+    5,
+    3,
+    0,
+    9,
+    0, // compact, contract, flip of a pair
+    2,
+    1,
+    6,
+    2,
+    2,
+    0,
+    0, // degree 64, 3 steps
   ];
   for (const [name, mesh] of Object.entries(MESHES)) {
     write(t, name, [...meshBytes(mesh), 0, ...ops]);

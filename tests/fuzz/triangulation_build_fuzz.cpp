@@ -30,9 +30,9 @@ namespace {
 struct Scale {
   double factor, offset;
 };
-constexpr Scale kScales[] = {{1, 0},       {0.5, 0},      {0x1p-100, 0}, {0x1p100, 0},    {1e-30, 0},
-                             {1e30, 0},    {0.1, 0},      {1, 1e6},      {1, 1e15},       {1e-3, 0.7},
-                             {0x1p-1000, 0}, {0x1p900, 0}, {3.7, -11},   {1e-300, 0},     {1, 1e30}};
+constexpr Scale kScales[] = {{1, 0},         {0.5, 0},     {0x1p-100, 0}, {0x1p100, 0}, {1e-30, 0},
+                             {1e30, 0},      {0.1, 0},     {1, 1e6},      {1, 1e15},    {1e-3, 0.7},
+                             {0x1p-1000, 0}, {0x1p900, 0}, {3.7, -11},    {1e-300, 0},  {1, 1e30}};
 
 template <typename T>
 HierarchyInput readInput(Bytes& in, uint8_t flags, uint32_t n, uint32_t triangles, uint32_t pins, uint32_t edges,
@@ -40,8 +40,10 @@ HierarchyInput readInput(Bytes& in, uint8_t flags, uint32_t n, uint32_t triangle
   std::vector<T> positions(static_cast<size_t>(n) * stride);
   const Scale scale = kScales[in.choice(sizeof kScales / sizeof *kScales)];
   for (T& value : positions) {
-    if (flags & 4) value = static_cast<T>(in.read<int8_t>() * scale.factor + scale.offset);
-    else value = in.read<T>();
+    if (flags & 4)
+      value = static_cast<T>(in.read<int8_t>() * scale.factor + scale.offset);
+    else
+      value = in.read<T>();
   }
   std::vector<uint32_t> indices(3 * static_cast<size_t>(triangles));
   for (uint32_t& id : indices) id = (flags & 8) ? in.byte() : in.read<uint32_t>();

@@ -48,11 +48,12 @@ function delaunayTerrain(n, seed) {
   const rng = createRng(seed);
   const positions = new Float64Array(3 * n);
   for (let i = 0; i < n; i++) {
-    const x = rng() * 1000, y = rng() * 1000;
+    const x = rng() * 1000,
+      y = rng() * 1000;
     positions.set([x, y, 40 * Math.sin(x / 70) * Math.cos(y / 90) + 10 * Math.sin(x / 13 + y / 17)], 3 * i);
   }
   const coords = new Float64Array(2 * n);
-  for (let i = 0; i < n; i++) (coords[2 * i] = positions[3 * i]), (coords[2 * i + 1] = positions[3 * i + 1]);
+  for (let i = 0; i < n; i++) ((coords[2 * i] = positions[3 * i]), (coords[2 * i + 1] = positions[3 * i + 1]));
   // Delaunator's triangles run clockwise with y up: turned round, they are as the validator's level 0.
   const t = new Delaunator(coords).triangles;
   const indices = new Uint32Array(t.length);
@@ -73,7 +74,9 @@ test('fuji in 2 workers: every level valid, pins kept, levels as good as one ins
     validatePlanar(fuji, h, pinned);
     expect(h.mode).toBe('planar');
     const ratio = worstErrorRatio(h.stats, single.stats);
-    console.log(`fuji, 2 workers: ${h.levelCount} levels (one instance ${single.levelCount}), worst max error / one instance's at equal triangle counts ${ratio.toFixed(3)}`);
+    console.log(
+      `fuji, 2 workers: ${h.levelCount} levels (one instance ${single.levelCount}), worst max error / one instance's at equal triangle counts ${ratio.toFixed(3)}`,
+    );
     expect(ratio).toBeLessThan(1.035);
     // Progress: every round once, in order, the vertex count going down, some rounds in workers.
     expect(rounds.map((r) => r.round)).toEqual(rounds.map((_, i) => i + 1));
@@ -127,7 +130,9 @@ test('a Delaunay terrain (not a grid) in 3 workers: every level valid', async ()
     // Its coarsest levels (below 1/16 of the input, built here either way, from a different mesh)
     // differ from one instance's by several percent either way; the mean shows what regions cost.
     const { worst, geoMean } = errorRatios(h.stats, single.stats);
-    console.log(`Delaunay terrain, 3 workers: max error / one instance's worst ${worst.toFixed(3)}, geometric mean ${geoMean.toFixed(3)}`);
+    console.log(
+      `Delaunay terrain, 3 workers: max error / one instance's worst ${worst.toFixed(3)}, geometric mean ${geoMean.toFixed(3)}`,
+    );
     expect(worst).toBeLessThan(1.1);
     expect(geoMean).toBeLessThan(1.03);
   } finally {
@@ -152,7 +157,7 @@ test('a surface mesh in 2 workers: every level a valid surface with no added def
   }
 });
 
-test('an abort rejects with the signal\'s reason, and the next build works', async () => {
+test("an abort rejects with the signal's reason, and the next build works", async () => {
   const controller = new AbortController();
   const reason = new Error('stop now');
   const building = lod.buildHierarchyAsync(fuji.positions, fuji.indices, {
@@ -169,8 +174,12 @@ test('an abort rejects with the signal\'s reason, and the next build works', asy
 test('bad input rejects with the message buildHierarchy gives, naming the item', async () => {
   const indices = Uint32Array.from(fuji.indices);
   indices[300] = 10 ** 7;
-  await expect(lod.buildHierarchyAsync(fuji.positions, indices, { workers: 2 })).rejects.toThrow(/buildHierarchyAsync: index 10000000 in triangle 100 is out of range/);
-  await expect(lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 0 })).rejects.toThrow(/option 'workers'/);
+  await expect(lod.buildHierarchyAsync(fuji.positions, indices, { workers: 2 })).rejects.toThrow(
+    /buildHierarchyAsync: index 10000000 in triangle 100 is out of range/,
+  );
+  await expect(lod.buildHierarchyAsync(fuji.positions, fuji.indices, { workers: 0 })).rejects.toThrow(
+    /option 'workers'/,
+  );
 });
 
 test('a worker that dies mid-build rejects with an Error naming it; the next build starts new workers', async () => {

@@ -31,30 +31,37 @@ function martiniWithin(bound) {
     const mesh = tile.getMesh(e);
     const positions = new Float32Array((mesh.vertices.length / 2) * 3);
     for (let v = 0; v < mesh.vertices.length / 2; v++) {
-      const x = mesh.vertices[2 * v], y = mesh.vertices[2 * v + 1];
+      const x = mesh.vertices[2 * v],
+        y = mesh.vertices[2 * v + 1];
       positions.set([x, y, grid.heights[y * grid.width + x]], 3 * v);
     }
-    if (verticalErrorStats(grid, positions, mesh.triangles).max <= bound) best = Math.min(best, mesh.triangles.length / 3);
+    if (verticalErrorStats(grid, positions, mesh.triangles).max <= bound)
+      best = Math.min(best, mesh.triangles.length / 3);
   }
   return best;
 }
 
-test.each([1, 2, 5, 10, 20, 50, 100, 200])('maxError %d m: valid, within the bound, coarser than levels and Martini', (bound) => {
-  const cut = h.extract({ maxError: bound });
-  expect(validateLevel(input(), cut.indices)).toBe('');
-  expect(cut.triangleCount).toBe(cut.indices.length / 3);
-  expect(cut.vertexCount).toBe(new Set(cut.indices).size);
-  const measured = verticalErrorStats(grid, fuji.positions, cut.indices);
-  expect(measured.uncovered).toBe(0);
-  expect(measured.max).toBeLessThanOrEqual(bound);
-  expect(cut.maxError).toBeGreaterThanOrEqual(measured.max - 1e-3); // the cut's own error, measured
-  expect(cut.maxError).toBeLessThanOrEqual(measured.max + 1e-3);
-  const level = h.levelForError(bound);
-  expect(cut.triangleCount).toBeLessThanOrEqual(h.level(level).triangleCount);
-  const martini = martiniWithin(bound);
-  console.log(`maxError ${bound}: ${cut.triangleCount} triangles; coarsest level within it ${h.level(level).triangleCount}; Martini ${martini} (${(cut.triangleCount / martini).toFixed(2)}x)`);
-  expect(cut.triangleCount).toBeLessThanOrEqual(martini);
-});
+test.each([1, 2, 5, 10, 20, 50, 100, 200])(
+  'maxError %d m: valid, within the bound, coarser than levels and Martini',
+  (bound) => {
+    const cut = h.extract({ maxError: bound });
+    expect(validateLevel(input(), cut.indices)).toBe('');
+    expect(cut.triangleCount).toBe(cut.indices.length / 3);
+    expect(cut.vertexCount).toBe(new Set(cut.indices).size);
+    const measured = verticalErrorStats(grid, fuji.positions, cut.indices);
+    expect(measured.uncovered).toBe(0);
+    expect(measured.max).toBeLessThanOrEqual(bound);
+    expect(cut.maxError).toBeGreaterThanOrEqual(measured.max - 1e-3); // the cut's own error, measured
+    expect(cut.maxError).toBeLessThanOrEqual(measured.max + 1e-3);
+    const level = h.levelForError(bound);
+    expect(cut.triangleCount).toBeLessThanOrEqual(h.level(level).triangleCount);
+    const martini = martiniWithin(bound);
+    console.log(
+      `maxError ${bound}: ${cut.triangleCount} triangles; coarsest level within it ${h.level(level).triangleCount}; Martini ${martini} (${(cut.triangleCount / martini).toFixed(2)}x)`,
+    );
+    expect(cut.triangleCount).toBeLessThanOrEqual(martini);
+  },
+);
 
 // Every triangle's error, seen from the eye at the distance of its box, within the pixel bound.
 function expectWithinPixels(cut, view) {
@@ -85,7 +92,12 @@ const triangleKeys = (indices) => {
 };
 
 test('views: valid cuts, every triangle within the pixel bound, denser near the eye', () => {
-  for (const [i, eye] of [[0, [100, 100, 2500]], [1, [256, 256, 4000]], [2, [-200, 600, 1500]], [3, [400, 50, 3000]]].entries()) {
+  for (const [i, eye] of [
+    [0, [100, 100, 2500]],
+    [1, [256, 256, 4000]],
+    [2, [-200, 600, 1500]],
+    [3, [400, 50, 3000]],
+  ].entries()) {
     const view = { eye: eye[1], fovY: 0.8, viewportHeight: 900, pixelError: [0.5, 1, 2, 4][i] };
     const cut = h.extract(view);
     expect(validateLevel(input(), cut.indices)).toBe('');
@@ -100,7 +112,8 @@ test('an incremental cut along a camera path equals the cut from scratch at ever
   try {
     let total = 0;
     for (let step = 0; step < 30; step++) {
-      const a = 0.05 * step, r = 400 - 8 * step;
+      const a = 0.05 * step,
+        r = 400 - 8 * step;
       const eye = [256 + r * Math.cos(a), 256 + r * Math.sin(a), 1500 + 40 * step];
       const updated = cut.update({ eye });
       total += updated.changed;
@@ -128,7 +141,9 @@ test('bad cut options and hierarchies without errors are refused with the reason
   expect(() => h.extract({ maxError: 'a' })).toThrow(/'maxError' must be a number/);
   expect(() => h.extract({ maxError: 1, eye: [0, 0, 0] })).toThrow(/unknown option 'eye'/);
   expect(() => h.extract({ eye: [0, 0], fovY: 1, viewportHeight: 10, pixelError: 1 })).toThrow(/three finite numbers/);
-  expect(() => h.extract({ eye: [0, 0, 0], fovY: 4, viewportHeight: 10, pixelError: 1 })).toThrow(/'fovY' must be positive and below/);
+  expect(() => h.extract({ eye: [0, 0, 0], fovY: 4, viewportHeight: 10, pixelError: 1 })).toThrow(
+    /'fovY' must be positive and below/,
+  );
   expect(() => h.cut({ pixelError: 0, fovY: 1, viewportHeight: 0 })).toThrow(/'viewportHeight' must be positive/);
   expect(() => h.cut({ colour: 1 })).toThrow(/unknown option 'colour'/);
   const byIndex = lod.buildHierarchy(fuji.positions, fuji.indices, { priority: 'index', maxLevels: 3 });

@@ -60,34 +60,50 @@ test('intact GeoTIFFs of every layout tile to the same files', async () => {
 
 describe.each(Object.entries(LAYOUTS))('a GeoTIFF in %s, cut short', (layout, bytes) => {
   // Cuts inside the image directory, in the first blocks, in the middle, and one byte short.
-  const cuts = [['in its directory', 60], ['at 2%', 0.02 * bytes.length], ['at 30%', 0.3 * bytes.length], ['at 60%', 0.6 * bytes.length], ['one byte short', bytes.length - 1]];
-  test.each(cuts)('%s: refused from a path, bytes and a Blob before any tile', async (label, length) => {
-    const cut = bytes.slice(0, Math.floor(length));
-    const fraction = cut.length;
-    const path = join(work, `cut-${layout.length}-${fraction}.tif`);
-    writeFileSync(path, cut);
-    const inputs = [
-      [path, path],
-      [cut.buffer, 'the GeoTIFF'],
-      [cut, 'the GeoTIFF'],
-      [new Blob([cut]), 'the GeoTIFF'],
-    ];
-    for (const [input, name] of inputs) {
-      const { out, error } = await tileInto(input, `cut-${fraction}-${inputs.findIndex((i) => i[0] === input)}`);
-      expect(error).toBeInstanceOf(Error);
-      const tiff = /^buildTiles: (.+) is truncated: (strip|tile) ([\d,]+) of ([\d,]+) ends at byte ([\d,]+) but the file has ([\d,]+) bytes$/.exec(error.message);
-      const directory = /^buildTiles: (.+) could not be opened as a GeoTIFF \(its header or image directory is damaged or cut short\)/.exec(error.message);
-      expect(tiff ?? directory).not.toBeNull();
-      expect(!!directory).toBe(label === 'in its directory');
-      expect((tiff ?? directory)[1]).toBe(name);
-      if (tiff) {
-        expect(tiff[2]).toBe(layout.startsWith('tiles') ? 'tile' : 'strip');
-        expect(Number(tiff[6].replace(/,/g, ''))).toBe(cut.length);
-        expect(Number(tiff[5].replace(/,/g, ''))).toBeGreaterThan(cut.length);
+  const cuts = [
+    ['in its directory', 60],
+    ['at 2%', 0.02 * bytes.length],
+    ['at 30%', 0.3 * bytes.length],
+    ['at 60%', 0.6 * bytes.length],
+    ['one byte short', bytes.length - 1],
+  ];
+  test.each(cuts)(
+    '%s: refused from a path, bytes and a Blob before any tile',
+    async (label, length) => {
+      const cut = bytes.slice(0, Math.floor(length));
+      const fraction = cut.length;
+      const path = join(work, `cut-${layout.length}-${fraction}.tif`);
+      writeFileSync(path, cut);
+      const inputs = [
+        [path, path],
+        [cut.buffer, 'the GeoTIFF'],
+        [cut, 'the GeoTIFF'],
+        [new Blob([cut]), 'the GeoTIFF'],
+      ];
+      for (const [input, name] of inputs) {
+        const { out, error } = await tileInto(input, `cut-${fraction}-${inputs.findIndex((i) => i[0] === input)}`);
+        expect(error).toBeInstanceOf(Error);
+        const tiff =
+          /^buildTiles: (.+) is truncated: (strip|tile) ([\d,]+) of ([\d,]+) ends at byte ([\d,]+) but the file has ([\d,]+) bytes$/.exec(
+            error.message,
+          );
+        const directory =
+          /^buildTiles: (.+) could not be opened as a GeoTIFF \(its header or image directory is damaged or cut short\)/.exec(
+            error.message,
+          );
+        expect(tiff ?? directory).not.toBeNull();
+        expect(!!directory).toBe(label === 'in its directory');
+        expect((tiff ?? directory)[1]).toBe(name);
+        if (tiff) {
+          expect(tiff[2]).toBe(layout.startsWith('tiles') ? 'tile' : 'strip');
+          expect(Number(tiff[6].replace(/,/g, ''))).toBe(cut.length);
+          expect(Number(tiff[5].replace(/,/g, ''))).toBeGreaterThan(cut.length);
+        }
+        expect(written(out)).toEqual([]); // refused when opened: not a tile, not a state file
       }
-      expect(written(out)).toEqual([]); // refused when opened: not a tile, not a state file
-    }
-  }, 60_000);
+    },
+    60_000,
+  );
 });
 
 /** A copy of bytes with the value of `tag` (a SHORT or LONG stored in its entry) set to value. */
@@ -98,7 +114,8 @@ function withTag(bytes, tag, value, index = 0) {
   for (let i = 0, n = view.getUint16(ifd, true); i < n; i++) {
     const at = ifd + 2 + 12 * i;
     if (view.getUint16(at, true) !== tag) continue;
-    const type = view.getUint16(at + 2, true), size = type === 3 ? 2 : 4;
+    const type = view.getUint16(at + 2, true),
+      size = type === 3 ? 2 : 4;
     const where = view.getUint32(at + 4, true) * size <= 4 ? at + 8 : view.getUint32(at + 8, true);
     if (type === 3) view.setUint16(where + 2 * index, value, true);
     else view.setUint32(where + 4 * index, value, true);
@@ -111,18 +128,26 @@ test('byte counts that point past the end of a whole file are refused, naming th
   const bytes = LAYOUTS['strips of 16 rows'];
   const damaged = withTag(bytes, 279, 10_000_000, 5); // strip 5's byte count
   const { out, error } = await tileInto(damaged, 'past-end');
-  expect(error.message).toMatch(new RegExp(`^buildTiles: the GeoTIFF is truncated: strip 5 of 13 ends at byte [\\d,]+ but the file has ${bytes.length.toLocaleString('en-US')} bytes$`));
+  expect(error.message).toMatch(
+    new RegExp(
+      `^buildTiles: the GeoTIFF is truncated: strip 5 of 13 ends at byte [\\d,]+ but the file has ${bytes.length.toLocaleString('en-US')} bytes$`,
+    ),
+  );
   expect(written(out)).toEqual([]);
 });
 
 test('a compression or a sample format it cannot read is refused by name', async () => {
   const bytes = LAYOUTS['tiles of 64 x 64'];
   const jpeg2000 = await tileInto(withTag(bytes, 259, 34712), 'jpeg2000');
-  expect(jpeg2000.error.message).toBe('buildTiles: the GeoTIFF uses JPEG 2000 compression; it reads GeoTIFFs compressed with none, LZW, Deflate, PackBits, LERC, Zstandard');
+  expect(jpeg2000.error.message).toBe(
+    'buildTiles: the GeoTIFF uses JPEG 2000 compression; it reads GeoTIFFs compressed with none, LZW, Deflate, PackBits, LERC, Zstandard',
+  );
   const unknown = await tileInto(withTag(bytes, 259, 9), 'compression-9');
   expect(unknown.error.message).toMatch(/^buildTiles: the GeoTIFF uses compression 9, which is not a TIFF compression/);
   const complex = await tileInto(withTag(bytes, 339, 6), 'complex'); // SampleFormat 6: complex floats
-  expect(complex.error.message).toBe('buildTiles: the GeoTIFF holds 32-bit samples of sample format 6; a DEM must be 8-, 16- or 32-bit integers or 16-, 32- or 64-bit floats');
+  expect(complex.error.message).toBe(
+    'buildTiles: the GeoTIFF holds 32-bit samples of sample format 6; a DEM must be 8-, 16- or 32-bit integers or 16-, 32- or 64-bit floats',
+  );
   for (const r of [jpeg2000, unknown, complex]) expect(written(r.out)).toEqual([]);
 });
 
@@ -143,8 +168,12 @@ test('a file cut short during the run rejects it; made whole again, the run resu
   const onProgress = () => {
     if (++done === 4) truncateSync(path, Math.floor(bytes.length / 2));
   };
-  await expect(writeTileset(lod.buildTiles(path, { ...OPTIONS, onProgress, resume: tileState(out) }), out)).rejects.toThrow(
-    new RegExp(`^buildTiles: ${path} was cut short while it was read: it has [\\d,]+ bytes now, its raster needs [\\d,]+$`),
+  await expect(
+    writeTileset(lod.buildTiles(path, { ...OPTIONS, onProgress, resume: tileState(out) }), out),
+  ).rejects.toThrow(
+    new RegExp(
+      `^buildTiles: ${path} was cut short while it was read: it has [\\d,]+ bytes now, its raster needs [\\d,]+$`,
+    ),
   );
   expect(written(out)).not.toContain('tileset.json');
   expect(written(out).length).toBeGreaterThan(0); // the tiles done before the cut stay, for a resume
@@ -159,9 +188,13 @@ test('the CLI stops with the Error and exit code 1 on a truncated GeoTIFF', () =
   const bytes = LAYOUTS['strips of 16 rows'];
   writeFileSync(path, bytes.subarray(0, Math.floor(bytes.length * 0.6)));
   const out = join(work, 'cli-out');
-  const r = spawnSync(process.execPath, [bin, 'tiles', path, out, '--tile-size', '64', '--workers', '2'], { encoding: 'utf8' });
+  const r = spawnSync(process.execPath, [bin, 'tiles', path, out, '--tile-size', '64', '--workers', '2'], {
+    encoding: 'utf8',
+  });
   expect(r.status).toBe(1);
-  expect(r.stderr).toMatch(new RegExp(`restricted-lod tiles: buildTiles: ${path} is truncated: strip \\d+ of 13 ends at byte`));
+  expect(r.stderr).toMatch(
+    new RegExp(`restricted-lod tiles: buildTiles: ${path} is truncated: strip \\d+ of 13 ends at byte`),
+  );
   expect(r.stdout).not.toMatch(/tileset\.json written/);
   expect(written(out)).toEqual([]);
 });
@@ -173,9 +206,14 @@ test('a truncated PNG is refused from a path and from bytes; a whole one tiles',
   for (const fraction of [0.3, 0.9, 1 - 1 / png.length]) {
     const cut = png.slice(0, Math.floor(png.length * fraction));
     writeFileSync(path, cut);
-    for (const [input, name] of [[path, path], [cut, 'the PNG']]) {
+    for (const [input, name] of [
+      [path, path],
+      [cut, 'the PNG'],
+    ]) {
       const { out, error } = await tileInto(input, `png-${fraction}`);
-      expect(error.message).toBe(`buildTiles: ${name} is truncated: a PNG ends with an IEND chunk, and this one stops after ${cut.length.toLocaleString('en-US')} bytes without it`);
+      expect(error.message).toBe(
+        `buildTiles: ${name} is truncated: a PNG ends with an IEND chunk, and this one stops after ${cut.length.toLocaleString('en-US')} bytes without it`,
+      );
       expect(written(out)).toEqual([]);
     }
   }

@@ -54,12 +54,12 @@ test('the module states a default for every option the types list as defaulted',
   expect(Object.keys(defaults).sort()).toEqual(Object.keys(typedDefaults()).sort());
 });
 
-test('wasm/index.d.ts documents the module\'s defaults', () => {
+test("wasm/index.d.ts documents the module's defaults", () => {
   const typed = typedDefaults();
   for (const [name, value] of Object.entries(defaults)) expect([name, typed[name]]).toEqual([name, value]);
 });
 
-test('docs/API.md documents the module\'s defaults', () => {
+test("docs/API.md documents the module's defaults", () => {
   const documented = documentedDefaults();
   for (const [name, value] of Object.entries(defaults)) {
     expect(documented).toHaveProperty(name);
@@ -85,7 +85,7 @@ function documentedTileDefaults() {
   return found;
 }
 
-test('the tile options\' defaults, written once in tiles/tile-options.js, are the ones the types and docs/API.md give', () => {
+test("the tile options' defaults, written once in tiles/tile-options.js, are the ones the types and docs/API.md give", () => {
   expect(typedDefaults('TileOptions')).toEqual({ ...TILE_DEFAULTS });
   expect(documentedTileDefaults()).toEqual({ ...TILE_DEFAULTS });
 });

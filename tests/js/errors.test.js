@@ -15,7 +15,10 @@ const U = (...ids) => new Uint32Array(ids);
 
 // A valid small build: proves the module still works after an error.
 function expectModuleWorks() {
-  const { positions, indices } = gridMesh(5, Float32Array.from({ length: 25 }, (_, i) => i % 3));
+  const { positions, indices } = gridMesh(
+    5,
+    Float32Array.from({ length: 25 }, (_, i) => i % 3),
+  );
   const h = lod.buildHierarchy(positions, indices);
   expect(h.levelCount).toBeGreaterThan(1);
   expect(h.level(0).triangleCount).toBe(32);
@@ -71,13 +74,42 @@ const BAD_MESHES = [
   ['repeated vertex in a triangle', P(0, 0, 1, 0, 0, 1), U(0, 1, 1), 2, /triangle 0 repeats vertex 1/],
   ['zero-area triangle', P(0, 0, 1, 0, 2, 0), U(0, 1, 2), 2, /triangle 0 has zero area/],
   ['overlapping triangles', P(0, 0, 1, 0, 0, 1, 1, 1), U(0, 1, 2, 0, 1, 3), 2, /triangles overlap along edge \(0, 1\)/],
-  ['mixed orientation', P(0, 0, 1, 0, 0, 1, 1, 1), U(0, 1, 2, 1, 2, 3), 2, /mixed orientation: triangle 1 is clockwise/],
-  ['edge in three triangles', P(0, 0, 1, 0, 0, 1, 0.5, -1, 1, 1), U(0, 1, 2, 1, 0, 3, 0, 1, 4), 2, /edge \(0, 1\) is in 3 triangles/],
-  ['non-manifold vertex (bow tie)', P(0, 0, 1, 0, 0, 1, -1, 0, 0, -1), U(0, 1, 2, 0, 3, 4), 2, /vertex 0 is non-manifold/],
+  [
+    'mixed orientation',
+    P(0, 0, 1, 0, 0, 1, 1, 1),
+    U(0, 1, 2, 1, 2, 3),
+    2,
+    /mixed orientation: triangle 1 is clockwise/,
+  ],
+  [
+    'edge in three triangles',
+    P(0, 0, 1, 0, 0, 1, 0.5, -1, 1, 1),
+    U(0, 1, 2, 1, 0, 3, 0, 1, 4),
+    2,
+    /edge \(0, 1\) is in 3 triangles/,
+  ],
+  [
+    'non-manifold vertex (bow tie)',
+    P(0, 0, 1, 0, 0, 1, -1, 0, 0, -1),
+    U(0, 1, 2, 0, 3, 4),
+    2,
+    /vertex 0 is non-manifold/,
+  ],
   ['non-manifold vertex (two fans)', ...twoFans(), 2, /vertex 4 is non-manifold: its triangles form more than one fan/],
-  ['more than one component', P(0, 0, 1, 0, 0, 1, 5, 5, 6, 5, 5, 6), U(0, 1, 2, 3, 4, 5), 2, /more than one component: triangle 1/],
+  [
+    'more than one component',
+    P(0, 0, 1, 0, 0, 1, 5, 5, 6, 5, 5, 6),
+    U(0, 1, 2, 3, 4, 5),
+    2,
+    /more than one component: triangle 1/,
+  ],
   ['a hole', ...ring(), /hole: 2 boundary loops \(vertex \d+ is on a second loop\)/],
-  ['boundary not a simple polygon (fan past 360 degrees)', ...overwoundFan(), 2, /boundary is not a simple polygon: boundary edges \(\d+, \d+\) and \(\d+, \d+\)/],
+  [
+    'boundary not a simple polygon (fan past 360 degrees)',
+    ...overwoundFan(),
+    2,
+    /boundary is not a simple polygon: boundary edges \(\d+, \d+\) and \(\d+, \d+\)/,
+  ],
   ['no triangles', P(0, 0, 1, 0, 0, 1), U(), 2, /no triangles/],
 ];
 
@@ -183,11 +215,31 @@ describe('bad and malformed options', () => {
     ['stride as a string', () => [positions, indices, { stride: '3' }], /'stride' must be 2 or 3/],
     ['keepBoundary not a boolean', () => [positions, indices, { keepBoundary: 1 }], /'keepBoundary' must be a boolean/],
     ['options not an object', () => [positions, indices, 'x'], /options must be an object/],
-    ['positions length not a multiple of stride', () => [positions.subarray(1), indices], /positions length 74 is not a multiple of stride 3/],
-    ['positions length not a multiple of stride 2', () => [positions, indices, { stride: 2 }], /positions length 75 is not a multiple of stride 2/],
-    ['positions a plain Array', () => [Array.from(positions), indices], /positions must be a Float32Array or Float64Array/],
-    ['positions an Int32Array', () => [new Int32Array(positions), indices], /positions must be a Float32Array or Float64Array/],
-    ['indices length not a multiple of 3', () => [positions, indices.subarray(1)], /indices length 95 is not a multiple of 3/],
+    [
+      'positions length not a multiple of stride',
+      () => [positions.subarray(1), indices],
+      /positions length 74 is not a multiple of stride 3/,
+    ],
+    [
+      'positions length not a multiple of stride 2',
+      () => [positions, indices, { stride: 2 }],
+      /positions length 75 is not a multiple of stride 2/,
+    ],
+    [
+      'positions a plain Array',
+      () => [Array.from(positions), indices],
+      /positions must be a Float32Array or Float64Array/,
+    ],
+    [
+      'positions an Int32Array',
+      () => [new Int32Array(positions), indices],
+      /positions must be a Float32Array or Float64Array/,
+    ],
+    [
+      'indices length not a multiple of 3',
+      () => [positions, indices.subarray(1)],
+      /indices length 95 is not a multiple of 3/,
+    ],
     ['indices not integers', () => [positions, [0, 1, 1.5]], /indices\[2\] is not a vertex index/],
     ['negative index', () => [positions, [0, -1, 6]], /indices\[1\] is not a vertex index/],
     ['indices missing', () => [positions, undefined], /indices must be a Uint32Array/],
@@ -200,8 +252,10 @@ describe('bad and malformed options', () => {
     expect(() => new lod.Triangulation(a[0], a[1], options)).toThrow(/^Triangulation: /);
   });
 
-  test("Triangulation: hierarchy-only option names are unknown to it", () => {
-    expect(() => new lod.Triangulation(positions, indices, { pinned: [1] })).toThrow(/^Triangulation: unknown option 'pinned'/);
+  test('Triangulation: hierarchy-only option names are unknown to it', () => {
+    expect(() => new lod.Triangulation(positions, indices, { pinned: [1] })).toThrow(
+      /^Triangulation: unknown option 'pinned'/,
+    );
     expect(() => new lod.Triangulation(positions, indices, { maxDegree: 6 })).toThrow(/unknown option 'maxDegree'/);
   });
 
@@ -216,7 +270,10 @@ describe('bad and malformed options', () => {
 });
 
 describe('queries at the edges', () => {
-  const { positions, indices } = gridMesh(9, Float32Array.from({ length: 81 }, (_, i) => Math.sin(i)));
+  const { positions, indices } = gridMesh(
+    9,
+    Float32Array.from({ length: 81 }, (_, i) => Math.sin(i)),
+  );
   afterEach(expectModuleWorks);
 
   test('a removed vertex: degree 0, no one-step targets, contractibility null, contract throws', () => {
@@ -243,7 +300,13 @@ describe('queries at the edges', () => {
     const last = h.levelCount - 1;
     expect(h.locate(3.3, 4.6, 0)).not.toBeNull();
     expect(h.locate(3.3, 4.6, last)).not.toBeNull();
-    for (const [x, y] of [[-0.5, 4], [8.01, 4], [4, -1e-3], [4, 1e9], [NaN, 2]]) {
+    for (const [x, y] of [
+      [-0.5, 4],
+      [8.01, 4],
+      [4, -1e-3],
+      [4, 1e9],
+      [NaN, 2],
+    ]) {
       expect(h.locate(x, y, 0)).toBeNull();
       expect(h.locate(x, y, last)).toBeNull();
     }
@@ -262,7 +325,10 @@ describe('memory', () => {
   test('building and deleting the same hierarchy 25 times does not grow memory', () => {
     // 129 x 129 vertices: each hierarchy holds about 3 MB, so leaking even half of it per build
     // would outgrow the initial 32 MiB heap well before 25 builds.
-    const { positions, indices } = gridMesh(129, Float32Array.from({ length: 129 * 129 }, (_, i) => Math.sin(i * 0.37)));
+    const { positions, indices } = gridMesh(
+      129,
+      Float32Array.from({ length: 129 * 129 }, (_, i) => Math.sin(i * 0.37)),
+    );
     const sizes = [];
     let levels;
     for (let i = 0; i < 25; i++) {
@@ -287,7 +353,9 @@ describe('memory', () => {
     const before = lod.memoryBytes();
     const huge = new Float32Array(2 ** 28);
     const tri = U(0, 1, 2);
-    expect(() => lod.buildHierarchy(huge, tri, { stride: 2 })).toThrow(/input too large for wasm memory: 134217728 vertices/);
+    expect(() => lod.buildHierarchy(huge, tri, { stride: 2 })).toThrow(
+      /input too large for wasm memory: 134217728 vertices/,
+    );
     expect(() => new lod.Triangulation(huge, tri, { stride: 2 })).toThrow(/input too large for wasm memory/);
     // 2^27 floats: 67.1 million vertices, about 2.1 GiB, just past the limit without wrapping.
     expect(() => lod.buildHierarchy(huge.subarray(0, 2 ** 27), tri, { stride: 2 })).toThrow(RangeError);
@@ -295,7 +363,10 @@ describe('memory', () => {
   });
 
   test('memory grows past the initial heap as needed; results handed back are copies', () => {
-    const small = gridMesh(9, Float32Array.from({ length: 81 }, (_, i) => i % 4));
+    const small = gridMesh(
+      9,
+      Float32Array.from({ length: 81 }, (_, i) => i % 4),
+    );
     const h = lod.buildHierarchy(small.positions, small.indices);
     const level = h.level(1);
     const kept = Array.from(level.indices);
@@ -319,12 +390,15 @@ describe('memory', () => {
     }
     const before = lod.memoryBytes();
     const n = 641;
-    const big = gridMesh(n, Float32Array.from({ length: n * n }, (_, i) => Math.cos(i * 0.11)));
+    const big = gridMesh(
+      n,
+      Float32Array.from({ length: n * n }, (_, i) => Math.cos(i * 0.11)),
+    );
     const hb = lod.buildHierarchy(big.positions, big.indices);
     expect(lod.memoryBytes()).toBeGreaterThan(before);
     expect(hb.level(0).triangleCount).toBe(2 * (n - 1) ** 2);
     expect(hb.levelCount).toBeGreaterThan(10);
-    expect(hb.stats.levelVertexCounts.at(-1)).toBeLessThan(n * n / 100);
+    expect(hb.stats.levelVertexCounts.at(-1)).toBeLessThan((n * n) / 100);
     hb.delete();
 
     expect(level.indices.length).toBe(kept.length);

@@ -57,10 +57,13 @@ function smallBuildWorks(lod, gridMesh) {
 
 function runWorker(body, workerData = {}, { onMessage } = {}) {
   return new Promise((resolve, reject) => {
-    const worker = new Worker(`${PRELUDE}\n(async () => {\n  try {\n${body}\n  } catch (e) { parentPort.postMessage({ error: String(e && e.stack || e) }); }\n})();`, {
-      eval: true,
-      workerData: { api, terrain, ...workerData },
-    });
+    const worker = new Worker(
+      `${PRELUDE}\n(async () => {\n  try {\n${body}\n  } catch (e) { parentPort.postMessage({ error: String(e && e.stack || e) }); }\n})();`,
+      {
+        eval: true,
+        workerData: { api, terrain, ...workerData },
+      },
+    );
     worker.on('message', (message) => {
       if (onMessage && onMessage(message, worker)) return;
       worker.terminate();
@@ -93,7 +96,10 @@ describe('out of wasm memory inside a call', () => {
     expect(r.valid).toBe(true);
     // What a caller can handle: a plan, null (no plan within what memory allows), or an Error
     // naming the vertex -- never a bare value thrown through the wrapper.
-    for (const [what, outcome] of [['contractibility', r.first], ['contract', r.contract]]) {
+    for (const [what, outcome] of [
+      ['contractibility', r.first],
+      ['contract', r.contract],
+    ]) {
       if (!outcome.threw) continue;
       expect(outcome).toMatchObject({ isError: true });
       expect(outcome.message).toMatch(new RegExp(`^${what}: .*vertex 0`));
@@ -179,7 +185,8 @@ describe('out of wasm memory inside a call', () => {
     expect(r.kept).toBeGreaterThan(40);
     expect(r.refused).toMatchObject({ threw: true, isError: true });
     expect(r.refused.message).toMatch(/input too large for wasm memory/);
-    for (const s of r.smaller) if (s.threw) expect(s).toMatchObject({ isError: true, message: expect.stringMatching(/^buildHierarchy: /) });
+    for (const s of r.smaller)
+      if (s.threw) expect(s).toMatchObject({ isError: true, message: expect.stringMatching(/^buildHierarchy: /) });
     expect(r.stillWorks).toBe(true);
     expect(r.again.threw).toBe(false);
   }, 300_000);
@@ -207,7 +214,10 @@ describe('a Worker terminated mid-build', () => {
 
   function buildAndTerminate(priority, atRound) {
     return new Promise((resolve, reject) => {
-      const worker = new Worker(`${PRELUDE}\n(async () => {\n${BUILD}\n})();`, { eval: true, workerData: { api, terrain, n: 1025, priority } });
+      const worker = new Worker(`${PRELUDE}\n(async () => {\n${BUILD}\n})();`, {
+        eval: true,
+        workerData: { api, terrain, n: 1025, priority },
+      });
       let rounds = 0;
       worker.on('message', (m) => {
         if (m.round !== undefined && ++rounds === atRound) worker.terminate();
@@ -225,7 +235,12 @@ describe('a Worker terminated mid-build', () => {
   test('the next instance builds the same hierarchy as one that was never interrupted', async () => {
     const reference = await buildToTheEnd(129, 'error');
     const killed = [];
-    for (const [priority, round] of [['index', 1], ['error', 1], ['error', 3]]) killed.push(await buildAndTerminate(priority, round));
+    for (const [priority, round] of [
+      ['index', 1],
+      ['error', 1],
+      ['error', 3],
+    ])
+      killed.push(await buildAndTerminate(priority, round));
     // Terminated while the native build ran (more rounds were to come).
     for (const k of killed) expect(k.rounds).toBeGreaterThanOrEqual(1);
     const after = await buildToTheEnd(129, 'error');
@@ -244,10 +259,13 @@ describe('a Worker terminated mid-build', () => {
   }, 300_000);
 
   test('terminated while loading the module: the next worker loads and builds', async () => {
-    const worker = new Worker(`${PRELUDE}\n(async () => { const { init } = await import(workerData.api); await init(); })();`, {
-      eval: true,
-      workerData: { api },
-    });
+    const worker = new Worker(
+      `${PRELUDE}\n(async () => { const { init } = await import(workerData.api); await init(); })();`,
+      {
+        eval: true,
+        workerData: { api },
+      },
+    );
     await new Promise((resolve) => setTimeout(resolve, 5));
     await worker.terminate();
     const after = await buildToTheEnd(33, 'index');

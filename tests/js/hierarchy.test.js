@@ -36,7 +36,9 @@ function validateAll(input, h) {
 test('fuji: every level valid, depth O(log n), a handful of triangles at the top, DAG O(n)', () => {
   const n = fuji.positions.length / 3;
   const progress = [];
-  const h = lod.buildHierarchy(fuji.positions, fuji.indices, { onProgress: (round, count) => progress.push([round, count]) });
+  const h = lod.buildHierarchy(fuji.positions, fuji.indices, {
+    onProgress: (round, count) => progress.push([round, count]),
+  });
   try {
     validateAll({ positions: fuji.positions, stride: 3, indices: fuji.indices }, h);
     const levels = h.levelCount;
@@ -58,7 +60,9 @@ test('fuji: every level valid, depth O(log n), a handful of triangles at the top
     expect(s.maxError.length).toBe(levels);
     expect(s.maxError[0]).toBe(0);
     expect(s.maxError[levels - 1]).toBeGreaterThan(100); // metres: the coarsest level is a few triangles over Mt Fuji
-    console.log(`fuji: n=${n} levels=${levels} top=${top.triangleCount} triangles, nodes/n=${(s.dagNodes / n).toFixed(2)} edges/n=${(s.dagEdges / n).toFixed(2)} buildMs=${s.buildMs.toFixed(1)}`);
+    console.log(
+      `fuji: n=${n} levels=${levels} top=${top.triangleCount} triangles, nodes/n=${(s.dagNodes / n).toFixed(2)} edges/n=${(s.dagEdges / n).toFixed(2)} buildMs=${s.buildMs.toFixed(1)}`,
+    );
   } finally {
     h.delete();
   }
@@ -93,14 +97,23 @@ test('fuji with 1% pinned vertices, pinned edges and keepBoundary: pins and boun
   // Pinned edges: the diagonals of a few random grid cells (grid triangles are (a, a+1, a+w+1), (a, a+w+1, a+w)).
   const edges = [];
   for (let i = 0; i < 200; i++) {
-    const r = Math.floor(rng() * (fuji.size - 1)), c = Math.floor(rng() * (fuji.size - 1));
+    const r = Math.floor(rng() * (fuji.size - 1)),
+      c = Math.floor(rng() * (fuji.size - 1));
     const a = r * fuji.size + c;
     edges.push(a, a + fuji.size + 1);
   }
   const pinnedEdges = new Uint32Array(edges);
-  const h = lod.buildHierarchy(fuji.positions, fuji.indices, { pinned, pinnedEdges, keepBoundary: true, priority: 'error' });
+  const h = lod.buildHierarchy(fuji.positions, fuji.indices, {
+    pinned,
+    pinnedEdges,
+    keepBoundary: true,
+    priority: 'error',
+  });
   try {
-    validateAll({ positions: fuji.positions, stride: 3, indices: fuji.indices, pinned, pinnedEdges, keepBoundary: true }, h);
+    validateAll(
+      { positions: fuji.positions, stride: 3, indices: fuji.indices, pinned, pinnedEdges, keepBoundary: true },
+      h,
+    );
     const m = new Set([...pinned, ...edges]).size;
     const b = 4 * (fuji.size - 1);
     expect(h.levelCount - 1).toBeLessThanOrEqual(4 * Math.log2(n / (m + b)) + 2);
@@ -174,9 +187,23 @@ test('generated grids and jittered grids with pins: every level valid, for every
   ]) {
     const mesh = jitteredGrid(40, 30, seed);
     const pinned = new Uint32Array([0, 41, 555, 1000]);
-    const h = lod.buildHierarchy(mesh.positions, mesh.indices, { ...options, pinned, pinnedEdges: new Uint32Array([mesh.indices[30], mesh.indices[31]]) });
+    const h = lod.buildHierarchy(mesh.positions, mesh.indices, {
+      ...options,
+      pinned,
+      pinnedEdges: new Uint32Array([mesh.indices[30], mesh.indices[31]]),
+    });
     try {
-      validateAll({ positions: mesh.positions, stride: 3, indices: mesh.indices, pinned, pinnedEdges: [mesh.indices[30], mesh.indices[31]], keepBoundary: !!options.keepBoundary }, h);
+      validateAll(
+        {
+          positions: mesh.positions,
+          stride: 3,
+          indices: mesh.indices,
+          pinned,
+          pinnedEdges: [mesh.indices[30], mesh.indices[31]],
+          keepBoundary: !!options.keepBoundary,
+        },
+        h,
+      );
       if (options.minVertices) expect(h.level(h.levelCount - 2).vertexCount).toBeGreaterThan(100);
     } finally {
       h.delete();

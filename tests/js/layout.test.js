@@ -44,7 +44,11 @@ const graph = new Map(modules.map((m) => [m, importsOf(m).filter((d) => modules.
 /** Every cycle's modules (strongly connected components of more than one module, or a self-import). */
 function cycles() {
   let index = 0;
-  const order = new Map(), low = new Map(), stack = [], onStack = new Set(), found = [];
+  const order = new Map(),
+    low = new Map(),
+    stack = [],
+    onStack = new Set(),
+    found = [];
   const visit = (v) => {
     order.set(v, index);
     low.set(v, index++);
@@ -75,7 +79,9 @@ test('the import graph is read: entries reach the features', () => {
   expect(modules.length).toBeGreaterThan(60);
   const node = graph.get(join(root, 'wasm', 'node.js')).map((d) => relative(root, d));
   expect(node).toEqual(expect.arrayContaining(['wasm/api.js', 'wasm/node-platform.js', 'tiles/write-tileset.js']));
-  expect(graph.get(join(root, 'wasm', 'worker-node.js')).map((d) => relative(root, d))).toContain('wasm/library-jobs.js');
+  expect(graph.get(join(root, 'wasm', 'worker-node.js')).map((d) => relative(root, d))).toContain(
+    'wasm/library-jobs.js',
+  );
 });
 
 test('no import cycle in wasm/, tiles/, lib/, web/ and bin/', () => {
@@ -91,14 +97,28 @@ test('the worker layer knows no kind of job; the features bring theirs', () => {
 });
 
 test('no module lets another set its module-level state', () => {
-  const setters = modules.filter((m) => /^export\s+(async\s+)?function\s+set[A-Z]/m.test(readFileSync(m, 'utf8')) && !m.includes(`${join(root, 'web')}`));
+  const setters = modules.filter(
+    (m) =>
+      /^export\s+(async\s+)?function\s+set[A-Z]/m.test(readFileSync(m, 'utf8')) && !m.includes(`${join(root, 'web')}`),
+  );
   expect(setters.map((m) => relative(root, m))).toEqual([]);
 });
 
 // src/ in folders by layer, lowest first (docs/DESIGN.md "Where each part lives"): a file includes
 // only its own folder's headers and those of lower layers; the public header and the internal one
 // at the top may include any.
-const LAYERS = ['base', 'geometry', 'mesh', 'contraction', 'errors', 'rounds', 'hierarchy', 'build', 'build/regions', '.'];
+const LAYERS = [
+  'base',
+  'geometry',
+  'mesh',
+  'contraction',
+  'errors',
+  'rounds',
+  'hierarchy',
+  'build',
+  'build/regions',
+  '.',
+];
 
 function sourcesUnder(dir) {
   return readdirSync(dir).flatMap((name) => {
@@ -119,8 +139,12 @@ test('every file of src/ is in a layer, and no include goes up a layer', () => {
     for (const m of readFileSync(file, 'utf8').matchAll(/^#include "([^"]+)"/gm)) {
       const target = join(root, 'src', m[1]);
       const layer = layerOf(target);
-      if (layer < 0) upward.push(`${relative(root, file)} includes "${m[1]}", which is in no layer (includes are src-relative)`);
-      else if (layer > layerOf(file)) upward.push(`${relative(root, file)} includes "${m[1]}" (layer ${LAYERS[layer]} is above ${LAYERS[layerOf(file)]})`);
+      if (layer < 0)
+        upward.push(`${relative(root, file)} includes "${m[1]}", which is in no layer (includes are src-relative)`);
+      else if (layer > layerOf(file))
+        upward.push(
+          `${relative(root, file)} includes "${m[1]}" (layer ${LAYERS[layer]} is above ${LAYERS[layerOf(file)]})`,
+        );
     }
   expect(upward).toEqual([]);
 });

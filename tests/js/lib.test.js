@@ -6,12 +6,17 @@ import { maxVerticalError, verticalErrorStats } from '../../lib/mesh-error.js';
 import { createRng } from '../../lib/random.js';
 
 function signedArea2(positions, a, b, c) {
-  const ax = positions[a * 3], ay = positions[a * 3 + 1];
+  const ax = positions[a * 3],
+    ay = positions[a * 3 + 1];
   return (positions[b * 3] - ax) * (positions[c * 3 + 1] - ay) - (positions[b * 3 + 1] - ay) * (positions[c * 3] - ax);
 }
 
 describe('gridMesh', () => {
-  test.each([[2, 2], [5, 3], [4, 7]])('%ix%i grid: 2(w-1)(h-1) triangles, all CCW, positions on the grid', (width, height) => {
+  test.each([
+    [2, 2],
+    [5, 3],
+    [4, 7],
+  ])('%ix%i grid: 2(w-1)(h-1) triangles, all CCW, positions on the grid', (width, height) => {
     const heights = Float32Array.from({ length: width * height }, (_, i) => i * 0.5);
     const { positions, indices } = gridMesh({ width, height }, heights, { cellSize: 2, heightScale: 3 });
     expect(indices.length / 3).toBe(2 * (width - 1) * (height - 1));
@@ -29,7 +34,8 @@ describe('gridMesh', () => {
     const uses = new Map();
     for (let t = 0; t < indices.length; t += 3) {
       for (let e = 0; e < 3; e++) {
-        const a = indices[t + e], b = indices[t + (e + 1) % 3];
+        const a = indices[t + e],
+          b = indices[t + ((e + 1) % 3)];
         const key = Math.min(a, b) * 1000 + Math.max(a, b);
         uses.set(key, (uses.get(key) ?? 0) + 1);
       }
@@ -47,10 +53,22 @@ describe('gridMesh', () => {
 describe('terrain-RGB', () => {
   test('decodes known pixels', () => {
     const rgba = new Uint8Array([
-      0, 0, 0, 255, // -10000 m
-      1, 134, 160, 255, // (65536 + 34304 + 160) * 0.1 - 10000 = 0 m
-      1, 226, 16, 255, // (65536 + 57856 + 16) * 0.1 - 10000 = 2340.8 m
-      255, 255, 255, 0, // alpha ignored: 16777215 * 0.1 - 10000
+      0,
+      0,
+      0,
+      255, // -10000 m
+      1,
+      134,
+      160,
+      255, // (65536 + 34304 + 160) * 0.1 - 10000 = 0 m
+      1,
+      226,
+      16,
+      255, // (65536 + 57856 + 16) * 0.1 - 10000 = 2340.8 m
+      255,
+      255,
+      255,
+      0, // alpha ignored: 16777215 * 0.1 - 10000
     ]);
     const h = decodeTerrainRGB(rgba, 2, 2);
     expect(h[0]).toBe(-10000);
@@ -68,8 +86,12 @@ describe('terrain-RGB', () => {
     const { size, heights } = loadFujiGrid();
     expect(size).toBe(513);
     expect(heights.length).toBe(513 * 513);
-    let lo = Infinity, hi = -Infinity;
-    for (const h of heights) { lo = Math.min(lo, h); hi = Math.max(hi, h); }
+    let lo = Infinity,
+      hi = -Infinity;
+    for (const h of heights) {
+      lo = Math.min(lo, h);
+      hi = Math.max(hi, h);
+    }
     expect(hi).toBeGreaterThan(3600); // summit 3776 m; the tile's resolution smooths it a little
     expect(hi).toBeLessThan(3800);
     expect(lo).toBeGreaterThan(-100);
@@ -99,8 +121,13 @@ describe('syntheticTerrain', () => {
   test('spans 0..maxHeight and is not flat or pure noise', () => {
     const size = 129;
     const h = syntheticTerrain(size, 5, { maxHeight: 2000 });
-    let lo = Infinity, hi = -Infinity, step = 0;
-    for (const v of h) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    let lo = Infinity,
+      hi = -Infinity,
+      step = 0;
+    for (const v of h) {
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+    }
     for (let i = 0; i + 1 < h.length; i++) if ((i + 1) % size) step += Math.abs(h[i + 1] - h[i]);
     step /= size * (size - 1);
     expect(lo).toBe(0);
@@ -118,7 +145,9 @@ describe('syntheticTerrain', () => {
 });
 
 describe('maxVerticalError', () => {
-  const width = 9, height = 7, cellSize = 3;
+  const width = 9,
+    height = 7,
+    cellSize = 3;
   const rng = createRng(9);
   const heights = Float32Array.from({ length: width * height }, () => rng() * 100);
   const grid = { width, height, heights, cellSize };
@@ -132,10 +161,18 @@ describe('maxVerticalError', () => {
   const corner = [0, width - 1, (height - 1) * width, height * width - 1];
   const centre = 3 * width + 4;
   const coarse = Uint32Array.from([
-    corner[0], corner[1], centre,
-    corner[1], corner[3], centre,
-    corner[3], corner[2], centre,
-    corner[2], corner[0], centre,
+    corner[0],
+    corner[1],
+    centre,
+    corner[1],
+    corner[3],
+    centre,
+    corner[3],
+    corner[2],
+    centre,
+    corner[2],
+    corner[0],
+    centre,
   ]);
 
   // Brute force: for each grid point try every triangle, barycentric with a tolerance.
@@ -144,7 +181,8 @@ describe('maxVerticalError', () => {
     const P = full.positions;
     for (let row = 0; row < height; row++) {
       for (let col = 0; col < width; col++) {
-        const x = col * cellSize, y = row * cellSize;
+        const x = col * cellSize,
+          y = row * cellSize;
         for (let t = 0; t < indices.length; t += 3) {
           const [a, b, c] = [indices[t], indices[t + 1], indices[t + 2]];
           const area = signedArea2(P, a, b, c);

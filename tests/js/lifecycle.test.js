@@ -102,7 +102,9 @@ describe('cancelling a build', () => {
   });
 
   test('a signal that is not a signal is refused', () => {
-    expect(() => lod.buildHierarchy(small.positions, small.indices, { signal: {} })).toThrow(/'signal' must be an AbortSignal/);
+    expect(() => lod.buildHierarchy(small.positions, small.indices, { signal: {} })).toThrow(
+      /'signal' must be an AbortSignal/,
+    );
   });
 
   test('an onProgress that throws stops the build and its error reaches the caller', () => {

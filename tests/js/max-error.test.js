@@ -17,11 +17,17 @@ beforeAll(async () => {
 test('every level is within maxError and the coarsest beats a cut of a full build', () => {
   const bound = 1.5;
   const full = lod.buildHierarchy(mesh.positions, mesh.indices, { keepBoundary: true });
-  const capped = lod.buildHierarchy(mesh.positions, mesh.indices, { keepBoundary: true, maxError: bound, stopFraction: 0 });
+  const capped = lod.buildHierarchy(mesh.positions, mesh.indices, {
+    keepBoundary: true,
+    maxError: bound,
+    stopFraction: 0,
+  });
   try {
     for (const e of capped.stats.maxError) expect(e).toBeLessThanOrEqual(bound);
     const last = capped.level(capped.levelCount - 1);
-    expect(validateLevel({ positions: mesh.positions, stride: 3, indices: mesh.indices, keepBoundary: true }, last.indices)).toBe('');
+    expect(
+      validateLevel({ positions: mesh.positions, stride: 3, indices: mesh.indices, keepBoundary: true }, last.indices),
+    ).toBe('');
     // The reported error is the true one: measured here against every grid sample.
     const measured = verticalErrorStats({ width: N, height: N, heights }, mesh.positions, last.indices).max;
     expect(measured).toBeLessThanOrEqual(bound);

@@ -85,8 +85,19 @@ describe('npm pack', () => {
   test('the tarball holds the built wasm and JS, the types and the licence, nothing else', () => {
     const files = packed.files.map((f) => f.path);
     for (const needed of [
-      'package.json', 'LICENSE', 'wasm/api.js', 'wasm/options.js', 'wasm/handles.js', 'wasm/cuts.js', 'wasm/node.js', 'wasm/browser.js', 'wasm/index.d.ts',
-      'dist/restricted-lod.node.cjs', 'dist/restricted-lod.node.wasm', 'dist/restricted-lod.web.js', 'dist/restricted-lod.web.wasm',
+      'package.json',
+      'LICENSE',
+      'wasm/api.js',
+      'wasm/options.js',
+      'wasm/handles.js',
+      'wasm/cuts.js',
+      'wasm/node.js',
+      'wasm/browser.js',
+      'wasm/index.d.ts',
+      'dist/restricted-lod.node.cjs',
+      'dist/restricted-lod.node.wasm',
+      'dist/restricted-lod.web.js',
+      'dist/restricted-lod.web.wasm',
     ])
       expect(files).toContain(needed);
     for (const f of files) {
@@ -95,7 +106,12 @@ describe('npm pack', () => {
     }
     // Everything outside the required set is README.md (which npm adds when it exists).
     // The terrain tiles (docs/tiles.md) add their worker pool, the tile modules and the command line.
-    const extra = files.filter((f) => !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers|async-build|heap|region-jobs|library-jobs|node-platform|web-platform|module-of|describe|progress|input-checks|memory-reserve|triangulation|hierarchy)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(f));
+    const extra = files.filter(
+      (f) =>
+        !/^(package\.json|LICENSE|README\.md|wasm\/(api|options|handles|cuts|seams|node|browser|worker-pool|worker-jobs|worker-node|worker-web|node-workers|async-build|heap|region-jobs|library-jobs|node-platform|web-platform|module-of|describe|progress|input-checks|memory-reserve|triangulation|hierarchy)\.js|wasm\/index\.d\.ts|tiles\/[a-z-]+\.js|bin\/restricted-lod\.js|dist\/restricted-lod\.(node\.cjs|node\.wasm|web\.js|web\.wasm))$/.test(
+          f,
+        ),
+    );
     expect(extra).toEqual([]);
   });
 
@@ -117,11 +133,14 @@ describe('installed into an empty project outside the repository', () => {
   });
 
   test("`import { init } from 'restricted-lod'` in Node builds a hierarchy from the installed copy", () => {
-    const r = runInConsumer('node-entry.mjs', `${GRID_SOURCE}
+    const r = runInConsumer(
+      'node-entry.mjs',
+      `${GRID_SOURCE}
 import { init } from 'restricted-lod';
 const lod = await init();
 console.log(JSON.stringify({ resolved: import.meta.resolve('restricted-lod'), ...summary(lod) }));
-`);
+`,
+    );
     expect(r.resolved).toBe(pathToFileURL(join(consumer, 'node_modules', 'restricted-lod', 'wasm', 'node.js')).href);
     expect(r.triangles[0]).toBe(128); // 2 * 8 * 8
     expect(r.levelCount).toBeGreaterThan(2);
@@ -133,7 +152,9 @@ console.log(JSON.stringify({ resolved: import.meta.resolve('restricted-lod'), ..
   });
 
   test('the runtime objects have exactly the fields wasm/index.d.ts declares', () => {
-    const r = runInConsumer('shapes.mjs', `${GRID_SOURCE}
+    const r = runInConsumer(
+      'shapes.mjs',
+      `${GRID_SOURCE}
 import { init } from 'restricted-lod';
 const lod = await init();
 const keys = (o) => Object.keys(o).sort();
@@ -151,22 +172,55 @@ const shapes = {
 h.delete();
 t.delete();
 console.log(JSON.stringify(shapes));
-`);
+`,
+    );
     expect(r).toEqual({
-      lod: ['Triangulation', 'buildHierarchy', 'buildHierarchyAsync', 'buildTiles', 'defaultOptions', 'heapTopBytes', 'memoryBytes', 'weldByPosition'],
+      lod: [
+        'Triangulation',
+        'buildHierarchy',
+        'buildHierarchyAsync',
+        'buildTiles',
+        'defaultOptions',
+        'heapTopBytes',
+        'memoryBytes',
+        'weldByPosition',
+      ],
       level: ['indices', 'triangleCount', 'vertexCount'],
-      stats: ['buildMs', 'dagEdges', 'dagNodes', 'levelTriangleCounts', 'levelVertexCounts', 'maxError', 'memoryBytes', 'mode', 'rounds'],
+      stats: [
+        'buildMs',
+        'dagEdges',
+        'dagNodes',
+        'levelTriangleCounts',
+        'levelVertexCounts',
+        'maxError',
+        'memoryBytes',
+        'mode',
+        'rounds',
+      ],
       round0: ['removed', 'steps'],
       contractibility: ['flipped', 'flips', 'k', 'target'],
       contract: ['flips', 'k', 'target'],
       round: ['contracted', 'steps', 'targets'],
       validate: ['message', 'ok'],
-      types: ['Uint32Array', 'Uint32Array', 'Uint32Array', 'Uint32Array', 'Uint32Array', true, 'boolean', true, 'number', 'number'],
+      types: [
+        'Uint32Array',
+        'Uint32Array',
+        'Uint32Array',
+        'Uint32Array',
+        'Uint32Array',
+        true,
+        'boolean',
+        true,
+        'number',
+        'number',
+      ],
     });
   });
 
   test('buildHierarchyAsync runs its workers from the installed copy and gives a valid hierarchy', () => {
-    const r = runInConsumer('async.mjs', `${GRID_SOURCE}
+    const r = runInConsumer(
+      'async.mjs',
+      `${GRID_SOURCE}
 import { init } from 'restricted-lod';
 const lod = await init();
 const { positions, indices } = grid(129);
@@ -176,7 +230,8 @@ const h = await lod.buildHierarchyAsync(positions, indices, { workers: 2, onProg
 const result = { regionsSeen, levelCount: h.levelCount, first: h.stats.levelTriangleCounts[0], last: h.stats.levelTriangleCounts.at(-1) };
 h.delete();
 console.log(JSON.stringify(result));
-`);
+`,
+    );
     expect(r.regionsSeen).toBe(2); // the rounds ran in the package's own worker module
     expect(r.first).toBe(2 * 128 * 128);
     expect(r.levelCount).toBeGreaterThan(2);
@@ -184,7 +239,9 @@ console.log(JSON.stringify(result));
   });
 
   test('init() returns one shared instance, also to concurrent calls; a failed load is retried', () => {
-    const r = runInConsumer('shared.mjs', `
+    const r = runInConsumer(
+      'shared.mjs',
+      `
 import { init } from 'restricted-lod';
 let failure = null;
 try { await init({ wasmPath: '/nonexistent/restricted-lod.wasm' }); } catch (e) { failure = String(e.message); }
@@ -194,7 +251,8 @@ const [a, b] = await Promise.all([p1, p2, init()]);
 const c = await init();
 const d = await init({ wasmPath: '/ignored/once/loaded.wasm' });
 console.log(JSON.stringify({ failure, samePromise: p1 === p2, same: a === b && b === c && c === d, hasApi: typeof a.buildHierarchy === 'function' && typeof a.Triangulation === 'function' }));
-`);
+`,
+    );
     // The option is honoured: the bad path is what failed.
     expect(r.failure).toMatch(/nonexistent\/restricted-lod\.wasm/);
     expect(r.samePromise).toBe(true);
@@ -219,10 +277,13 @@ console.log(JSON.stringify({ requested, wasm: wasm.href, same: lod === again, ..
 `;
 
   test('browser entry: fetches the .wasm next to the module, once, and gives the same results', () => {
-    const node = runInConsumer('node-summary.mjs', `${GRID_SOURCE}
+    const node = runInConsumer(
+      'node-summary.mjs',
+      `${GRID_SOURCE}
 import { init } from 'restricted-lod';
 console.log(JSON.stringify(summary(await init())));
-`);
+`,
+    );
     const r = runInConsumer('browser-default.mjs', browserSource());
     expect(r.requested).toEqual([r.wasm]);
     expect(r.same).toBe(true);
@@ -253,7 +314,10 @@ describe('TypeScript declarations (wasm/index.d.ts)', () => {
   // tests/types/tsconfig.json is checked against the installed package above.
   test('usage.ts type-checks under strict; wrong.ts fails on every line marked `// wrong` and no other', () => {
     const types = join(root, 'tests', 'types');
-    const r = spawnSync(process.execPath, [tsc, '-p', join(types, 'tsconfig.wrong.json')], { cwd: root, encoding: 'utf8' });
+    const r = spawnSync(process.execPath, [tsc, '-p', join(types, 'tsconfig.wrong.json')], {
+      cwd: root,
+      encoding: 'utf8',
+    });
     expect(r.status).not.toBe(0);
     const errors = [...r.stdout.matchAll(/^(\S+)\((\d+),\d+\): error/gm)];
     expect(errors.length).toBeGreaterThan(0);

@@ -42,7 +42,10 @@ function makeMesh({ w, h, alternate, jitter, seed, stride, double, scale }) {
   const tris = [];
   for (let r = 0; r + 1 < h; r++)
     for (let c = 0; c + 1 < w; c++) {
-      const a = r * w + c, b = a + 1, d = a + w, e = d + 1;
+      const a = r * w + c,
+        b = a + 1,
+        d = a + w,
+        e = d + 1;
       if (alternate && (r + c) % 2) tris.push(a, b, d, b, e, d);
       else tris.push(a, b, e, a, e, d);
     }
@@ -87,7 +90,8 @@ function breakMesh(mesh, kind, at) {
     case 'hole': {
       // Remove the two triangles of an interior cell.
       const cols = w - 1;
-      const r = 1 + (at % (h - 3)), c = 1 + (Math.floor(at / 7) % (w - 3));
+      const r = 1 + (at % (h - 3)),
+        c = 1 + (Math.floor(at / 7) % (w - 3));
       const cell = r * cols + c;
       indices = Uint32Array.from([...indices].filter((_, i) => Math.floor(i / 6) !== cell));
       break;
@@ -161,7 +165,8 @@ function pinsFor(mesh, p) {
   const pinnedEdges = [];
   const triangles = mesh.indices.length / 3;
   for (const e of p.edges) {
-    const t = e % triangles, i = e % 3;
+    const t = e % triangles,
+      i = e % 3;
     pinnedEdges.push(mesh.indices[3 * t + i], mesh.indices[3 * t + ((i + 1) % 3)]);
   }
   let expect = null;
@@ -199,7 +204,8 @@ function checkLocate(h, input, rng) {
     for (let q = 0; q < 6; q++) {
       const t = Math.floor(rng() * (indices.length / 3));
       // A point inside a triangle of the level (its centroid) and one beyond the domain.
-      let x = 0, y = 0;
+      let x = 0,
+        y = 0;
       for (let k = 0; k < 3; k++) {
         x += positions[indices[3 * t + k] * stride] / 3;
         y += positions[indices[3 * t + k] * stride + 1] / 3;
@@ -225,9 +231,16 @@ function runCase(m, options, p) {
   const badOption = p.badOption === null ? null : BAD_OPTIONS[p.badOption];
   // Planar mode: these cases are planar triangulations, valid or broken in the ways the planar build
   // must name (mode 'auto' would build a broken stride-3 mesh as a surface; see the surface property).
-  const all = { mode: 'planar', ...options, ...(badOption ? badOption[0] : {}), stride: mesh.stride, pinned, pinnedEdges };
+  const all = {
+    mode: 'planar',
+    ...options,
+    ...(badOption ? badOption[0] : {}),
+    stride: mesh.stride,
+    pinned,
+    pinnedEdges,
+  };
   // What must go wrong, if anything: options are checked first, then the mesh, then the pins.
-  const expected = badOption ? badOption[1] : BREAKS[m.broken] ?? pinMessage;
+  const expected = badOption ? badOption[1] : (BREAKS[m.broken] ?? pinMessage);
   let h;
   try {
     h = lod.buildHierarchy(mesh.positions, mesh.indices, all);
@@ -244,9 +257,17 @@ function runCase(m, options, p) {
   }
   try {
     if (expected) throw new Error(`an input that should fail (${expected}) built ${h.levelCount} levels`);
-    const input = { positions: mesh.positions, stride: mesh.stride, indices: mesh.indices, pinned, pinnedEdges, keepBoundary: all.keepBoundary ?? false };
+    const input = {
+      positions: mesh.positions,
+      stride: mesh.stride,
+      indices: mesh.indices,
+      pinned,
+      pinnedEdges,
+      keepBoundary: all.keepBoundary ?? false,
+    };
     checkLevels(h, input);
-    if (all.maxLevels !== undefined && all.maxLevels !== Infinity) expect(h.levelCount).toBeLessThanOrEqual(all.maxLevels);
+    if (all.maxLevels !== undefined && all.maxLevels !== Infinity)
+      expect(h.levelCount).toBeLessThanOrEqual(all.maxLevels);
     checkLocate(h, input, createRng(m.seed));
     const errors = h.stats.maxError;
     if (mesh.stride === 3) {
@@ -273,7 +294,10 @@ function expectModuleWorks() {
   const m = makeMesh({ w: 6, h: 5, alternate: false, jitter: 0, seed: 1, stride: 3, double: false, scale: 1 });
   const h = lod.buildHierarchy(m.positions, m.indices);
   expect(h.levelCount).toBeGreaterThan(1);
-  const error = validateLevel({ positions: m.positions, stride: 3, indices: m.indices }, h.level(h.levelCount - 1).indices);
+  const error = validateLevel(
+    { positions: m.positions, stride: 3, indices: m.indices },
+    h.level(h.levelCount - 1).indices,
+  );
   expect(error).toBe('');
   h.delete();
 }
@@ -299,43 +323,49 @@ test('every build returns valid levels or throws an Error naming the item; the m
 test('surface mode: broken meshes build unless they are not meshes at all, and no level adds a defect', () => {
   const outcomes = { ok: 0, threw: 0 };
   fc.assert(
-    fc.property(meshArbitrary.filter((m) => m.stride === 3), optionsArbitrary, pinsArbitrary, (m, options, p) => {
-      const mesh = breakMesh(makeMesh(m), m.broken, m.at);
-      const { pinned, pinnedEdges } = pinsFor(mesh, { ...p, badPin: false, badEdge: false });
-      // A surface pins edges by the caller's ids and needs them to be edges; a broken mesh's pinned
-      // edge may be one it cut (non-manifold): pin vertices only there.
-      const edges = m.broken === 'none' ? pinnedEdges : [];
-      const all = { ...options, mode: 'surface', stride: 3, pinned, pinnedEdges: edges };
-      let h;
-      try {
-        h = lod.buildHierarchy(mesh.positions, mesh.indices, all);
-      } catch (error) {
-        if (!(error instanceof Error)) throw new Error(`threw a non-Error: ${String(error)}`);
-        // Only what is not a mesh at all is refused.
-        expect(['outOfRange', 'nanCoordinate']).toContain(m.broken);
-        expect(error.message).toMatch(BREAKS[m.broken]);
-        outcomes.threw++;
-        return;
-      }
-      try {
-        expect(['outOfRange', 'nanCoordinate']).not.toContain(m.broken);
-        expect(h.mode).toBe('surface');
-        const level0 = h.level(0).indices;
-        const input = summarizeSurface(mesh.positions, level0);
-        let previous = new Set(level0);
-        for (let i = 1; i < h.levelCount; i++) {
-          const level = h.level(i).indices;
-          const error = checkSurfaceLevel(mesh.positions, input, level, { pinned, pinnedEdges: edges });
-          if (error) throw new Error(`surface level ${i}: ${error}`);
-          for (const v of level) if (!previous.has(v)) throw new Error(`surface level ${i}: vertex ${v} is not in level ${i - 1}`);
-          previous = new Set(level);
+    fc.property(
+      meshArbitrary.filter((m) => m.stride === 3),
+      optionsArbitrary,
+      pinsArbitrary,
+      (m, options, p) => {
+        const mesh = breakMesh(makeMesh(m), m.broken, m.at);
+        const { pinned, pinnedEdges } = pinsFor(mesh, { ...p, badPin: false, badEdge: false });
+        // A surface pins edges by the caller's ids and needs them to be edges; a broken mesh's pinned
+        // edge may be one it cut (non-manifold): pin vertices only there.
+        const edges = m.broken === 'none' ? pinnedEdges : [];
+        const all = { ...options, mode: 'surface', stride: 3, pinned, pinnedEdges: edges };
+        let h;
+        try {
+          h = lod.buildHierarchy(mesh.positions, mesh.indices, all);
+        } catch (error) {
+          if (!(error instanceof Error)) throw new Error(`threw a non-Error: ${String(error)}`);
+          // Only what is not a mesh at all is refused.
+          expect(['outOfRange', 'nanCoordinate']).toContain(m.broken);
+          expect(error.message).toMatch(BREAKS[m.broken]);
+          outcomes.threw++;
+          return;
         }
-        expect(() => h.locate(0, 0, 0)).toThrow(/^locate: planar only/);
-        outcomes.ok++;
-      } finally {
-        h.delete();
-      }
-    }),
+        try {
+          expect(['outOfRange', 'nanCoordinate']).not.toContain(m.broken);
+          expect(h.mode).toBe('surface');
+          const level0 = h.level(0).indices;
+          const input = summarizeSurface(mesh.positions, level0);
+          let previous = new Set(level0);
+          for (let i = 1; i < h.levelCount; i++) {
+            const level = h.level(i).indices;
+            const error = checkSurfaceLevel(mesh.positions, input, level, { pinned, pinnedEdges: edges });
+            if (error) throw new Error(`surface level ${i}: ${error}`);
+            for (const v of level)
+              if (!previous.has(v)) throw new Error(`surface level ${i}: vertex ${v} is not in level ${i - 1}`);
+            previous = new Set(level);
+          }
+          expect(() => h.locate(0, 0, 0)).toThrow(/^locate: planar only/);
+          outcomes.ok++;
+        } finally {
+          h.delete();
+        }
+      },
+    ),
     { seed: SEED, numRuns: 300 },
   );
   expect(outcomes.ok).toBeGreaterThan(150);
@@ -346,7 +376,9 @@ test('Triangulation: random steps on random meshes keep it valid, and bad steps 
   fc.assert(
     fc.property(
       meshArbitrary.filter((m) => m.broken === 'none'),
-      fc.array(fc.tuple(fc.constantFrom('contract', 'flip', 'round', 'pin', 'bad'), fc.nat(10_000), fc.nat(10_000)), { maxLength: 25 }),
+      fc.array(fc.tuple(fc.constantFrom('contract', 'flip', 'round', 'pin', 'bad'), fc.nat(10_000), fc.nat(10_000)), {
+        maxLength: 25,
+      }),
       (m, steps) => {
         const mesh = makeMesh(m);
         const t = new lod.Triangulation(mesh.positions, mesh.indices, { stride: mesh.stride });
@@ -383,8 +415,12 @@ test('Triangulation: random steps on random meshes keep it valid, and bad steps 
                 expect(() => t.pin([v])).toThrow(new RegExp(`^pin: pinned vertex ${v} is not a vertex`));
               }
             } else {
-              expect(() => t.degree(mesh.n + b)).toThrow(new RegExp(`^degree: vertex number ${mesh.n + b} is out of range`));
-              expect(() => t.pinEdges([v, mesh.n + 1])).toThrow(new RegExp(`pinned edge \\(${v}, ${mesh.n + 1}\\) has a vertex out of range`));
+              expect(() => t.degree(mesh.n + b)).toThrow(
+                new RegExp(`^degree: vertex number ${mesh.n + b} is out of range`),
+              );
+              expect(() => t.pinEdges([v, mesh.n + 1])).toThrow(
+                new RegExp(`pinned edge \\(${v}, ${mesh.n + 1}\\) has a vertex out of range`),
+              );
             }
             const valid = t.validate();
             if (!valid.ok) throw new Error(`after ${op}: ${valid.message}`);
@@ -403,9 +439,23 @@ test('Triangulation: random steps on random meshes keep it valid, and bad steps 
 test('1,000 builds with random failures do not grow the heap beyond the largest single build', () => {
   // The cases: sizes up to the largest below, every kind of failure (bad meshes, bad pins and
   // options, a callback that throws mid-build, an aborted signal), hierarchies read, cut and deleted.
-  const cases = fc.sample(fc.tuple(meshArbitrary, optionsArbitrary, pinsArbitrary, fc.nat(9)), { seed: SEED + 1, numRuns: 1000 });
+  const cases = fc.sample(fc.tuple(meshArbitrary, optionsArbitrary, pinsArbitrary, fc.nat(9)), {
+    seed: SEED + 1,
+    numRuns: 1000,
+  });
   // The largest single build first: its peak is the bound (the heap top never comes down).
-  const largest = { w: 11, h: 11, alternate: true, jitter: 0.15, seed: 7, stride: 3, double: true, scale: 1, broken: 'none', at: 0 };
+  const largest = {
+    w: 11,
+    h: 11,
+    alternate: true,
+    jitter: 0.15,
+    seed: 7,
+    stride: 3,
+    double: true,
+    scale: 1,
+    broken: 'none',
+    at: 0,
+  };
   const big = makeMesh(largest);
   for (const priority of ['error', 'index']) {
     const h = lod.buildHierarchy(big.positions, big.indices, { priority, stopFraction: 0 });
@@ -430,8 +480,14 @@ test('1,000 builds with random failures do not grow the heap beyond the largest 
     if (p.badOption !== null) Object.assign(all, BAD_OPTIONS[p.badOption][0]);
     // Faults from the caller's side: a progress callback that throws, or an abort, mid-build.
     const controller = new AbortController();
-    if (fault === 1) all.onProgress = (round) => { if (round === 2) throw new Error('callback failed'); };
-    if (fault === 2) all.onProgress = (round) => { if (round === 1) controller.abort(); };
+    if (fault === 1)
+      all.onProgress = (round) => {
+        if (round === 2) throw new Error('callback failed');
+      };
+    if (fault === 2)
+      all.onProgress = (round) => {
+        if (round === 1) controller.abort();
+      };
     if (fault === 2) all.signal = controller.signal;
     let h;
     try {

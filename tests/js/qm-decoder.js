@@ -42,7 +42,11 @@ export function decodeTerrain(bytes) {
   const wide = vertexCount > 65536;
   const size = wide ? 4 : 2;
   o = Math.ceil(o / size) * size;
-  const readIndex = () => (need(size, 'index'), (o += size), wide ? view.getUint32(o - 4, true) : view.getUint16(o - 2, true));
+  const readIndex = () => (
+    need(size, 'index'),
+    (o += size),
+    wide ? view.getUint32(o - 4, true) : view.getUint16(o - 2, true)
+  );
   const triangleCount = u32();
   const indices = new Uint32Array(3 * triangleCount);
   let highest = 0;
@@ -66,22 +70,31 @@ export function decodeTerrain(bytes) {
     need(length, `extension ${id}`);
     const body = new DataView(bytes.buffer, bytes.byteOffset + o, length);
     if (id === 1) {
-      if (length !== 2 * vertexCount) throw new Error(`normals extension of ${length} bytes for ${vertexCount} vertices`);
-      extensions.normals = Array.from({ length: vertexCount }, (_, i) => octDecode(body.getUint8(2 * i), body.getUint8(2 * i + 1)));
+      if (length !== 2 * vertexCount)
+        throw new Error(`normals extension of ${length} bytes for ${vertexCount} vertices`);
+      extensions.normals = Array.from({ length: vertexCount }, (_, i) =>
+        octDecode(body.getUint8(2 * i), body.getUint8(2 * i + 1)),
+      );
     } else if (id === 4) {
       const jsonLength = body.getUint32(0, true);
       if (jsonLength + 4 !== length) throw new Error(`metadata of ${jsonLength} bytes in an extension of ${length}`);
-      extensions.metadata = JSON.parse(new TextDecoder().decode(new Uint8Array(bytes.buffer, bytes.byteOffset + o + 4, jsonLength)));
+      extensions.metadata = JSON.parse(
+        new TextDecoder().decode(new Uint8Array(bytes.buffer, bytes.byteOffset + o + 4, jsonLength)),
+      );
     }
     o += length;
   }
-  const heights = Array.from(h, (q) => header.minimumHeight + (q / 32767) * (header.maximumHeight - header.minimumHeight));
+  const heights = Array.from(
+    h,
+    (q) => header.minimumHeight + (q / 32767) * (header.maximumHeight - header.minimumHeight),
+  );
   return { header, vertexCount, u, v, h, heights, indices, edges, extensions, wide };
 }
 
 /** Oct-encoded unit vector from two bytes (the README's reference, Cigolle et al. 2014). */
 function octDecode(a, b) {
-  let x = (a / 255) * 2 - 1, y = (b / 255) * 2 - 1;
+  let x = (a / 255) * 2 - 1,
+    y = (b / 255) * 2 - 1;
   const z = 1 - Math.abs(x) - Math.abs(y);
   if (z < 0) [x, y] = [(1 - Math.abs(y)) * (x < 0 ? -1 : 1), (1 - Math.abs(x)) * (y < 0 ? -1 : 1)];
   const l = Math.hypot(x, y, z);

@@ -16,11 +16,15 @@ test('the first example builds coarser and coarser levels of the grid it makes',
   expect(code).toContain("from 'restricted-lod'");
   const entry = pathToFileURL(join(root.pathname, 'wasm', 'node.js')).href;
   // The example logs "level triangles error" per level; the check reads them back.
-  const program = code.replace("from 'restricted-lod'", `from '${entry}'`).replace(/onProgress: \(round, vertexCount\) => console\.log\(round, vertexCount\),/, '');
+  const program = code
+    .replace("from 'restricted-lod'", `from '${entry}'`)
+    .replace(/onProgress: \(round, vertexCount\) => console\.log\(round, vertexCount\),/, '');
   const dir = mkdtempSync(join(tmpdir(), 'rlod-readme-'));
   try {
     writeFileSync(join(dir, 'example.mjs'), `${program}\n`);
-    const lines = execFileSync(process.execPath, [join(dir, 'example.mjs')], { encoding: 'utf8' }).trim().split('\n');
+    const lines = execFileSync(process.execPath, [join(dir, 'example.mjs')], { encoding: 'utf8' })
+      .trim()
+      .split('\n');
     const levels = lines.map((l) => l.split(' ').map(Number));
     expect(levels.length).toBeGreaterThan(10);
     expect(levels[0]).toEqual([0, 2 * 256 * 256, 0]);

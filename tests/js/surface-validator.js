@@ -24,7 +24,9 @@ export function summarizeSurface(positions, indices) {
   const n = positions.length / 3;
   const triangles = [];
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t], b = indices[t + 1], c = indices[t + 2];
+    const a = indices[t],
+      b = indices[t + 1],
+      c = indices[t + 2];
     if (a !== b && b !== c && a !== c) triangles.push([a, b, c]);
   }
   const s = { nonManifoldEdges: 0, nonManifoldVertices: 0, duplicateTriangles: 0, zeroAreaTriangles: 0 };
@@ -37,7 +39,8 @@ export function summarizeSurface(positions, indices) {
     seen.add(sorted);
     if (collinear(positions, q[0], q[1], q[2])) s.zeroAreaTriangles++;
     for (let i = 0; i < 3; i++) {
-      const a = q[i], b = q[(i + 1) % 3];
+      const a = q[i],
+        b = q[(i + 1) % 3];
       used[a] = 1;
       const key = edgeKey(a, b);
       if (!edges.has(key)) edges.set(key, []);
@@ -75,7 +78,8 @@ export function summarizeSurface(positions, indices) {
     }),
   );
   let vertices = 0;
-  const loops = new Set(), components = new Set();
+  const loops = new Set(),
+    components = new Set();
   for (let v = 0; v < n; v++) {
     if (!used[v]) continue;
     vertices++;
@@ -106,6 +110,7 @@ export function checkSurfaceLevel(positions, input, level, { pinned = [], pinned
   for (let t = 0; t < level.length; t += 3)
     for (let i = 0; i < 3; i++) edges.add(edgeKey(level[t + i], level[t + ((i + 1) % 3)]));
   for (let i = 0; i + 1 < pinnedEdges.length; i += 2)
-    if (!edges.has(edgeKey(pinnedEdges[i], pinnedEdges[i + 1]))) return `pinned edge (${pinnedEdges[i]}, ${pinnedEdges[i + 1]}) is missing`;
+    if (!edges.has(edgeKey(pinnedEdges[i], pinnedEdges[i + 1])))
+      return `pinned edge (${pinnedEdges[i]}, ${pinnedEdges[i + 1]}) is missing`;
   return '';
 }

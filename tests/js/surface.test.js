@@ -39,7 +39,8 @@ function vertexToLevelDistance(positions, inputIndices, levelIndices) {
   geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
   geometry.setIndex(new THREE.BufferAttribute(levelIndices, 1));
   const bvh = new MeshBVH(geometry);
-  const p = new THREE.Vector3(), target = {};
+  const p = new THREE.Vector3(),
+    target = {};
   let worst = 0;
   for (const v of new Set(inputIndices)) {
     bvh.closestPointToPoint(p.fromArray(positions, 3 * v), target);
@@ -88,9 +89,9 @@ test('stats.maxError bounds the distance from every input vertex to the level, a
     const level = h.levelForError(errors[5]);
     expect(errors[level]).toBeLessThanOrEqual(errors[5]);
     expect(level).toBeGreaterThanOrEqual(5);
-    const byCount = h.levelForTriangles(0.1 * bunny.indices.length / 3);
-    expect(h.level(byCount).triangleCount).toBeLessThanOrEqual(0.1 * bunny.indices.length / 3);
-    expect(h.level(byCount - 1).triangleCount).toBeGreaterThan(0.1 * bunny.indices.length / 3);
+    const byCount = h.levelForTriangles((0.1 * bunny.indices.length) / 3);
+    expect(h.level(byCount).triangleCount).toBeLessThanOrEqual((0.1 * bunny.indices.length) / 3);
+    expect(h.level(byCount - 1).triangleCount).toBeGreaterThan((0.1 * bunny.indices.length) / 3);
   } finally {
     h.delete();
   }
@@ -105,13 +106,19 @@ test('pins and pinned edges stay at every level; keepBoundary keeps every bounda
     const t = Math.floor(rng() * (bunny.indices.length / 3));
     pinnedEdges.push(bunny.indices[3 * t], bunny.indices[3 * t + 1]);
   }
-  const h = lod.buildHierarchy(bunny.positions, bunny.indices, { mode: 'surface', pinned, pinnedEdges, keepBoundary: true });
+  const h = lod.buildHierarchy(bunny.positions, bunny.indices, {
+    mode: 'surface',
+    pinned,
+    pinnedEdges,
+    keepBoundary: true,
+  });
   try {
     validateAll(bunny, h, { pinned, pinnedEdges });
     const counts = new Map();
     for (let t = 0; t < bunny.indices.length; t += 3)
       for (let i = 0; i < 3; i++) {
-        const a = bunny.indices[t + i], b = bunny.indices[t + ((i + 1) % 3)];
+        const a = bunny.indices[t + i],
+          b = bunny.indices[t + ((i + 1) % 3)];
         const key = a < b ? `${a},${b}` : `${b},${a}`;
         counts.set(key, (counts.get(key) ?? 0) + 1);
       }
@@ -139,14 +146,19 @@ test("priority 'index' and k-step contractions work on a surface too", () => {
 // A closed, jittered UV sphere: rows x columns quads, poles as fans (a high-degree vertex each).
 function sphere(rows, columns, seed = 1, centre = [0, 0, 0]) {
   const rng = createRng(seed);
-  const positions = [], indices = [];
+  const positions = [],
+    indices = [];
   positions.push(centre[0], centre[1], centre[2] + 1);
   for (let r = 1; r < rows; r++)
     for (let c = 0; c < columns; c++) {
-      const theta = (Math.PI * r) / rows, phi = (2 * Math.PI * c) / columns;
+      const theta = (Math.PI * r) / rows,
+        phi = (2 * Math.PI * c) / columns;
       const radius = 1 + 0.05 * (rng() - 0.5);
-      positions.push(centre[0] + radius * Math.sin(theta) * Math.cos(phi), centre[1] + radius * Math.sin(theta) * Math.sin(phi),
-        centre[2] + radius * Math.cos(theta));
+      positions.push(
+        centre[0] + radius * Math.sin(theta) * Math.cos(phi),
+        centre[1] + radius * Math.sin(theta) * Math.sin(phi),
+        centre[2] + radius * Math.cos(theta),
+      );
     }
   positions.push(centre[0], centre[1], centre[2] - 1);
   const id = (r, c) => 1 + (r - 1) * columns + (c % columns);
@@ -154,13 +166,15 @@ function sphere(rows, columns, seed = 1, centre = [0, 0, 0]) {
   for (let c = 0; c < columns; c++) {
     indices.push(0, id(1, c), id(1, c + 1));
     indices.push(south, id(rows - 1, c + 1), id(rows - 1, c));
-    for (let r = 1; r + 1 < rows; r++) indices.push(id(r, c), id(r + 1, c), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r, c + 1));
+    for (let r = 1; r + 1 < rows; r++)
+      indices.push(id(r, c), id(r + 1, c), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r, c + 1));
   }
   return { positions, indices };
 }
 
 function concat(...meshes) {
-  const positions = [], indices = [];
+  const positions = [],
+    indices = [];
   for (const m of meshes) {
     const offset = positions.length / 3;
     positions.push(...m.positions);
@@ -171,26 +185,31 @@ function concat(...meshes) {
 
 const messy = {
   'two spheres touching at one vertex (a non-manifold vertex)': () => {
-    const a = sphere(12, 16, 1), b = sphere(12, 16, 2, [0, 0, 2]);
+    const a = sphere(12, 16, 1),
+      b = sphere(12, 16, 2, [0, 0, 2]);
     const m = concat(a, b);
     // b's north pole (its vertex 0) becomes a's south pole.
-    const south = a.positions.length / 3 - 1, offset = a.positions.length / 3;
+    const south = a.positions.length / 3 - 1,
+      offset = a.positions.length / 3;
     m.indices = m.indices.map((v) => (v === offset ? south : v));
     return m;
   },
   'three fins on one edge (a non-manifold edge)': () => {
     const s = sphere(10, 12, 3);
     const m = concat(s);
-    const positions = Array.from(m.positions), indices = Array.from(m.indices);
+    const positions = Array.from(m.positions),
+      indices = Array.from(m.indices);
     // A fin triangle on an existing edge of the sphere.
-    const a = indices[30], b = indices[31];
+    const a = indices[30],
+      b = indices[31];
     positions.push(3, 3, 3);
     indices.push(a, b, positions.length / 3 - 1);
     return { positions: new Float32Array(positions), indices: new Uint32Array(indices) };
   },
   'duplicate triangles with opposite winding, zero-area and repeated-vertex triangles': () => {
     const s = sphere(10, 14, 4);
-    const positions = [...s.positions], indices = [...s.indices];
+    const positions = [...s.positions],
+      indices = [...s.indices];
     indices.push(indices[60], indices[62], indices[61]); // opposite duplicate
     indices.push(indices[90], indices[91], indices[92]); // same-winding duplicate
     indices.push(5, 5, 9); // names a vertex twice
@@ -205,7 +224,8 @@ const messy = {
   'forty components, one of them flipped': () => {
     const parts = Array.from({ length: 40 }, (_, k) => sphere(6, 8, 10 + k, [3 * (k % 8), 3 * Math.floor(k / 8), 0]));
     const m = concat(...parts);
-    for (let t = 0; t < parts[0].indices.length; t += 3) [m.indices[t + 1], m.indices[t + 2]] = [m.indices[t + 2], m.indices[t + 1]];
+    for (let t = 0; t < parts[0].indices.length; t += 3)
+      [m.indices[t + 1], m.indices[t + 2]] = [m.indices[t + 2], m.indices[t + 1]];
     return m;
   },
   'one triangle wound the wrong way (inconsistent orientation)': () => {
@@ -213,19 +233,23 @@ const messy = {
     [m.indices[151], m.indices[152]] = [m.indices[152], m.indices[151]];
     return m;
   },
-  'a raw scan\'s spikes: stars that fold in every view': () => {
+  "a raw scan's spikes: stars that fold in every view": () => {
     const m = concat(sphere(24, 32, 6));
     for (let v = 5; v < m.positions.length / 3; v += 9)
       for (let k = 0; k < 3; k++) m.positions[3 * v + k] *= v % 2 ? 1.6 : 0.4;
     return m;
   },
   'open patches sharing positions, not vertices (a teapot as published)': () => {
-    const side = 6, patches = 16, positions = [], indices = [];
+    const side = 6,
+      patches = 16,
+      positions = [],
+      indices = [];
     for (let p = 0; p < patches; p++) {
       const base = positions.length / 3;
       for (let r = 0; r < side; r++)
         for (let c = 0; c < side; c++) {
-          const phi = (2 * Math.PI * (p + c / (side - 1))) / patches, z = (2 * r) / (side - 1);
+          const phi = (2 * Math.PI * (p + c / (side - 1))) / patches,
+            z = (2 * r) / (side - 1);
           const radius = 1 + 0.3 * Math.sin(1.5 * z);
           positions.push(radius * Math.cos(phi), radius * Math.sin(phi), z);
         }
@@ -291,7 +315,7 @@ describe('messy meshes build by default and no level adds a defect', () => {
 // Spikes whose stars fold in every view still contract, and the boundary of open patches does not
 // count as fixed for the depth budget: both get coarse.
 test.each([
-  ['a raw scan\'s spikes: stars that fold in every view', 0.05],
+  ["a raw scan's spikes: stars that fold in every view", 0.05],
   ['open patches sharing positions, not vertices (a teapot as published)', 0.2],
 ])('%s get coarse', (name, share) => {
   const m = messy[name]();
@@ -305,7 +329,11 @@ test.each([
 
 describe('what surface mode refuses, with the item named, and the module keeps working', () => {
   test.each([
-    ['an index out of range', (m) => m.indices.map((v, i) => (i === 7 ? 99999 : v)), /index 99999 in triangle 2 is out of range/],
+    [
+      'an index out of range',
+      (m) => m.indices.map((v, i) => (i === 7 ? 99999 : v)),
+      /index 99999 in triangle 2 is out of range/,
+    ],
     ['a non-finite coordinate', null, /vertex 4 has a non-finite coordinate/],
   ])('%s', (name, editIndices, message) => {
     const m = concat(sphere(6, 6));
@@ -322,7 +350,9 @@ describe('what surface mode refuses, with the item named, and the module keeps w
     const xy = m.positions.filter((_, i) => i % 3 !== 2);
     expect(() => lod.buildHierarchy(xy, m.indices, { stride: 2, mode: 'surface' })).toThrow(/stride 3/);
     expect(() => lod.buildHierarchy(m.positions, m.indices, { mode: 'planar' })).toThrow(/buildHierarchy: /);
-    expect(() => lod.buildHierarchy(m.positions, m.indices, { mode: 'sideways' })).toThrow(/'auto' or 'planar' or 'surface'/);
+    expect(() => lod.buildHierarchy(m.positions, m.indices, { mode: 'sideways' })).toThrow(
+      /'auto' or 'planar' or 'surface'/,
+    );
     expect(() => lod.buildHierarchy(m.positions, m.indices, { maxNormalTurn: 0 })).toThrow(/maxNormalTurn/);
   });
 
@@ -339,14 +369,17 @@ describe('what surface mode refuses, with the item named, and the module keeps w
 
   test('auto mode still takes a terrain grid as planar', () => {
     const size = 17;
-    const g = gridMesh(size, Float32Array.from({ length: size * size }, (_, i) => Math.sin(i)));
+    const g = gridMesh(
+      size,
+      Float32Array.from({ length: size * size }, (_, i) => Math.sin(i)),
+    );
     const h = lod.buildHierarchy(g.positions, g.indices);
     expect(h.mode).toBe('planar');
     h.delete();
   });
 });
 
-describe('UV seams: weld by position, pin the seams, unweld into the caller\'s vertex buffer', () => {
+describe("UV seams: weld by position, pin the seams, unweld into the caller's vertex buffer", () => {
   test('spot with its UVs: every level is valid welded, and unwelded each triangle stays in one chart', () => {
     const split = parseObj(fixture('web-spot.obj'), { split: 'attributes' });
     const n = split.positions.length / 3;
@@ -364,7 +397,8 @@ describe('UV seams: weld by position, pin the seams, unweld into the caller\'s v
       const byEdge = new Map();
       for (let t = 0; t < triangles; t++)
         for (let i = 0; i < 3; i++) {
-          const a = split.indices[3 * t + i], b = split.indices[3 * t + ((i + 1) % 3)];
+          const a = split.indices[3 * t + i],
+            b = split.indices[3 * t + ((i + 1) % 3)];
           const key = a < b ? `${a},${b}` : `${b},${a}`;
           if (byEdge.has(key)) parent[find(t)] = find(byEdge.get(key));
           else byEdge.set(key, t);
@@ -394,27 +428,41 @@ describe('UV seams: weld by position, pin the seams, unweld into the caller\'s v
   // seam inside one chart, and each pole triangle has its own copy of the pole (its own u). Each
   // level's triangles, unwelded, must stay on their side of the seam: no triangle may span the
   // texture (u from near 0 to near 1).
-  test('a chart that meets itself along a seam (a UV sphere): every triangle keeps its side\'s copies', () => {
-    const rings = 24, segments = 48;
-    const data = [], tris = [];
+  test("a chart that meets itself along a seam (a UV sphere): every triangle keeps its side's copies", () => {
+    const rings = 24,
+      segments = 48;
+    const data = [],
+      tris = [];
     const id = (r, s) => r * (segments + 1) + s;
     for (let r = 0; r <= rings; r++)
       for (let s = 0; s <= segments; s++) {
-        const theta = (Math.PI * r) / rings, phi = (2 * Math.PI * (s % segments)) / segments;
+        const theta = (Math.PI * r) / rings,
+          phi = (2 * Math.PI * (s % segments)) / segments;
         // The poles' positions exactly equal, whatever the segment (sin(pi) is not exactly 0).
         const ring = r === 0 || r === rings ? 0 : Math.sin(theta);
-        data.push(ring * Math.cos(phi), ring * Math.sin(phi), r === 0 ? 1 : r === rings ? -1 : Math.cos(theta), s / segments, r / rings);
+        data.push(
+          ring * Math.cos(phi),
+          ring * Math.sin(phi),
+          r === 0 ? 1 : r === rings ? -1 : Math.cos(theta),
+          s / segments,
+          r / rings,
+        );
       }
     for (let r = 0; r < rings; r++)
       for (let s = 0; s < segments; s++) {
         if (r > 0) tris.push(id(r, s), id(r + 1, s), id(r, s + 1));
         if (r < rings - 1) tris.push(id(r, s + 1), id(r + 1, s), id(r + 1, s + 1));
       }
-    const positions = new Float64Array(data), indices = new Uint32Array(tris);
+    const positions = new Float64Array(data),
+      indices = new Uint32Array(tris);
     const weld = weldByPosition(positions, indices, { stride: 5 });
     expect(weld.positions.length / 3).toBe((rings - 1) * segments + 2);
     const key = (t) => [...t].sort((x, y) => x - y).join(',');
-    const asSet = (ix) => { const out = []; for (let t = 0; t < ix.length; t += 3) out.push(key(ix.subarray(t, t + 3))); return out.sort(); };
+    const asSet = (ix) => {
+      const out = [];
+      for (let t = 0; t < ix.length; t += 3) out.push(key(ix.subarray(t, t + 3)));
+      return out.sort();
+    };
     expect(asSet(weld.unweld(weld.indices))).toEqual(asSet(indices)); // level 0 is the input exactly
     const h = lod.buildHierarchy(weld.positions, weld.indices, { mode: 'surface', pinnedEdges: weld.seamEdges });
     try {
@@ -425,7 +473,8 @@ describe('UV seams: weld by position, pin the seams, unweld into the caller\'s v
         for (let c = 0; c < original.length; c++) expect(weld.welded[original[c]]).toBe(welded[c]);
         for (let t = 0; t < original.length; t += 3) {
           const u = [0, 1, 2].map((k) => data[5 * original[t + k] + 3]);
-          if (Math.max(...u) - Math.min(...u) >= 0.5) throw new Error(`level ${i}: triangle ${t / 3} spans u ${Math.min(...u)} to ${Math.max(...u)}`);
+          if (Math.max(...u) - Math.min(...u) >= 0.5)
+            throw new Error(`level ${i}: triangle ${t / 3} spans u ${Math.min(...u)} to ${Math.max(...u)}`);
         }
       }
     } finally {
@@ -435,6 +484,8 @@ describe('UV seams: weld by position, pin the seams, unweld into the caller\'s v
 
   test('weldByPosition checks its input', () => {
     expect(() => weldByPosition([0, 0, 0], new Uint32Array(3))).toThrow(TypeError);
-    expect(() => weldByPosition(new Float32Array(9), new Uint32Array([0, 1, 5]))).toThrow(/index 5 in triangle 0 is out of range/);
+    expect(() => weldByPosition(new Float32Array(9), new Uint32Array([0, 1, 5]))).toThrow(
+      /index 5 in triangle 0 is out of range/,
+    );
   });
 });

@@ -12,7 +12,12 @@
 
 export function tileWindow(info, level, x, y) {
   const span = info.tileSize * 2 ** (info.finestLevel - level);
-  return { col0: x * span, row0: y * span, col1: Math.min((x + 1) * span, info.width - 1), row1: Math.min((y + 1) * span, info.height - 1) };
+  return {
+    col0: x * span,
+    row0: y * span,
+    col1: Math.min((x + 1) * span, info.width - 1),
+    row1: Math.min((y + 1) * span, info.height - 1),
+  };
 }
 
 const orient = (ax, ay, bx, by, cx, cy) => (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
@@ -24,12 +29,15 @@ export function checkTile(tile, dem, info) {
   const win = tileWindow(info, tile.level, tile.x, tile.y);
   const valid = (v) => v === v && v !== dem.noData;
   const n = tile.samples.length;
-  const col = new Float64Array(n), row = new Float64Array(n), z = new Float64Array(n);
+  const col = new Float64Array(n),
+    row = new Float64Array(n),
+    z = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const s = tile.samples[i];
     col[i] = s % width;
     row[i] = Math.floor(s / width);
-    if (col[i] < win.col0 || col[i] > win.col1 || row[i] < win.row0 || row[i] > win.row1) fail(`vertex ${i} (sample ${s}) is outside the window`);
+    if (col[i] < win.col0 || col[i] > win.col1 || row[i] < win.row0 || row[i] > win.row1)
+      fail(`vertex ${i} (sample ${s}) is outside the window`);
     const h = dem.heights[s];
     if (valid(h)) {
       if (Math.fround(h) !== tile.heights[i]) fail(`vertex ${i}: height ${tile.heights[i]} is not the DEM's ${h}`);
@@ -37,7 +45,12 @@ export function checkTile(tile, dem, info) {
     } else z[i] = tile.heights[i];
   }
   const ids = new Set(tile.samples);
-  for (const [c, r] of [[win.col0, win.row0], [win.col1, win.row0], [win.col0, win.row1], [win.col1, win.row1]])
+  for (const [c, r] of [
+    [win.col0, win.row0],
+    [win.col1, win.row0],
+    [win.col0, win.row1],
+    [win.col1, win.row1],
+  ])
     if (!ids.has(r * width + c)) fail(`corner (${c}, ${r}) is not a vertex`);
 
   const edges = new Map();
@@ -53,16 +66,24 @@ export function checkTile(tile, dem, info) {
     const o = orient(X(a), Y(a), X(b), Y(b), X(c), Y(c));
     if (!(o > 0)) fail(`triangle ${t / 3} is not strictly counter-clockwise (${o})`);
     area2 += o;
-    for (const [p, q] of [[a, b], [b, c], [c, a]]) {
+    for (const [p, q] of [
+      [a, b],
+      [b, c],
+      [c, a],
+    ]) {
       const k = `${p},${q}`;
       if (edges.has(k)) fail(`edge ${k} is in two triangles the same way`);
       edges.set(k, true);
     }
   }
-  const w = win.col1 - win.col0, h = win.row1 - win.row0;
+  const w = win.col1 - win.col0,
+    h = win.row1 - win.row0;
   if (area2 !== 2 * w * h) fail(`triangles cover ${area2 / 2} cells, the window has ${w * h}`);
   const onSameSide = (p, q) =>
-    (col[p] === win.col0 && col[q] === win.col0) || (col[p] === win.col1 && col[q] === win.col1) || (row[p] === win.row0 && row[q] === win.row0) || (row[p] === win.row1 && row[q] === win.row1);
+    (col[p] === win.col0 && col[q] === win.col0) ||
+    (col[p] === win.col1 && col[q] === win.col1) ||
+    (row[p] === win.row0 && row[q] === win.row0) ||
+    (row[p] === win.row1 && row[q] === win.row1);
   let borderLength = 0;
   for (const k of edges.keys()) {
     const [p, q] = k.split(',').map(Number);
@@ -83,19 +104,23 @@ export function checkTile(tile, dem, info) {
     for (let i = 0; i < n; i++) if (on(i)) expected.push(i);
     expected.sort((p, q) => tile.samples[p] - tile.samples[q]);
     const got = Array.from(tile.edges[side]);
-    if (expected.join() !== got.join()) fail(`edges.${side} is [${got.slice(0, 8)}...], the vertices on that side are [${expected.slice(0, 8)}...]`);
+    if (expected.join() !== got.join())
+      fail(`edges.${side} is [${got.slice(0, 8)}...], the vertices on that side are [${expected.slice(0, 8)}...]`);
   }
 
   // The exact error: every valid sample against the triangle that holds it.
   let exact = 0;
   for (let t = 0; t < tile.indices.length; t += 3) {
     const [a, b, c] = [tile.indices[t], tile.indices[t + 1], tile.indices[t + 2]];
-    const c0 = Math.min(col[a], col[b], col[c]), c1 = Math.max(col[a], col[b], col[c]);
-    const r0 = Math.min(row[a], row[b], row[c]), r1 = Math.max(row[a], row[b], row[c]);
+    const c0 = Math.min(col[a], col[b], col[c]),
+      c1 = Math.max(col[a], col[b], col[c]);
+    const r0 = Math.min(row[a], row[b], row[c]),
+      r1 = Math.max(row[a], row[b], row[c]);
     const area = orient(X(a), Y(a), X(b), Y(b), X(c), Y(c));
     for (let r = r0; r <= r1; r++)
       for (let cc = c0; cc <= c1; cc++) {
-        const px = cc, py = -r;
+        const px = cc,
+          py = -r;
         const wa = orient(X(b), Y(b), X(c), Y(c), px, py);
         const wb = orient(X(c), Y(c), X(a), Y(a), px, py);
         const wc = orient(X(a), Y(a), X(b), Y(b), px, py);
@@ -107,8 +132,10 @@ export function checkTile(tile, dem, info) {
         if (d > exact) exact = d;
       }
   }
-  if (!(tile.geometricError >= exact * (1 - 1e-12) - 1e-12)) fail(`geometricError ${tile.geometricError} is below the exact error ${exact}`);
-  if (tile.geometricError > exact * (1 + 1e-5) + 1e-6) fail(`geometricError ${tile.geometricError} is well above the exact error ${exact}`);
+  if (!(tile.geometricError >= exact * (1 - 1e-12) - 1e-12))
+    fail(`geometricError ${tile.geometricError} is below the exact error ${exact}`);
+  if (tile.geometricError > exact * (1 + 1e-5) + 1e-6)
+    fail(`geometricError ${tile.geometricError} is well above the exact error ${exact}`);
   const budget = info.maxError * 2 ** (info.finestLevel - tile.level);
   if (exact > budget * (1 + 1e-9)) fail(`exact error ${exact} is over the level's budget ${budget}`);
   return { problems, exact };
@@ -121,9 +148,11 @@ export function checkNeighbours(tiles) {
   const along = (t, side) => Array.from(t.edges[side], (i) => `${t.samples[i]}:${t.heights[i]}`).join();
   for (const t of tiles) {
     const east = byKey.get(`${t.level}/${t.x + 1}/${t.y}`);
-    if (east && along(t, 'east') !== along(east, 'west')) problems.push(`tiles ${t.level}/${t.x}/${t.y} and its east neighbour differ along their edge`);
+    if (east && along(t, 'east') !== along(east, 'west'))
+      problems.push(`tiles ${t.level}/${t.x}/${t.y} and its east neighbour differ along their edge`);
     const south = byKey.get(`${t.level}/${t.x}/${t.y + 1}`);
-    if (south && along(t, 'south') !== along(south, 'north')) problems.push(`tiles ${t.level}/${t.x}/${t.y} and its south neighbour differ along their edge`);
+    if (south && along(t, 'south') !== along(south, 'north'))
+      problems.push(`tiles ${t.level}/${t.x}/${t.y} and its south neighbour differ along their edge`);
   }
   return problems;
 }

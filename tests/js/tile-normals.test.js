@@ -22,8 +22,20 @@ const alignedAt = { lon: -180 + 1813 * (180 / 2 ** 10), lat: 90 - 310 * (180 / 2
 let tiles, info;
 beforeAll(async () => {
   const lod = await init();
-  const dem = withHoles(terrain(201, 171, 21, 900), [[64, 40, 5], [96, 130, 7], [128, 64, 4]], -9999);
-  const iterable = lod.buildTiles(geotiffBytes(dem, { ...alignedAt, noData: -9999 }), { tileSize: 32, maxError: 1, workers: 2 });
+  const dem = withHoles(
+    terrain(201, 171, 21, 900),
+    [
+      [64, 40, 5],
+      [96, 130, 7],
+      [128, 64, 4],
+    ],
+    -9999,
+  );
+  const iterable = lod.buildTiles(geotiffBytes(dem, { ...alignedAt, noData: -9999 }), {
+    tileSize: 32,
+    maxError: 1,
+    workers: 2,
+  });
   tiles = [];
   for await (const t of iterable) tiles.push(t);
   info = iterable.info;
@@ -46,7 +58,12 @@ function readGlb(bytes) {
     return new Type(bytes.slice(start, start + Type.BYTES_PER_ELEMENT * size * accessor.count).buffer);
   };
   const wide = json.accessors[primitive.indices].componentType === 5125;
-  return { json, positions: read(primitive.attributes.POSITION, Float32Array, 3), normals: read(primitive.attributes.NORMAL, Float32Array, 3), indices: read(primitive.indices, wide ? Uint32Array : Uint16Array, 1) };
+  return {
+    json,
+    positions: read(primitive.attributes.POSITION, Float32Array, 3),
+    normals: read(primitive.attributes.NORMAL, Float32Array, 3),
+    indices: read(primitive.indices, wide ? Uint32Array : Uint16Array, 1),
+  };
 }
 
 /**
@@ -56,7 +73,8 @@ function readGlb(bytes) {
 function compareAcrossTiles(normalsOf) {
   const seen = new Map(); // sample -> { key, tile }
   const problems = [];
-  let shared = 0, neighbourPairs = 0;
+  let shared = 0,
+    neighbourPairs = 0;
   for (const tile of tiles) {
     const keys = normalsOf(tile);
     tile.samples.forEach((s, i) => {
@@ -64,7 +82,10 @@ function compareAcrossTiles(normalsOf) {
       if (!before) return void seen.set(s, { key: keys[i], tile });
       shared++;
       if (before.tile.level === tile.level) neighbourPairs++;
-      if (before.key !== keys[i]) problems.push(`sample ${s}: ${before.key} in tile ${before.tile.level}/${before.tile.x}/${before.tile.y}, ${keys[i]} in ${tile.level}/${tile.x}/${tile.y}`);
+      if (before.key !== keys[i])
+        problems.push(
+          `sample ${s}: ${before.key} in tile ${before.tile.level}/${before.tile.x}/${before.tile.y}, ${keys[i]} in ${tile.level}/${tile.x}/${tile.y}`,
+        );
     });
   }
   return { problems: problems.slice(0, 10), shared, neighbourPairs };
@@ -79,17 +100,25 @@ function facingProblems(tile, { json, positions, indices }) {
   const name = `tile ${tile.level}/${tile.x}/${tile.y}`;
   if (json.materials[0].doubleSided) out.push(`${name}: double-sided`);
   const p = (v) => [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]];
-  const n = tile.samples.length, surface = tile.indices.length;
+  const n = tile.samples.length,
+    surface = tile.indices.length;
   const translation = json.nodes[0].translation;
   // the middle of the tile's top, in the GLB's own coordinates
-  const middle = [0, 1, 2].map((k) => { let sum = 0; for (let v = 0; v < n; v++) sum += positions[3 * v + k]; return sum / n; });
+  const middle = [0, 1, 2].map((k) => {
+    let sum = 0;
+    for (let v = 0; v < n; v++) sum += positions[3 * v + k];
+    return sum / n;
+  });
   for (let t = 0; t < indices.length; t += 3) {
     const [a, b, c] = [p(indices[t]), p(indices[t + 1]), p(indices[t + 2])];
-    const u = a.map((x, k) => b[k] - x), w = a.map((x, k) => c[k] - x);
+    const u = a.map((x, k) => b[k] - x),
+      w = a.map((x, k) => c[k] - x);
     const g = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
     // up: away from the Earth's centre (the node's translation is the tile's centre in ECEF, y-up)
-    const toward = t < surface ? a.map((x, k) => x + translation[k]) : a.map((x, k) => (x + b[k] + c[k]) / 3 - middle[k]);
-    if (g[0] * toward[0] + g[1] * toward[1] + g[2] * toward[2] <= 0) out.push(`${name}: ${t < surface ? 'surface' : 'skirt'} triangle ${t / 3} faces in`);
+    const toward =
+      t < surface ? a.map((x, k) => x + translation[k]) : a.map((x, k) => (x + b[k] + c[k]) / 3 - middle[k]);
+    if (g[0] * toward[0] + g[1] * toward[1] + g[2] * toward[2] <= 0)
+      out.push(`${name}: ${t < surface ? 'surface' : 'skirt'} triangle ${t / 3} faces in`);
   }
   return out.slice(0, 5);
 }
@@ -106,8 +135,10 @@ test('3D Tiles: every sample has one normal in every GLB that holds it, skirts i
     const key = (v) => Array.from(normals.subarray(3 * v, 3 * v + 3)).join(',');
     let k = tile.samples.length; // skirt vertices follow, side by side (tiles/glb.js)
     for (const side of ['west', 'south', 'east', 'north'])
-      for (const v of tile.edges[side]) if (key(k++) !== key(v)) skirtProblems.push(`tile ${tile.level}/${tile.x}/${tile.y}: skirt under vertex ${v}`);
-    if (k !== normals.length / 3) skirtProblems.push(`tile ${tile.level}/${tile.x}/${tile.y}: ${normals.length / 3} normals for ${k} vertices`);
+      for (const v of tile.edges[side])
+        if (key(k++) !== key(v)) skirtProblems.push(`tile ${tile.level}/${tile.x}/${tile.y}: skirt under vertex ${v}`);
+    if (k !== normals.length / 3)
+      skirtProblems.push(`tile ${tile.level}/${tile.x}/${tile.y}: ${normals.length / 3} normals for ${k} vertices`);
     return Array.from(tile.samples, (_, v) => key(v));
   });
   expect(result.problems).toEqual([]);
@@ -124,10 +155,13 @@ test('quantized-mesh: every sample has one oct-encoded normal in every .terrain 
   const result = compareAcrossTiles((tile) => {
     const d = decodeTerrain(new Uint8Array(readFileSync(join(dir, scheme.path(tile.level, tile.x, tile.y)))));
     // decoded vertices back to their samples by (u, v): the tile's nominal square
-    const span = scheme.span(tile.level), col0 = tile.x * span, row0 = tile.y * span;
+    const span = scheme.span(tile.level),
+      col0 = tile.x * span,
+      row0 = tile.y * span;
     const bySample = new Map();
     for (let i = 0; i < d.vertexCount; i++) {
-      const col = Math.round(col0 + (d.u[i] * span) / 32767), row = Math.round(row0 + span - (d.v[i] * span) / 32767);
+      const col = Math.round(col0 + (d.u[i] * span) / 32767),
+        row = Math.round(row0 + span - (d.v[i] * span) / 32767);
       bySample.set(row * info.width + col, d.extensions.normals[i].join(',')); // decoded from its two bytes
     }
     return Array.from(tile.samples, (s) => bySample.get(s));

@@ -51,17 +51,26 @@ test('a DEM of 301 x 237 samples (not 2^k + 1) tiles into valid tiles with exact
   expect(perLevel(0)).toBeLessThan(perLevel(2));
   expect(perLevel(2)).toBeLessThan(perLevel(4));
   // clipped east and south tiles exist and are checked like the others
-  expect(tiles.some((t) => t.level === 4 && tileWindow(info, 4, t.x, t.y).col1 === 300 && (t.x + 1) * 32 > 300)).toBe(true);
+  expect(tiles.some((t) => t.level === 4 && tileWindow(info, 4, t.x, t.y).col1 === 300 && (t.x + 1) * 32 > 300)).toBe(
+    true,
+  );
 });
 
 test('nodata holes, one across tile corners, keep every guarantee on the valid samples', async () => {
-  const dem = withHoles(terrain(200, 170, 9, 200), [[64, 64, 9], [130, 40, 20], [10, 160, 12], [199, 100, 6]]);
+  const dem = withHoles(terrain(200, 170, 9, 200), [
+    [64, 64, 9],
+    [130, 40, 20],
+    [10, 160, 12],
+    [199, 100, 6],
+  ]);
   const { tiles, info } = await collect(dem, { tileSize: 32, maxError: 1, workers: 2 });
   const { problems } = checkAll(tiles, dem, info);
   expect(problems).toEqual([]);
   // the hole at (64, 64) covers a tile corner: its vertex is filled, the same in all four tiles
   const corner = 64 * 200 + 64;
-  const heights = tiles.filter((t) => t.level === info.finestLevel).flatMap((t) => Array.from(t.samples).flatMap((s, i) => (s === corner ? [t.heights[i]] : [])));
+  const heights = tiles
+    .filter((t) => t.level === info.finestLevel)
+    .flatMap((t) => Array.from(t.samples).flatMap((s, i) => (s === corner ? [t.heights[i]] : [])));
   expect(heights.length).toBe(4);
   expect(new Set(heights).size).toBe(1);
 });
@@ -76,7 +85,11 @@ test('a real DEM (fixtures/fuji.png, terrain-RGB) from a file path', async () =>
     const k = i * png.channels;
     heights[i] = -10000 + (png.data[k] * 65536 + png.data[k + 1] * 256 + png.data[k + 2]) * 0.1;
   }
-  const { problems, worstRatio } = checkAll(tiles, { width: png.width, height: png.height, heights, noData: null }, info);
+  const { problems, worstRatio } = checkAll(
+    tiles,
+    { width: png.width, height: png.height, heights, noData: null },
+    info,
+  );
   expect(problems).toEqual([]);
   expect(worstRatio).toBeLessThan(1 + 1e-5);
 });
@@ -99,7 +112,8 @@ test('tiles do not depend on the worker count; pinned samples stay at every leve
     for (let l = 0; l <= one.info.finestLevel; l++) {
       const holders = one.tiles.filter((t) => {
         const w = tileWindow(one.info, t.level, t.x, t.y);
-        const r = Math.floor(s / 150), c = s % 150;
+        const r = Math.floor(s / 150),
+          c = s % 150;
         return t.level === l && c >= w.col0 && c <= w.col1 && r >= w.row0 && r <= w.row1;
       });
       expect(holders.length).toBeGreaterThan(0);
@@ -124,10 +138,16 @@ test('bad input throws an Error naming the item', async () => {
   };
   await expect(run({ width: 3, height: 3, heights: new Float32Array(8) })).rejects.toThrow(/heights/);
   await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { tileSize: 1 })).rejects.toThrow(/tileSize/);
-  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { maxError: -1 })).rejects.toThrow(/maxError/);
-  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { colour: 1 })).rejects.toThrow(/unknown option 'colour'/);
+  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { maxError: -1 })).rejects.toThrow(
+    /maxError/,
+  );
+  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { colour: 1 })).rejects.toThrow(
+    /unknown option 'colour'/,
+  );
   await expect(run(new Uint8Array([1, 2, 3, 4, 5, 6, 7, 8]).buffer)).rejects.toThrow(/neither a GeoTIFF nor a PNG/);
-  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { pinned: [100] })).rejects.toThrow(/pinned sample 100/);
+  await expect(run({ width: 3, height: 3, heights: new Float32Array(9) }, { pinned: [100] })).rejects.toThrow(
+    /pinned sample 100/,
+  );
 });
 
 test('an aborted build rejects with the signal reason and the library keeps working', async () => {

@@ -12,8 +12,23 @@ import { terrain, withHoles, geotiffBytes } from './tile-dems.js';
 const bin = new URL('../../bin/restricted-lod.js', import.meta.url).pathname;
 const work = mkdtempSync(join(tmpdir(), 'rlod-cli-'));
 const dem = join(work, 'dem.tif');
-writeFileSync(dem, Buffer.from(geotiffBytes(withHoles(terrain(261, 203, 7, 250), [[100, 64, 8]], -9999), { noData: -9999 })));
-const args = (out, ...more) => [bin, 'tiles', dem, out, '--tile-size', '32', '--max-error', '1', '--workers', '2', ...more];
+writeFileSync(
+  dem,
+  Buffer.from(geotiffBytes(withHoles(terrain(261, 203, 7, 250), [[100, 64, 8]], -9999), { noData: -9999 })),
+);
+const args = (out, ...more) => [
+  bin,
+  'tiles',
+  dem,
+  out,
+  '--tile-size',
+  '32',
+  '--max-error',
+  '1',
+  '--workers',
+  '2',
+  ...more,
+];
 
 function cli(out, ...more) {
   const r = spawnSync(process.execPath, args(out, ...more), { encoding: 'utf8' });

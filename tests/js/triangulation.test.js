@@ -34,8 +34,20 @@ function flipped(w, h, flips, seed) {
 function concaveCorners(positions, link) {
   let c = 0;
   for (let i = 0; i < link.length; i++) {
-    const a = link[(i + link.length - 1) % link.length], b = link[i], d = link[(i + 1) % link.length];
-    if (orient(positions[3 * a], positions[3 * a + 1], positions[3 * b], positions[3 * b + 1], positions[3 * d], positions[3 * d + 1]) <= 0) c++;
+    const a = link[(i + link.length - 1) % link.length],
+      b = link[i],
+      d = link[(i + 1) % link.length];
+    if (
+      orient(
+        positions[3 * a],
+        positions[3 * a + 1],
+        positions[3 * b],
+        positions[3 * b + 1],
+        positions[3 * d],
+        positions[3 * d + 1],
+      ) <= 0
+    )
+      c++;
   }
   return c;
 }
@@ -119,7 +131,8 @@ test('rounds: independent sets, each round valid, until only the corners are lef
       // Independent: no contracted vertex was a neighbour of another in the level before.
       const set = new Set(contracted);
       for (let i = 0; i < previous.length; i += 3)
-        for (let e = 0; e < 3; e++) expect(set.has(previous[i + e]) && set.has(previous[i + ((e + 1) % 3)])).toBe(false);
+        for (let e = 0; e < 3; e++)
+          expect(set.has(previous[i + e]) && set.has(previous[i + ((e + 1) % 3)])).toBe(false);
       const current = t.indices();
       const error = validateLevel({ positions: mesh.positions, stride: 3, indices: mesh.indices }, current, previous);
       expect(error).toBe('');

@@ -15,7 +15,8 @@ function decompose(x) {
   const biased = (hi >>> 20) & 0x7ff;
   let mantissa = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
   let exponent;
-  if (biased === 0) exponent = -1074; // subnormal
+  if (biased === 0)
+    exponent = -1074; // subnormal
   else {
     mantissa |= 1n << 52n;
     exponent = biased - 1075;
@@ -45,8 +46,14 @@ export function orient(ax, ay, bx, by, cx, cy) {
 
 function makeOrient(positions, stride) {
   return (a, b, c) =>
-    orient(positions[a * stride], positions[a * stride + 1], positions[b * stride], positions[b * stride + 1],
-      positions[c * stride], positions[c * stride + 1]);
+    orient(
+      positions[a * stride],
+      positions[a * stride + 1],
+      positions[b * stride],
+      positions[b * stride + 1],
+      positions[c * stride],
+      positions[c * stride + 1],
+    );
 }
 
 // Edges as sorted typed arrays (a Set of 10^6 large numeric keys is far too slow in V8).
@@ -56,7 +63,8 @@ function edgeTable(indices, n) {
     for (let i = 0; i < 3; i++) keys[t + i] = indices[t + i] * n + indices[t + ((i + 1) % 3)];
   keys.sort();
   const has = (key) => {
-    let lo = 0, hi = keys.length - 1;
+    let lo = 0,
+      hi = keys.length - 1;
     while (lo <= hi) {
       const mid = (lo + hi) >> 1;
       if (keys[mid] === key) return true;
@@ -109,14 +117,21 @@ function simple(loop, positions, stride, o) {
   const n = loop.length;
   const box = loop.map((v, i) => {
     const w = loop[(i + 1) % n];
-    const x0 = positions[v * stride], y0 = positions[v * stride + 1];
-    const x1 = positions[w * stride], y1 = positions[w * stride + 1];
+    const x0 = positions[v * stride],
+      y0 = positions[v * stride + 1];
+    const x1 = positions[w * stride],
+      y1 = positions[w * stride + 1];
     return [Math.min(x0, x1), Math.max(x0, x1), Math.min(y0, y1), Math.max(y0, y1)];
   });
   const onSegment = (a, b, p) => {
-    const [x0, x1, y0, y1] = [Math.min(positions[a * stride], positions[b * stride]), Math.max(positions[a * stride], positions[b * stride]),
-      Math.min(positions[a * stride + 1], positions[b * stride + 1]), Math.max(positions[a * stride + 1], positions[b * stride + 1])];
-    const px = positions[p * stride], py = positions[p * stride + 1];
+    const [x0, x1, y0, y1] = [
+      Math.min(positions[a * stride], positions[b * stride]),
+      Math.max(positions[a * stride], positions[b * stride]),
+      Math.min(positions[a * stride + 1], positions[b * stride + 1]),
+      Math.max(positions[a * stride + 1], positions[b * stride + 1]),
+    ];
+    const px = positions[p * stride],
+      py = positions[p * stride + 1];
     return x0 <= px && px <= x1 && y0 <= py && py <= y1;
   };
   for (let i = 0; i < n; i++)
@@ -125,10 +140,21 @@ function simple(loop, positions, stride, o) {
       const [ax0, ax1, ay0, ay1] = box[i];
       const [bx0, bx1, by0, by1] = box[j];
       if (ax1 < bx0 || bx1 < ax0 || ay1 < by0 || by1 < ay0) continue;
-      const a = loop[i], b = loop[(i + 1) % n], c = loop[j], d = loop[(j + 1) % n];
-      const o1 = o(a, b, c), o2 = o(a, b, d), o3 = o(c, d, a), o4 = o(c, d, b);
+      const a = loop[i],
+        b = loop[(i + 1) % n],
+        c = loop[j],
+        d = loop[(j + 1) % n];
+      const o1 = o(a, b, c),
+        o2 = o(a, b, d),
+        o3 = o(c, d, a),
+        o4 = o(c, d, b);
       if (o1 * o2 < 0 && o3 * o4 < 0) return false;
-      if ((o1 === 0 && onSegment(a, b, c)) || (o2 === 0 && onSegment(a, b, d)) || (o3 === 0 && onSegment(c, d, a)) || (o4 === 0 && onSegment(c, d, b)))
+      if (
+        (o1 === 0 && onSegment(a, b, c)) ||
+        (o2 === 0 && onSegment(a, b, d)) ||
+        (o3 === 0 && onSegment(c, d, a)) ||
+        (o4 === 0 && onSegment(c, d, b))
+      )
         return false;
     }
   return true;
@@ -137,8 +163,12 @@ function simple(loop, positions, stride, o) {
 function twiceArea(indices, positions, stride) {
   let sum = 0;
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t] * stride, b = indices[t + 1] * stride, c = indices[t + 2] * stride;
-    sum += (positions[b] - positions[a]) * (positions[c + 1] - positions[a + 1]) - (positions[b + 1] - positions[a + 1]) * (positions[c] - positions[a]);
+    const a = indices[t] * stride,
+      b = indices[t + 1] * stride,
+      c = indices[t + 2] * stride;
+    sum +=
+      (positions[b] - positions[a]) * (positions[c + 1] - positions[a + 1]) -
+      (positions[b + 1] - positions[a + 1]) * (positions[c] - positions[a]);
   }
   return sum;
 }
@@ -210,7 +240,8 @@ export function validateLevel(input, level, previous) {
   for (const p of input.pinned ?? []) if (!used[p]) return `pinned vertex ${p} is missing`;
   const pe = input.pinnedEdges ?? [];
   for (let i = 0; i + 1 < pe.length; i += 2) {
-    const a = pe[i], c = pe[i + 1];
+    const a = pe[i],
+      c = pe[i + 1];
     if (!b.has(a * n + c) && !b.has(c * n + a)) return `pinned edge (${a}, ${c}) is missing`;
   }
   return '';
@@ -219,11 +250,18 @@ export function validateLevel(input, level, previous) {
 /** The triangle of `level` containing (x, y), by brute force (closed triangles), or null. */
 export function bruteForceLocate(positions, stride, level, x, y) {
   for (let t = 0; t < level.length; t += 3) {
-    const a = level[t] * stride, b = level[t + 1] * stride, c = level[t + 2] * stride;
-    const ax = positions[a], ay = positions[a + 1], bx = positions[b], by = positions[b + 1];
-    const cx = positions[c], cy = positions[c + 1];
+    const a = level[t] * stride,
+      b = level[t + 1] * stride,
+      c = level[t + 2] * stride;
+    const ax = positions[a],
+      ay = positions[a + 1],
+      bx = positions[b],
+      by = positions[b + 1];
+    const cx = positions[c],
+      cy = positions[c + 1];
     // Bounding box first: almost every triangle is rejected without a predicate.
-    if (x < Math.min(ax, bx, cx) || x > Math.max(ax, bx, cx) || y < Math.min(ay, by, cy) || y > Math.max(ay, by, cy)) continue;
+    if (x < Math.min(ax, bx, cx) || x > Math.max(ax, bx, cx) || y < Math.min(ay, by, cy) || y > Math.max(ay, by, cy))
+      continue;
     if (orient(ax, ay, bx, by, x, y) >= 0 && orient(bx, by, cx, cy, x, y) >= 0 && orient(cx, cy, ax, ay, x, y) >= 0)
       return [level[t], level[t + 1], level[t + 2]];
   }

@@ -15,7 +15,11 @@ test('a job runs on a worker and its result comes back', async () => {
   try {
     expect(pool.size).toBe(2);
     const data = new Float64Array([1.5, 2.5]);
-    const results = await Promise.all([pool.run('pool.echo', { a: 1, data }), pool.run('pool.echo', 'two'), pool.run('pool.wasmBytes')]);
+    const results = await Promise.all([
+      pool.run('pool.echo', { a: 1, data }),
+      pool.run('pool.echo', 'two'),
+      pool.run('pool.wasmBytes'),
+    ]);
     expect(results[0].a).toBe(1);
     expect(Array.from(results[0].data)).toEqual([1.5, 2.5]);
     expect(results[1]).toBe('two');
@@ -78,7 +82,10 @@ test('close() terminates the workers and rejects pending and queued calls with i
 });
 
 test('the in-thread adapter runs the same handlers without a worker', async () => {
-  const pool = new WorkerPool({ size: 1, spawn: () => inThreadAdapter((post) => serveJobs(post, { init, handlers: poolJobs })) });
+  const pool = new WorkerPool({
+    size: 1,
+    spawn: () => inThreadAdapter((post) => serveJobs(post, { init, handlers: poolJobs })),
+  });
   try {
     expect(await pool.run('pool.count', { add: 4 })).toBe(4);
     expect(await pool.run('pool.count', { add: 1 })).toBe(5);

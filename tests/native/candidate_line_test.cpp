@@ -23,8 +23,8 @@ std::vector<uint64_t> sortedByStd(std::vector<uint64_t> keys) {
 }
 
 TEST(CandidateLine, EntriesOrderAsCostVertexPairs) {
-  const std::vector<std::pair<float, uint32_t>> pairs = {
-      {0.0f, 7}, {0.0f, 3}, {1e-30f, 0}, {0.5f, 9}, {0.5f, 2}, {1.0f, 0}, {3e30f, 1}, {INFINITY, 0}};
+  const std::vector<std::pair<float, uint32_t>> pairs = {{0.0f, 7}, {0.0f, 3}, {1e-30f, 0}, {0.5f, 9},
+                                                         {0.5f, 2}, {1.0f, 0}, {3e30f, 1},  {INFINITY, 0}};
   for (const auto& a : pairs) {
     EXPECT_EQ(costOf(lineEntry(a.first, a.second)), a.first);
     EXPECT_EQ(vertexOf(lineEntry(a.first, a.second)), a.second);
@@ -41,11 +41,17 @@ TEST(CandidateLine, SortsAsStdSortDoes) {
       for (int i = 0; i < size; ++i) {
         float cost;
         switch (spread) {
-          case 0: cost = static_cast<float>(std::pow(10.0, exponent(rng))); break;  // wide
-          case 1: cost = static_cast<float>(rng() % 5);                            // many ties
+          case 0:
+            cost = static_cast<float>(std::pow(10.0, exponent(rng)));
+            break;  // wide
+          case 1:
+            cost = static_cast<float>(rng() % 5);  // many ties
             break;
-          case 2: cost = 0.0f; break;                                              // all equal costs
-          default: cost = 1.0f + static_cast<float>(rng() % 1000) * 1e-7f;          // one exponent
+          case 2:
+            cost = 0.0f;
+            break;  // all equal costs
+          default:
+            cost = 1.0f + static_cast<float>(rng() % 1000) * 1e-7f;  // one exponent
         }
         // Vertex ids in a scrambled order, some repeated (whole entries equal).
         const uint32_t v = spread == 2 && i % 3 == 0 ? 42u : static_cast<uint32_t>(rng() % (4u * size + 1));

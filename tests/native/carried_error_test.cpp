@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "errors/carried_error.h"
 #include "contraction/contraction_planner.h"
+#include "errors/carried_error.h"
 #include "geometry/predicates.h"
 #include "rounds/planar_mode.h"
 #include "rounds/rounds.h"
@@ -117,7 +117,8 @@ TEST(CarriedError, EveryRemovedVertexOwnedOnceAndErrorsExactAfterRounds) {
         struct Dealer : rlod::StarListener {
           CarriedError* errors;
           double dealt = 0;
-          void onStarReplaced(const Star& s, const std::vector<int32_t>& tr, const std::vector<int32_t>& slots) override {
+          void onStarReplaced(const Star& s, const std::vector<int32_t>& tr,
+                              const std::vector<int32_t>& slots) override {
             dealt = errors->deal(s, tr, slots);
           }
         } dealer;

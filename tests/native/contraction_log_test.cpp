@@ -47,7 +47,8 @@ TEST(ContractionLog, RoundTripsExtremeIdsAndHugeDegrees) {
   for (int i = 0; i < 120000; ++i) {
     const uint32_t c = static_cast<uint32_t>(rng());
     std::vector<uint32_t> link;
-    for (int j = 0; j < 3 + static_cast<int>(rng() % 6); ++j) link.push_back(c + static_cast<uint32_t>(rng() % 2001) - 1000);
+    for (int j = 0; j < 3 + static_cast<int>(rng() % 6); ++j)
+      link.push_back(c + static_cast<uint32_t>(rng() % 2001) - 1000);
     add(c, rng() % 5 != 0, link);
   }
   // A record larger than a block (degree 300k, about 3 MB) gets a block of its own, and small ones

@@ -4,28 +4,27 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <random>
 #include <numeric>
+#include <random>
 #include <set>
-#include <array>
 
 #include "contraction/contraction.h"
 #include "geometry/predicates.h"
 #include "test_meshes.h"
 
 using rlod::ContractionPlanner;
-using rlod::Contractor;
 using rlod::ContractionRules;
+using rlod::Contractor;
 using rlod::Immovable;
 using rlod::Star;
 using rlod::Triangulation;
 using rlod::testing::Mesh;
 
 namespace {
-
 
 Triangulation built(const Mesh& m) {
   Triangulation t;
@@ -178,7 +177,11 @@ TEST(Contraction, StarShapedLinksMeetBothTheorems) {
   for (int d = 6; d <= 40; ++d) {
     for (int trial = 0; trial < 60; ++trial) {
       Mesh m = randomStar(d, rng, trial % 3 == 0 ? Shape::kSpiky : Shape::kPinwheel);
-      const int k = [&] { Triangulation probe = built(m); contractor.plan(probe, 0, ContractionRules::unlimited(false)); return contractor.plan().k; }();
+      const int k = [&] {
+        Triangulation probe = built(m);
+        contractor.plan(probe, 0, ContractionRules::unlimited(false));
+        return contractor.plan().k;
+      }();
       Triangulation t = built(m);
       contractAndCheck(t, 0, contractor);
       worst[d] = std::max(worst[d], k);
@@ -207,8 +210,9 @@ TEST(Contraction, RandomTriangulationsMeetTheBoundsEverywhere) {
 
 TEST(Contraction, NearCollinearAndGrids) {
   Contractor contractor;
-  for (const Mesh& m : {rlod::testing::nearCollinear(12, 9, 3), rlod::testing::grid(9, 7),
-                        rlod::testing::grid(9, 7, 1, 1, true), rlod::testing::randomlyFlipped(rlod::testing::nearCollinear(12, 9, 4), 3000, 9)}) {
+  for (const Mesh& m :
+       {rlod::testing::nearCollinear(12, 9, 3), rlod::testing::grid(9, 7), rlod::testing::grid(9, 7, 1, 1, true),
+        rlod::testing::randomlyFlipped(rlod::testing::nearCollinear(12, 9, 4), 3000, 9)}) {
     Triangulation probe = built(m);
     for (uint32_t v = 0; v < m.vertexCount(); ++v) {
       if (probe.isBoundary(v)) continue;

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "build/build_hierarchy.h"
+#include "geometry/predicates.h"
 #include "hierarchy/cuts.h"
 #include "level_validator.h"
-#include "geometry/predicates.h"
 #include "test_meshes.h"
 
 using rlod::Cut;
@@ -29,7 +29,8 @@ Mesh terrain(uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> noise(-1, 1);
   for (uint32_t v = 0; v < m.vertexCount(); ++v)
-    m.z[v] = 12 * std::sin(0.25 * m.xy[2 * v]) * std::cos(0.3 * m.xy[2 * v + 1]) + 4 * std::sin(0.9 * m.xy[2 * v + 1]) + noise(rng);
+    m.z[v] = 12 * std::sin(0.25 * m.xy[2 * v]) * std::cos(0.3 * m.xy[2 * v + 1]) + 4 * std::sin(0.9 * m.xy[2 * v + 1]) +
+             noise(rng);
   return m;
 }
 
@@ -43,7 +44,9 @@ void build(Built& b, uint32_t seed) {
   b.m = terrain(seed);
   for (uint32_t v = 7; v < b.m.vertexCount(); v += 97) b.pins.push_back(v);
   rlod::HierarchyInput input{rlod::Coordinates::fromDoubles(b.m.xy, b.m.z),
-                             rlod::ReallocArray<uint32_t>::copyOf(b.m.indices.data(), b.m.indices.size()), b.pins, {}};
+                             rlod::ReallocArray<uint32_t>::copyOf(b.m.indices.data(), b.m.indices.size()),
+                             b.pins,
+                             {}};
   ASSERT_TRUE(rlod::buildHierarchy(std::move(input), rlod::Options{}, b.h).ok);
 }
 
@@ -54,7 +57,9 @@ std::vector<double> triangleErrors(const Mesh& m, const std::vector<uint32_t>& c
     const double x = m.xy[2 * p], y = m.xy[2 * p + 1];
     for (size_t t = 0; t < cut.size(); t += 3) {
       const uint32_t a = cut[t], b = cut[t + 1], c = cut[t + 2];
-      auto o = [&](uint32_t u, uint32_t v) { return rlod::orient2d(m.xy[2 * u], m.xy[2 * u + 1], m.xy[2 * v], m.xy[2 * v + 1], x, y); };
+      auto o = [&](uint32_t u, uint32_t v) {
+        return rlod::orient2d(m.xy[2 * u], m.xy[2 * u + 1], m.xy[2 * v], m.xy[2 * v + 1], x, y);
+      };
       const double wa = o(b, c), wb = o(c, a), wc = o(a, b);
       if (wa < 0 || wb < 0 || wc < 0) continue;
       const double z = (wa * m.z[a] + wb * m.z[b] + wc * m.z[c]) / (wa + wb + wc);
@@ -143,7 +148,8 @@ TEST(Cuts, ByViewEveryTriangleWithinThePixelBound) {
     expectValid(b, cut.indices, what);
     const std::vector<double> errors = triangleErrors(b.m, cut.indices);
     for (size_t t = 0; t < errors.size(); ++t)
-      EXPECT_LE(errors[t] * pixelsPerUnit, pixelError * distanceToTriangle(b.m, cut.indices, t, eye) * (1 + 1e-6) + 1e-9)
+      EXPECT_LE(errors[t] * pixelsPerUnit,
+                pixelError * distanceToTriangle(b.m, cut.indices, t, eye) * (1 + 1e-6) + 1e-9)
           << what << " triangle " << t;
   }
 }

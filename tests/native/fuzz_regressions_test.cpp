@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "build/build_hierarchy.h"
-#include "test_meshes.h"
 #include "mesh/triangulation.h"
+#include "test_meshes.h"
 
 using rlod::Hierarchy;
 using rlod::testing::Mesh;
@@ -18,7 +18,9 @@ namespace {
 
 void build(const Mesh& m, Hierarchy& h) {
   rlod::HierarchyInput input{rlod::Coordinates::fromDoubles(m.xy, m.z),
-                             rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()), {}, {}};
+                             rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()),
+                             {},
+                             {}};
   const rlod::Status s = rlod::buildHierarchy(std::move(input), rlod::Options{}, h);
   ASSERT_TRUE(s.ok) << s.message;
 }

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "build/build_hierarchy.h"
-#include "restricted_lod_internal.h"
 #include "level_validator.h"
+#include "restricted_lod_internal.h"
 #include "test_meshes.h"
 
 using rlod::Hierarchy;
@@ -70,8 +70,8 @@ void checkBounds(const Mesh& m, const Built& b, bool keepBoundary, double depthC
   EXPECT_LE(b.h.edgeCount(), 24 * n);
   // The coarsest level is O(m + b): a small constant times it.
   EXPECT_LE(b.h.levelVertexCount(levels - 1), 8 * mb + 8);
-  std::cout << "[ measured ] n=" << n << " m+b=" << mb << " levels=" << levels << " coarsest="
-            << b.h.levelVertexCount(levels - 1) << " nodes/n=" << b.h.nodeCount() / n
+  std::cout << "[ measured ] n=" << n << " m+b=" << mb << " levels=" << levels
+            << " coarsest=" << b.h.levelVertexCount(levels - 1) << " nodes/n=" << b.h.nodeCount() / n
             << " edges/n=" << b.h.edgeCount() / n << "\n";
 }
 
@@ -160,7 +160,8 @@ void checkLocate(const Mesh& m, const Built& b) {
       EXPECT_TRUE(inLevel) << "level " << i;
       for (int e = 0; e < 3; ++e)
         EXPECT_GE(rlod::orient2d(m.xy[2 * c[e]], m.xy[2 * c[e] + 1], m.xy[2 * c[(e + 1) % 3]],
-                                 m.xy[2 * c[(e + 1) % 3] + 1], x, y), 0);
+                                 m.xy[2 * c[(e + 1) % 3] + 1], x, y),
+                  0);
     }
   }
 }
@@ -242,7 +243,9 @@ double bruteForceError(const Mesh& m, const std::vector<uint32_t>& level) {
     const double x = m.xy[2 * p], y = m.xy[2 * p + 1];
     for (size_t t = 0; t < level.size(); t += 3) {
       const uint32_t a = level[t], b = level[t + 1], c = level[t + 2];
-      auto o = [&](uint32_t u, uint32_t v) { return rlod::orient2d(m.xy[2 * u], m.xy[2 * u + 1], m.xy[2 * v], m.xy[2 * v + 1], x, y); };
+      auto o = [&](uint32_t u, uint32_t v) {
+        return rlod::orient2d(m.xy[2 * u], m.xy[2 * u + 1], m.xy[2 * v], m.xy[2 * v + 1], x, y);
+      };
       if (o(a, b) < 0 || o(b, c) < 0 || o(c, a) < 0) continue;
       const double area = o(a, b) + o(b, c) + o(c, a);
       const double z = (o(b, c) * m.z[a] + o(c, a) * m.z[b] + o(a, b) * m.z[c]) / area;
@@ -259,7 +262,8 @@ TEST(Hierarchy, ErrorPriorityMeasuresEveryLevelExactly) {
   Mesh m = rlod::testing::randomDelaunay(30, 30, 8);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> noise(-2, 2);
-  for (uint32_t v = 0; v < m.vertexCount(); ++v) m.z[v] = 20 * std::sin(0.3 * m.xy[2 * v]) * std::cos(0.2 * m.xy[2 * v + 1]) + noise(rng);
+  for (uint32_t v = 0; v < m.vertexCount(); ++v)
+    m.z[v] = 20 * std::sin(0.3 * m.xy[2 * v]) * std::cos(0.2 * m.xy[2 * v + 1]) + noise(rng);
   Built b;
   build(m, Options{}, b, 40);  // priority 'error' is the default
   validateAll(m, b, false);

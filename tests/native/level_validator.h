@@ -95,7 +95,8 @@ inline bool sameCycle(std::vector<uint32_t> a, const std::vector<uint32_t>& b) {
 
 inline bool onSegment(const std::vector<double>& xy, uint32_t a, uint32_t b, uint32_t p) {
   return std::min(xy[2 * a], xy[2 * b]) <= xy[2 * p] && xy[2 * p] <= std::max(xy[2 * a], xy[2 * b]) &&
-         std::min(xy[2 * a + 1], xy[2 * b + 1]) <= xy[2 * p + 1] && xy[2 * p + 1] <= std::max(xy[2 * a + 1], xy[2 * b + 1]);
+         std::min(xy[2 * a + 1], xy[2 * b + 1]) <= xy[2 * p + 1] &&
+         xy[2 * p + 1] <= std::max(xy[2 * a + 1], xy[2 * b + 1]);
 }
 
 inline bool segmentsMeet(const std::vector<double>& xy, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
@@ -143,7 +144,8 @@ inline std::string validateLevel(const LevelCheck& check, const std::vector<uint
       const uint32_t a = level[t + i], b = level[t + (i + 1) % 3];
       edges.insert({std::min(a, b), std::max(a, b)});
     }
-  const long euler = static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(level.size() / 3);
+  const long euler =
+      static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(level.size() / 3);
   if (euler != 1) return "not a disk: Euler characteristic " + std::to_string(euler);
   std::map<uint32_t, uint32_t> parent;
   for (uint32_t v : vertices) parent[v] = v;
@@ -165,8 +167,10 @@ inline std::string validateLevel(const LevelCheck& check, const std::vector<uint
     long double sum = 0;
     for (size_t t = 0; t < tris.size(); t += 3) {
       const uint32_t a = tris[t], b = tris[t + 1], c = tris[t + 2];
-      sum += (static_cast<long double>(xy[2 * b]) - xy[2 * a]) * (static_cast<long double>(xy[2 * c + 1]) - xy[2 * a + 1]) -
-             (static_cast<long double>(xy[2 * b + 1]) - xy[2 * a + 1]) * (static_cast<long double>(xy[2 * c]) - xy[2 * a]);
+      sum +=
+          (static_cast<long double>(xy[2 * b]) - xy[2 * a]) *
+              (static_cast<long double>(xy[2 * c + 1]) - xy[2 * a + 1]) -
+          (static_cast<long double>(xy[2 * b + 1]) - xy[2 * a + 1]) * (static_cast<long double>(xy[2 * c]) - xy[2 * a]);
     }
     return sum;
   };

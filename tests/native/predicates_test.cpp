@@ -142,10 +142,10 @@ int exactOrientSign(double ax, double ay, double bx, double by, double cx, doubl
     if (p.significand != 0 && p.exponent < base) base = p.exponent;
   }
   if (base == std::numeric_limits<int>::max()) return 0;
-  const BigInt Ax = toBig(ax, base), Ay = toBig(ay, base), Bx = toBig(bx, base),
-               By = toBig(by, base), Cx = toBig(cx, base), Cy = toBig(cy, base);
-  const BigInt det = subtract(multiply(subtract(Bx, Ax), subtract(Cy, Ay)),
-                              multiply(subtract(By, Ay), subtract(Cx, Ax)));
+  const BigInt Ax = toBig(ax, base), Ay = toBig(ay, base), Bx = toBig(bx, base), By = toBig(by, base),
+               Cx = toBig(cx, base), Cy = toBig(cy, base);
+  const BigInt det =
+      subtract(multiply(subtract(Bx, Ax), subtract(Cy, Ay)), multiply(subtract(By, Ay), subtract(Cx, Ax)));
   if (det.mag.empty()) return 0;
   return det.negative ? -1 : 1;
 }
@@ -166,7 +166,7 @@ struct Checker {
     const double value = rlod::orient2d(ax, ay, bx, by, cx, cy);
     const int got[7] = {
         sgn(value),
-        sgn(rlod::orient2d(bx, by, cx, cy, ax, ay)),   // even permutations keep the sign
+        sgn(rlod::orient2d(bx, by, cx, cy, ax, ay)),  // even permutations keep the sign
         sgn(rlod::orient2d(cx, cy, ax, ay, bx, by)),
         -sgn(rlod::orient2d(bx, by, ax, ay, cx, cy)),  // odd ones flip it
         -sgn(rlod::orient2d(ax, ay, cx, cy, bx, by)),
@@ -176,10 +176,9 @@ struct Checker {
     bool ok = std::isfinite(value) && rlod::orientSign(ax, ay, bx, by, cx, cy) == expected;
     for (int g : got) ok = ok && g == expected;
     if (!ok && ++failures <= 10) {
-      ADD_FAILURE() << std::hexfloat << "orient2d(" << ax << ", " << ay << ", " << bx << ", " << by
-                    << ", " << cx << ", " << cy << ") = " << value << ", exact sign " << expected
-                    << ", permuted signs " << got[1] << got[2] << got[3] << got[4] << got[5]
-                    << got[6];
+      ADD_FAILURE() << std::hexfloat << "orient2d(" << ax << ", " << ay << ", " << bx << ", " << by << ", " << cx
+                    << ", " << cy << ") = " << value << ", exact sign " << expected << ", permuted signs " << got[1]
+                    << got[2] << got[3] << got[4] << got[5] << got[6];
     }
   }
 };
@@ -195,15 +194,13 @@ int uniformInt(std::mt19937_64& rng, int lo, int hi) {
 
 // x moved by k ulps (k < 0: downwards).
 double nudge(double x, int k) {
-  const double dir = k < 0 ? -std::numeric_limits<double>::infinity()
-                           : std::numeric_limits<double>::infinity();
+  const double dir = k < 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, dir);
   return x;
 }
 
 // A point on the line through a and c (rounded), each coordinate then moved by up to `ulps`.
-void pointNearLine(std::mt19937_64& rng, double ax, double ay, double cx, double cy, int ulps,
-                   double& bx, double& by) {
+void pointNearLine(std::mt19937_64& rng, double ax, double ay, double cx, double cy, int ulps, double& bx, double& by) {
   const double t = uniformInt(rng, 0, 3) == 0 ? uniform(rng, -2.0, 3.0) : uniform(rng, 0.0, 1.0);
   bx = nudge(ax + t * (cx - ax), uniformInt(rng, -ulps, ulps));
   by = nudge(ay + t * (cy - ay), uniformInt(rng, -ulps, ulps));
@@ -297,16 +294,16 @@ TEST(Orient2dTest, HugeCoordinates) {
     pointNearLine(rng, ax, ay, cx, cy, 0, bx, by);
     const int k = n % 3 == 0 ? 0 : 3;
     ch.check(nudge(std::ldexp(ax, s), uniformInt(rng, -k, k)), std::ldexp(ay, s),
-             nudge(std::ldexp(bx, s), uniformInt(rng, -k, k)),
-             nudge(std::ldexp(by, s), uniformInt(rng, -k, k)), std::ldexp(cx, s), std::ldexp(cy, s));
+             nudge(std::ldexp(bx, s), uniformInt(rng, -k, k)), nudge(std::ldexp(by, s), uniformInt(rng, -k, k)),
+             std::ldexp(cx, s), std::ldexp(cy, s));
   }
   // Near the top of the range, where differences themselves overflow.
   for (int n = 0; n < 20000; ++n) {
     const double big = DBL_MAX * uniform(rng, 0.5, 1.0);
     const double u = uniform(rng, -1, 1);
-    ch.check(nudge(big, uniformInt(rng, -2, 0)), nudge(-big, uniformInt(rng, 0, 2)),
-             nudge(-big, uniformInt(rng, 0, 2)), nudge(big, uniformInt(rng, -2, 0)),
-             nudge(u * big, uniformInt(rng, -2, 2)), nudge(-u * big, uniformInt(rng, -2, 2)));
+    ch.check(nudge(big, uniformInt(rng, -2, 0)), nudge(-big, uniformInt(rng, 0, 2)), nudge(-big, uniformInt(rng, 0, 2)),
+             nudge(big, uniformInt(rng, -2, 0)), nudge(u * big, uniformInt(rng, -2, 2)),
+             nudge(-u * big, uniformInt(rng, -2, 2)));
   }
   EXPECT_EQ(ch.failures, 0);
 }
@@ -405,7 +402,8 @@ TEST(Orient2dTest, GridIntegersNearTheFastPathLimit) {
   std::mt19937_64 rng(77);
   Checker ch;
   long zeros = 0;
-  const int64_t limits[] = {1 << 13, 1 << 24, (1 << 25) - 1, 1 << 25, int64_t{1} << 26, int64_t{1} << 28, int64_t{1} << 31};
+  const int64_t limits[] = {1 << 13,          1 << 24,          (1 << 25) - 1,   1 << 25,
+                            int64_t{1} << 26, int64_t{1} << 28, int64_t{1} << 31};
   for (int n = 0; n < 280000; ++n) {
     const int64_t limit = limits[n % 7];
     auto coordinate = [&](int64_t base, int64_t step, int64_t k) {
@@ -462,8 +460,8 @@ TEST(Orient2dTest, RandomPoints) {
   std::mt19937_64 rng(5);
   Checker ch;
   for (int n = 0; n < 100000; ++n) {
-    ch.check(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1),
-             uniform(rng, -1, 1), uniform(rng, -1, 1));
+    ch.check(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1),
+             uniform(rng, -1, 1));
   }
   EXPECT_EQ(ch.failures, 0);
 }

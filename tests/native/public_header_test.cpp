@@ -14,7 +14,8 @@ TEST(PublicHeader, BuildsReadsAndCutsWithTheContractAlone) {
   const uint32_t n = 33;
   std::vector<float> xyz;
   for (uint32_t r = 0; r < n; ++r)
-    for (uint32_t c = 0; c < n; ++c) xyz.insert(xyz.end(), {float(c), float(r), float(std::sin(0.3 * c) * std::cos(0.2 * r) * 4)});
+    for (uint32_t c = 0; c < n; ++c)
+      xyz.insert(xyz.end(), {float(c), float(r), float(std::sin(0.3 * c) * std::cos(0.2 * r) * 4)});
   std::vector<uint32_t> indices;
   for (uint32_t r = 0; r + 1 < n; ++r)
     for (uint32_t c = 0; c + 1 < n; ++c) {
@@ -24,7 +25,8 @@ TEST(PublicHeader, BuildsReadsAndCutsWithTheContractAlone) {
   const uint32_t pin = 16 * n + 16;
   rlod::Hierarchy h;
   const rlod::Status s = rlod::buildHierarchy(
-      rlod::HierarchyInput::fromBuffers(xyz.data(), n * n, 3, indices.data(), uint32_t(indices.size() / 3), &pin, 1), rlod::Options{}, h);
+      rlod::HierarchyInput::fromBuffers(xyz.data(), n * n, 3, indices.data(), uint32_t(indices.size() / 3), &pin, 1),
+      rlod::Options{}, h);
   ASSERT_TRUE(s.ok) << s.message;
   ASSERT_GT(h.levelCount(), 3);
   EXPECT_FALSE(h.isSurface());
@@ -46,7 +48,8 @@ TEST(PublicHeader, BuildsReadsAndCutsWithTheContractAlone) {
   // Bad input is an error value naming what is wrong, never a crash.
   rlod::Hierarchy bad;
   const uint32_t wrong[3] = {0, 1, n * n};
-  const rlod::Status e = rlod::buildHierarchy(rlod::HierarchyInput::fromBuffers(xyz.data(), n * n, 3, wrong, 1), rlod::Options{}, bad);
+  const rlod::Status e =
+      rlod::buildHierarchy(rlod::HierarchyInput::fromBuffers(xyz.data(), n * n, 3, wrong, 1), rlod::Options{}, bad);
   EXPECT_FALSE(e.ok);
   EXPECT_NE(e.message.find("out of range"), std::string::npos) << e.message;
   EXPECT_STREQ(rlod::kVersion, "0.1.0");

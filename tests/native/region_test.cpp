@@ -24,8 +24,8 @@ using rlod::testing::Mesh;
 namespace {
 
 rlod::HierarchyInput inputOf(const Mesh& m, const std::vector<uint32_t>& pins, const std::vector<uint32_t>& pinEdges) {
-  return {rlod::Coordinates::fromDoubles(m.xy, m.z), rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()),
-          pins, pinEdges};
+  return {rlod::Coordinates::fromDoubles(m.xy, m.z),
+          rlod::ReallocArray<uint32_t>::copyOf(m.indices.data(), m.indices.size()), pins, pinEdges};
 }
 
 std::vector<uint32_t> levelOf(const Hierarchy& h, int i) {
@@ -51,8 +51,10 @@ Mesh terrain(Mesh m) {
   for (size_t v = 0; v < m.z.size() || v < m.xy.size() / 2; ++v) {
     const double x = m.xy[2 * v], y = m.xy[2 * v + 1];
     const double z = 30 * std::sin(x / 17) * std::cos(y / 23) + 4 * std::sin(x / 3.1 + y / 4.3);
-    if (v < m.z.size()) m.z[v] = z;
-    else m.z.push_back(z);
+    if (v < m.z.size())
+      m.z[v] = z;
+    else
+      m.z.push_back(z);
   }
   return m;
 }
@@ -151,12 +153,14 @@ rlod::testing::ObjMesh torus(int rings, int sides, uint32_t seed) {
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < sides; ++j) {
       const double u = 2 * M_PI * i / rings, v = 2 * M_PI * j / sides, r = 0.35 + jitter(rng);
-      m.positions.insert(m.positions.end(), {(1 + r * std::cos(v)) * std::cos(u), (1 + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+      m.positions.insert(m.positions.end(),
+                         {(1 + r * std::cos(v)) * std::cos(u), (1 + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
     }
   auto id = [&](int i, int j) { return static_cast<uint32_t>((i % rings) * sides + j % sides); };
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < sides; ++j)
-      m.indices.insert(m.indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.indices.insert(m.indices.end(),
+                       {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i, j + 1)});
   return m;
 }
 
@@ -172,7 +176,8 @@ rlod::testing::ObjMesh roof(int length, int width, uint32_t seed) {
   const int crest = width / 2;
   for (uint32_t v = 0; v < g.vertexCount(); ++v) {
     const int r = static_cast<int>(v) / length, c = static_cast<int>(v) % length;
-    const double z = 10.0 * (1.0 - std::abs(r - crest) / static_cast<double>(crest)) + (r == crest && c % 2 ? 0.8 : 0) + jitter(rng);
+    const double z =
+        10.0 * (1.0 - std::abs(r - crest) / static_cast<double>(crest)) + (r == crest && c % 2 ? 0.8 : 0) + jitter(rng);
     m.positions.insert(m.positions.end(), {g.xy[2 * v], g.xy[2 * v + 1], z});
   }
   m.indices = g.indices;
@@ -187,7 +192,8 @@ rlod::testing::ObjMesh roof(int length, int width, uint32_t seed) {
 TEST(Regions, SurfacesInRegionsAddNoDefect) {
   Options o;
   o.mode = rlod::Mode::kSurface;
-  std::vector<rlod::testing::ObjMesh> meshes = {roof(80, 121, 1), roof(61, 201, 2), rlod::testing::readObj(fixture("stanford-bunny.obj")),
+  std::vector<rlod::testing::ObjMesh> meshes = {roof(80, 121, 1), roof(61, 201, 2),
+                                                rlod::testing::readObj(fixture("stanford-bunny.obj")),
                                                 torus(180, 40, 3), torus(120, 90, 4)};
   for (size_t k = 0; k < meshes.size(); ++k) {
     const rlod::testing::ObjMesh& m = meshes[k];
@@ -196,8 +202,8 @@ TEST(Regions, SurfacesInRegionsAddNoDefect) {
     for (int regions : {2, 3}) {
       Hierarchy h;
       rlod::testing::RegionTimes times;
-      rlod::HierarchyInput in = rlod::HierarchyInput::fromBuffers(m.positions.data(), m.vertexCount(), 3, m.indices.data(),
-                                                                  static_cast<uint32_t>(m.indices.size() / 3));
+      rlod::HierarchyInput in = rlod::HierarchyInput::fromBuffers(
+          m.positions.data(), m.vertexCount(), 3, m.indices.data(), static_cast<uint32_t>(m.indices.size() / 3));
       ASSERT_TRUE(rlod::testing::buildInRegions(std::move(in), o, regions, h, &times).ok);
       EXPECT_GE(times.phases, 1);
       for (int i = 1; i < h.levelCount(); ++i) {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "base/coordinates.h"
-#include "rounds/planar_mode.h"
-#include "geometry/predicates.h"
 #include "errors/residual_tree.h"
+#include "geometry/predicates.h"
+#include "rounds/planar_mode.h"
 #include "rounds/rounds.h"
 #include "test_meshes.h"
 
@@ -53,15 +53,18 @@ struct TestRegion {
     for (int k = 0; k < 3; ++k) {
       int negative = 0, positive = 0;
       for (int i = 0; i < 4; ++i) {
-        const double o = rlod::orient2d(c[2 * k], c[2 * k + 1], c[2 * ((k + 1) % 3)], c[2 * ((k + 1) % 3) + 1], xs[i], ys[i]);
-        negative += o < 0, positive += o > 0;
+        const double o =
+            rlod::orient2d(c[2 * k], c[2 * k + 1], c[2 * ((k + 1) % 3)], c[2 * ((k + 1) % 3) + 1], xs[i], ys[i]);
+        negative += o<0, positive += o> 0;
       }
       if (negative == 4) return ResidualTree::kOutside;
       if (positive != 4) inside = false;
     }
     return inside ? 0 : ResidualTree::kMixed;
   }
-  double bound(const ResidualTree::Node& n, int, double known) const { return tree.planeBoundIn(n, plane, c, 0, known); }
+  double bound(const ResidualTree::Node& n, int, double known) const {
+    return tree.planeBoundIn(n, plane, c, 0, known);
+  }
   double error(uint32_t v, int part) const {
     if (part < 0 && !owns(xyz.x(v), xyz.y(v))) return -1;
     return measure(v);
@@ -85,8 +88,11 @@ void checkAgainstScan(const Samples& s, std::mt19937& rng, int queries, const ch
     double o = rlod::orient2d(xyz.x(a), xyz.y(a), xyz.x(b), xyz.y(b), xyz.x(c), xyz.y(c));
     if (o == 0) continue;
     if (o < 0) std::swap(b, c);
-    TestRegion r{xyz, tree, {xyz.x(a), xyz.y(a), xyz.x(b), xyz.y(b), xyz.x(c), xyz.y(c)},
-                 {coin(rng) < 0.5, coin(rng) < 0.5, coin(rng) < 0.5}, {}};
+    TestRegion r{xyz,
+                 tree,
+                 {xyz.x(a), xyz.y(a), xyz.x(b), xyz.y(b), xyz.x(c), xyz.y(c)},
+                 {coin(rng) < 0.5, coin(rng) < 0.5, coin(rng) < 0.5},
+                 {}};
     r.plane = {xyz.x(a), xyz.y(a), xyz.z(a), slope(rng), slope(rng), false};
     double worst = -1;
     uint32_t count = 0, at = 0xFFFFFFFFu;
@@ -207,7 +213,8 @@ rlod::testing::Mesh noisy(rlod::testing::Mesh m, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> noise(-5, 5);
   m.z.resize(m.vertexCount());
-  for (uint32_t v = 0; v < m.vertexCount(); ++v) m.z[v] = 30 * std::sin(m.xy[2 * v] * 0.2) + 0.3 * m.xy[2 * v + 1] + noise(rng);
+  for (uint32_t v = 0; v < m.vertexCount(); ++v)
+    m.z[v] = 30 * std::sin(m.xy[2 * v] * 0.2) + 0.3 * m.xy[2 * v + 1] + noise(rng);
   return m;
 }
 
@@ -223,8 +230,8 @@ TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnAGrid) {
 TEST(ResidualTree, IndexedRoundsBuildTheListsLevelsOnDelaunayTerrains) {
   for (uint32_t dropFrom : {1u, 4u, rlod::PlanarMode::kNever}) {
     expectSameRounds(noisy(rlod::testing::randomDelaunay(35, 35, 13), 14), true, dropFrom);
-    expectSameRounds(noisy(rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(30, 30, 15), 2000, 16), 17), false,
-                     dropFrom);
+    expectSameRounds(noisy(rlod::testing::randomlyFlipped(rlod::testing::randomDelaunay(30, 30, 15), 2000, 16), 17),
+                     false, dropFrom);
   }
 }
 

@@ -19,15 +19,13 @@
 namespace {
 
 struct Polygon {
-  std::vector<double> xy;     // interleaved coordinates of the vertex ids
+  std::vector<double> xy;      // interleaved coordinates of the vertex ids
   std::vector<uint32_t> loop;  // the polygon as vertex ids
 
   size_t size() const { return loop.size(); }
   double x(size_t pos) const { return xy[2 * loop[pos]]; }
   double y(size_t pos) const { return xy[2 * loop[pos] + 1]; }
-  rlod::PolygonIntersection check() const {
-    return rlod::findSelfIntersection(xy.data(), loop.data(), loop.size());
-  }
+  rlod::PolygonIntersection check() const { return rlod::findSelfIntersection(xy.data(), loop.data(), loop.size()); }
 };
 
 // Polygon whose vertex ids are simply 0..n-1 in order.
@@ -47,8 +45,9 @@ using OrientFn = std::function<int(double, double, double, double, double, doubl
 
 // Exact for integer coordinates below 2^30: the products fit easily in 64 bits.
 int integerOrient(double ax, double ay, double bx, double by, double cx, double cy) {
-  const int64_t d = (static_cast<int64_t>(bx) - static_cast<int64_t>(ax)) * (static_cast<int64_t>(cy) - static_cast<int64_t>(ay)) -
-                    (static_cast<int64_t>(by) - static_cast<int64_t>(ay)) * (static_cast<int64_t>(cx) - static_cast<int64_t>(ax));
+  const int64_t d =
+      (static_cast<int64_t>(bx) - static_cast<int64_t>(ax)) * (static_cast<int64_t>(cy) - static_cast<int64_t>(ay)) -
+      (static_cast<int64_t>(by) - static_cast<int64_t>(ay)) * (static_cast<int64_t>(cx) - static_cast<int64_t>(ax));
   return (d > 0) - (d < 0);
 }
 
@@ -72,8 +71,8 @@ struct Brute {
   bool closedSegmentsMeet(size_t a, size_t b, size_t c, size_t d) const {
     const int o1 = o(a, b, c), o2 = o(a, b, d), o3 = o(c, d, a), o4 = o(c, d, b);
     if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-    return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) ||
-           (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
+    return (o1 == 0 && within(a, b, c)) || (o2 == 0 && within(a, b, d)) || (o3 == 0 && within(c, d, a)) ||
+           (o4 == 0 && within(c, d, b));
   }
   bool zeroLength(size_t i) const { return same(i, nxt(i)); }
   // Edges i and j (i != j) violate simplicity.
@@ -82,7 +81,7 @@ struct Brute {
     if (nxt(i) == j || nxt(j) == i) {
       // Consecutive: they share vertex v and may meet nowhere else (not fold back along each other).
       const size_t v = nxt(i) == j ? j : i;
-      const size_t a = v == j ? i : j;   // start of the edge ending at v
+      const size_t a = v == j ? i : j;  // start of the edge ending at v
       const size_t c = nxt(v);          // end of the edge starting at v
       if (same(a, c)) return true;
       return o(a, v, c) == 0 && (p.x(v) - p.x(a)) * (p.x(c) - p.x(v)) + (p.y(v) - p.y(a)) * (p.y(c) - p.y(v)) < 0;

@@ -40,7 +40,8 @@ ObjMesh sphere(int rows, int columns, uint32_t seed, double cx = 0) {
   for (int c = 0; c < columns; ++c) {
     m.indices.insert(m.indices.end(), {0, id(1, c), id(1, c + 1), south, id(rows - 1, c + 1), id(rows - 1, c)});
     for (int r = 1; r + 1 < rows; ++r)
-      m.indices.insert(m.indices.end(), {id(r, c), id(r + 1, c), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r, c + 1)});
+      m.indices.insert(m.indices.end(),
+                       {id(r, c), id(r + 1, c), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r, c + 1)});
   }
   return m;
 }
@@ -122,7 +123,9 @@ double distanceToTriangle(const std::vector<double>& p, uint32_t v, uint32_t a, 
   auto at = [&](uint32_t i) { return V{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; };
   auto sub = [](V x, V y) { return V{x[0] - y[0], x[1] - y[1], x[2] - y[2]}; };
   auto dot = [](V x, V y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
-  auto cross = [](V x, V y) { return V{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]}; };
+  auto cross = [](V x, V y) {
+    return V{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  };
   auto segment = [&](V q, V s, V e) {
     const V d = sub(e, s);
     const double t = std::clamp(dot(sub(q, s), d) / dot(d, d), 0.0, 1.0);
@@ -281,7 +284,9 @@ TEST(Surface, BoundaryHeavySurfaceKeepsItsEarlyStops) {
   const int side = 64;
   for (int r = 0; r < side; ++r)
     for (int c = 0; c < side; ++c)
-      m.positions.insert(m.positions.end(), {c * 1.0, r * 1.0, 4 * std::sin(c * 0.21) * std::cos(r * 0.17) + 0.3 * std::sin(c * r * 0.05)});
+      m.positions.insert(
+          m.positions.end(),
+          {c * 1.0, r * 1.0, 4 * std::sin(c * 0.21) * std::cos(r * 0.17) + 0.3 * std::sin(c * r * 0.05)});
   for (int r = 0; r + 1 < side; ++r)
     for (int c = 0; c + 1 < side; ++c) {
       const uint32_t a = r * side + c, b = a + 1, d = a + side, e = d + 1;
@@ -299,7 +304,8 @@ TEST(Surface, BoundaryHeavySurfaceKeepsItsEarlyStops) {
   for (size_t i = 0; i < h.rounds().size(); ++i) {
     const uint32_t before = h.levelVertexCount(static_cast<int>(i));
     if (before <= 2 * boundary) break;
-    EXPECT_LE(h.rounds()[i].removed, std::ceil(o.roundFraction * before)) << "round " << i << " of a level of " << before;
+    EXPECT_LE(h.rounds()[i].removed, std::ceil(o.roundFraction * before))
+        << "round " << i << " of a level of " << before;
     if (h.rounds()[i].removed < o.roundFraction * before / 2) ++early;
   }
   EXPECT_GT(early, 0);  // the early stops are there to keep

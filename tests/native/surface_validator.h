@@ -99,7 +99,8 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
   for (uint32_t t = 0; t < triangles.size(); ++t)
     for (int i = 0; i < 3; ++i) {
       const uint32_t v = triangles[t][i], fan = corners.find(3 * t + i);
-      if (fanOf[v] == UINT32_MAX) fanOf[v] = fan;
+      if (fanOf[v] == UINT32_MAX)
+        fanOf[v] = fan;
       else if (fanOf[v] != fan && !counted[v]) {
         counted[v] = 1;
         ++s.nonManifoldVertices;
@@ -113,7 +114,8 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
     components.insert(parts.find(v));
     if (onBoundary[v]) loops.insert(boundary.find(v));
   }
-  s.euler = static_cast<int64_t>(vertices) - static_cast<int64_t>(edges.size()) + static_cast<int64_t>(triangles.size());
+  s.euler =
+      static_cast<int64_t>(vertices) - static_cast<int64_t>(edges.size()) + static_cast<int64_t>(triangles.size());
   s.boundaryLoops = loops.size();
   s.components = components.size();
   return s;
@@ -122,8 +124,7 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
 // "" when `level` is valid against the input summarized in `inputSummary` (see the top of this
 // file), else what is wrong.
 inline std::string checkSurfaceLevel(const std::vector<double>& positions, const SurfaceSummary& inputSummary,
-                                     const std::vector<uint32_t>& level,
-                                     const std::vector<uint32_t>& pinned = {},
+                                     const std::vector<uint32_t>& level, const std::vector<uint32_t>& pinned = {},
                                      const std::vector<uint32_t>& pinnedEdges = {}) {
   const size_t n = positions.size() / 3;
   for (uint32_t v : level)
@@ -133,12 +134,16 @@ inline std::string checkSurfaceLevel(const std::vector<double>& positions, const
   auto more = [](const char* what, uint64_t got, uint64_t had) {
     return std::string(what) + ": " + std::to_string(got) + " (the input has " + std::to_string(had) + ")";
   };
-  if (s.nonManifoldEdges > in.nonManifoldEdges) return more("non-manifold edges", s.nonManifoldEdges, in.nonManifoldEdges);
+  if (s.nonManifoldEdges > in.nonManifoldEdges)
+    return more("non-manifold edges", s.nonManifoldEdges, in.nonManifoldEdges);
   if (s.nonManifoldVertices > in.nonManifoldVertices)
     return more("non-manifold vertices", s.nonManifoldVertices, in.nonManifoldVertices);
-  if (s.duplicateTriangles > in.duplicateTriangles) return more("duplicate triangles", s.duplicateTriangles, in.duplicateTriangles);
-  if (s.zeroAreaTriangles > in.zeroAreaTriangles) return more("zero-area triangles", s.zeroAreaTriangles, in.zeroAreaTriangles);
-  if (s.euler != in.euler) return "Euler characteristic " + std::to_string(s.euler) + " (the input's is " + std::to_string(in.euler) + ")";
+  if (s.duplicateTriangles > in.duplicateTriangles)
+    return more("duplicate triangles", s.duplicateTriangles, in.duplicateTriangles);
+  if (s.zeroAreaTriangles > in.zeroAreaTriangles)
+    return more("zero-area triangles", s.zeroAreaTriangles, in.zeroAreaTriangles);
+  if (s.euler != in.euler)
+    return "Euler characteristic " + std::to_string(s.euler) + " (the input's is " + std::to_string(in.euler) + ")";
   if (s.boundaryLoops != in.boundaryLoops) return more("boundary loops", s.boundaryLoops, in.boundaryLoops);
   if (s.components != in.components) return more("components", s.components, in.components);
   std::set<uint32_t> present(level.begin(), level.end());
@@ -152,7 +157,8 @@ inline std::string checkSurfaceLevel(const std::vector<double>& positions, const
     }
   for (size_t i = 0; i + 1 < pinnedEdges.size(); i += 2)
     if (!edges.count({std::min(pinnedEdges[i], pinnedEdges[i + 1]), std::max(pinnedEdges[i], pinnedEdges[i + 1])}))
-      return "pinned edge (" + std::to_string(pinnedEdges[i]) + ", " + std::to_string(pinnedEdges[i + 1]) + ") is missing";
+      return "pinned edge (" + std::to_string(pinnedEdges[i]) + ", " + std::to_string(pinnedEdges[i + 1]) +
+             ") is missing";
   return "";
 }
 

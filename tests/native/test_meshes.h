@@ -11,8 +11,8 @@
 namespace rlod::testing {
 
 struct Mesh {
-  std::vector<double> xy;        // interleaved x, y
-  std::vector<double> z;         // heights (may be empty)
+  std::vector<double> xy;         // interleaved x, y
+  std::vector<double> z;          // heights (may be empty)
   std::vector<uint32_t> indices;  // three per triangle, counter-clockwise
   uint32_t vertexCount() const { return static_cast<uint32_t>(xy.size() / 2); }
   uint32_t triangleCount() const { return static_cast<uint32_t>(indices.size() / 3); }

@@ -5,12 +5,12 @@
 #include <limits>
 #include <string>
 
-#include "test_meshes.h"
 #include "mesh/triangulation.h"
+#include "test_meshes.h"
 
 using rlod::Triangulation;
-using rlod::testing::Mesh;
 using rlod::testing::grid;
+using rlod::testing::Mesh;
 
 namespace {
 
@@ -35,8 +35,8 @@ TEST(Triangulation, BuildsAGridAndAnswersQueries) {
   EXPECT_TRUE(t.isBoundary(0));
   EXPECT_FALSE(t.isBoundary(6));
   EXPECT_EQ(t.degree(6), 6);
-  EXPECT_EQ(t.degree(0), 3);   // corner with the diagonal
-  EXPECT_EQ(t.degree(4), 2);   // corner without
+  EXPECT_EQ(t.degree(0), 3);  // corner with the diagonal
+  EXPECT_EQ(t.degree(4), 2);  // corner without
   rlod::Star s;
   t.star(6, s);
   ASSERT_TRUE(s.closed);
@@ -94,13 +94,15 @@ TEST(Triangulation, RejectsBadInputNamingTheItem) {
   EXPECT_TRUE(contains(buildError(m.xy, idx), "mixed orientation")) << buildError(m.xy, idx);
 
   // An edge in three triangles: a fan of three triangles on one edge (0, 1).
-  EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 0.5, 1, 0.5, 2, 0.5, -1}, {0, 1, 2, 0, 1, 3, 1, 0, 4}), "in 3 triangles"));
+  EXPECT_TRUE(
+      contains(buildError({0, 0, 1, 0, 0.5, 1, 0.5, 2, 0.5, -1}, {0, 1, 2, 0, 1, 3, 1, 0, 4}), "in 3 triangles"));
 
   // Overlap along an edge: both triangles on the same side of (0, 1).
   EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 0.5, 1, 0.5, 2}, {0, 1, 2, 0, 1, 3}), "overlap"));
 
   // Two components.
-  EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 0, 1, 5, 5, 6, 5, 5, 6}, {0, 1, 2, 3, 4, 5}), "more than one component"));
+  EXPECT_TRUE(
+      contains(buildError({0, 0, 1, 0, 0, 1, 5, 5, 6, 5, 5, 6}, {0, 1, 2, 3, 4, 5}), "more than one component"));
 
   // Non-manifold vertex: two triangles touching at vertex 0 only (a bow tie).
   EXPECT_TRUE(contains(buildError({0, 0, 1, 0, 1, 1, -1, 0, -1, -1}, {0, 1, 2, 0, 3, 4}), "non-manifold"));

@@ -20,28 +20,38 @@ const FOLDER = '/some/folder/'; // not the server's root: the build must use rel
 jest.setTimeout(10 * 60_000);
 
 function buildDemo() {
-  const vite = spawnSync(process.execPath, [`${repo}node_modules/vite/bin/vite.js`, 'build', 'web', '--logLevel', 'warn'],
-    { cwd: repo, encoding: 'utf8', env: { ...process.env, NO_COLOR: '1' } });
+  const vite = spawnSync(
+    process.execPath,
+    [`${repo}node_modules/vite/bin/vite.js`, 'build', 'web', '--logLevel', 'warn'],
+    { cwd: repo, encoding: 'utf8', env: { ...process.env, NO_COLOR: '1' } },
+  );
   if (vite.status !== 0) throw new Error(`vite build web failed (${vite.status}):\n${vite.stdout}${vite.stderr}`);
 }
 
 let server = null;
 let problems = [];
 let failedRequests = [];
-const session = harness.pageSession('built', (started) => {
-  ({ problems, failedRequests } = started);
-}, {
-  serve: async () => {
-    buildDemo();
-    server = await serveFolder(built, { at: FOLDER });
-    return server;
+const session = harness.pageSession(
+  'built',
+  (started) => {
+    ({ problems, failedRequests } = started);
   },
-});
+  {
+    serve: async () => {
+      buildDemo();
+      server = await serveFolder(built, { at: FOLDER });
+      return server;
+    },
+  },
+);
 
 /** The relative URLs a built JavaScript file asks for: static and dynamic imports, new URL(..., import.meta.url). */
 function relativeUrls(source) {
   const found = [];
-  const patterns = [/\b(?:from|import)\s*\(?\s*["'`](\.{1,2}\/[^"'`]+)["'`]/g, /new URL\(\s*["'`]([^"'`:]+)["'`]\s*,\s*(?:""\s*\+\s*)?import\.meta\.url/g];
+  const patterns = [
+    /\b(?:from|import)\s*\(?\s*["'`](\.{1,2}\/[^"'`]+)["'`]/g,
+    /new URL\(\s*["'`]([^"'`:]+)["'`]\s*,\s*(?:""\s*\+\s*)?import\.meta\.url/g,
+  ];
   for (const pattern of patterns) for (const [, url] of source.matchAll(pattern)) found.push(url);
   return found;
 }
@@ -52,7 +62,9 @@ test('web/dist has the worker bundled with its imports, the .wasm and the sample
   // Every relative URL of every chunk names a file of the build (a raw copy of web/worker.js asks
   // for ../wasm/browser.js, ./mesh/sources.js, ...).
   for (const file of js) {
-    const missing = relativeUrls(readFileSync(join(built, file), 'utf8')).filter((url) => !existsSync(join(built, dirname(file), url)));
+    const missing = relativeUrls(readFileSync(join(built, file), 'utf8')).filter(
+      (url) => !existsSync(join(built, dirname(file), url)),
+    );
     if (missing.length) throw new Error(`${file} asks for ${missing.join(', ')}, which the build does not have`);
   }
   // The page's worker is bundled: the Emscripten glue, three's loaders and the mesh code are
@@ -85,9 +97,11 @@ test('built: scrubbing to the coarsest level drops the triangle count', () => ch
 test('built: view-dependent mode, a valid cut that follows the camera', () => checks.viewDependentCut(session));
 test('built: error-bound mode, the coarsest cut within the bound', () => checks.errorBoundCut(session));
 test('built: the bunny builds in surface mode', () => checks.bunnyInSurfaceMode(session));
-test('built: the bundled tileset streams; the screen-space error changes what is drawn', () => checks.streamsBundledTileset(session));
+test('built: the bundled tileset streams; the screen-space error changes what is drawn', () =>
+  checks.streamsBundledTileset(session));
 // The library's pool worker (wasm/worker-web.js) as the bundle ships it, building tiles in the page.
-test('built: a GeoTIFF is tiled in the page\'s workers and streamed from memory', () => checks.tilesDroppedGeoTiff(session, new Uint8Array(geotiffBytes(terrain(300, 260, 3, 400))), 14));
+test("built: a GeoTIFF is tiled in the page's workers and streamed from memory", () =>
+  checks.tilesDroppedGeoTiff(session, new Uint8Array(geotiffBytes(terrain(300, 260, 3, 400))), 14));
 
 test('built: no failed request, no console error, no page error', () => {
   expect(server.requests.filter((r) => !r.startsWith('200 '))).toEqual([]); // the server's side, workers' requests included

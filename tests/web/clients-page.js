@@ -21,9 +21,19 @@ async function until(test, timeoutMs, what) {
 function viewer(options = {}) {
   Cesium.Ion.defaultAccessToken = undefined;
   const v = new Cesium.Viewer('view', {
-    baseLayer: false, baseLayerPicker: false, geocoder: false, animation: false, timeline: false,
-    homeButton: false, sceneModePicker: false, navigationHelpButton: false, fullscreenButton: false,
-    infoBox: false, selectionIndicator: false, skyBox: false, ...options,
+    baseLayer: false,
+    baseLayerPicker: false,
+    geocoder: false,
+    animation: false,
+    timeline: false,
+    homeButton: false,
+    sceneModePicker: false,
+    navigationHelpButton: false,
+    fullscreenButton: false,
+    infoBox: false,
+    selectionIndicator: false,
+    skyBox: false,
+    ...options,
   });
   v.scene.globe.baseColor = Cesium.Color.fromCssColorString('#c9c2b4');
   return v;
@@ -73,7 +83,9 @@ window.cesiumTerrainView = async (url, [lon, lat], range, [probeLon, probeLat]) 
   terrainProvider.errorEvent.addEventListener((e) => errors.push(String(e.message ?? e)));
   const v = replaceViewer(viewer({ terrainProvider }));
   v.scene.globe.enableLighting = true;
-  v.scene.light = new Cesium.DirectionalLight({ direction: Cesium.Cartesian3.normalize(new Cesium.Cartesian3(1, 1, -1), new Cesium.Cartesian3()) });
+  v.scene.light = new Cesium.DirectionalLight({
+    direction: Cesium.Cartesian3.normalize(new Cesium.Cartesian3(1, 1, -1), new Cesium.Cartesian3()),
+  });
   const centre = Cesium.Cartesian3.fromDegrees(lon, lat, 1000);
   v.camera.lookAt(centre, new Cesium.HeadingPitchRange(Cesium.Math.toRadians(20), Cesium.Math.toRadians(-35), range));
   await sleep(500);
@@ -102,13 +114,20 @@ window.cesiumTilesetView = async (url, farther) => {
     await until(() => tileset.tilesLoaded, 90_000, what);
     await sleep(300);
     const s = tileset.statistics;
-    return { visited: s.visited, selected: s.selected, loaded: s.numberOfLoadedTilesTotal, requests: s.numberOfTilesWithContentReady };
+    return {
+      visited: s.visited,
+      selected: s.selected,
+      loaded: s.numberOfLoadedTilesTotal,
+      requests: s.numberOfTilesWithContentReady,
+    };
   };
   await v.zoomTo(tileset);
   const framed = await settle('the tiles of the zoomTo view');
   v.camera.moveBackward(Cesium.Cartesian3.distance(v.camera.positionWC, tileset.boundingSphere.center) * (farther - 1));
   const far = await settle('the tiles of the farther view');
-  v.camera.moveForward(Cesium.Cartesian3.distance(v.camera.positionWC, tileset.boundingSphere.center) * (1 - 1 / farther));
+  v.camera.moveForward(
+    Cesium.Cartesian3.distance(v.camera.positionWC, tileset.boundingSphere.center) * (1 - 1 / farther),
+  );
   await settle('the tiles of the zoomTo view again');
   return { framed, far, failed, topError: tileset.root.geometricError };
 };
@@ -137,7 +156,12 @@ window.threeStream = async (url, { quantizedMesh, lonLat: [lon, lat], range, fin
   tiles.addEventListener('load-error', (e) => errors.push(`${e.url}: ${e.error?.message ?? e.error}`));
   tiles.addEventListener('load-model', ({ tile }) => loaded.set(tile.content?.uri ?? '?', tile.geometricError));
   // The camera above the point, on its ellipsoid normal, looking down, north up.
-  const target = tiles.ellipsoid.getCartographicToPosition((lat * Math.PI) / 180, (lon * Math.PI) / 180, 0, new THREE.Vector3());
+  const target = tiles.ellipsoid.getCartographicToPosition(
+    (lat * Math.PI) / 180,
+    (lon * Math.PI) / 180,
+    0,
+    new THREE.Vector3(),
+  );
   tiles.ellipsoid.getCartographicToPosition((lat * Math.PI) / 180, (lon * Math.PI) / 180, range, camera.position);
   camera.up.set(0, 0, 1);
   camera.lookAt(target);
@@ -145,7 +169,8 @@ window.threeStream = async (url, { quantizedMesh, lonLat: [lon, lat], range, fin
     let calm = 0;
     const end = performance.now() + 90_000;
     while (calm < 10) {
-      if (performance.now() > end) throw new Error(`timed out streaming ${what}: ${JSON.stringify(tiles.stats)}, ${loaded.size} loaded`);
+      if (performance.now() > end)
+        throw new Error(`timed out streaming ${what}: ${JSON.stringify(tiles.stats)}, ${loaded.size} loaded`);
       camera.updateMatrixWorld();
       tiles.setCamera(camera);
       tiles.setResolutionFromRenderer(camera, renderer);

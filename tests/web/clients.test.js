@@ -20,9 +20,15 @@ import { files } from '../js/dir-files.js';
 // A 257 x 257 DEM whose root tile (4 tiles of 64 cells across) is the zoom-10 geodetic tile x 1813,
 // 310 rows from the north (near Mount Fuji): 180 / 2^18 degrees (about 76 m) per cell, about 2.3 km
 // of relief. RLOD_CLIENTS_SEED picks another terrain.
-const Z0 = 10, X0 = 1813, ROW0 = 310, SIZE = 257, TILE = 64, MAX_ERROR = 2;
+const Z0 = 10,
+  X0 = 1813,
+  ROW0 = 310,
+  SIZE = 257,
+  TILE = 64,
+  MAX_ERROR = 2;
 const STEP = 180 / 2 ** 18;
-const WEST = -180 + X0 * (180 / 2 ** Z0), NORTH = 90 - ROW0 * (180 / 2 ** Z0);
+const WEST = -180 + X0 * (180 / 2 ** Z0),
+  NORTH = 90 - ROW0 * (180 / 2 ** Z0);
 const SEED = Number(process.env.RLOD_CLIENTS_SEED ?? 31);
 const LEVELS = 3; // 256 cells = 64 * 2^2: levels 0..2, zooms 10..12
 const MAX_ZOOM = Z0 + LEVELS - 1;
@@ -30,11 +36,28 @@ const MAX_ZOOM = Z0 + LEVELS - 1;
 const root = `${repo}test-results/clients/`; // under the served folder (the repository), gitignored
 const dem = terrain(SIZE, SIZE, SEED, 2300);
 let server, browser, page;
-const failedRequests = [], problems = [];
+const failedRequests = [],
+  problems = [];
 let qm; // per zoom { error, quantization } from the written .terrain files
 
 function cli(out, ...more) {
-  const r = spawnSync(process.execPath, [`${repo}bin/restricted-lod.js`, 'tiles', join(root, 'dem.tif'), out, '--tile-size', String(TILE), '--max-error', String(MAX_ERROR), '--workers', '2', ...more], { encoding: 'utf8' });
+  const r = spawnSync(
+    process.execPath,
+    [
+      `${repo}bin/restricted-lod.js`,
+      'tiles',
+      join(root, 'dem.tif'),
+      out,
+      '--tile-size',
+      String(TILE),
+      '--max-error',
+      String(MAX_ERROR),
+      '--workers',
+      '2',
+      ...more,
+    ],
+    { encoding: 'utf8' },
+  );
   if (r.status !== 0) throw new Error(`CLI failed (${r.status}): ${r.stderr.slice(-2000)}`);
 }
 
@@ -72,26 +95,52 @@ beforeAll(async () => {
   cli(join(root, 'qm'), '--format', 'quantized-mesh');
   cli(join(root, '3dt'));
   qm = layerFigures(join(root, 'qm'));
-  await build({ entryPoints: [`${repo}tests/web/clients-page.js`], bundle: true, format: 'esm', outfile: join(root, 'clients-page.js'), logLevel: 'error' });
-  writeFileSync(join(root, 'index.html'), `<!doctype html><html><head><meta charset="utf-8">
+  await build({
+    entryPoints: [`${repo}tests/web/clients-page.js`],
+    bundle: true,
+    format: 'esm',
+    outfile: join(root, 'clients-page.js'),
+    logLevel: 'error',
+  });
+  writeFileSync(
+    join(root, 'index.html'),
+    `<!doctype html><html><head><meta charset="utf-8">
 <script>window.CESIUM_BASE_URL = '/node_modules/cesium/Build/Cesium/';</script>
 <script src="/node_modules/cesium/Build/Cesium/Cesium.js"></script>
 <link rel="stylesheet" href="/node_modules/cesium/Build/Cesium/Widgets/widgets.css">
 <style>html, body, #view { margin: 0; width: 100%; height: 100%; overflow: hidden }</style></head>
-<body><div id="view"></div><script type="module" src="clients-page.js"></script></body></html>`);
+<body><div id="view"></div><script type="module" src="clients-page.js"></script></body></html>`,
+  );
   server = await serveFolder(repo);
   browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--headless', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+    args: [
+      '--no-sandbox',
+      '--headless',
+      '--disable-gpu',
+      '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+      '--disable-quic',
+    ],
   });
   page = await browser.newPage({ viewport: { width: 800, height: 560 } });
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.context().on('requestfailed', (r) => failedRequests.push(`${r.failure()?.errorText} ${r.url()}`));
-  page.context().on('response', (r) => { if (r.status() >= 400) failedRequests.push(`${r.status()} ${r.url()}`); });
+  page.context().on('response', (r) => {
+    if (r.status() >= 400) failedRequests.push(`${r.status()} ${r.url()}`);
+  });
   // Anything not from our server would be the network: refused, and reported as a failed request.
-  await page.route((url) => !url.href.startsWith(server.url), (route) => route.abort());
+  await page.route(
+    (url) => !url.href.startsWith(server.url),
+    (route) => route.abort(),
+  );
   await page.goto(`${server.url}test-results/clients/index.html`);
   await page.waitForFunction(() => window.Cesium && window.threeStream, null, { timeout: 60_000 });
 }, 240_000);
@@ -113,21 +162,32 @@ const centre = lonLatOf((SIZE - 1) / 2, (SIZE - 1) / 2);
 
 function seeded(seed) {
   let s = seed >>> 0;
-  return () => ((s = (s * 1664525 + 1013904223) >>> 0) / 2 ** 32);
+  return () => (s = (s * 1664525 + 1013904223) >>> 0) / 2 ** 32;
 }
 
-test('CesiumJS (defaults) samples the quantized-mesh layer within maxError at the finest zoom and each zoom\'s error above', async () => {
+test("CesiumJS (defaults) samples the quantized-mesh layer within maxError at the finest zoom and each zoom's error above", async () => {
   const random = seeded(SEED * 7 + 1);
   // Not on the DEM's east column or south row: CesiumJS puts a point on a tile's east or south
   // border into the next tile, which does not exist there, and sampleTerrain asks for it anyway.
-  const picked = Array.from({ length: 300 }, () => [Math.floor(random() * (SIZE - 1)), Math.floor(random() * (SIZE - 1))]);
+  const picked = Array.from({ length: 300 }, () => [
+    Math.floor(random() * (SIZE - 1)),
+    Math.floor(random() * (SIZE - 1)),
+  ]);
   const zooms = Array.from({ length: LEVELS }, (_, l) => Z0 + l);
   const started = Date.now();
-  const r = await page.evaluate(([url, points, zs]) => window.cesiumSample(url, points, zs), [`${base()}qm/`, picked.map(([c, rr]) => lonLatOf(c, rr)), zooms]);
+  const r = await page.evaluate(
+    ([url, points, zs]) => window.cesiumSample(url, points, zs),
+    [`${base()}qm/`, picked.map(([c, rr]) => lonLatOf(c, rr)), zooms],
+  );
   const seconds = (Date.now() - started) / 1000;
   expect(r.requestMetadata).toBe(true); // CesiumJS's default, which broke on our old layers
   expect(r.errors).toEqual([]);
-  const worst = (heights) => Math.max(...picked.map(([c, rr], i) => (heights[i] === null ? Infinity : Math.abs(heights[i] - dem.heights[rr * SIZE + c]))));
+  const worst = (heights) =>
+    Math.max(
+      ...picked.map(([c, rr], i) =>
+        heights[i] === null ? Infinity : Math.abs(heights[i] - dem.heights[rr * SIZE + c]),
+      ),
+    );
   const figures = { seconds, mostDetailed: worst(r.mostDetailed), byZoom: {} };
   const finest = MAX_ERROR + qm[MAX_ZOOM].quantization + uvSlack(MAX_ZOOM) + 1e-3;
   expect(figures.mostDetailed).toBeLessThanOrEqual(finest);
@@ -136,7 +196,9 @@ test('CesiumJS (defaults) samples the quantized-mesh layer within maxError at th
     expect(figures.byZoom[z].worst).toBeLessThanOrEqual(qm[z].error + qm[z].quantization + uvSlack(z) + 1e-3);
   }
   // The finest zoom's tiles are what "most detailed" read: not a coarser tile that happens to be close.
-  expect(figures.mostDetailed).toBeLessThanOrEqual(qm[MAX_ZOOM].error + qm[MAX_ZOOM].quantization + uvSlack(MAX_ZOOM) + 1e-3);
+  expect(figures.mostDetailed).toBeLessThanOrEqual(
+    qm[MAX_ZOOM].error + qm[MAX_ZOOM].quantization + uvSlack(MAX_ZOOM) + 1e-3,
+  );
   console.log(`CesiumJS sampled heights, worst |h - DEM| at 300 samples: ${JSON.stringify(figures)}`);
   expect(failedRequests).toEqual([]);
   expect(problems).toEqual([]);
@@ -146,15 +208,22 @@ test('a CesiumJS Viewer draws the quantized-mesh terrain', async () => {
   // The probe is a sample off every tile border: CesiumJS's getHeight can miss a point on a corner
   // that several drawn tiles share.
   const probe = [100, 150];
-  const r = await page.evaluate(([url, c, p]) => window.cesiumTerrainView(url, c, 22_000, p), [`${base()}qm/`, centre, lonLatOf(...probe)]);
+  const r = await page.evaluate(
+    ([url, c, p]) => window.cesiumTerrainView(url, c, 22_000, p),
+    [`${base()}qm/`, centre, lonLatOf(...probe)],
+  );
   await page.screenshot({ path: `${shots}cesium-quantized-mesh.png` });
   expect(r.errors).toEqual([]);
   const truth = dem.heights[probe[1] * SIZE + probe[0]];
   // The globe's height there comes from a drawn tile of ours, within the coarsest zoom's error.
-  console.log(`CesiumJS Viewer: drew ${r.drawnLevels.length} tiles, zooms ${[...new Set(r.drawnLevels)].sort((a, b) => a - b).join(', ')}; height at the probe ${r.heightAtProbe}, the DEM's ${truth}`);
+  console.log(
+    `CesiumJS Viewer: drew ${r.drawnLevels.length} tiles, zooms ${[...new Set(r.drawnLevels)].sort((a, b) => a - b).join(', ')}; height at the probe ${r.heightAtProbe}, the DEM's ${truth}`,
+  );
   expect(r.drawnLevels.filter((z) => z >= Z0).length).toBeGreaterThan(0);
   expect(r.heightAtProbe).not.toBeNull();
-  expect(Math.abs(r.heightAtProbe - truth)).toBeLessThanOrEqual(qm[Z0].error + qm[Z0].quantization + uvSlack(Z0) + 1e-3);
+  expect(Math.abs(r.heightAtProbe - truth)).toBeLessThanOrEqual(
+    qm[Z0].error + qm[Z0].quantization + uvSlack(Z0) + 1e-3,
+  );
   expect(failedRequests).toEqual([]);
   expect(problems).toEqual([]);
 }, 180_000);
@@ -174,25 +243,41 @@ test('CesiumJS (defaults) loads the 3D Tiles tileset from the zoomTo view and fr
 test('3d-tiles-renderer streams the quantized-mesh layer (QuantizedMeshPlugin) and the 3D Tiles tileset', async () => {
   const ours = (uris) => uris.filter((u) => Number(u.split('/').at(-3)) >= Z0);
   const started = Date.now();
-  const terrainRun = await page.evaluate(([url, c]) => window.threeStream(url, { quantizedMesh: true, lonLat: c, range: 15_000, fineTarget: 0.01 }), [`${base()}qm/layer.json`, centre]);
+  const terrainRun = await page.evaluate(
+    ([url, c]) => window.threeStream(url, { quantizedMesh: true, lonLat: c, range: 15_000, fineTarget: 0.01 }),
+    [`${base()}qm/layer.json`, centre],
+  );
   const terrainSeconds = (Date.now() - started) / 1000;
   expect(terrainRun.errors).toEqual([]);
   expect(ours(terrainRun.byDefault).length).toBeGreaterThan(0); // through the fillers down to our root
   // With a small target, every tile of ours streams, each with the geometricerror its metadata carries.
-  const written = Object.keys(files(join(root, 'qm'))).filter((f) => f.endsWith('.terrain') && Number(f.split('/')[0]) >= Z0);
-  expect(ours(terrainRun.fine).map((u) => u.split('/').slice(-3).join('/')).sort()).toEqual(written.sort());
-  for (const [uri, error] of Object.entries(terrainRun.geometricErrors).filter(([u]) => Number(u.split('/').at(-3)) >= Z0)) {
+  const written = Object.keys(files(join(root, 'qm'))).filter(
+    (f) => f.endsWith('.terrain') && Number(f.split('/')[0]) >= Z0,
+  );
+  expect(
+    ours(terrainRun.fine)
+      .map((u) => u.split('/').slice(-3).join('/'))
+      .sort(),
+  ).toEqual(written.sort());
+  for (const [uri, error] of Object.entries(terrainRun.geometricErrors).filter(
+    ([u]) => Number(u.split('/').at(-3)) >= Z0,
+  )) {
     const d = decodeTerrain(new Uint8Array(readFileSync(join(root, 'qm', uri.split('/').slice(-3).join('/')))));
     expect(error).toBe(d.extensions.metadata.geometricerror);
   }
-  const tilesRun = await page.evaluate(([url, c]) => window.threeStream(url, { quantizedMesh: false, lonLat: c, range: 15_000, fineTarget: 0.01 }), [`${base()}3dt/tileset.json`, centre]);
+  const tilesRun = await page.evaluate(
+    ([url, c]) => window.threeStream(url, { quantizedMesh: false, lonLat: c, range: 15_000, fineTarget: 0.01 }),
+    [`${base()}3dt/tileset.json`, centre],
+  );
   const tilesSeconds = (Date.now() - started) / 1000 - terrainSeconds;
   expect(tilesRun.errors).toEqual([]);
   expect(tilesRun.byDefault.length).toBeGreaterThan(0);
   const glbs = Object.keys(files(join(root, '3dt'))).filter((f) => f.endsWith('.glb'));
   expect(tilesRun.fine.map((u) => u.replace(/^.*\/3dt\//, '')).sort()).toEqual(glbs.sort());
-  console.log(`3d-tiles-renderer: quantized-mesh ${terrainRun.byDefault.length} tiles at errorTarget ${terrainRun.defaultTarget}, ${terrainRun.fine.length} at 0.01 (${terrainSeconds.toFixed(1)} s); ` +
-    `3D Tiles ${tilesRun.byDefault.length} and ${tilesRun.fine.length} (${tilesSeconds.toFixed(1)} s)`);
+  console.log(
+    `3d-tiles-renderer: quantized-mesh ${terrainRun.byDefault.length} tiles at errorTarget ${terrainRun.defaultTarget}, ${terrainRun.fine.length} at 0.01 (${terrainSeconds.toFixed(1)} s); ` +
+      `3D Tiles ${tilesRun.byDefault.length} and ${tilesRun.fine.length} (${tilesSeconds.toFixed(1)} s)`,
+  );
   expect(failedRequests).toEqual([]);
   expect(problems).toEqual([]);
 }, 180_000);

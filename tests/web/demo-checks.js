@@ -19,12 +19,16 @@ export const rounding = (e) => (e >= 1000 ? 0.5 : 0.005 * e);
 
 /** Waits for a cut newer than the `after`-th one, answering the camera at rest (web/test-hooks.js). */
 export async function waitForCut(page, after) {
-  await page.waitForFunction((n) => window.__demo.cuts.length > n && window.__demo.cutSettled(), after, { timeout: 60_000, polling: 100 });
+  await page.waitForFunction((n) => window.__demo.cuts.length > n && window.__demo.cutSettled(), after, {
+    timeout: 60_000,
+    polling: 100,
+  });
   return page.evaluate(() => window.__demo.cuts.at(-1));
 }
 export const cutsShown = (page) => page.evaluate(() => window.__demo.cuts.length);
 /** Waits until the newest view has been answered and the camera is at rest. */
-export const waitForSettled = (page) => page.waitForFunction(() => window.__demo.cutSettled(), null, { timeout: 60_000, polling: 100 });
+export const waitForSettled = (page) =>
+  page.waitForFunction(() => window.__demo.cutSettled(), null, { timeout: 60_000, polling: 100 });
 
 /** Wheel notches over the view's centre: negative zooms in. Resolves with the new camera distance. */
 async function zoom(page, notches) {
@@ -40,7 +44,10 @@ async function zoom(page, notches) {
 /** The shown triangles checked by the tests' independent validator against level 0 of the shown mesh. */
 export async function validateShown(page) {
   const { positions, level0, shown } = await page.evaluate(() => window.__demo.shownMesh());
-  return validateLevel({ positions: typed(positions, Float32Array), stride: 3, indices: typed(level0, Uint32Array) }, typed(shown, Uint32Array));
+  return validateLevel(
+    { positions: typed(positions, Float32Array), stride: 3, indices: typed(level0, Uint32Array) },
+    typed(shown, Uint32Array),
+  );
 }
 
 /** Opens the page at `s.url` (fuji, the default sample) and checks the build it shows. */
@@ -56,7 +63,9 @@ export async function opensOnFuji(s) {
   // The theory panel and the level error fill in once the stats arrive (right after the levels).
   await page.waitForFunction(() => document.getElementById('fig-nodes').textContent !== '-', null, { timeout: 60_000 });
   expect(Number(await page.locator('#fig-nodes').textContent())).toBeGreaterThan(1); // DAG nodes / n
-  expect(Number(await page.locator('#fig-levels').textContent())).toBe(Number(await page.getByTestId('level-slider').getAttribute('max')) + 1);
+  expect(Number(await page.locator('#fig-levels').textContent())).toBe(
+    Number(await page.getByTestId('level-slider').getAttribute('max')) + 1,
+  );
   await expect(page.getByTestId('level-error').textContent()).resolves.toMatch(/^0(\.0+)? m$/); // level 0 is the input
   // The build ran in workers, one per core the browser reports, each with its bar while it built.
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
@@ -72,7 +81,10 @@ export async function scrubsToCoarsest(s) {
   const slider = page.getByTestId('level-slider');
   const last = Number(await slider.getAttribute('max'));
   // Step through every level with the keyboard (the page's arrow keys), then back, to time switches.
-  await page.evaluate(() => { window.__demo.switchTimes.length = 0; document.activeElement?.blur(); });
+  await page.evaluate(() => {
+    window.__demo.switchTimes.length = 0;
+    document.activeElement?.blur();
+  });
   for (let i = 0; i < last; i++) await page.keyboard.press('ArrowRight');
   expect(await s.text('level-label')).toMatch(new RegExp(`^${last}\\b`));
   for (let i = 0; i < last; i++) await page.keyboard.press('ArrowLeft');
@@ -80,8 +92,10 @@ export async function scrubsToCoarsest(s) {
   const sorted = [...times].sort((a, b) => a - b);
   const median = sorted[sorted.length >> 1];
   const revisits = times.slice(last).sort((a, b) => a - b); // second pass: index buffers already on the GPU
-  console.log(`fuji level switch (CPU side, software GL): median ${median.toFixed(2)} ms, max ${sorted.at(-1).toFixed(2)} ms ` +
-    `over ${times.length} switches; revisits max ${revisits.at(-1).toFixed(2)} ms`);
+  console.log(
+    `fuji level switch (CPU side, software GL): median ${median.toFixed(2)} ms, max ${sorted.at(-1).toFixed(2)} ms ` +
+      `over ${times.length} switches; revisits max ${revisits.at(-1).toFixed(2)} ms`,
+  );
   expect(median).toBeLessThan(16); // the goal is <= 16 ms per switch on fuji
   // The slider itself, as a user drags it.
   await slider.focus();
@@ -97,7 +111,9 @@ export async function scrubsToCoarsest(s) {
 export async function viewDependentCut(s) {
   const { page } = s;
   const before = await s.builds();
-  await page.evaluate(() => { window.__demo.maxError = null; });
+  await page.evaluate(() => {
+    window.__demo.maxError = null;
+  });
   await page.getByTestId('sample-select').selectOption('fuji');
   await s.waitForBuild(before);
   await page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000 });
@@ -146,7 +162,9 @@ export async function viewDependentCut(s) {
   await waitForCut(page, m);
   const far = await s.count('triangle-count');
   expect(far).toBeLessThan(start);
-  console.log(`fuji view mode, 1 px: ${start} triangles at the start (distance ${d0.toFixed(0)}), ${near} closer (${d1.toFixed(0)}), ${far} farther (${d2.toFixed(0)})`);
+  console.log(
+    `fuji view mode, 1 px: ${start} triangles at the start (distance ${d0.toFixed(0)}), ${near} closer (${d1.toFixed(0)}), ${far} farther (${d2.toFixed(0)})`,
+  );
   await s.shot('8d-view-mode-farther-wireframe');
 
   // A coarser tolerance: fewer triangles for the same camera.
@@ -203,11 +221,17 @@ export async function errorBoundCut(s) {
     const triangles = await s.count('triangle-count');
     expect(triangles).toBe(cut.triangleCount);
     let level = 0; // the coarsest whole level within the bound (levelForError)
-    maxError.forEach((e, i) => { if (e <= bound) level = i; });
+    maxError.forEach((e, i) => {
+      if (e <= bound) level = i;
+    });
     expect(triangles).toBeLessThanOrEqual(levels[level]);
     expect(levels).not.toContain(triangles);
-    expect(await s.text('cut-note')).toMatch(new RegExp(`level ${level}, has ${levels[level].toLocaleString('en-US')} triangles`));
-    console.log(`fuji error-bound cut, ${bound} m: ${triangles} triangles, max error ${cut.maxError.toFixed(2)} m, extract ${cut.ms.toFixed(1)} ms; level ${level} within it: ${levels[level]} triangles`);
+    expect(await s.text('cut-note')).toMatch(
+      new RegExp(`level ${level}, has ${levels[level].toLocaleString('en-US')} triangles`),
+    );
+    console.log(
+      `fuji error-bound cut, ${bound} m: ${triangles} triangles, max error ${cut.maxError.toFixed(2)} m, extract ${cut.ms.toFixed(1)} ms; level ${level} within it: ${levels[level]} triangles`,
+    );
   }
   expect(await validateShown(page)).toBe('');
   await s.shot('9-error-bound-mode');
@@ -215,7 +239,8 @@ export async function errorBoundCut(s) {
 }
 
 export const lastLevel = async (page) => Number(await page.getByTestId('level-slider').getAttribute('max'));
-export const waitForStats = (page) => page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000, polling: 100 });
+export const waitForStats = (page) =>
+  page.waitForFunction(() => window.__demo.maxError, null, { timeout: 60_000, polling: 100 });
 
 /** Opens the page on the bunny sample: surface mode, with the planar-only parts off. */
 export async function bunnyInSurfaceMode(s) {
@@ -225,7 +250,9 @@ export async function bunnyInSurfaceMode(s) {
   await waitForStats(page);
   expect(await page.evaluate(() => window.__demo.lastBuild.mode)).toBe('surface');
   const { buildMs, extractMs } = await page.evaluate(() => window.__demo.lastBuild);
-  console.log(`bunny in the page's worker: build ${buildMs.toFixed(0)} ms, levels extracted in ${extractMs.toFixed(0)} ms`);
+  console.log(
+    `bunny in the page's worker: build ${buildMs.toFixed(0)} ms, levels extracted in ${extractMs.toFixed(0)} ms`,
+  );
   await expect(page.locator('#mesh-info').textContent()).resolves.toMatch(/Stanford bunny.*surface mode/);
   expect(await s.count('vertex-count')).toBe(34_834); // the vertices its triangles use
   expect(await s.count('triangle-count')).toBe(69_451);
@@ -234,7 +261,11 @@ export async function bunnyInSurfaceMode(s) {
   expect(await page.getByTestId('surface-note').isVisible()).toBe(true);
   expect(await page.locator('#exaggeration').isDisabled()).toBe(true);
   await expect(page.locator('#level-error-label').textContent()).resolves.toMatch(/error bound/);
-  await page.waitForFunction(() => /planar mode/.test(document.querySelector('[data-testid=martini-note]').textContent), null, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => /planar mode/.test(document.querySelector('[data-testid=martini-note]').textContent),
+    null,
+    { timeout: 60_000 },
+  );
   expect(await page.locator('[data-testid=error-chart] path.martini').count()).toBe(0);
   expect(await page.evaluate(() => window.__demo.look)).toEqual({ source: 'plain', textured: false });
   await s.shot('1-bunny');
@@ -311,9 +342,11 @@ export async function streamsBundledTileset(s) {
   const nearTiles = near.loaded;
   expect(near.loaded).toBeGreaterThan(first.loaded);
   await s.shot('tileset-4-closer-8px');
-  console.log(`bundled tileset: first view in ${firstMs} ms: ${first.loaded} tiles loaded, ${first.shown} shown, ${first.triangles} triangles at 8 px; ` +
-    `2 px: ${fine.loaded} loaded, ${fine.shown} shown, ${fine.triangles} triangles; 64 px: ${coarse.shown} shown, ${coarse.triangles} triangles; ` +
-    `closer at 8 px: ${nearTiles} loaded, ${near.shown} shown, ${near.triangles} triangles`);
+  console.log(
+    `bundled tileset: first view in ${firstMs} ms: ${first.loaded} tiles loaded, ${first.shown} shown, ${first.triangles} triangles at 8 px; ` +
+      `2 px: ${fine.loaded} loaded, ${fine.shown} shown, ${fine.triangles} triangles; 64 px: ${coarse.shown} shown, ${coarse.triangles} triangles; ` +
+      `closer at 8 px: ${nearTiles} loaded, ${near.shown} shown, ${near.triangles} triangles`,
+  );
   return { first, fine, coarse, near };
 }
 
@@ -331,9 +364,20 @@ async function openWhenAlone(s) {
 export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   const { page } = s;
   await openWhenAlone(s);
-  await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
-  await page.getByTestId('file-input').setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
-  await page.waitForFunction(() => window.__demo.tileset?.source === 'memory' || document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 180_000, polling: 100 });
+  await page.evaluate(() => {
+    window.__demo.tileset = null;
+    window.__demo.demTiled = null;
+  });
+  await page
+    .getByTestId('file-input')
+    .setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
+  await page.waitForFunction(
+    () =>
+      window.__demo.tileset?.source === 'memory' ||
+      document.querySelector('[data-testid=status]').textContent.startsWith('error'),
+    null,
+    { timeout: 180_000, polling: 100 },
+  );
   const status = await s.text('status');
   if (status === 'error') throw new Error(await page.getByTestId('message').textContent());
   const tiled = await page.evaluate(() => window.__demo.demTiled);
@@ -348,7 +392,9 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   expect(stats.shown).toBeGreaterThan(0);
   expect(stats.triangles).toBeGreaterThan(100);
   await expectHud(s, stats);
-  await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(new RegExp(`dem\\.tif: .* ${expectedTiles} tiles .*tiled in ${tiled.workers} workers .*streamed from memory`));
+  await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(
+    new RegExp(`dem\\.tif: .* ${expectedTiles} tiles .*tiled in ${tiled.workers} workers .*streamed from memory`),
+  );
   await s.shot('tileset-5-geotiff');
   // Closer and at a finer error, the finer tiles come in, from memory too (from afar the root's
   // 4 m error is under a pixel).
@@ -358,8 +404,10 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   expect(fine.loaded).toBeGreaterThan(stats.loaded);
   expect(fine.shown).toBeGreaterThan(stats.shown);
   await page.getByTestId('tileset-error').fill('8');
-  console.log(`GeoTIFF tiled in the page: ${tiled.tiles} tiles, ${tiled.triangles} triangles in ${tiled.workers} workers, ${tiled.ms.toFixed(0)} ms; ` +
-    `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px and closer`);
+  console.log(
+    `GeoTIFF tiled in the page: ${tiled.tiles} tiles, ${tiled.triangles} triangles in ${tiled.workers} workers, ${tiled.ms.toFixed(0)} ms; ` +
+      `streamed from memory: ${stats.loaded} loaded, ${stats.shown} shown, ${stats.triangles} triangles drawn at 8 px, ${fine.loaded} loaded, ${fine.shown} shown at 1 px and closer`,
+  );
   return { tiled, stats };
 }
 
@@ -371,18 +419,37 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
 export async function refusesDamagedDem(s, tiffBytes, pngBytes) {
   const { page } = s;
   await openWhenAlone(s);
-  await page.evaluate(() => { window.__demo.tileset = null; window.__demo.demTiled = null; });
+  await page.evaluate(() => {
+    window.__demo.tileset = null;
+    window.__demo.demTiled = null;
+  });
   const status = () => s.text('status');
-  await page.getByTestId('file-input').setInputFiles({ name: 'cut.tif', mimeType: 'image/tiff', buffer: Buffer.from(tiffBytes) });
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent.startsWith('error'), null, { timeout: 60_000, polling: 100 });
+  await page
+    .getByTestId('file-input')
+    .setInputFiles({ name: 'cut.tif', mimeType: 'image/tiff', buffer: Buffer.from(tiffBytes) });
+  await page.waitForFunction(
+    () => document.querySelector('[data-testid=status]').textContent.startsWith('error'),
+    null,
+    { timeout: 60_000, polling: 100 },
+  );
   const message = await page.getByTestId('message').textContent();
-  expect(message).toMatch(/^cut\.tif could not be tiled: buildTiles: cut\.tif is truncated: (strip|tile) [\d,]+ of [\d,]+ ends at byte [\d,]+ but the file has [\d,]+ bytes$/);
+  expect(message).toMatch(
+    /^cut\.tif could not be tiled: buildTiles: cut\.tif is truncated: (strip|tile) [\d,]+ of [\d,]+ ends at byte [\d,]+ but the file has [\d,]+ bytes$/,
+  );
   expect(await page.getByTestId('message').isVisible()).toBe(true);
   expect(await page.evaluate(() => window.__demo.demTiled)).toBeNull();
   await s.shot('tileset-6-damaged-geotiff');
   const before = await s.builds();
-  await page.getByTestId('file-input').setInputFiles({ name: 'cut.png', mimeType: 'image/png', buffer: Buffer.from(pngBytes) });
-  await page.waitForFunction(() => /error/.test(document.querySelector('[data-testid=status]').textContent) && /cut\.png/.test(document.querySelector('[data-testid=message]').textContent), null, { timeout: 60_000, polling: 100 });
+  await page
+    .getByTestId('file-input')
+    .setInputFiles({ name: 'cut.png', mimeType: 'image/png', buffer: Buffer.from(pngBytes) });
+  await page.waitForFunction(
+    () =>
+      /error/.test(document.querySelector('[data-testid=status]').textContent) &&
+      /cut\.png/.test(document.querySelector('[data-testid=message]').textContent),
+    null,
+    { timeout: 60_000, polling: 100 },
+  );
   expect(await s.builds()).toBe(before);
   expect(await status()).toMatch(/error/);
 }
@@ -401,7 +468,9 @@ async function colourfulness(page) {
 /** Opens the bundled tileset from the sample picker and checks that it is framed, coloured and named alone. */
 async function tilesetAfter(s, what) {
   const { page } = s;
-  await page.evaluate(() => { window.__demo.tileset = null; });
+  await page.evaluate(() => {
+    window.__demo.tileset = null;
+  });
   await page.getByTestId('sample-select').selectOption('tileset');
   await page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
   const stats = await waitForTilesetIdle(page);
@@ -418,7 +487,8 @@ async function tilesetAfter(s, what) {
   expect(view.materials).toBeGreaterThan(0);
   expect(view.coloured).toBe(view.materials);
   // The panel names the tileset only; the colour box works.
-  for (const id of ['#mesh-info', '#errors-section', '#theory-section']) expect(await page.locator(id).isHidden()).toBe(true);
+  for (const id of ['#mesh-info', '#errors-section', '#theory-section'])
+    expect(await page.locator(id).isHidden()).toBe(true);
   expect(await page.getByTestId('surface-note').isHidden()).toBe(true);
   expect(await page.getByTestId('colour-toggle').isEnabled()).toBe(true);
   await expect(page.getByTestId('tileset-info').textContent()).resolves.toMatch(/2049 x 2049/);
@@ -450,8 +520,10 @@ export async function tilesetLooksLikeMeshMode(s) {
   await s.waitForBuild(builds);
   const afterSpot = await tilesetAfter(s, 'spot');
   expect(afterSpot.colourfulness).toBeGreaterThan(grey * 1.5);
-  console.log(`tileset mode: after fuji ${afterFuji.stats.shown} tiles shown, distance ${(afterFuji.view.distance / afterFuji.view.radius).toFixed(2)} radii, ` +
-    `colourfulness ${afterFuji.colourfulness.toFixed(3)} (box unchecked ${grey.toFixed(3)}); after Spot ${afterSpot.stats.shown} shown, ` +
-    `${(afterSpot.view.distance / afterSpot.view.radius).toFixed(2)} radii, colourfulness ${afterSpot.colourfulness.toFixed(3)}`);
+  console.log(
+    `tileset mode: after fuji ${afterFuji.stats.shown} tiles shown, distance ${(afterFuji.view.distance / afterFuji.view.radius).toFixed(2)} radii, ` +
+      `colourfulness ${afterFuji.colourfulness.toFixed(3)} (box unchecked ${grey.toFixed(3)}); after Spot ${afterSpot.stats.shown} shown, ` +
+      `${(afterSpot.view.distance / afterSpot.view.radius).toFixed(2)} radii, colourfulness ${afterSpot.colourfulness.toFixed(3)}`,
+  );
   return { afterFuji, afterSpot, grey };
 }

@@ -24,12 +24,15 @@ const shownLevel = () => checks.shownLevel(session);
 const shownError = () => checks.shownError(session);
 const { rounding } = checks;
 /** Waits for Martini's measured series (it follows the stats, measured in the worker). */
-const waitForMartini = () => page.waitForFunction((sel) => document.querySelectorAll(`${sel} path.martini`).length > 3,
-  chart, { timeout: READY_MS, polling: 250 });
+const waitForMartini = () =>
+  page.waitForFunction((sel) => document.querySelectorAll(`${sel} path.martini`).length > 3, chart, {
+    timeout: READY_MS,
+    polling: 250,
+  });
 
 test('opens on fuji with the hierarchy built', () => checks.opensOnFuji(session));
 
-test('the level error is the build\'s measured figure, with its unit, at every level', async () => {
+test("the level error is the build's measured figure, with its unit, at every level", async () => {
   const maxError = await page.evaluate(() => window.__demo.maxError);
   const last = Number(await page.getByTestId('level-slider').getAttribute('max'));
   expect(maxError).toHaveLength(last + 1);
@@ -51,7 +54,8 @@ test('the error chart has a point per level, rings the shown one, and a click se
   const maxError = await page.evaluate(() => window.__demo.maxError);
   const dots = page.locator(`${chart} circle.ours`);
   await expect(dots.count()).resolves.toBe(maxError.length);
-  const current = async () => page.locator(`${chart} circle.ours.current`).evaluateAll((els) => els.map((e) => Number(e.dataset.level)));
+  const current = async () =>
+    page.locator(`${chart} circle.ours.current`).evaluateAll((els) => els.map((e) => Number(e.dataset.level)));
   expect(await current()).toEqual([await shownLevel()]);
   // Martini's series: measured in the worker after the build, for fuji padded to 513^2.
   await waitForMartini();
@@ -185,7 +189,10 @@ test('loads a grey-scale heightmap through the file input', async () => {
 });
 
 test('loads STL (a triangle soup, welded) and PLY meshes, and a dropped file', async () => {
-  for (const [name, body] of [['bump.stl', stlText(33)], ['bump.ply', plyText(33)]]) {
+  for (const [name, body] of [
+    ['bump.stl', stlText(33)],
+    ['bump.ply', plyText(33)],
+  ]) {
     writeFileSync(`${shots}${name}`, body);
     const before = await builds();
     await page.getByTestId('file-input').setInputFiles(`${shots}${name}`);
@@ -222,10 +229,20 @@ test('a closed mesh (not a height field) builds in surface mode; a terrain after
   expect(await page.getByTestId('cut-mode').isDisabled()).toBe(false);
   expect(await page.getByTestId('surface-note').isVisible()).toBe(false);
   // Not a grid: our series only, and a note saying why Martini is missing.
-  await page.waitForFunction(() => /Martini is not shown: it needs a height grid/.test(document.querySelector('[data-testid=martini-note]').textContent),
-    null, { timeout: READY_MS, polling: 250 });
+  await page.waitForFunction(
+    () =>
+      /Martini is not shown: it needs a height grid/.test(
+        document.querySelector('[data-testid=martini-note]').textContent,
+      ),
+    null,
+    { timeout: READY_MS, polling: 250 },
+  );
   const levels = Number(await page.getByTestId('level-slider').getAttribute('max')) + 1;
-  await page.waitForFunction(([sel, n]) => document.querySelectorAll(`${sel} circle.ours`).length === n, [chart, levels], { timeout: READY_MS });
+  await page.waitForFunction(
+    ([sel, n]) => document.querySelectorAll(`${sel} circle.ours`).length === n,
+    [chart, levels],
+    { timeout: READY_MS },
+  );
   expect(await page.locator(`${chart} path.martini`).count()).toBe(0);
   await shot('7-random-points');
 });
@@ -236,16 +253,19 @@ const waitForCut = (after) => checks.waitForCut(page, after);
 const cutsShown = () => checks.cutsShown(page);
 const waitForSettled = () => checks.waitForSettled(page);
 
-test('view-dependent mode: a valid cut that gets finer as the camera comes closer and coarser as it leaves', () => checks.viewDependentCut(session));
+test('view-dependent mode: a valid cut that gets finer as the camera comes closer and coarser as it leaves', () =>
+  checks.viewDependentCut(session));
 
 test('view-dependent mode: frames per second while orbiting fuji at 1 px', async () => {
   // The framing a visitor starts with (where the previous test may have left the camera already).
   await page.evaluate(() => window.__demo.frameCamera());
   await waitForSettled();
   const orbit = await page.evaluate(() => window.__demo.orbit(4000, 90));
-  console.log(`fuji view mode orbit (pixelError 1, software GL): ${orbit.fps.toFixed(1)} fps over ${orbit.frames} frames in ${orbit.seconds.toFixed(1)} s; ` +
-    `${orbit.cuts} cuts shown, cut.update median ${orbit.medianCutMs.toFixed(1)} ms in the worker, round trip median ${orbit.medianRoundTripMs.toFixed(0)} ms; ` +
-    `${orbit.triangles[0]}-${orbit.triangles[1]} triangles`);
+  console.log(
+    `fuji view mode orbit (pixelError 1, software GL): ${orbit.fps.toFixed(1)} fps over ${orbit.frames} frames in ${orbit.seconds.toFixed(1)} s; ` +
+      `${orbit.cuts} cuts shown, cut.update median ${orbit.medianCutMs.toFixed(1)} ms in the worker, round trip median ${orbit.medianRoundTripMs.toFixed(0)} ms; ` +
+      `${orbit.triangles[0]}-${orbit.triangles[1]} triangles`,
+  );
   expect(orbit.frames).toBeGreaterThan(2);
   expect(orbit.cuts).toBeGreaterThan(1);
   expect(orbit.medianCutMs).toBeLessThan(orbit.medianRoundTripMs + 1);
@@ -269,19 +289,25 @@ test('view-dependent mode: frames per second while orbiting fuji at 1 px', async
   await page.getByTestId('level-slider').fill('0');
   const levelTriangles = await count('triangle-count');
   const whole = await page.evaluate(() => window.__demo.orbit(4000, 90));
-  console.log(`fuji levels mode orbit at level 0 (${levelTriangles} triangles): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`);
+  console.log(
+    `fuji levels mode orbit at level 0 (${levelTriangles} triangles): ${whole.fps.toFixed(1)} fps over ${whole.frames} frames`,
+  );
   expect(orbit.triangles[1]).toBeLessThan(levelTriangles / 4);
   expect(orbit.fps).toBeGreaterThan(0.8 * whole.fps);
 });
 
-test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', () => checks.errorBoundCut(session));
+test('error-bound mode: the coarsest cut within the typed bound, coarser than the level within it', () =>
+  checks.errorBoundCut(session));
 
 /** Picks the fractal sample at 2049 x 2049 (about a minute to build here) and waits until it builds. */
 async function startLongBuild() {
   await page.getByTestId('sample-select').selectOption('fractal');
   await page.getByTestId('sample-size').selectOption('2049');
-  await page.waitForFunction(() => /^building\.\.\. round [1-9]/.test(document.querySelector('[data-testid=status]').textContent),
-    null, { timeout: READY_MS, polling: 100 });
+  await page.waitForFunction(
+    () => /^building\.\.\. round [1-9]/.test(document.querySelector('[data-testid=status]').textContent),
+    null,
+    { timeout: READY_MS, polling: 100 },
+  );
   expect(await page.getByTestId('cancel-build').isVisible()).toBe(true);
 }
 
@@ -323,7 +349,9 @@ test('a build worker that dies mid-build leaves the page working, and it builds 
   // It crashes: the page hears of it (the worker's error event).
   await startLongBuild();
   expect(await page.evaluate(() => window.__demo.killBuildWorker())).toBe(true);
-  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent === 'error', null, { timeout: 10_000 });
+  await page.waitForFunction(() => document.querySelector('[data-testid=status]').textContent === 'error', null, {
+    timeout: 10_000,
+  });
   expect(await text('message')).toMatch(/worker failed: simulated crash.*still shown/);
   expect(await page.getByTestId('cancel-build').isVisible()).toBe(false);
   await expectFujiUsable();

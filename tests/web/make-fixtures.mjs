@@ -10,22 +10,29 @@ import { PNG } from 'pngjs';
 const fixtures = new URL('../../fixtures/', import.meta.url);
 
 function hill(u, v) {
-  return Math.exp(-((u - 0.4) ** 2 + (v - 0.55) ** 2) / 0.05) + 0.35 * Math.exp(-((u - 0.75) ** 2 + (v - 0.25) ** 2) / 0.02) +
-    0.05 * Math.sin(12 * u) * Math.cos(9 * v);
+  return (
+    Math.exp(-((u - 0.4) ** 2 + (v - 0.55) ** 2) / 0.05) +
+    0.35 * Math.exp(-((u - 0.75) ** 2 + (v - 0.25) ** 2) / 0.02) +
+    0.05 * Math.sin(12 * u) * Math.cos(9 * v)
+  );
 }
 
 function terrainObj(side = 49) {
   const lines = ['# 49x49 synthetic terrain, y is up (x, z horizontal)', 'o terrain'];
   for (let j = 0; j < side; j++) {
     for (let i = 0; i < side; i++) {
-      const u = i / (side - 1), v = j / (side - 1);
+      const u = i / (side - 1),
+        v = j / (side - 1);
       lines.push(`v ${(u * 100).toFixed(3)} ${(hill(u, v) * 20).toFixed(3)} ${(v * 100).toFixed(3)}`);
     }
   }
   const id = (i, j) => j * side + i + 1; // OBJ is 1-based
   for (let j = 0; j < side - 1; j++) {
     for (let i = 0; i < side - 1; i++) {
-      lines.push(`f ${id(i, j)} ${id(i, j + 1)} ${id(i + 1, j)}`, `f ${id(i + 1, j)} ${id(i, j + 1)} ${id(i + 1, j + 1)}`);
+      lines.push(
+        `f ${id(i, j)} ${id(i, j + 1)} ${id(i + 1, j)}`,
+        `f ${id(i + 1, j)} ${id(i, j + 1)} ${id(i + 1, j + 1)}`,
+      );
     }
   }
   return lines.join('\n') + '\n';

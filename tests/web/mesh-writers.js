@@ -5,14 +5,18 @@ function grid(side) {
   const v = [];
   for (let j = 0; j < side; j++) {
     for (let i = 0; i < side; i++) {
-      const u = i / (side - 1), w = j / (side - 1);
+      const u = i / (side - 1),
+        w = j / (side - 1);
       v.push([u * 10, w * 10, 3 * Math.exp(-((u - 0.5) ** 2 + (w - 0.5) ** 2) / 0.08)]);
     }
   }
   const f = [];
   for (let j = 0; j < side - 1; j++) {
     for (let i = 0; i < side - 1; i++) {
-      const a = j * side + i, b = a + 1, c = a + side, d = c + 1;
+      const a = j * side + i,
+        b = a + 1,
+        c = a + side,
+        d = c + 1;
       f.push([a, b, d], [a, d, c]);
     }
   }
@@ -34,12 +38,21 @@ export function stlText(side) {
 
 export function plyText(side) {
   const { v, f } = grid(side);
-  return [
-    'ply', 'format ascii 1.0', `element vertex ${v.length}`, 'property float x', 'property float y', 'property float z',
-    `element face ${f.length}`, 'property list uchar int vertex_indices', 'end_header',
-    ...v.map((p) => p.map((x) => x.toFixed(5)).join(' ')),
-    ...f.map((t) => `3 ${t.join(' ')}`),
-  ].join('\n') + '\n';
+  return (
+    [
+      'ply',
+      'format ascii 1.0',
+      `element vertex ${v.length}`,
+      'property float x',
+      'property float y',
+      'property float z',
+      `element face ${f.length}`,
+      'property list uchar int vertex_indices',
+      'end_header',
+      ...v.map((p) => p.map((x) => x.toFixed(5)).join(' ')),
+      ...f.map((t) => `3 ${t.join(' ')}`),
+    ].join('\n') + '\n'
+  );
 }
 
 /**
@@ -48,20 +61,55 @@ export function plyText(side) {
  * Returns { text, vertices }.
  */
 export function sphereObj(depth = 3) {
-  const v = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]];
-  let f = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
-  const unit = (p) => { const l = Math.hypot(...p); return p.map((x) => x / l); };
+  const v = [
+    [1, 0, 0],
+    [-1, 0, 0],
+    [0, 1, 0],
+    [0, -1, 0],
+    [0, 0, 1],
+    [0, 0, -1],
+  ];
+  let f = [
+    [0, 2, 4],
+    [2, 1, 4],
+    [1, 3, 4],
+    [3, 0, 4],
+    [2, 0, 5],
+    [1, 2, 5],
+    [3, 1, 5],
+    [0, 3, 5],
+  ];
+  const unit = (p) => {
+    const l = Math.hypot(...p);
+    return p.map((x) => x / l);
+  };
   for (let d = 0; d < depth; d++) {
     const mid = new Map();
     const m = (a, b) => {
       const key = a < b ? `${a},${b}` : `${b},${a}`;
-      if (!mid.has(key)) { v.push(unit(v[a].map((x, k) => (x + v[b][k]) / 2))); mid.set(key, v.length - 1); }
+      if (!mid.has(key)) {
+        v.push(unit(v[a].map((x, k) => (x + v[b][k]) / 2)));
+        mid.set(key, v.length - 1);
+      }
       return mid.get(key);
     };
-    f = f.flatMap(([a, b, c]) => { const ab = m(a, b), bc = m(b, c), ca = m(c, a); return [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]; });
+    f = f.flatMap(([a, b, c]) => {
+      const ab = m(a, b),
+        bc = m(b, c),
+        ca = m(c, a);
+      return [
+        [a, ab, ca],
+        [ab, b, bc],
+        [ca, bc, c],
+        [ab, bc, ca],
+      ];
+    });
   }
-  const lines = ['# a subdivided octahedron on the unit sphere', ...v.map((p) => `v ${p.map((x) => x.toFixed(6)).join(' ')}`),
-    ...f.map((t) => `f ${t.map((k) => k + 1).join(' ')}`)];
+  const lines = [
+    '# a subdivided octahedron on the unit sphere',
+    ...v.map((p) => `v ${p.map((x) => x.toFixed(6)).join(' ')}`),
+    ...f.map((t) => `f ${t.map((k) => k + 1).join(' ')}`),
+  ];
   return { text: lines.join('\n') + '\n', vertices: v.length };
 }
 
@@ -73,33 +121,49 @@ export function sphereObj(depth = 3) {
  * fans of split vertices). Returns { positions, uvs, indices }.
  */
 export function uvSphere(layout, n = 8) {
-  const positions = [], uvs = [], indices = [];
-  const unit = (p) => { const l = Math.hypot(...p); return p.map((x) => x / l); };
+  const positions = [],
+    uvs = [],
+    indices = [];
+  const unit = (p) => {
+    const l = Math.hypot(...p);
+    return p.map((x) => x / l);
+  };
   if (layout === 'cube') {
     // Face k: axis k % 3, sign +/-; (s, t) over [-1, 1]^2 on the two other axes, counter-clockwise from outside.
     for (let k = 0; k < 6; k++) {
-      const axis = k % 3, sign = k < 3 ? 1 : -1, base = positions.length / 3;
+      const axis = k % 3,
+        sign = k < 3 ? 1 : -1,
+        base = positions.length / 3;
       for (let j = 0; j <= n; j++) {
         for (let i = 0; i <= n; i++) {
-          const s = -1 + (2 * i) / n, t = -1 + (2 * j) / n, p = [0, 0, 0];
-          p[axis] = sign; p[(axis + 1) % 3] = sign * s; p[(axis + 2) % 3] = t;
+          const s = -1 + (2 * i) / n,
+            t = -1 + (2 * j) / n,
+            p = [0, 0, 0];
+          p[axis] = sign;
+          p[(axis + 1) % 3] = sign * s;
+          p[(axis + 2) % 3] = t;
           positions.push(...unit(p));
           uvs.push(((k % 3) + i / n) / 3, (Math.floor(k / 3) + j / n) / 2);
         }
       }
       for (let j = 0; j < n; j++) {
         for (let i = 0; i < n; i++) {
-          const a = base + j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+          const a = base + j * (n + 1) + i,
+            b = a + 1,
+            c = a + n + 1,
+            d = c + 1;
           indices.push(a, b, d, a, d, c);
         }
       }
     }
   } else {
-    const rows = n, columns = 2 * n;
+    const rows = n,
+      columns = 2 * n;
     for (let j = 0; j <= rows; j++) {
       for (let i = 0; i <= columns; i++) {
         // The seam's two columns and each pole's row get exactly equal positions (sin(2 pi) is not 0).
-        const theta = (j / rows) * Math.PI, phi = ((i % columns) / columns) * 2 * Math.PI;
+        const theta = (j / rows) * Math.PI,
+          phi = ((i % columns) / columns) * 2 * Math.PI;
         const r = j === 0 || j === rows ? 0 : Math.sin(theta);
         positions.push(r * Math.cos(phi), j === 0 ? 1 : j === rows ? -1 : Math.cos(theta), -r * Math.sin(phi));
         uvs.push(i / columns, j / rows);
@@ -108,7 +172,10 @@ export function uvSphere(layout, n = 8) {
     const id = (i, j) => j * (columns + 1) + i;
     for (let j = 0; j < rows; j++) {
       for (let i = 0; i < columns; i++) {
-        const a = id(i, j), b = id(i + 1, j), c = id(i, j + 1), d = id(i + 1, j + 1);
+        const a = id(i, j),
+          b = id(i + 1, j),
+          c = id(i, j + 1),
+          d = id(i + 1, j + 1);
         if (j > 0) indices.push(a, c, b); // the pole rows are fans: their other triangle has no area
         if (j < rows - 1) indices.push(b, c, d);
       }
@@ -126,15 +193,21 @@ export function texturedGlb({ positions: p, uvs: t, indices: ix }, png) {
   const views = [p, t, ix].map((a) => Buffer.from(a.buffer, a.byteOffset, a.byteLength)).concat([Buffer.from(png)]);
   const offsets = [];
   let length = 0;
-  for (const b of views) { offsets.push(length); length = pad(length + b.length); }
+  for (const b of views) {
+    offsets.push(length);
+    length = pad(length + b.length);
+  }
   const bin = Buffer.alloc(length);
   views.forEach((b, k) => b.copy(bin, offsets[k]));
   const json = {
     asset: { version: '2.0', generator: 'restricted-lod tests' },
-    scene: 0, scenes: [{ nodes: [0] }], nodes: [{ mesh: 0, name: 'globe' }],
+    scene: 0,
+    scenes: [{ nodes: [0] }],
+    nodes: [{ mesh: 0, name: 'globe' }],
     meshes: [{ primitives: [{ attributes: { POSITION: 0, TEXCOORD_0: 1 }, indices: 2, material: 0 }] }],
     materials: [{ pbrMetallicRoughness: { baseColorTexture: { index: 0 }, metallicFactor: 0 } }],
-    textures: [{ source: 0, sampler: 0 }], samplers: [{ magFilter: 9728, minFilter: 9728 }],
+    textures: [{ source: 0, sampler: 0 }],
+    samplers: [{ magFilter: 9728, minFilter: 9728 }],
     images: [{ bufferView: 3, mimeType: 'image/png' }],
     accessors: [
       { bufferView: 0, componentType: 5126, count: p.length / 3, type: 'VEC3', min: [-1, -1, -1], max: [1, 1, 1] },
@@ -146,8 +219,15 @@ export function texturedGlb({ positions: p, uvs: t, indices: ix }, png) {
   };
   let text = Buffer.from(JSON.stringify(json));
   text = Buffer.concat([text, Buffer.alloc(pad(text.length) - text.length, 0x20)]);
-  const chunk = (type, body) => { const h = Buffer.alloc(8); h.writeUInt32LE(body.length, 0); h.write(type, 4); return Buffer.concat([h, body]); };
+  const chunk = (type, body) => {
+    const h = Buffer.alloc(8);
+    h.writeUInt32LE(body.length, 0);
+    h.write(type, 4);
+    return Buffer.concat([h, body]);
+  };
   const header = Buffer.alloc(12);
-  header.write('glTF', 0); header.writeUInt32LE(2, 4); header.writeUInt32LE(12 + 8 + text.length + 8 + bin.length, 8);
+  header.write('glTF', 0);
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(12 + 8 + text.length + 8 + bin.length, 8);
   return Buffer.concat([header, chunk('JSON', text), chunk('BIN\0', bin)]);
 }

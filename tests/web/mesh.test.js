@@ -14,7 +14,8 @@ import { uniqueEdges } from '../../web/edges.js';
 import { init } from '../../wasm/node.js';
 
 const fixture = (name) => new URL(`../../fixtures/${name}`, import.meta.url);
-const signedArea = (p, i) => (p[3 * i[1]] - p[3 * i[0]]) * (p[3 * i[2] + 1] - p[3 * i[0] + 1]) -
+const signedArea = (p, i) =>
+  (p[3 * i[1]] - p[3 * i[0]]) * (p[3 * i[2] + 1] - p[3 * i[0] + 1]) -
   (p[3 * i[1] + 1] - p[3 * i[0] + 1]) * (p[3 * i[2]] - p[3 * i[0]]);
 
 test("the demo's grids (lib/terrain.js, alternating diagonal): counter-clockwise, 4 corners, accepted by the library", async () => {
@@ -22,7 +23,8 @@ test("the demo's grids (lib/terrain.js, alternating diagonal): counter-clockwise
   const heights = imageRowsToGrid(image, 5, 4);
   const { positions, indices } = gridMesh({ width: 5, height: 4 }, heights, { cellSize: 2, diagonal: 'alternate' });
   expect(indices.length).toBe(4 * 3 * 6);
-  for (let t = 0; t < indices.length; t += 3) expect(signedArea(positions, indices.subarray(t, t + 3))).toBeGreaterThan(0);
+  for (let t = 0; t < indices.length; t += 3)
+    expect(signedArea(positions, indices.subarray(t, t + 3))).toBeGreaterThan(0);
   const degree = new Array(20).fill(0);
   for (const v of uniqueEdges(indices)) degree[v]++;
   const interior = [6, 7, 8, 11, 12, 13]; // rows 1-2, columns 1-3
@@ -38,7 +40,9 @@ test("the demo's grids (lib/terrain.js, alternating diagonal): counter-clockwise
 });
 
 test('fractal terrain is deterministic and rejects sizes that are not 2^k + 1', () => {
-  const a = diamondSquare(65, 3), b = diamondSquare(65, 3), c = diamondSquare(65, 4);
+  const a = diamondSquare(65, 3),
+    b = diamondSquare(65, 3),
+    c = diamondSquare(65, 4);
   expect(a).toEqual(b);
   expect(a).not.toEqual(c);
   expect(Math.min(...a)).toBe(0);
@@ -66,13 +70,17 @@ test('unique edges: each edge of a triangulation once, boundary included', () =>
   const edges = uniqueEdges(indices);
   expect(edges.length).toBe(2 * 16);
   const keys = new Set();
-  for (let i = 0; i < edges.length; i += 2) keys.add(`${Math.min(edges[i], edges[i + 1])},${Math.max(edges[i], edges[i + 1])}`);
+  for (let i = 0; i < edges.length; i += 2)
+    keys.add(`${Math.min(edges[i], edges[i + 1])},${Math.max(edges[i], edges[i + 1])}`);
   expect(keys.size).toBe(16);
 });
 
 test('pin presence counts pinned vertices and edges per level', () => {
   const levels = [Uint32Array.from([0, 1, 2, 0, 2, 3]), Uint32Array.from([0, 1, 3])];
-  expect(pinPresence(levels, 4, [0, 2], [0, 2])).toEqual([{ vertices: 2, edges: 1 }, { vertices: 1, edges: 0 }]);
+  expect(pinPresence(levels, 4, [0, 2], [0, 2])).toEqual([
+    { vertices: 2, edges: 1 },
+    { vertices: 1, edges: 0 },
+  ]);
 });
 
 test('up-axis search: a y-up OBJ terrain is found along y; a closed cow is not a height field', async () => {
@@ -85,7 +93,11 @@ test('up-axis search: a y-up OBJ terrain is found along y; a closed cow is not a
 
   const cow = (await parseMeshFile('obj', readFileSync(fixture('web-spot.obj')).buffer)).welded();
   let error = null;
-  try { findUpAxis(lod, cow.positions, cow.indices); } catch (e) { error = e; }
+  try {
+    findUpAxis(lod, cow.positions, cow.indices);
+  } catch (e) {
+    error = e;
+  }
   expect(error?.notHeightField).toBe(true);
   expect(error.message).toMatch(/not a height field.*along z: .*along y: .*along x: /s);
 });
@@ -93,7 +105,10 @@ test('up-axis search: a y-up OBJ terrain is found along y; a closed cow is not a
 test('a mesh file that is no height field is a surface mesh: Spot keeps its UV vertices, welded for the build, seams pinned', async () => {
   const lod = await init();
   const buffer = readFileSync(fixture('web-spot.obj'));
-  const mesh = await fileMesh(lod, { name: 'web-spot.obj', buffer: buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength) });
+  const mesh = await fileMesh(lod, {
+    name: 'web-spot.obj',
+    buffer: buffer.buffer.slice(buffer.byteOffset, buffer.byteOffset + buffer.byteLength),
+  });
   expect(mesh.info.mode).toBe('surface');
   expect(mesh.info.up).toBe('y');
   const total = mesh.positions.length / 3;
@@ -122,7 +137,10 @@ test('a mesh file that is no height field is a surface mesh: Spot keeps its UV v
 test('a level of a mesh of several parts is sorted into one draw group per part', () => {
   const mesh = { partVertices: [3, 4] };
   const level = Uint32Array.from([3, 4, 5, 0, 1, 2, 4, 5, 6]);
-  expect(groupByPart(mesh, level)).toEqual([[0, 3, 0], [3, 6, 1]]);
+  expect(groupByPart(mesh, level)).toEqual([
+    [0, 3, 0],
+    [3, 6, 1],
+  ]);
   expect(Array.from(level)).toEqual([0, 1, 2, 3, 4, 5, 4, 5, 6]);
   expect(groupByPart({ partVertices: [7] }, level)).toBeNull();
 });

@@ -27,19 +27,28 @@ async function freePort() {
 /** `vite web` on a free port; resolves with { server, url } once it listens. */
 async function startVite() {
   const port = await freePort();
-  const server = spawn(process.execPath, [`${repo}node_modules/vite/bin/vite.js`, 'web', '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
+  const server = spawn(
+    process.execPath,
+    [`${repo}node_modules/vite/bin/vite.js`, 'web', '--port', String(port), '--strictPort', '--host', '127.0.0.1'],
     // DEMO_NO_HMR (web/vite.config.js): a file edited elsewhere in the repository mid-run must not reload the page.
-    { cwd: repo, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, NO_COLOR: '1', DEMO_NO_HMR: '1' } });
+    { cwd: repo, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, NO_COLOR: '1', DEMO_NO_HMR: '1' } },
+  );
   let log = '';
   await new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error(`vite did not start:\n${log}`)), 120_000);
     const onData = (chunk) => {
       log += chunk;
-      if (log.includes(`:${port}`)) { clearTimeout(timer); resolve(); }
+      if (log.includes(`:${port}`)) {
+        clearTimeout(timer);
+        resolve();
+      }
     };
     server.stdout.on('data', onData);
     server.stderr.on('data', onData);
-    server.once('exit', (code) => { clearTimeout(timer); reject(new Error(`vite exited (${code}):\n${log}`)); });
+    server.once('exit', (code) => {
+      clearTimeout(timer);
+      reject(new Error(`vite exited (${code}):\n${log}`));
+    });
   });
   return { server, url: `http://127.0.0.1:${port}/` };
 }
@@ -53,23 +62,37 @@ async function startVite() {
  */
 export async function startDemo({ serve } = {}) {
   mkdirSync(shots, { recursive: true });
-  let server = null, served = null, url = process.env.DEMO_URL;
+  let server = null,
+    served = null,
+    url = process.env.DEMO_URL;
   if (serve) ({ url } = served = await serve());
   else if (!url) ({ server, url } = await startVite());
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
-    args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+    args: [
+      '--no-sandbox',
+      '--headless',
+      '--disable-gpu',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+      '--disable-quic',
+    ],
   });
   const page = await browser.newPage({ viewport: { width: 1400, height: 860 } });
   const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   // The context hears the page's workers' requests too, but Chromium need not report every import
   // of a worker script that fails to load: a test that owns the server reads its log as well.
   const failedRequests = [];
   page.context().on('requestfailed', (r) => failedRequests.push(`${r.failure()?.errorText} ${r.url()}`));
-  page.context().on('response', (r) => { if (r.status() >= 400) failedRequests.push(`${r.status()} ${r.url()}`); });
+  page.context().on('response', (r) => {
+    if (r.status() >= 400) failedRequests.push(`${r.status()} ${r.url()}`);
+  });
   // Vite allows one dev server per project at a time: the next test file's may start only once
   // this one has exited.
   const exited = server ? new Promise((resolve) => server.once('exit', resolve)) : null;
@@ -97,8 +120,12 @@ export function pageSession(shotPrefix, onStart, options = {}) {
     await demo?.close();
   });
   return {
-    get page() { return demo.page; },
-    get url() { return demo.url; },
+    get page() {
+      return demo.page;
+    },
+    get url() {
+      return demo.url;
+    },
     text: (id) => text(demo.page, id),
     count: (id) => count(demo.page, id),
     builds: () => builds(demo.page),
@@ -114,8 +141,13 @@ export const builds = (page) => page.evaluate(() => window.__demo?.builds ?? 0);
 /** Waits until a build newer than `after` is shown and the status reads exactly "ready". */
 export async function waitForBuild(page, after) {
   // Stop early on an error status, so a failure shows its message instead of a timeout.
-  await page.waitForFunction((n) => (window.__demo?.builds ?? 0) > n ||
-    document.querySelector('[data-testid=status]').textContent.startsWith('error'), after, { timeout: READY_MS, polling: 250 });
+  await page.waitForFunction(
+    (n) =>
+      (window.__demo?.builds ?? 0) > n ||
+      document.querySelector('[data-testid=status]').textContent.startsWith('error'),
+    after,
+    { timeout: READY_MS, polling: 250 },
+  );
   const status = await text(page, 'status');
   if (status !== 'ready') throw new Error(`status "${status}": ${await page.getByTestId('message').textContent()}`);
 }

@@ -60,7 +60,8 @@ export async function serveFolder(dir, { at = '/' } = {}) {
     const served = (request.method === 'GET' || request.method === 'HEAD') && pathname.startsWith(at);
     const path = served ? await fileFor(root, pathname.slice(at.length - 1)) : null;
     const type = path && TYPES[extname(path).toLowerCase()];
-    if (!type) { // unknown types are refused rather than guessed
+    if (!type) {
+      // unknown types are refused rather than guessed
       requests.push(`404 ${pathname}`);
       response.writeHead(404, { 'content-type': 'text/plain; charset=utf-8' }).end('not found\n');
       return;
@@ -73,9 +74,10 @@ export async function serveFolder(dir, { at = '/' } = {}) {
   });
   await new Promise((done) => server.listen(0, '127.0.0.1', done));
   const url = `http://127.0.0.1:${server.address().port}${at}`;
-  const close = () => new Promise((done) => {
-    server.closeAllConnections();
-    server.close(done);
-  });
+  const close = () =>
+    new Promise((done) => {
+      server.closeAllConnections();
+      server.close(done);
+    });
   return { url, requests, close };
 }

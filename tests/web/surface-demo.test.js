@@ -28,7 +28,9 @@ const waitForStats = () => checks.waitForStats(page);
 
 async function loadSample(name) {
   const before = await builds();
-  await hooks(() => { window.__demo.maxError = null; });
+  await hooks(() => {
+    window.__demo.maxError = null;
+  });
   await page.getByTestId('sample-select').selectOption(name);
   await waitForBuild(before);
   await waitForStats();
@@ -37,14 +39,19 @@ async function loadSample(name) {
 /** Drops `body` on the view as a file called `name`, as a visitor's drag and drop would. */
 async function drop(name, body, type) {
   const before = await builds();
-  await hooks(() => { window.__demo.maxError = null; });
-  await page.evaluate(([fileName, bytes, mime]) => {
-    const data = new DataTransfer();
-    data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], fileName, { type: mime }));
-    const target = document.getElementById('viewport');
-    target.dispatchEvent(new DragEvent('dragover', { dataTransfer: data, bubbles: true, cancelable: true }));
-    target.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
-  }, [name, Buffer.from(body).toString('base64'), type]);
+  await hooks(() => {
+    window.__demo.maxError = null;
+  });
+  await page.evaluate(
+    ([fileName, bytes, mime]) => {
+      const data = new DataTransfer();
+      data.items.add(new File([Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0))], fileName, { type: mime }));
+      const target = document.getElementById('viewport');
+      target.dispatchEvent(new DragEvent('dragover', { dataTransfer: data, bubbles: true, cancelable: true }));
+      target.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    },
+    [name, Buffer.from(body).toString('base64'), type],
+  );
   await waitForBuild(before);
   await waitForStats();
 }
@@ -52,12 +59,17 @@ async function drop(name, body, type) {
 /** The page's vertex buffer: positions and UVs (Float32Array) as it draws them. */
 async function vertexBuffer() {
   const attributes = await hooks(() => window.__demo.vertexAttributes());
-  return { positions: typed(attributes.position, Float32Array), uvs: attributes.uv ? typed(attributes.uv, Float32Array) : null };
+  return {
+    positions: typed(attributes.position, Float32Array),
+    uvs: attributes.uv ? typed(attributes.uv, Float32Array) : null,
+  };
 }
 
 /** The OBJ's face corners as "x,y,z|u,v" keys in float32, as the file gives them. */
 function objCorners(source) {
-  const v = [], vt = [], keys = new Set();
+  const v = [],
+    vt = [],
+    keys = new Set();
   for (const line of source.split('\n')) {
     const [kind, ...rest] = line.trim().split(/\s+/);
     if (kind === 'v') v.push(rest.slice(0, 3).map((x) => Math.fround(Number(x))));
@@ -72,7 +84,8 @@ function objCorners(source) {
   return keys;
 }
 
-const vertexKey = (positions, uvs, i) => `${positions[3 * i]},${positions[3 * i + 1]},${positions[3 * i + 2]}|${uvs[2 * i]},${uvs[2 * i + 1]}`;
+const vertexKey = (positions, uvs, i) =>
+  `${positions[3 * i]},${positions[3 * i + 1]},${positions[3 * i + 2]}|${uvs[2 * i]},${uvs[2 * i + 1]}`;
 
 /**
  * Checks each level of a mesh with UV seams against its vertex buffer: every id is one of the
@@ -83,7 +96,10 @@ const vertexKey = (positions, uvs, i) => `${positions[3 * i]},${positions[3 * i 
 async function checkUnwelded(positions, vertexTotal) {
   const level0 = await levelIndices(0);
   const parent = Int32Array.from({ length: vertexTotal }, (_, i) => i);
-  const find = (x) => { while (parent[x] !== x) x = parent[x] = parent[parent[x]]; return x; };
+  const find = (x) => {
+    while (parent[x] !== x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
   for (let t = 0; t < level0.length; t += 3) {
     parent[find(level0[t + 1])] = find(level0[t]);
     parent[find(level0[t + 2])] = find(level0[t]);
@@ -95,7 +111,8 @@ async function checkUnwelded(positions, vertexTotal) {
     for (const v of indices) expect(v).toBeLessThan(vertexTotal);
     for (let t = 0; t < indices.length; t += 3) {
       const chart = find(indices[t]);
-      if (find(indices[t + 1]) !== chart || find(indices[t + 2]) !== chart) throw new Error(`level ${level}, triangle ${t / 3} spans two UV charts`);
+      if (find(indices[t + 1]) !== chart || find(indices[t + 2]) !== chart)
+        throw new Error(`level ${level}, triangle ${t / 3} spans two UV charts`);
     }
     const ids = new Set(indices);
     const places = new Set([...ids].map((v) => `${positions[3 * v]},${positions[3 * v + 1]},${positions[3 * v + 2]}`));
@@ -106,9 +123,10 @@ async function checkUnwelded(positions, vertexTotal) {
 }
 let hierarchyVertexCounts = [];
 
-test('surface: the bunny sample builds in surface mode, with the planar-only parts off', () => checks.bunnyInSurfaceMode(session));
+test('surface: the bunny sample builds in surface mode, with the planar-only parts off', () =>
+  checks.bunnyInSurfaceMode(session));
 
-test('surface: scrubbing the bunny\'s levels lowers the triangle count; the panel shows each level\'s error bound', async () => {
+test("surface: scrubbing the bunny's levels lowers the triangle count; the panel shows each level's error bound", async () => {
   const triangles = await hooks(() => window.__demo.levelTriangleCounts);
   const bounds = await hooks(() => window.__demo.maxError);
   const last = await lastLevel();
@@ -123,7 +141,10 @@ test('surface: scrubbing the bunny\'s levels lowers the triangle count; the pane
     previous = shown;
     // "<bound> (<share of the diagonal>%)", the bound rounded to three digits.
     const error = await text('level-error');
-    if (level === 0) { expect(error).toBe('0'); continue; }
+    if (level === 0) {
+      expect(error).toBe('0');
+      continue;
+    }
     const [, value, share] = error.match(/^([\d.e-]+) \(([\d.]+)%\)$/);
     expect(Math.abs(Number(value) - bounds[level])).toBeLessThanOrEqual(0.005 * bounds[level]);
     expect(Number(share)).toBeGreaterThan(0);
@@ -136,7 +157,7 @@ test('surface: scrubbing the bunny\'s levels lowers the triangle count; the pane
   await page.getByTestId('wireframe-toggle').uncheck();
 });
 
-test('surface: a click pins the bunny\'s nearest vertex, shift-click unpins; after a rebuild the pin is in every level', async () => {
+test("surface: a click pins the bunny's nearest vertex, shift-click unpins; after a rebuild the pin is in every level", async () => {
   const slider = page.getByTestId('level-slider');
   await slider.fill('0');
   await page.getByTestId('clear-pins').click();
@@ -179,7 +200,7 @@ test('surface: Spot shows its checker texture; every level names its own (unweld
   for (let i = 0; i < total; i++) expect(corners.has(vertexKey(positions, uvs, i))).toBe(true);
   hierarchyVertexCounts = [];
   const slider = page.getByTestId('level-slider');
-  for (let level = 0; level <= await lastLevel(); level++) {
+  for (let level = 0; level <= (await lastLevel()); level++) {
     await slider.fill(String(level));
     hierarchyVertexCounts.push(await count('vertex-count'));
   }
@@ -218,7 +239,8 @@ test('surface: a closed OBJ dropped on the page (not a height field) builds in s
 /** Drops a textured GLB of uvSphere(layout) and checks that the page draws it with the file's texture and UVs. */
 async function dropTexturedGlobe(layout) {
   const png = new PNG({ width: 8, height: 8 });
-  for (let i = 0; i < 64; i++) png.data.set(((i % 8) + (i >> 3)) % 2 ? [220, 50, 40, 255] : [245, 240, 230, 255], 4 * i);
+  for (let i = 0; i < 64; i++)
+    png.data.set(((i % 8) + (i >> 3)) % 2 ? [220, 50, 40, 255] : [245, 240, 230, 255], 4 * i);
   const sphere = uvSphere(layout, 8);
   const glb = texturedGlb(sphere, PNG.sync.write(png));
   writeFileSync(`${shots}textured-${layout}-globe.glb`, glb);
@@ -233,7 +255,7 @@ async function dropTexturedGlobe(layout) {
   for (let i = 0; i < positions.length / 3; i++) expect(file.has(vertexKey(positions, uvs, i))).toBe(true);
   hierarchyVertexCounts = [];
   const slider = page.getByTestId('level-slider');
-  for (let level = 0; level <= await lastLevel(); level++) {
+  for (let level = 0; level <= (await lastLevel()); level++) {
     await slider.fill(String(level));
     hierarchyVertexCounts.push(await count('vertex-count'));
   }
@@ -253,11 +275,14 @@ test('surface: a textured GLB keeps its own texture and UVs at every level', asy
 // the texture.
 test('surface: a GLB whose UV chart wraps round (one seam inside one chart) keeps its UVs', async () => {
   const { uvs } = await dropTexturedGlobe('latlong');
-  for (let level = 0; level <= await lastLevel(); level++) {
+  for (let level = 0; level <= (await lastLevel()); level++) {
     const indices = await levelIndices(level);
     for (let t = 0; t < indices.length; t += 3) {
       const u = [0, 1, 2].map((k) => uvs[2 * indices[t + k]]);
-      if (Math.max(...u) - Math.min(...u) >= 0.5) throw new Error(`level ${level}, triangle ${t / 3} spans the texture from u ${Math.min(...u)} to ${Math.max(...u)}`);
+      if (Math.max(...u) - Math.min(...u) >= 0.5)
+        throw new Error(
+          `level ${level}, triangle ${t / 3} spans the texture from u ${Math.min(...u)} to ${Math.max(...u)}`,
+        );
     }
   }
 });

@@ -27,7 +27,11 @@ beforeAll(() => {
   const tif = join(scratch, 'dem.tif');
   // 300 x 260 samples, EPSG:4326 near Mount Fuji; 64-cell tiles: 5 x 5 + 3 x 3 + 2 x 2 + 1
   writeFileSync(tif, Buffer.from(geotiffBytes(terrain(300, 260, 6, 400))));
-  const r = spawnSync(process.execPath, ['bin/restricted-lod.js', 'tiles', tif, cliDir, '--tile-size', '64', '--max-error', '1', '--workers', '2'], { cwd: root, encoding: 'utf8' });
+  const r = spawnSync(
+    process.execPath,
+    ['bin/restricted-lod.js', 'tiles', tif, cliDir, '--tile-size', '64', '--max-error', '1', '--workers', '2'],
+    { cwd: root, encoding: 'utf8' },
+  );
   if (r.status !== 0) throw new Error(`the CLI failed: ${r.stderr}`);
   const tileset = JSON.parse(readFileSync(join(cliDir, 'tileset.json'), 'utf8'));
   const visit = (node) => 1 + (node.children ?? []).reduce((n, c) => n + visit(c), 0);
@@ -44,7 +48,8 @@ const session = harness.pageSession('tileset', (started) => {
   ({ problems, failedRequests } = started);
 });
 
-test('the bundled tileset streams; the screen-space error changes what is drawn', () => checks.streamsBundledTileset(session));
+test('the bundled tileset streams; the screen-space error changes what is drawn', () =>
+  checks.streamsBundledTileset(session));
 
 test('a tileset the CLI wrote from a GeoTIFF streams in the page (?tileset=)', async () => {
   const { page } = session;
@@ -88,10 +93,15 @@ test('a GeoTIFF given to the page is tiled in its workers and streamed from memo
 test('a damaged GeoTIFF or PNG given to the page is refused with a message; the page goes on', async () => {
   const bytes = new Uint8Array(geotiffBytes(terrain(300, 260, 3, 400)));
   const png = readFileSync(new URL('../../fixtures/web-heightmap.png', import.meta.url));
-  await checks.refusesDamagedDem(session, bytes.subarray(0, Math.floor(bytes.length * 0.6)), png.subarray(0, Math.floor(png.length * 0.6)));
+  await checks.refusesDamagedDem(
+    session,
+    bytes.subarray(0, Math.floor(bytes.length * 0.6)),
+    png.subarray(0, Math.floor(png.length * 0.6)),
+  );
 });
 
-test('the tileset mode looks like the mesh mode after fuji and after Spot: framed, coloured by height, its own text', () => checks.tilesetLooksLikeMeshMode(session));
+test('the tileset mode looks like the mesh mode after fuji and after Spot: framed, coloured by height, its own text', () =>
+  checks.tilesetLooksLikeMeshMode(session));
 
 test('another sample leaves the tileset mode and builds as before', async () => {
   const { page } = session;

@@ -5,12 +5,12 @@
 #include <cstring>
 #include <limits>
 
-#include "rounds/planar_mode.h"
 #include "build/regions/region_session.h"
 #include "build/round_loop.h"
+#include "mesh/triangulation.h"
+#include "rounds/planar_mode.h"
 #include "rounds/rounds.h"
 #include "rounds/surface_mode.h"
-#include "mesh/triangulation.h"
 
 namespace rlod {
 
@@ -181,8 +181,8 @@ uint32_t AsyncBuild::appendRecords(const uint32_t* w, size_t wordCount, uint32_t
       std::memcpy(&error, w + at, sizeof error);
       ++at;
     }
-    if (assembler_->appendRecord(coordinates_, center, flags & 1, link_, makers_, withErrors ? starErrors_.data() : nullptr,
-                                 error) == 0)
+    if (assembler_->appendRecord(coordinates_, center, flags & 1, link_, makers_,
+                                 withErrors ? starErrors_.data() : nullptr, error) == 0)
       return 0;
   }
   return first;

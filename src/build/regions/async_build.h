@@ -11,11 +11,11 @@
 #include <memory>
 #include <vector>
 
+#include "base/status.h"
 #include "build/build_hierarchy.h"
 #include "build/build_policy.h"
-#include "hierarchy/hierarchy_assembler.h"
 #include "build/regions/region.h"
-#include "base/status.h"
+#include "hierarchy/hierarchy_assembler.h"
 
 namespace rlod {
 
@@ -89,7 +89,7 @@ class AsyncBuild {
   std::vector<uint32_t> copySources_;
   bool surface_ = false, planarWithHeights_ = false, byError_ = false;
   uint32_t inputVertices_ = 0, vertices_ = 0;  // alive vertices, copies included
-  double levelError_ = 0;                       // the last round's largest carried error
+  double levelError_ = 0;                      // the last round's largest carried error
   int idleRounds_ = 0;
   MeshParts parts_;
   // The levels below which regions no longer pay. Under exact carried errors a coarse round costs
@@ -103,7 +103,7 @@ class AsyncBuild {
   // The choice of the current round.
   RoundPlan plan_;
   struct Line {
-    std::vector<uint32_t> buckets, below;  // sorted buckets; below[i]: entries in buckets[0..i]
+    std::vector<uint32_t> buckets, below;            // sorted buckets; below[i]: entries in buckets[0..i]
     uint32_t processedBelow(uint32_t bucket) const;  // entries in buckets <= bucket
   };
   std::vector<Line> lines_;

@@ -42,8 +42,8 @@ namespace {
 // widest for parity 1: the regions of a phase meet along a few straight cuts, and those of the next
 // phase along cuts across them. Each triangle goes by its centroid; the cuts are found on a fine
 // histogram of the centroids weighted by the work (so no sort), each slab holding about 1/R of it.
-std::vector<uint8_t> slabsOf(const MeshParts& parts, const BuildVertices& vertices, const std::vector<uint32_t>& pointsOf,
-                             uint32_t R, int parity) {
+std::vector<uint8_t> slabsOf(const MeshParts& parts, const BuildVertices& vertices,
+                             const std::vector<uint32_t>& pointsOf, uint32_t R, int parity) {
   const Coordinates& xyz = *vertices.coordinates;
   const int axes = vertices.surface ? 3 : 2;
   auto coordinate = [&](uint32_t v, int i) { return i == 0 ? xyz.x(v) : i == 1 ? xyz.y(v) : xyz.z(v); };
@@ -96,15 +96,18 @@ struct Sharing {
 };
 
 template <typename CallerOf>
-Sharing sharingOf(const MeshParts& parts, const std::vector<uint8_t>& regionOf, uint32_t callerCount, CallerOf callerOf) {
+Sharing sharingOf(const MeshParts& parts, const std::vector<uint8_t>& regionOf, uint32_t callerCount,
+                  CallerOf callerOf) {
   Sharing s;
   s.touchedBy.assign(callerCount, kNoRegion);
   const uint32_t triangles = parts.triangleCount();
   for (uint32_t t = 0; t < triangles; ++t)
     for (int k = 0; k < 3; ++k) {
       uint8_t& r = s.touchedBy[callerOf(parts.corners[3 * t + k])];
-      if (r == kNoRegion) r = regionOf[t];
-      else if (r != regionOf[t]) r = kShared;
+      if (r == kNoRegion)
+        r = regionOf[t];
+      else if (r != regionOf[t])
+        r = kShared;
     }
   for (uint32_t t = 0; t < triangles; ++t)
     for (int k = 0; k < 3; ++k) {
@@ -120,8 +123,9 @@ Sharing sharingOf(const MeshParts& parts, const std::vector<uint8_t>& regionOf, 
 // regions handed back), and its halo, the other regions' triangles round each caller vertex it
 // touches.
 template <typename CallerOf>
-void ownedAndHalo(const MeshParts& parts, const std::vector<uint8_t>& regionOf, const Sharing& sharing, CallerOf callerOf,
-                  std::vector<std::vector<uint32_t>>& owned, std::vector<std::vector<uint32_t>>& halo) {
+void ownedAndHalo(const MeshParts& parts, const std::vector<uint8_t>& regionOf, const Sharing& sharing,
+                  CallerOf callerOf, std::vector<std::vector<uint32_t>>& owned,
+                  std::vector<std::vector<uint32_t>>& halo) {
   const uint32_t triangles = parts.triangleCount();
   for (uint32_t t = 0; t < triangles; ++t) owned[regionOf[t]].push_back(t);
   for (uint32_t t = 0; t < triangles; ++t) {
@@ -143,7 +147,8 @@ void ownedAndHalo(const MeshParts& parts, const std::vector<uint8_t>& regionOf, 
 struct PointsByTriangle {
   std::vector<uint32_t> start, byTriangle;
 
-  explicit PointsByTriangle(const MeshParts& parts) : start(parts.triangleCount() + 1, 0), byTriangle(parts.pointTriangle.size()) {
+  explicit PointsByTriangle(const MeshParts& parts)
+      : start(parts.triangleCount() + 1, 0), byTriangle(parts.pointTriangle.size()) {
     for (uint32_t t : parts.pointTriangle) ++start[t + 1];
     for (uint32_t t = 0; t < parts.triangleCount(); ++t) start[t + 1] += start[t];
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
@@ -183,7 +188,8 @@ struct Gatherer {
         }
     for (uint32_t t : owned)
       for (uint32_t i = points.start[t]; i < points.start[t + 1]; ++i) add(parts.pointVertex[points.byTriangle[i]]);
-    radixSort(ids.data(), ids.data() + ids.size(), [](uint32_t v) { return v; }, 4);
+    radixSort(
+        ids.data(), ids.data() + ids.size(), [](uint32_t v) { return v; }, 4);
     return ids;
   }
 
@@ -256,7 +262,12 @@ std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& v
     for (size_t i = 0; i < parts.priceVertex.size(); ++i) priceOf[parts.priceVertex[i]] = parts.price[i];
   }
   const PointsByTriangle points(parts);
-  Gatherer gather{parts, vertices, points, priceOf, std::vector<uint32_t>(idCount, 0xFFFFFFFFu), std::vector<uint8_t>(idCount, 0xFF)};
+  Gatherer gather{parts,
+                  vertices,
+                  points,
+                  priceOf,
+                  std::vector<uint32_t>(idCount, 0xFFFFFFFFu),
+                  std::vector<uint8_t>(idCount, 0xFF)};
   std::vector<RegionMesh> regions(R);
   for (uint32_t r = 0; r < R; ++r) regions[r] = gather.region(r, owned[r], halo[r]);
   return regions;

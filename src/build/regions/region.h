@@ -48,19 +48,19 @@ struct RegionMesh {
   // caller vertex (surface mode).
   uint32_t callerCount = 0;
   std::vector<uint32_t> callerOf;
-  std::vector<uint32_t> corners;   // local ids, three per triangle
-  std::vector<uint32_t> makers;    // per triangle
-  std::vector<uint8_t> noTwin;     // per triangle
-  uint32_t ownedTriangles = 0;     // triangles [0, ownedTriangles) are the region's; the rest its halo
+  std::vector<uint32_t> corners;  // local ids, three per triangle
+  std::vector<uint32_t> makers;   // per triangle
+  std::vector<uint8_t> noTwin;    // per triangle
+  uint32_t ownedTriangles = 0;    // triangles [0, ownedTriangles) are the region's; the rest its halo
   std::vector<uint32_t> pointVertex, pointTriangle;  // local vertex, owned triangle
   std::vector<float> pointError;
-  std::vector<float> price;        // per local vertex, -1 where there is none
+  std::vector<float> price;  // per local vertex, -1 where there is none
 };
 
 // What the whole build knows of its vertices (the main instance keeps it for every phase).
 struct BuildVertices {
   const Coordinates* coordinates;
-  const std::vector<uint8_t>* locked;       // per vertex: pinned, an end of a pinned or cut edge, ...
+  const std::vector<uint8_t>* locked;  // per vertex: pinned, an end of a pinned or cut edge, ...
   uint32_t callerVertexCount;
   const std::vector<uint32_t>* copySources;  // per copy (id callerVertexCount + i): its caller vertex
   bool surface;

@@ -4,11 +4,11 @@
 #include <cstring>
 
 #include "base/float_bound.h"
-#include "rounds/planar_mode.h"
 #include "base/radix_sort.h"
+#include "mesh/triangulation.h"
+#include "rounds/planar_mode.h"
 #include "rounds/rounds.h"
 #include "rounds/surface_mode.h"
-#include "mesh/triangulation.h"
 
 namespace rlod {
 
@@ -54,11 +54,13 @@ class RegionRounds final : public RegionSession, private ContractionRecorder {
     return Status::success();
   }
 
-  void prepare(const Options& options, size_t fewest, uint32_t levelVertexCount, std::vector<uint32_t>& histogram) override {
+  void prepare(const Options& options, size_t fewest, uint32_t levelVertexCount,
+               std::vector<uint32_t>& histogram) override {
     rounds_->beginSelection(options, fewest, levelVertexCount);
     buckets_.clear();
     rounds_->forEachPriceInLine([&](float price) { buckets_.push_back(bitsOf(price) >> kPriceBucketShift); });
-    radixSort(buckets_.data(), buckets_.data() + buckets_.size(), [](uint32_t b) { return b; }, 4);
+    radixSort(
+        buckets_.data(), buckets_.data() + buckets_.size(), [](uint32_t b) { return b; }, 4);
     histogram.clear();
     for (size_t i = 0; i < buckets_.size();) {
       size_t j = i + 1;

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "base/options.h"
-#include "build/regions/region.h"
 #include "base/status.h"
+#include "build/regions/region.h"
 
 namespace rlod {
 
@@ -45,7 +45,8 @@ class RegionSession {
   virtual Status build(RegionMesh mesh) = 0;
   // `fewest`: the fewest the whole round may take, for the size of the line's first sorted batch;
   // `levelVertexCount`: the whole level's vertices.
-  virtual void prepare(const Options& options, size_t fewest, uint32_t levelVertexCount, std::vector<uint32_t>& histogram) = 0;
+  virtual void prepare(const Options& options, size_t fewest, uint32_t levelVertexCount,
+                       std::vector<uint32_t>& histogram) = 0;
   // Admits the cheapest candidates up to `maxCost`, until `most` are chosen; returns how many are
   // chosen so far this round.
   virtual uint32_t admit(double maxCost, uint32_t most = 0xFFFFFFFFu) = 0;

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "build/regions/region.h"
 #include "base/status.h"
+#include "build/regions/region.h"
 
 namespace rlod {
 

@@ -5,8 +5,11 @@ import { init } from '../../../wasm/node.js';
 import { serveJobs } from '../../../wasm/worker-jobs.js';
 import { poolJobs } from './pool-jobs.js';
 
-parentPort.on('message', serveJobs((message, transfer) => parentPort.postMessage(message, transfer), {
-  init,
-  handlers: poolJobs,
-  exit: (code) => setTimeout(() => process.exit(code), 10),
-}));
+parentPort.on(
+  'message',
+  serveJobs((message, transfer) => parentPort.postMessage(message, transfer), {
+    init,
+    handlers: poolJobs,
+    exit: (code) => setTimeout(() => process.exit(code), 10),
+  }),
+);

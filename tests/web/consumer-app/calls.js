@@ -28,7 +28,9 @@ export const CALLS = {
   buildHierarchyAsync: async (lod) => {
     const { positions, indices } = heightGrid(129);
     let regions = 0;
-    const onProgress = (round, count, detail) => { if (detail?.inWorkers) regions = Math.max(regions, detail.regions.length); };
+    const onProgress = (round, count, detail) => {
+      if (detail?.inWorkers) regions = Math.max(regions, detail.regions.length);
+    };
     const result = summary(await lod.buildHierarchyAsync(positions, indices, { ...OPTIONS, workers: 2, onProgress }));
     return { regions, ...result };
   },

@@ -14,7 +14,10 @@ export function heightGrid(side = 33) {
   let t = 0;
   for (let row = 0; row + 1 < side; row++) {
     for (let col = 0; col + 1 < side; col++) {
-      const a = row * side + col, b = a + 1, c = a + side, d = c + 1;
+      const a = row * side + col,
+        b = a + 1,
+        c = a + side,
+        d = c + 1;
       indices.set([a, b, d, a, d, c], t);
       t += 6;
     }

@@ -5,8 +5,14 @@ import { runCalls } from './run.js';
 function inWorker() {
   const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
   return new Promise((resolve, reject) => {
-    worker.onmessage = ({ data }) => { worker.terminate(); data.error ? reject(new Error(`worker: ${data.error}`)) : resolve(data.results); };
-    worker.onerror = (event) => { worker.terminate(); reject(new Error(`worker failed to run: ${event.message || 'no message'}`)); };
+    worker.onmessage = ({ data }) => {
+      worker.terminate();
+      data.error ? reject(new Error(`worker: ${data.error}`)) : resolve(data.results);
+    };
+    worker.onerror = (event) => {
+      worker.terminate();
+      reject(new Error(`worker failed to run: ${event.message || 'no message'}`));
+    };
   });
 }
 
@@ -14,4 +20,6 @@ async function main() {
   const results = { main: await runCalls(), worker: await inWorker() };
   window.__results = results;
 }
-main().catch((err) => { window.__results = { error: String(err?.stack ?? err) }; });
+main().catch((err) => {
+  window.__results = { error: String(err?.stack ?? err) };
+});
