@@ -4,7 +4,7 @@
 // holding it - neighbours along their common edge, and coarser tiles above them - and a GLB's skirt
 // vertices take the normal of the edge vertex they hang from. The GLBs are single-sided, so every
 // triangle faces out (the surface up, the skirts away from the tile). Without this, shading shows a seam
-// along every tile border (issue 31).
+// along every tile border.
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';

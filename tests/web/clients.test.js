@@ -1,5 +1,5 @@
 // The tilesets of `npx restricted-lod tiles` in the clients people draw terrain with, each with its
-// default options, in Chromium (issue 31): CesiumJS (npm `cesium`, its built Cesium.js) and
+// default options, in Chromium: CesiumJS (npm `cesium`, its built Cesium.js) and
 // 3d-tiles-renderer, on a quantized-mesh layer and a 3D Tiles tileset the CLI writes from a
 // GeoTIFF generated here (aligned on the geodetic grid, as docs/tiles.md asks). CesiumJS's sampled
 // heights are judged against the DEM itself: within maxError (plus the format's quantization) at the
