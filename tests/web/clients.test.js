@@ -9,10 +9,9 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, beforeEach, expect, test } from '@jest/globals';
-import { chromium } from 'playwright-core';
 import { build } from 'esbuild';
 import { serveFolder } from './static-server.js';
-import { repo, shots } from './page-harness.js';
+import { repo, shots, launchChromium } from './page-harness.js';
 import { terrain, geotiffBytes } from '../js/tile-dems.js';
 import { decodeTerrain } from '../js/qm-decoder.js';
 import { files } from '../js/dir-files.js';
@@ -112,21 +111,7 @@ beforeAll(async () => {
 <body><div id="view"></div><script type="module" src="clients-page.js"></script></body></html>`,
   );
   server = await serveFolder(repo);
-  browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: [
-      '--no-sandbox',
-      '--headless',
-      '--disable-gpu',
-      '--use-angle=swiftshader',
-      '--enable-unsafe-swiftshader',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-      '--disable-quic',
-    ],
-  });
+  browser = await launchChromium(['--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
   page = await browser.newPage({ viewport: { width: 800, height: 560 } });
   page.on('console', (m) => {
     if (m.type() === 'error') problems.push(`console: ${m.text()}`);

@@ -11,10 +11,9 @@ import { cpSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writ
 import { tmpdir } from 'node:os';
 import { join, sep } from 'node:path';
 import { afterAll, beforeAll, expect, jest, test } from '@jest/globals';
-import { chromium } from 'playwright-core';
 import { init } from '../../wasm/node.js';
 import { CALLS } from './consumer-app/calls.js';
-import { repo } from './page-harness.js';
+import { repo, launchChromium } from './page-harness.js';
 import { serveFolder } from './static-server.js';
 
 jest.setTimeout(5 * 60_000);
@@ -131,19 +130,7 @@ beforeAll(async () => {
   const lod = await init();
   expected = {};
   for (const [name, call] of Object.entries(CALLS)) expected[name] = await call(lod);
-  browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: [
-      '--no-sandbox',
-      '--headless',
-      '--disable-gpu',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-      '--disable-quic',
-    ],
-  });
+  browser = await launchChromium();
 });
 
 afterAll(async () => {

@@ -354,20 +354,24 @@ export async function streamsBundledTileset(s) {
  * A GeoTIFF given to the page (the file input; a drop goes the same way) is tiled in the page's
  * workers by lod.buildTiles and streamed from memory. `bytes`: the GeoTIFF; `expected`: its tile count.
  */
-/** A check run alone (jest -t) first opens the page on the bundled tileset. */
-async function openWhenAlone(s) {
-  if (s.page.url().includes('?test')) return;
-  await s.page.goto(`${s.url}?test&sample=tileset`);
-  await s.page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+/**
+ * Before a file is given to the page: a check run alone (jest -t) first opens the page on the
+ * bundled tileset; what the last file left (its tileset, its tiling) is forgotten.
+ */
+async function readyForFile(s) {
+  if (!s.page.url().includes('?test')) {
+    await s.page.goto(`${s.url}?test&sample=tileset`);
+    await s.page.waitForFunction(() => window.__demo.tileset, null, { timeout: 120_000, polling: 100 });
+  }
+  await s.page.evaluate(() => {
+    window.__demo.tileset = null;
+    window.__demo.demTiled = null;
+  });
 }
 
 export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
   const { page } = s;
-  await openWhenAlone(s);
-  await page.evaluate(() => {
-    window.__demo.tileset = null;
-    window.__demo.demTiled = null;
-  });
+  await readyForFile(s);
   await page
     .getByTestId('file-input')
     .setInputFiles({ name: 'dem.tif', mimeType: 'image/tiff', buffer: Buffer.from(bytes) });
@@ -418,11 +422,7 @@ export async function tilesDroppedGeoTiff(s, bytes, expectedTiles) {
  */
 export async function refusesDamagedDem(s, tiffBytes, pngBytes) {
   const { page } = s;
-  await openWhenAlone(s);
-  await page.evaluate(() => {
-    window.__demo.tileset = null;
-    window.__demo.demTiled = null;
-  });
+  await readyForFile(s);
   const status = () => s.text('status');
   await page
     .getByTestId('file-input')

@@ -54,6 +54,27 @@ async function startVite() {
 }
 
 /**
+ * Debian's Chromium, headless, as every browser test starts it: no sandbox (root), no background
+ * networking (this machine's network is closed), plus `extraArgs` (e.g. SwiftShader for WebGL).
+ */
+export function launchChromium(extraArgs = []) {
+  return chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: [
+      '--no-sandbox',
+      '--headless',
+      '--disable-gpu',
+      ...extraArgs,
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+      '--disable-quic',
+    ],
+  });
+}
+
+/**
  * Starts the server and a browser page. The server: `serve()` when given (it resolves with
  * { url, close() }), else DEMO_URL when set, else the Vite dev server. Returns { page, url,
  * problems, failedRequests, close() }: problems collects console errors and page errors,
@@ -67,19 +88,7 @@ export async function startDemo({ serve } = {}) {
     url = process.env.DEMO_URL;
   if (serve) ({ url } = served = await serve());
   else if (!url) ({ server, url } = await startVite());
-  const browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: [
-      '--no-sandbox',
-      '--headless',
-      '--disable-gpu',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-      '--disable-quic',
-    ],
-  });
+  const browser = await launchChromium();
   const page = await browser.newPage({ viewport: { width: 1400, height: 860 } });
   const problems = [];
   page.on('console', (m) => {
