@@ -27,7 +27,6 @@ export function createApi(Module, platform) {
   const checks = createInputChecks(options, describe);
   const { checkInput } = checks;
   const heap = createHeap(Module);
-  const { copyOf, handOver } = heap;
   const reserve = createReserve(Module);
   const Triangulation = createTriangulationClass({ Module, options, describe, checks, heap, reserve });
   const Hierarchy = createHierarchyClass({ cuts, describe });
@@ -66,10 +65,8 @@ export function createApi(Module, platform) {
   const buildHierarchyAsync = createAsyncBuild({
     Module,
     platform,
-    options,
     checkInput,
-    handOver,
-    copyOf,
+    heap,
     buildHierarchy,
     abortError,
     wrapHierarchy: (handle) => new Hierarchy(handle),

@@ -18,21 +18,12 @@ const MIN_TRIANGLES_IN_WORKERS = 20000;
 
 /**
  * Makes buildHierarchyAsync for one module. What wasm/api.js has: the module, the platform (how to
- * start workers and how many), its option checks and heap helpers, the Hierarchy class and the
+ * start workers and how many), its input check and heap helpers, the Hierarchy class and the
  * synchronous buildHierarchy.
  */
-export function createAsyncBuild({
-  Module,
-  platform,
-  options,
-  checkInput,
-  handOver,
-  copyOf,
-  wrapHierarchy,
-  buildHierarchy,
-  abortError,
-}) {
+export function createAsyncBuild({ Module, platform, checkInput, heap, wrapHierarchy, buildHierarchy, abortError }) {
   const where = 'buildHierarchyAsync';
+  const { copyOf, handOver } = heap;
   // One pool per worker count, kept between builds (a worker loads its wasm instance once).
   const pools = new Map();
   let nextBuildId = 1;
@@ -79,7 +70,7 @@ export function createAsyncBuild({
     o.signal?.addEventListener('abort', onAbort);
     let regionsInUse = 0;
     try {
-      const message = handOverInput({ copyOf, handOver }, input, (...args) => main.start(...args, workers));
+      const message = handOverInput(heap, input, (...args) => main.start(...args, workers));
       if (message) throw new Error(`${where}: ${message}`);
       const surface = main.isSurface();
       const call = (r, kind, payload, transfer) => pool.call(r, kind, { build, region: r, ...payload }, { transfer });
