@@ -356,6 +356,34 @@ bool SurfacePlanner::closingEdgeCutsCentre() const {
   return !star_->closed && orient2d(px_[L - 1], py_[L - 1], 0, 0, px_[0], py_[0]) >= 0;
 }
 
+double SurfacePlanner::noiseOf(Vec3 p) const {
+  return noiseUlps_ * std::numeric_limits<float>::epsilon() * largestCoordinate(p);
+}
+
+double SurfacePlanner::noise() const {
+  double largest = noiseOf(centre_);
+  for (int i = 0; i < star_->size(); ++i) largest = std::max(largest, noiseOf(points_[i]));
+  return largest;
+}
+
+bool SurfacePlanner::makesSliver(const std::vector<int32_t>& triangles) const {
+  for (size_t i = 0; i < triangles.size(); i += 3) {
+    const Vec3 &a = points_[triangles[i]], &b = points_[triangles[i + 1]], &c = points_[triangles[i + 2]];
+    // Twice the area over the longest edge is the height across it; compared squared.
+    const Vec3 normal = areaNormal(a, b, c);
+    const double longest2 = std::max({dot(b - a, b - a), dot(c - b, c - b), dot(a - c, a - c)});
+    const double noise = std::max({noiseOf(a), noiseOf(b), noiseOf(c)});
+    if (dot(normal, normal) <= noise * noise * longest2) return true;
+  }
+  return false;
+}
+
+double SurfacePlanner::largestHeight() const {
+  double largest = 0;
+  for (int i = 0; i < star_->size(); ++i) largest = std::max(largest, std::fabs(height_[i]));
+  return largest;
+}
+
 double SurfacePlanner::centreToClosingEdge() const {
   // dist(centre, segment ab), in space, a = link[L - 1] and b = link[0].
   const int L = star_->size();

@@ -32,6 +32,16 @@ namespace rlod {
 
 class SurfacePlanner {
  public:
+  // The float noise of a point: `ulps` float32 rounding steps at its largest coordinate (float32
+  // input cannot tell a flat star from one off its plane by that).
+  void setNoiseUlps(double ulps) { noiseUlps_ = ulps; }
+  // The loaded star's noise: the largest over its centre and link.
+  double noise() const;
+  // Whether one of `triangles` (link positions of the loaded star, three per triangle) is a
+  // sliver: no taller across its longest edge than its corners' noise. Its normal is noise then,
+  // and the normal turn would refuse later contractions across it.
+  bool makesSliver(const std::vector<int32_t>& triangles) const;
+
   // Reads the star's geometry and projects it; false when it has no area or folds in projection.
   bool load(const Triangulation& t, const Star& star, double maxNormalTurn);
   // A 1-step contraction onto link position `target` (a fan from it): valid in projection and by
@@ -78,6 +88,9 @@ class SurfacePlanner {
   // A boundary star's centre's distance in space from the edge (link[L - 1], link[0]) that closes
   // its new polygon.
   double centreToClosingEdge() const;
+  // The largest height of a link point above or below the centre along the view: 0 for a flat star
+  // (its points in one plane), up to rounding.
+  double largestHeight() const;
 
  private:
   static constexpr int kViewSteps = 8;
@@ -100,6 +113,8 @@ class SurfacePlanner {
   bool crumpled_ = false;
   std::vector<Vec3> points_;         // the link's points, in link order
   std::vector<Vec3> sectorNormals_;  // per sector: area normal of (centre, link[j], link[j + 1])
+  double noiseOf(Vec3 p) const;
+  double noiseUlps_ = 0;
   double cosMaxTurn_ = 0;
   double turnOfCos_ = std::numeric_limits<double>::quiet_NaN();  // the maxNormalTurn cosMaxTurn_ is of
   std::vector<double> px_, py_;                                  // the projection (the centre at 0, 0)

@@ -41,6 +41,9 @@ inline bool strictlyBetween(const Coordinates& c, uint32_t a, uint32_t m, uint32
          between(c.z(a), c.z(m), c.z(b));
 }
 
+// The largest magnitude of a point's coordinates (float32 rounding noise scales with it).
+inline double largestCoordinate(Vec3 p) { return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}); }
+
 // Twice the area vector of triangle (a, b, c): its normal scaled by twice its area.
 inline Vec3 areaNormal(Vec3 a, Vec3 b, Vec3 c) { return cross(b - a, c - a); }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rlod {
 
@@ -10,8 +11,10 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
       byError_(options.priority == Priority::kError),
       fraction_(options.roundFraction),
       error_(t),
-      inputVertices_(t.vertexCount()) {
+      inputVertices_(t.vertexCount()),
+      noiseBound_(inputNoise(t)) {
   if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
+  planner_.setNoiseUlps(kFreeUlps);
 }
 
 Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
@@ -23,7 +26,8 @@ Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
 
 double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
   const double stop = options.roundFraction > fraction_ ? kPressedStop : exact_ ? kExactEarlyStop : kEarlyStop;
-  return stop * levelMaxError();
+  // Free contractions are never stopped: at float noise the level's error is noise too.
+  return std::max(stop * levelMaxError(), noiseBound_);
 }
 
 // Locked vertices (pins, pinned edges, cut edges, split and zero-area corners) never move. Unless
@@ -33,7 +37,9 @@ double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
 bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
   if (!t_.isAlive(v) || t_.isLocked(v)) return false;
   t_.star(v, star_);
-  if (star_.size() > options.maxDegree || star_.size() < 3) return false;
+  overDegree_ = star_.size() > options.maxDegree;
+  if (star_.size() > maxDegreeOf(options) || star_.size() < 3) return false;
+  if (overDegree_ && (error_.starWorst(star_) > noiseBound_ || !nearlyFlat(v))) return false;
   if (!star_.closed) {
     if (options.keepBoundary) return false;
     const Coordinates& xyz = t_.coordinates();
@@ -46,14 +52,50 @@ bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
     }
   }
   if (!planner_.load(t_, star_, options.maxNormalTurn) || planner_.linkRepeatsCallerVertex(t_)) return false;
-  return true;
+  return !overDegree_ || mayBeFree(error_.starWorst(star_));
+}
+
+// A cheap refusal before the planner's: v's neighbours all lie within a few times the input's noise
+// of the plane through v and its first two neighbours, in link order (a flat star's do, whichever
+// sector). Reads no star.
+bool SurfaceMode::nearlyFlat(uint32_t v) const {
+  const Coordinates& xyz = t_.coordinates();
+  const Vec3 c = pointOf(xyz, v);
+  Vec3 first, n;
+  double reach2 = -1;  // squared, as the heights along n are compared
+  int seen = 0;
+  bool flat = true;
+  t_.forEachNeighbour(v, [&](uint32_t u) {
+    if (!flat) return;
+    const Vec3 p = pointOf(xyz, u) - c;
+    if (seen++ == 0) first = p;
+    if (seen == 2) n = cross(first, p), reach2 = 16 * noiseBound_ * noiseBound_ * dot(n, n);
+    if (reach2 > 0) flat = dot(p, n) * dot(p, n) <= reach2;
+  });
+  return flat;  // also when the first sector has no area: the planner decides
+}
+
+double SurfaceMode::inputNoise(const Triangulation& t) {
+  const Coordinates& xyz = t.coordinates();
+  double largest = 0;
+  for (uint32_t v = 0; v < t.vertexCount(); ++v) largest = std::max(largest, largestCoordinate(pointOf(xyz, v)));
+  return kFreeUlps * std::numeric_limits<float>::epsilon() * largest;
+}
+
+bool SurfaceMode::mayBeFree(double worst) const {
+  const double noise = planner_.noise();
+  return !planner_.crumpled() && worst <= noise && planner_.largestHeight() <= noise && boundaryTerm() <= noise;
 }
 
 bool SurfaceMode::guess(uint32_t v, const Options& options) {
   if (!t_.isAlive(v) || t_.isLocked(v) || (options.keepBoundary && t_.isBoundary(v))) return false;
   int degree = 0;
   t_.forEachNeighbour(v, [&](uint32_t) { ++degree; });
-  return degree <= options.maxDegree && degree >= 3;
+  if (degree <= options.maxDegree) return degree >= 3;
+  // Above maxDegree only a free contraction will do: the star's cheap refusals now, not in line.
+  if (degree > maxDegreeOf(options) || !nearlyFlat(v)) return false;
+  t_.star(v, star_);
+  return error_.starWorst(star_) <= noiseBound_;
 }
 
 // For a boundary star: how far the centre lies from the edge that closes the new polygon (the
@@ -84,6 +126,11 @@ bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
   std::sort(byPrice_.begin(), byPrice_.end());
   double best = std::numeric_limits<double>::infinity(), bestDeviation = 0;
   int bestTarget = -1;
+  struct {
+    double price;
+    int target;
+    double deviation;
+  } sliver = {std::numeric_limits<double>::infinity(), -1, 0};
   for (const auto& [least, q] : byPrice_) {
     if (least >= best) break;
     if (exact_ || !fans) ContractionPlanner::oneStepTriangles(star_, q, triangles_);
@@ -92,14 +139,29 @@ bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
     double price = std::max(boundary, worst + d);
     if (price >= best || (exact_ && !planner_.oneStepValid(t_, q))) continue;
     if (exact_) price = priceOf(worst, d, boundary, best, fans);
-    if (price < best && (exact_ || planner_.oneStepValid(t_, q))) best = price, bestTarget = q, bestDeviation = d;
+    if (!(price < best) || !(exact_ || planner_.oneStepValid(t_, q))) continue;
+    // A free fan that leaves a sliver (SurfacePlanner::makesSliver) changes nothing but the shape
+    // of the triangles, and their noisy normals would then refuse contractions: any other target
+    // first, and such a fan is not free.
+    if (isFree(price) && sliverFan(q)) {
+      if (price < sliver.price) sliver = {price, q, d};
+      continue;
+    }
+    best = price, bestTarget = q, bestDeviation = d;
   }
+  slivers_ = bestTarget < 0 && sliver.target >= 0;
+  if (slivers_) best = sliver.price, bestTarget = sliver.target, bestDeviation = sliver.deviation;
   if (bestTarget < 0) return false;
   cost = static_cast<float>(best);
   deviation_[star_.center] = static_cast<float>(bestDeviation);
   target = bestTarget < ChosenVertex::kReplan ? static_cast<uint8_t>(bestTarget) : ChosenVertex::kReplan;
   oneStepTarget_ = bestTarget;
   return true;
+}
+
+bool SurfaceMode::sliverFan(int target) {
+  ContractionPlanner::oneStepTriangles(star_, target, triangles_);
+  return planner_.makesSliver(triangles_);
 }
 
 // The price of replacing the star by triangles_: the largest distance a point of the star (or its
@@ -124,7 +186,13 @@ double SurfaceMode::priceOf(double worst, double deviation, double boundary, dou
 bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target) {
   if (!mayMove(v, options)) return false;
   if (byError) {
-    if (priceOneStep(cost, target)) return true;
+    if (priceOneStep(cost, target)) {
+      if (!overDegree_ || (isFree(cost) && !slivers_)) return true;
+    }
+    if (overDegree_) {
+      oneStepTarget_ = -1;
+      return false;
+    }
   } else {
     // Under kIndex the first valid 1-step target is the plan.
     for (int q = 0; q < star_.size(); ++q) {

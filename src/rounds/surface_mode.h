@@ -5,7 +5,8 @@
 // height difference between old and new star along the star's view direction, and for a boundary
 // star at least how far the centre lies from the new boundary edge. A round stops early, once it
 // has removed stopFraction of the level, before a contraction dearer than kEarlyStop times the
-// level's error; levels of fewer than kCoarseVertices vertices allow degrees up to kCoarseDegree.
+// level's error; levels of fewer than kCoarseVertices vertices allow degrees up to kCoarseDegree,
+// and free contractions (nothing moves) are taken up to kFreeDegree.
 // The link condition reads beyond the star, so a kept plan is checked again when carried out.
 #pragma once
 #include <cstdint>
@@ -36,8 +37,18 @@ class SurfaceMode {
   // A round that stops early takes few: its line is sorted in batches from twice the fewest it
   // may take, doubling, and at most this many times the contractions it still wants (plus 1024).
   static constexpr size_t kBatchPerWanted = 2;
+  // Free contractions (a flat star, a straight border: nothing moves) are taken also at vertices
+  // above the round's degree limit, up to this degree: a flat face of a CAD part otherwise stops
+  // where its vertices have gathered more than maxDegree neighbours, far above the fewest
+  // triangles that hold its shape.
+  static constexpr int kFreeDegree = 128;
+  // A price within this many float32 rounding steps of the star's largest coordinate is free:
+  // float input cannot tell such a star from a flat one (SurfacePlanner::noise).
+  static constexpr double kFreeUlps = 4;
 
   SurfaceMode(Triangulation& t, const Options& options);
+  // kFreeUlps float32 rounding steps at the input's largest coordinate: no star's noise is more.
+  static double inputNoise(const Triangulation& t);
 
   // The distance is carried under either priority: it bounds every level (stats.maxError).
   bool canCarryError() const { return true; }
@@ -47,8 +58,9 @@ class SurfaceMode {
   // Under kError a changed vertex keeps its stale price as a guess: only the cheap refusals are asked.
   bool guess(uint32_t v, const Options& options);
   bool evaluate(uint32_t v, const Options& options, bool byError, float& cost, uint8_t& target);
-  // The early stop: nothing dearer than kEarlyStop times the level's error, unless the builder has
-  // raised the fraction to keep within the depth budget.
+  // The early stop: nothing dearer than kEarlyStop times the level's error (or than the input's
+  // float noise, inputNoise()), unless the builder has raised the fraction to keep within the
+  // depth budget.
   double dearest(const Options& options, uint32_t vertexCount);
   size_t firstBatch(size_t fewest) const { return 2 * fewest; }
 
@@ -66,9 +78,12 @@ class SurfaceMode {
   // The link vertices' stars now hold some of the new triangles and their points: a stale price
   // rises halfway to the worst of those plus the old price's deviation, a likelier guess of what
   // pricing again gives (docs/DESIGN.md).
+  // A free vertex's guess stays as it was: it comes up among the first and is priced then (raised,
+  // it waited behind dear contractions of its round while it was still free).
   void raiseStale(const Star& star, std::vector<float>& cost) const {
     if (!byError_) return;
-    for (uint32_t u : star.link) cost[u] = std::max(cost[u], 0.5f * (dealtWorst_ + deviation_[u]));
+    for (uint32_t u : star.link)
+      if (cost[u] > noiseBound_) cost[u] = std::max(cost[u], 0.5f * (dealtWorst_ + deviation_[u]));
   }
   int32_t touch(uint32_t /*slot*/) const { return 0; }
 
@@ -86,6 +101,18 @@ class SurfaceMode {
 
  private:
   bool mayMove(uint32_t v, const Options& options);
+  // The largest degree a candidate may have: above maxDegree only free contractions (under kError).
+  int maxDegreeOf(const Options& options) const {
+    return byError_ ? std::max(options.maxDegree, kFreeDegree) : options.maxDegree;
+  }
+  // A loaded star above maxDegree whose worst point is `worst`: a free contraction may still be
+  // found (its points and the star's shape within the star's float noise, SurfacePlanner::noise).
+  bool mayBeFree(double worst) const;
+  bool nearlyFlat(uint32_t v) const;
+  // Whether the fan from link position `target` leaves a sliver.
+  bool sliverFan(int target);
+  // A price within the loaded star's float noise (noiseBound_ first, which reads no coordinates).
+  bool isFree(double price) const { return price <= noiseBound_ && price <= planner_.noise(); }
   // Under kError: v's cheapest valid 1-step target, priced; false when none is valid.
   bool priceOneStep(float& cost, uint8_t& target);
   double boundaryTerm() const;
@@ -99,6 +126,7 @@ class SurfaceMode {
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   const uint32_t inputVertices_;
+  const double noiseBound_;         // inputNoise()
   bool exact_ = false;              // the current level prices by exact distances
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   SurfacePlanner planner_;
@@ -108,7 +136,9 @@ class SurfaceMode {
   std::vector<SurfacePlanner::FanCentre> fanCentres_;
   std::vector<double> sectorShifts_;
   std::vector<int32_t> triangles_;
-  int oneStepTarget_ = -1;  // evaluate()'s 1-step target (link position), -1 for a k-step plan in plan_
+  bool slivers_ = false;     // priceOneStep(): its target is a free fan that leaves a sliver
+  bool overDegree_ = false;  // mayMove(): the star is above maxDegree, so only a free plan will do
+  int oneStepTarget_ = -1;   // evaluate()'s 1-step target (link position), -1 for a k-step plan in plan_
 };
 
 }  // namespace rlod

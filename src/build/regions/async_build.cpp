@@ -30,6 +30,7 @@ Status AsyncBuild::start(HierarchyInput input, const Options& options) {
   locked_.assign(t.inputVertexCount(), 0);
   for (uint32_t v = 0; v < t.inputVertexCount(); ++v) locked_[v] = t.isLocked(v) ? 1 : 0;
   callerVertexCount_ = t.callerVertexCount();
+  if (surface_) noise_ = SurfaceMode::inputNoise(t);
   copySources_ = t.copySources();
   inputVertices_ = vertices_ = t.vertexCount();
   coordinates_ = t.takeCoordinates();
@@ -46,7 +47,7 @@ bool AsyncBuild::nextRound(RoundPlan& plan) const {
   // unless the policy presses them for depth (SurfaceMode::dearest, for the whole level).
   plan.dearest = std::numeric_limits<double>::infinity();
   if (surface_ && byError_ && !(plan.options.roundFraction > options_.roundFraction))
-    plan.dearest = SurfaceMode::kEarlyStop * levelError_;
+    plan.dearest = std::max(SurfaceMode::kEarlyStop * levelError_, noise_);
   return true;
 }
 

@@ -90,6 +90,7 @@ class AsyncBuild {
   bool surface_ = false, planarWithHeights_ = false, byError_ = false;
   uint32_t inputVertices_ = 0, vertices_ = 0;  // alive vertices, copies included
   double levelError_ = 0;                      // the last round's largest carried error
+  double noise_ = 0;                           // a surface's SurfaceMode::inputNoise()
   int idleRounds_ = 0;
   MeshParts parts_;
   // The levels below which regions no longer pay. Under exact carried errors a coarse round costs
