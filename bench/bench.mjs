@@ -17,7 +17,7 @@
 // cuts timed along an orbit (bench/cuts.mjs; --no-cuts or --no-quality skips them).
 // The results go to docs/benchmarks.json as the parts terrain, quality, cuts and surface, and from
 // there to docs/benchmarks.md and the README's headline (bench/results-file.mjs); a part that is
-// skipped keeps its earlier results.
+// skipped keeps its earlier results; a surface run with --surface-dir or --surface-meshes is printed only.
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -232,7 +232,12 @@ async function main() {
   if (args.terrain) recordParts(await benchTerrains(args, lod, loadError), meta);
   if (args.surface) {
     if (!lod) throw new Error(`surface benchmark: ${loadError}`);
-    recordParts({ surface: await runSurface(args, lod) }, meta);
+    const surface = await runSurface(args, lod);
+    // docs/benchmarks.md is the benchmark's own meshes: a run on other meshes, or on some of them,
+    // only prints.
+    if (args.surfaceDir || args.surfaceMeshes.length)
+      console.log('surface results not recorded in docs/ (--surface-dir or --surface-meshes given)');
+    else recordParts({ surface }, meta);
   }
 }
 

@@ -16,6 +16,12 @@ function medianOf(values) {
 }
 
 const worst = (values) => (values.length ? Math.max(...values) : NaN);
+// The level whose ratio is the worst, as "level (share)".
+function worstLevel(levels, pick) {
+  if (!levels.length) return '-';
+  const at = levels.reduce((a, b) => (pick(b) > pick(a) ? b : a));
+  return `${at.level} (${(100 * at.share).toFixed(1)}%)`;
+}
 const levelsWithDefects = (levels, pick) => levels.filter((l) => pick(l).defects.total > 0).length;
 
 function summaryTable(meshes) {
@@ -28,7 +34,9 @@ function summaryTable(meshes) {
     'peak B/vertex',
     'levels compared',
     'H ratio median / worst',
+    'worst H at level (share)',
     'RMS ratio median / worst',
+    'worst RMS at level (share)',
     'levels with defects: ours / meshopt / chain',
     'bound violations',
   ];
@@ -44,7 +52,9 @@ function summaryTable(meshes) {
       m.memory.bytesPerVertex.toFixed(0),
       m.levels.length,
       `${ratio(medianOf(h))} / ${ratio(worst(h))}`,
+      worstLevel(m.levels, (l) => l.ratio.hausdorff),
       `${ratio(medianOf(r))} / ${ratio(worst(r))}`,
+      worstLevel(m.levels, (l) => l.ratio.rms),
       `${levelsWithDefects(m.levels, (l) => l.ours)} / ${levelsWithDefects(m.levels, (l) => l.meshopt)} / ` +
         `${m.chain.filter((l) => l.defects.total > 0).length} of ${m.chain.length}`,
       m.levels.filter((l) => !l.bound.holds).length,

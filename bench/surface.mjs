@@ -97,6 +97,22 @@ const normalised = (d, diagonal) => ({
 });
 
 /** Our level against meshopt simplify at its count: distances (normalised), defects, bound. */
+// Distances within float32 rounding of the positions (a few steps at the largest coordinate) are
+// noise: a flat part's levels measure 1e-13 of the diagonal or 1e-15, by chance. Ratios count
+// anything below FLOAT_NOISE_STEPS of them as that much, so two noise levels compare as 1.
+const FLOAT_NOISE_STEPS = 4;
+
+/** The float32 noise of a mesh's positions, in its units. */
+export function floatNoise(positions) {
+  let largest = 0;
+  for (const x of positions) largest = Math.max(largest, Math.abs(x));
+  return FLOAT_NOISE_STEPS * 2 ** -23 * largest;
+}
+
+function noiseRatio(ours, theirs, noise) {
+  return Math.max(ours, noise) / Math.max(theirs, noise);
+}
+
 function compareLevel(input, inputSummary, level, triangles, indices, maxError) {
   const { positions, diagonal } = input;
   const [simplified, meshoptError] = MeshoptSimplifier.simplify(
@@ -121,7 +137,10 @@ function compareLevel(input, inputSummary, level, triangles, indices, maxError) 
       error: meshoptError, // meshopt's own relative error estimate
       defects: levelDefects(positions, inputSummary, simplified),
     },
-    ratio: { hausdorff: ours.hausdorff / theirs.hausdorff, rms: ours.rms / theirs.rms },
+    ratio: {
+      hausdorff: noiseRatio(ours.hausdorff, theirs.hausdorff, input.noise),
+      rms: noiseRatio(ours.rms, theirs.rms, input.noise),
+    },
     bound: {
       maxError: maxError / diagonal,
       measured: ours.vertexMax / diagonal,
@@ -141,7 +160,7 @@ async function benchMesh(lod, mesh, log) {
       `(medians of ${mesh.runs}; timing took ${((nowMs() - t0) / 1000).toFixed(1)} s)`,
   );
 
-  const input = prepareInput(positions, indices, mesh.samples);
+  const input = { ...prepareInput(positions, indices, mesh.samples), noise: floatNoise(positions) };
   const inputSummary = surfaceSummary(positions, indices);
   const triangles = indices.length / 3;
   const levels = [];

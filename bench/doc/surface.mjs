@@ -23,8 +23,10 @@ compared with [meshoptimizer](https://github.com/zeux/meshoptimizer) 1.3's \`Mes
   crevice of the input can be missed or found depending on the samples (one Fuji level gave 0.17%,
   0.27%, 0.27%, 0.20% at 20k, 50k, 100k, 200k samples), so single H ratios carry that noise.
   **RMS** = root mean square over the area samples of both directions. Both as a percentage of the
-  input's bounding-box diagonal. Ratios are ours / meshoptimizer (below 1: ours is closer). **share**: the
-  level's triangles as a share of the input's.
+  input's bounding-box diagonal. Ratios are ours / meshoptimizer (below 1: ours is closer), each
+  distance counted as at least the float32 noise of the positions (4 rounding steps at the largest
+  coordinate), so that two levels at noise compare as 1. The summary names the level (and share)
+  where each worst ratio is reached. **share**: the level's triangles as a share of the input's.
 - **maxError bound / measured**: our \`stats.maxError\` for the level next to the measured largest
   distance from an input vertex to the level (the quantity it bounds); VIOLATED when the measured
   value is above it.
