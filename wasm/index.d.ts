@@ -240,7 +240,9 @@ export interface HierarchyOptions {
   /** Pairs [a0,b0,a1,b1,...] of existing edges present in every level. */
   pinnedEdges?: VertexIds;
   /**
-   * Candidates have at most this degree (integer >= 3).
+   * Candidates have at most this degree (integer >= 3). In surface mode under priority 'error', a
+   * free contraction (one that moves nothing: a flat star, a straight border) is taken also up to
+   * degree 128.
    * @default 6
    */
   maxDegree?: number;

@@ -25,7 +25,8 @@ enum class Priority : uint8_t {
 };
 
 struct Options {
-  // Candidates have at most this degree.
+  // Candidates have at most this degree (in surface mode under kError, free contractions, which
+  // move nothing, also up to degree 128).
   int maxDegree = 6;
   // k of the k-step contractions allowed.
   int maxSteps = 2;
