@@ -96,7 +96,6 @@ const normalised = (d, diagonal) => ({
   toInputMax: d.toInput.max / diagonal,
 });
 
-/** Our level against meshopt simplify at its count: distances (normalised), defects, bound. */
 // Distances within float32 rounding of the positions (a few steps at the largest coordinate) are
 // noise: a flat part's levels measure 1e-13 of the diagonal or 1e-15, by chance. Ratios count
 // anything below FLOAT_NOISE_STEPS of them as that much, so two noise levels compare as 1.
@@ -113,6 +112,7 @@ function noiseRatio(ours, theirs, noise) {
   return Math.max(ours, noise) / Math.max(theirs, noise);
 }
 
+/** Our level against meshopt simplify at its count: distances (normalised), defects, bound. */
 function compareLevel(input, inputSummary, level, triangles, indices, maxError) {
   const { positions, diagonal } = input;
   const [simplified, meshoptError] = MeshoptSimplifier.simplify(
