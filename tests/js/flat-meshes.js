@@ -1,10 +1,10 @@
 // Flat-faced, low-poly meshes for the tests, as CAD exports make them: a cylinder whose caps are
 // fans round a centre (one vertex of high degree per cap) and a box whose faces are grids of
 // jittered points (irregular degrees), both turned off the axes and rounded to float32, so that
-// their faces are flat only up to float noise.
+// their faces are flat only up to float noise (turned() does that to any points).
 import { createRng } from '../../lib/random.js';
 
-function turned(points) {
+export function turned(points) {
   const [a, b, c] = [0.3, 0.7, 1.1];
   const out = new Float32Array(points.length * 3);
   points.forEach(([x, y, z], i) => {
