@@ -128,28 +128,32 @@ function printQuality(label, quality, inputTriangles) {
   const widths = [6, 10, 9, 9, 9, 9, 8, 9, 8, 9, 9, 8, 0];
   console.log(pad(head, widths));
   for (const r of rows) {
-    console.log(
-      pad(
-        [
-          `${r.level}${inBand(r.triangles) ? '*' : ' '}`,
-          fmtInt(r.triangles),
-          fmtErr(r.ours.max),
-          fmtErr(r.ours.rms),
-          fmtErr(r.martini?.max),
-          fmtErr(r.martini?.rms),
-          fmtX(r.ratios.maxVsMartini),
-          fmtErr(r.delatin?.max),
-          fmtX(r.ratios.maxVsDelatin),
-          fmtErr(r.meshopt.max),
-          fmtErr(r.meshopt.rms),
-          fmtX(r.ratios.rmsVsMeshopt),
-          rowNotes(r),
-        ],
-        widths,
-      ).trimEnd(),
-    );
+    console.log(pad(qualityCells(r, inBand(r.triangles) ? '*' : ' '), widths).trimEnd());
   }
   console.log(summaryLine(summary, band));
+}
+
+/**
+ * One level's cells of the quality table, for the console and docs/benchmarks.md alike: the level
+ * with `mark` (in the summary's band or not), ours, Martini's, Delatin's and meshopt's errors and
+ * the ratios, then the notes.
+ */
+export function qualityCells(r, mark) {
+  return [
+    `${r.level}${mark}`,
+    fmtInt(r.triangles),
+    fmtErr(r.ours.max),
+    fmtErr(r.ours.rms),
+    fmtErr(r.martini?.max),
+    fmtErr(r.martini?.rms),
+    fmtX(r.ratios.maxVsMartini),
+    fmtErr(r.delatin?.max),
+    fmtX(r.ratios.maxVsDelatin),
+    fmtErr(r.meshopt?.max),
+    fmtErr(r.meshopt?.rms),
+    fmtX(r.ratios.rmsVsMeshopt),
+    rowNotes(r),
+  ];
 }
 
 function summaryLine({ levels, maxVsMartini, rmsVsMeshopt, maxVsDelatin }, band) {

@@ -2,8 +2,8 @@
 // at its own triangle count (bench/quality.mjs), a summary over the band of useful levels, and the
 // plots bench/bench.mjs writes beside the document.
 
-import { fmtErr, fmtInt } from '../util.mjs';
-import { fmtX, pct, rowNotes } from '../report.mjs';
+import { fmtInt } from '../util.mjs';
+import { pct, qualityCells } from '../report.mjs';
 import { table } from './markdown.mjs';
 
 function how(band) {
@@ -67,21 +67,7 @@ function levelTable(d, band) {
   ];
   return table(
     head,
-    d.rows.map((r) => [
-      `${r.level}${inBand(r.triangles) ? '*' : ''}`,
-      fmtInt(r.triangles),
-      fmtErr(r.ours.max),
-      fmtErr(r.ours.rms),
-      fmtErr(r.martini?.max),
-      fmtErr(r.martini?.rms),
-      fmtX(r.ratios.maxVsMartini),
-      fmtErr(r.delatin?.max),
-      fmtX(r.ratios.maxVsDelatin),
-      fmtErr(r.meshopt?.max),
-      fmtErr(r.meshopt?.rms),
-      fmtX(r.ratios.rmsVsMeshopt),
-      rowNotes(r),
-    ]),
+    d.rows.map((r) => qualityCells(r, inBand(r.triangles) ? '*' : '')),
   );
 }
 
