@@ -39,7 +39,8 @@ bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
   t_.star(v, star_);
   overDegree_ = star_.size() > options.maxDegree;
   if (star_.size() > maxDegreeOf(options) || star_.size() < 3) return false;
-  if (overDegree_ && (error_.starWorst(star_) > noiseBound_ || !nearlyFlat(v))) return false;
+  const double worst = overDegree_ ? error_.starWorst(star_) : 0;  // read only above maxDegree
+  if (overDegree_ && (worst > noiseBound_ || !nearlyFlat(v))) return false;
   if (!star_.closed) {
     if (options.keepBoundary) return false;
     const Coordinates& xyz = t_.coordinates();
@@ -52,7 +53,7 @@ bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
     }
   }
   if (!planner_.load(t_, star_, options.maxNormalTurn) || planner_.linkRepeatsCallerVertex(t_)) return false;
-  return !overDegree_ || mayBeFree(error_.starWorst(star_));
+  return !overDegree_ || mayBeFree(worst);
 }
 
 // A cheap refusal before the planner's: v's neighbours all lie within a few times the input's noise
