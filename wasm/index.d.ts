@@ -231,7 +231,9 @@ export interface HierarchyOptions {
   mode?: 'auto' | 'planar' | 'surface';
   /**
    * Surface mode: no new triangle's normal turns by more than this (radians, 0 < a <= pi) against
-   * the one it replaces; a boundary vertex where the boundary turns by more is a corner and stays.
+   * the one it replaces. Under priority 'index' a boundary vertex where the boundary turns by more
+   * is a corner and stays; under 'error' a boundary vertex slides at any turn up to 3 radians, priced
+   * by how far the border then lies from the input.
    * @default 1.5
    */
   maxNormalTurn?: number;
@@ -253,8 +255,8 @@ export interface HierarchyOptions {
   maxSteps?: number;
   /**
    * true: no boundary vertex moves. false: planar mode contracts boundary vertices on straight
-   * runs of the boundary; surface mode slides boundary vertices that are not corners along the
-   * boundary (see maxNormalTurn).
+   * runs of the boundary; surface mode slides boundary vertices along the boundary (see
+   * maxNormalTurn).
    * @default false
    */
   keepBoundary?: boolean;

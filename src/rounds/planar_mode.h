@@ -85,6 +85,9 @@ class PlanarMode {
   }
   // Reads the carried error's list of a triangle the next candidate's star holds (rounds.h, touch).
   int32_t touch(uint32_t slot) const { return errors_ ? errors_->touch(slot) : 0; }
+  // Planar boundaries never slide off the input (surface_mode.h has the reach of slid borders).
+  float borderReach(uint32_t /*v*/) const { return 0; }
+  void raiseBorderReach(uint32_t /*v*/, float /*reach*/) {}
 
   bool indexed() const { return errors_ && errors_->indexed(); }
   bool listsDropped() const { return errors_ && errors_->listsDropped(); }

@@ -81,6 +81,9 @@ class Rounds : private StarListener {
   bool hasPrices() const { return !cost_.empty(); }
   float price(uint32_t v) const { return cost_.empty() ? -1.0f : cost_[v]; }
   void setPrice(uint32_t v, float price) { cost_[v] = price; }
+  // How far v's boundary edges may lie from the input (surface mode; 0 elsewhere).
+  float borderReach(uint32_t v) const { return mode_.borderReach(v); }
+  void raiseBorderReach(uint32_t v, float reach) { mode_.raiseBorderReach(v, reach); }
 
   // A round in steps, for regions whose rounds a coordinator keeps in step (region_session.h):
   // beginSelection() lines up every candidate with its price; admitUpTo() admits the cheapest while

@@ -14,6 +14,7 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
       inputVertices_(t.vertexCount()),
       noiseBound_(inputNoise(t)) {
   if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
+  reach_.assign(t.inputVertexCount(), 0.0f);
   planner_.setNoiseUlps(kFreeUlps);
 }
 
@@ -31,9 +32,10 @@ double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
 }
 
 // Locked vertices (pins, pinned edges, cut edges, split and zero-area corners) never move. Unless
-// keepBoundary, a boundary vertex may slide along the boundary onto a boundary neighbour when it is
-// not a corner: when the boundary runs on straight through it, or turns there by no more than
-// maxNormalTurn (the price then counts how far the boundary moves: boundaryTerm()).
+// keepBoundary, a boundary vertex may slide along the boundary onto a boundary neighbour when the
+// boundary runs on straight through it, or turns there by no more than kBoundaryTurn (the price
+// then counts how far the boundary moves: boundaryTerm()); under priority kIndex, which prices
+// nothing, by no more than maxNormalTurn.
 bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
   if (!t_.isAlive(v) || t_.isLocked(v)) return false;
   t_.star(v, star_);
@@ -48,8 +50,8 @@ bool SurfaceMode::mayMove(uint32_t v, const Options& options) {
     const bool straight = collinear3(xyz, before, v, after) && strictlyBetween(xyz, before, v, after);
     if (!straight) {
       const Vec3 in = pointOf(xyz, v) - pointOf(xyz, before), out = pointOf(xyz, after) - pointOf(xyz, v);
-      const double d = dot(in, out), c = std::cos(options.maxNormalTurn);
-      if (!(d > 0 && d * d >= c * c * dot(in, in) * dot(out, out))) return false;
+      const double c = std::cos(byError_ ? kBoundaryTurn : options.maxNormalTurn);
+      if (!(dot(in, out) >= c * std::sqrt(dot(in, in) * dot(out, out)))) return false;
     }
   }
   if (!planner_.load(t_, star_, options.maxNormalTurn) || planner_.linkRepeatsCallerVertex(t_)) return false;
@@ -100,8 +102,22 @@ bool SurfaceMode::guess(uint32_t v, const Options& options) {
 }
 
 // For a boundary star: how far the centre lies from the edge that closes the new polygon (the
-// stretch of boundary the contraction cuts off, or takes in).
-double SurfaceMode::boundaryTerm() const { return star_.closed ? 0 : planner_.centreToClosingEdge(); }
+// stretch of boundary the contraction cuts off, or takes in), plus the reach of its boundary edges.
+double SurfaceMode::boundaryTerm() const {
+  if (star_.closed) return 0;
+  return planner_.centreToClosingEdge() + reach_[star_.center];
+}
+
+void SurfaceMode::noteSlide(const Star& star) {
+  if (star.closed) return;
+  const Coordinates& xyz = t_.coordinates();
+  const Vec3 a = pointOf(xyz, star.link.back()), ab = pointOf(xyz, star.link.front()) - a,
+             ac = pointOf(xyz, star.center) - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(ac, ab) / len2, 0.0, 1.0) : 0.0;
+  const float reach = static_cast<float>(reach_[star.center] + length(ac - t * ab));
+  for (uint32_t u : {star.link.back(), star.link.front()}) reach_[u] = std::max(reach_[u], reach);
+}
 
 bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
   // Every target's price is at least the star's worst point plus the gap at the centre, and at
@@ -230,12 +246,14 @@ CarriedOut SurfaceMode::carryOut(const ChosenVertex& chosen, const Star& star, c
     const bool recheck = !chosen.fresh || t_.hasCopies(star.link[chosen.target]) || targetChanged;
     planner_.set(star);
     if (recheck && !planner_.fanLinkConditionHolds(t_, chosen.target)) return {false, 0, 0, 0};
+    noteSlide(star);
     return {true, chosen.target, 1, 0};
   }
   // Planned again the same way (which checks the link condition again).
   float cost;
   uint8_t target;
   if (!evaluate(chosen.vertex, options, byError, cost, target)) return {false, 0, 0, 0};
+  noteSlide(star);
   if (oneStepTarget_ >= 0) {
     ContractionPlanner::oneStepTriangles(star, oneStepTarget_, triangles);
     return {true, oneStepTarget_, 1, 0};

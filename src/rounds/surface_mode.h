@@ -45,6 +45,12 @@ class SurfaceMode {
   // A price within this many float32 rounding steps of the star's largest coordinate is free:
   // float input cannot tell such a star from a flat one (SurfacePlanner::noise).
   static constexpr double kFreeUlps = 4;
+  // A boundary vertex slides along the boundary where the boundary turns there by at most this
+  // (radians): nearly any turn, as the price counts how far the boundary moves. A piece cut out of
+  // a mesh along its triangles has a jagged border, nearly all of it corners sharper than
+  // maxNormalTurn; held there, a mesh in 27 such pieces ended at 2.7% of its triangles at 4x
+  // meshoptimizer's distance (docs/DESIGN.md, "Surface mode").
+  static constexpr double kBoundaryTurn = 3.0;
 
   SurfaceMode(Triangulation& t, const Options& options);
   // kFreeUlps float32 rounding steps at the input's largest coordinate: no star's noise is more.
@@ -86,6 +92,9 @@ class SurfaceMode {
       if (cost[u] > noiseBound_) cost[u] = std::max(cost[u], 0.5f * (dealtWorst_ + deviation_[u]));
   }
   int32_t touch(uint32_t /*slot*/) const { return 0; }
+  // The reach of v's boundary edges (reach_), handed between the instances of a build in workers.
+  float borderReach(uint32_t v) const { return reach_[v]; }
+  void raiseBorderReach(uint32_t v, float reach) { reach_[v] = std::max(reach_[v], reach); }
 
   // The bound of the current level: a scan of every triangle, once per level.
   double levelMaxError() const {
@@ -116,6 +125,8 @@ class SurfaceMode {
   // Under kError: v's cheapest valid 1-step target, priced; false when none is valid.
   bool priceOneStep(float& cost, uint8_t& target);
   double boundaryTerm() const;
+  // After a boundary star's contraction: its closing edge's reach (reach_).
+  void noteSlide(const Star& star);
   // `fanShifts`: the planner's last fanDeviation() was of triangles_ (sector bounds are known).
   double priceOf(double worst, double deviation, double boundary, double bound, bool fanShifts);
 
@@ -123,6 +134,13 @@ class SurfaceMode {
   const bool byError_;     // priority kError
   const double fraction_;  // the caller's roundFraction: a round given more is pressed for depth
   SurfaceError error_;
+  // Per vertex: how far its boundary edges may lie from the input (0 for the input's own). A slide
+  // replaces two boundary edges by their closing edge, whose points lie within the centre's
+  // distance from it of the old two; so the closing edge's reach is that distance plus the old
+  // reach, and a slide is priced at least that. The level's distance to the input along its
+  // borders is then bounded (the carried distances bound only the input's to the level: without
+  // it, borders that slid many times lay twice the level's bound from the input).
+  std::vector<float> reach_;
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   const uint32_t inputVertices_;

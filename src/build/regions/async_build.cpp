@@ -227,6 +227,7 @@ Status finishIn(Triangulation& t, const Options& options, const MeshParts& parts
   }
   if (rounds.hasPrices())
     for (size_t i = 0; i < parts.priceVertex.size(); ++i) rounds.setPrice(parts.priceVertex[i], parts.price[i]);
+  for (size_t i = 0; i < parts.reachVertex.size(); ++i) rounds.raiseBorderReach(parts.reachVertex[i], parts.reach[i]);
   return roundsToHierarchy(t, rounds, policy, assembler, planarWithHeights, progress, start, out);
 }
 

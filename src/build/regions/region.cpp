@@ -19,6 +19,8 @@ void MeshParts::append(const MeshParts& other) {
   pointError.insert(pointError.end(), other.pointError.begin(), other.pointError.end());
   priceVertex.insert(priceVertex.end(), other.priceVertex.begin(), other.priceVertex.end());
   price.insert(price.end(), other.price.begin(), other.price.end());
+  reachVertex.insert(reachVertex.end(), other.reachVertex.begin(), other.reachVertex.end());
+  reach.insert(reach.end(), other.reach.begin(), other.reach.end());
 }
 
 MeshParts partsOf(const Triangulation& t) {
@@ -163,6 +165,7 @@ struct Gatherer {
   const BuildVertices& vertices;
   const PointsByTriangle& points;
   const std::vector<float>& priceOf;  // per id, or empty
+  const std::vector<float>& reachOf;  // per id, or empty
   std::vector<uint32_t> localOf;
   std::vector<uint8_t> seenIn;  // the region an id was last collected for
 
@@ -231,6 +234,10 @@ struct Gatherer {
       m.price.resize(ids.size());
       for (uint32_t i = 0; i < ids.size(); ++i) m.price[i] = priceOf[ids[i]];
     }
+    if (!reachOf.empty()) {
+      m.reach.resize(ids.size());
+      for (uint32_t i = 0; i < ids.size(); ++i) m.reach[i] = reachOf[ids[i]];
+    }
     m.globalOf = std::move(ids);
     for (uint32_t v : m.globalOf) localOf[v] = 0xFFFFFFFFu;
     return m;
@@ -261,11 +268,18 @@ std::vector<RegionMesh> partition(const MeshParts& parts, const BuildVertices& v
     priceOf.assign(idCount, -1.0f);
     for (size_t i = 0; i < parts.priceVertex.size(); ++i) priceOf[parts.priceVertex[i]] = parts.price[i];
   }
+  std::vector<float> reachOf;
+  if (!parts.reachVertex.empty()) {
+    reachOf.assign(idCount, 0.0f);
+    for (size_t i = 0; i < parts.reachVertex.size(); ++i)
+      reachOf[parts.reachVertex[i]] = std::max(reachOf[parts.reachVertex[i]], parts.reach[i]);
+  }
   const PointsByTriangle points(parts);
   Gatherer gather{parts,
                   vertices,
                   points,
                   priceOf,
+                  reachOf,
                   std::vector<uint32_t>(idCount, 0xFFFFFFFFu),
                   std::vector<uint8_t>(idCount, 0xFF)};
   std::vector<RegionMesh> regions(R);

@@ -32,6 +32,10 @@ struct MeshParts {
   // Prices of live vertices from the last round (guesses for the next), where there is one.
   std::vector<uint32_t> priceVertex;
   std::vector<float> price;
+  // Vertices whose boundary edges have slid off the input, with how far (Rounds::borderReach);
+  // a vertex two regions share may come from both, and the larger counts.
+  std::vector<uint32_t> reachVertex;
+  std::vector<float> reach;
 
   uint32_t triangleCount() const { return static_cast<uint32_t>(makers.size()); }
   // Appends `other`, its point triangles renumbered after these triangles.
@@ -55,6 +59,7 @@ struct RegionMesh {
   std::vector<uint32_t> pointVertex, pointTriangle;  // local vertex, owned triangle
   std::vector<float> pointError;
   std::vector<float> price;  // per local vertex, -1 where there is none
+  std::vector<float> reach;  // per local vertex, or empty where none has any
 };
 
 // What the whole build knows of its vertices (the main instance keeps it for every phase).

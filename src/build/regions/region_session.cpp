@@ -51,6 +51,8 @@ class RegionRounds final : public RegionSession, private ContractionRecorder {
     if (rounds_->hasPrices())
       for (uint32_t v = 0; v < mesh.price.size(); ++v)
         if (mesh.price[v] >= 0 && !locked_[v]) rounds_->setPrice(v, mesh.price[v]);
+    for (uint32_t v = 0; v < mesh.reach.size(); ++v)
+      if (mesh.reach[v] > 0) rounds_->raiseBorderReach(v, mesh.reach[v]);
     return Status::success();
   }
 
@@ -125,6 +127,13 @@ class RegionRounds final : public RegionSession, private ContractionRecorder {
       if (price < 0) continue;
       parts.priceVertex.push_back(globalOf_[v]);
       parts.price.push_back(price);
+    }
+    // Also a locked vertex's: a slide here may have raised it as an end of its closing edge.
+    for (uint32_t v = 0; v < globalOf_.size(); ++v) {
+      const float reach = t_.isAlive(v) ? rounds_->borderReach(v) : 0;
+      if (reach <= 0) continue;
+      parts.reachVertex.push_back(globalOf_[v]);
+      parts.reach.push_back(reach);
     }
     return parts;
   }

@@ -115,6 +115,7 @@ std::vector<uint8_t> serializeRegion(const RegionMesh& m) {
     w.array(m.pointTriangle);
     w.array(m.pointError);
     w.array(m.price);
+    w.array(m.reach);
   });
 }
 
@@ -142,10 +143,12 @@ Status deserializeRegion(const uint8_t* bytes, size_t size, RegionMesh& m) {
   r.array(m.pointTriangle);
   r.array(m.pointError);
   r.array(m.price);
+  r.array(m.reach);
   const bool consistent = r.ok() && m.corners.size() == 3 * m.makers.size() && m.noTwin.size() == m.makers.size() &&
                           m.locked.size() == m.globalOf.size() && m.coordinates.size() == m.globalOf.size() &&
                           m.ownedTriangles <= m.makers.size() && m.pointTriangle.size() == m.pointVertex.size() &&
-                          m.pointError.size() == m.pointVertex.size();
+                          m.pointError.size() == m.pointVertex.size() &&
+                          (m.reach.empty() || m.reach.size() == m.globalOf.size());
   return consistent ? Status::success() : Status::error("a region of a build in workers arrived damaged");
 }
 
@@ -160,6 +163,8 @@ std::vector<uint8_t> serializeParts(const MeshParts& p) {
     w.array(p.pointError);
     w.array(p.priceVertex);
     w.array(p.price);
+    w.array(p.reachVertex);
+    w.array(p.reach);
   });
 }
 
@@ -174,9 +179,12 @@ Status deserializeParts(const uint8_t* bytes, size_t size, MeshParts& p) {
   r.array(p.pointError);
   r.array(p.priceVertex);
   r.array(p.price);
+  r.array(p.reachVertex);
+  r.array(p.reach);
   const bool consistent = r.ok() && p.corners.size() == 3 * p.makers.size() && p.noTwin.size() == p.makers.size() &&
                           p.pointTriangle.size() == p.pointVertex.size() &&
-                          p.pointError.size() == p.pointVertex.size() && p.price.size() == p.priceVertex.size();
+                          p.pointError.size() == p.pointVertex.size() && p.price.size() == p.priceVertex.size() &&
+                          p.reach.size() == p.reachVertex.size();
   return consistent ? Status::success() : Status::error("the parts of a build in workers arrived damaged");
 }
 
