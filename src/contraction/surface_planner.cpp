@@ -385,12 +385,8 @@ double SurfacePlanner::largestHeight() const {
 }
 
 double SurfacePlanner::centreToClosingEdge() const {
-  // dist(centre, segment ab), in space, a = link[L - 1] and b = link[0].
-  const int L = star_->size();
-  const Vec3 a = points_[L - 1], ab = points_[0] - a, ac = centre_ - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot(ac, ab) / len2, 0.0, 1.0) : 0.0;
-  return length(ac - t * ab);
+  // In space, the segment from link[L - 1] to link[0].
+  return distanceToSegment(centre_, points_[star_->size() - 1], points_[0]);
 }
 
 bool SurfacePlanner::linkRepeatsCallerVertex(const Triangulation& t) const {

@@ -19,6 +19,13 @@ inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+// The distance from p to the segment (a, b).
+inline double distanceToSegment(Vec3 p, Vec3 a, Vec3 b) {
+  const Vec3 ab = b - a, ap = p - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(ap, ab) / len2, 0.0, 1.0) : 0.0;
+  return length(ap - t * ab);
+}
 
 inline Vec3 pointOf(const Coordinates& c, uint32_t v) { return {c.x(v), c.y(v), c.z(v)}; }
 

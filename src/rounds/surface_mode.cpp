@@ -111,11 +111,9 @@ double SurfaceMode::boundaryTerm() const {
 void SurfaceMode::noteSlide(const Star& star) {
   if (star.closed) return;
   const Coordinates& xyz = t_.coordinates();
-  const Vec3 a = pointOf(xyz, star.link.back()), ab = pointOf(xyz, star.link.front()) - a,
-             ac = pointOf(xyz, star.center) - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot(ac, ab) / len2, 0.0, 1.0) : 0.0;
-  const float reach = static_cast<float>(reach_[star.center] + length(ac - t * ab));
+  const double moved =
+      distanceToSegment(pointOf(xyz, star.center), pointOf(xyz, star.link.back()), pointOf(xyz, star.link.front()));
+  const float reach = static_cast<float>(reach_[star.center] + moved);
   for (uint32_t u : {star.link.back(), star.link.front()}) reach_[u] = std::max(reach_[u], reach);
 }
 
