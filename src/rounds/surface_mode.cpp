@@ -13,8 +13,10 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
       error_(t),
       inputVertices_(t.vertexCount()),
       noiseBound_(inputNoise(t)) {
-  if (byError_) deviation_.assign(t.inputVertexCount(), 0.0f);  // read only when pricing
-  reach_.assign(t.inputVertexCount(), 0.0f);
+  if (byError_) {  // read only when pricing
+    deviation_.assign(t.inputVertexCount(), 0.0f);
+    reach_.assign(t.inputVertexCount(), 0.0f);
+  }
   planner_.setNoiseUlps(kFreeUlps);
 }
 
@@ -109,7 +111,7 @@ double SurfaceMode::boundaryTerm() const {
 }
 
 void SurfaceMode::noteSlide(const Star& star) {
-  if (star.closed) return;
+  if (star.closed || reach_.empty()) return;
   const Coordinates& xyz = t_.coordinates();
   const double moved =
       distanceToSegment(pointOf(xyz, star.center), pointOf(xyz, star.link.back()), pointOf(xyz, star.link.front()));

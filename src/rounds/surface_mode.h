@@ -93,8 +93,10 @@ class SurfaceMode {
   }
   int32_t touch(uint32_t /*slot*/) const { return 0; }
   // The reach of v's boundary edges (reach_), handed between the instances of a build in workers.
-  float borderReach(uint32_t v) const { return reach_[v]; }
-  void raiseBorderReach(uint32_t v, float reach) { reach_[v] = std::max(reach_[v], reach); }
+  float borderReach(uint32_t v) const { return reach_.empty() ? 0 : reach_[v]; }
+  void raiseBorderReach(uint32_t v, float reach) {
+    if (!reach_.empty()) reach_[v] = std::max(reach_[v], reach);
+  }
 
   // The bound of the current level: a scan of every triangle, once per level.
   double levelMaxError() const {
@@ -134,12 +136,12 @@ class SurfaceMode {
   const bool byError_;     // priority kError
   const double fraction_;  // the caller's roundFraction: a round given more is pressed for depth
   SurfaceError error_;
-  // Per vertex: how far its boundary edges may lie from the input (0 for the input's own). A slide
-  // replaces two boundary edges by their closing edge, whose points lie within the centre's
-  // distance from it of the old two; so the closing edge's reach is that distance plus the old
-  // reach, and a slide is priced at least that. The level's distance to the input along its
-  // borders is then bounded (the carried distances bound only the input's to the level: without
-  // it, borders that slid many times lay twice the level's bound from the input).
+  // Per vertex under kError: how far its boundary edges may lie from the input (0 for the input's
+  // own). A slide replaces two boundary edges by their closing edge, each point of which lies
+  // within the centre's distance from that edge of the two it replaces; so the closing edge's reach
+  // is that distance plus the centre's reach, and a slide is priced at least that. The carried
+  // distances bound only the input's distance to the level: without the reach, borders that slid
+  // many times lay twice the level's bound from the input.
   std::vector<float> reach_;
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
