@@ -12,7 +12,7 @@ import { summarizeSurface, checkSurfaceLevel } from './surface-validator.js';
 
 // What these checks allow the level's distance to the input to exceed stats.maxError by, which
 // bounds the other way (each input vertex's distance to the level): measured 1.12x on the ragged
-// sheet and at most 1.0x on the bunny's coarse levels; without the reach 1.55x and 1.6x.
+// sheet and 1.07x on the bunny's coarse levels in workers; without the reach 1.55x and 1.76x.
 const SLACK = 1.25;
 // Barycentric weights of the points each level triangle is sampled at.
 const WEIGHTS = [
@@ -47,13 +47,14 @@ function levelToInputDistance(mesh, levelIndices) {
     p = new THREE.Vector3(),
     target = {};
   let worst = 0;
-  for (let t = 0; t < levelIndices.length; t += 3)
+  for (let t = 0; t < levelIndices.length; t += 3) {
+    const [a, b, c] = [levelIndices[t], levelIndices[t + 1], levelIndices[t + 2]];
     for (const [u, v] of WEIGHTS) {
-      const [a, b, c] = [levelIndices[t], levelIndices[t + 1], levelIndices[t + 2]];
       for (let k = 0; k < 3; k++) p.setComponent(k, (1 - u - v) * P[3 * a + k] + u * P[3 * b + k] + v * P[3 * c + k]);
       mesh.bvh.closestPointToPoint(p, target);
       worst = Math.max(worst, target.distance);
     }
+  }
   return worst;
 }
 
