@@ -239,6 +239,7 @@ class HierarchyHandle {
       const rlod::SurfaceRepairs& r = h_.repairs();
       val repairs = val::object();
       repairs.set("droppedTriangles", r.droppedTriangles);
+      repairs.set("repeatedTriangles", r.repeatedTriangles);
       repairs.set("zeroAreaTriangles", r.zeroAreaTriangles);
       repairs.set("cutEdges", r.cutEdges);
       repairs.set("splitVertices", r.splitVertices);

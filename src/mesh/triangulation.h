@@ -196,6 +196,7 @@ class Triangulation {
   // The steps of buildSurface(), in order (triangulation_surface.cpp).
   uint32_t storeSurfaceTriangles(const uint32_t* indices, uint32_t triangleCount);
   void matchSurfaceTwins(SurfaceRepairs& repairs);
+  uint32_t dropRepeatedTriangles();
   void splitFans(SurfaceRepairs& repairs);
   void lockZeroAreaTriangles(SurfaceRepairs& repairs);
   // The steps of build(), in order.

@@ -1,12 +1,16 @@
 // Surface mode's construction: a corner table over a real mesh, defects and all (triangulation.h).
 //
 // Nothing is moved or dropped that a level could miss: the input's defects stay in every level as
-// they are, because every vertex they touch is locked. What the rounds then see is a clean
-// 2-manifold (with boundary) in the triangulation's own ids, in which a contraction that passes the
-// link condition on the caller's ids cannot add a defect.
+// they are, because every vertex they touch is locked. The one exception adds no surface: a triangle
+// repeated on the same three corners is kept once (or once each way, where neither winding agrees
+// with its neighbours better), so that its corners are not locked for a copy's sake. What the rounds then see is a
+// clean 2-manifold (with boundary) in the triangulation's own ids, in which a contraction that passes the link
+// condition on the caller's ids cannot add a defect.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 
 #include "geometry/space_geometry.h"
 #include "mesh/triangulation.h"
@@ -46,8 +50,18 @@ Status Triangulation::buildSurface(Coordinates coordinates, const uint32_t* indi
   }
   locked_.assign(vertexCount, 0);
   matchSurfaceTwins(repairs);
+  // A repeated triangle's edges are cut, so only a mesh with cut edges can have one to drop; without
+  // it, the twins are matched again from scratch.
+  if (repairs.cutEdges > 0) {
+    repairs.repeatedTriangles = dropRepeatedTriangles();
+    if (repairs.repeatedTriangles > 0) {
+      repairs.cutEdges = 0;
+      locked_.assign(vertexCount, 0);
+      matchSurfaceTwins(repairs);
+    }
+  }
   splitFans(repairs);
-  aliveTriangles_ = kept;
+  aliveTriangles_ = slotCount();
   Status status = findBoundary();
   if (status.ok) status = checkVertexFans();  // cannot fail after splitFans(); a cheap guard
   if (!status.ok) {
@@ -76,6 +90,91 @@ uint32_t Triangulation::storeSurfaceTriangles(const uint32_t* indices, uint32_t 
     corner_[at++] = static_cast<int32_t>(c);
   }
   return kept;
+}
+
+// Triangles on the same three corners: of each winding one copy is kept, and of the two windings
+// the one that agrees with the neighbours across its edges (each neighbour's half-edge running the
+// other way counts for it, one running the same way against it) -- both where they agree equally,
+// as a sheet modelled double-sided does. Only a triangle with a corner on a cut edge can be repeated
+// with anything left to gain. Returns the number of triangles dropped (corner_ is compacted in order).
+uint32_t Triangulation::dropRepeatedTriangles() {
+  struct Copy {
+    std::array<uint32_t, 3> corners;  // sorted
+    bool even;                        // the stored order is an even permutation of `corners`
+    uint32_t slot;
+    bool operator<(const Copy& o) const {
+      return corners != o.corners ? corners < o.corners : even != o.even ? even : slot < o.slot;
+    }
+  };
+  std::vector<Copy> copies;
+  for (uint32_t s = 0; s < slotCount(); ++s) {
+    const uint32_t a = corner(3 * s), b = corner(3 * s + 1), c = corner(3 * s + 2);
+    if (!(locked_[a] || locked_[b] || locked_[c])) continue;
+    std::array<uint32_t, 3> sorted = {a, b, c};
+    std::sort(sorted.begin(), sorted.end());
+    // (a, b, c) is an even permutation of its sorted order iff it is one of its rotations.
+    const bool even =
+        (a == sorted[0] && b == sorted[1]) || (b == sorted[0] && c == sorted[1]) || (c == sorted[0] && a == sorted[1]);
+    copies.push_back({sorted, even, s});
+  }
+  std::sort(copies.begin(), copies.end());
+  auto directed = [](uint32_t from, uint32_t to) { return uint64_t{from} << 32 | to; };
+  // Half-edges counted for the edges of repeated triangles only, both ways.
+  std::unordered_map<uint64_t, uint32_t> count;
+  auto forGroups = [&](auto visit) {
+    for (size_t begin = 0; begin < copies.size();) {
+      size_t end = begin + 1;
+      while (end < copies.size() && copies[end].corners == copies[begin].corners) ++end;
+      if (end - begin > 1) visit(begin, end);
+      begin = end;
+    }
+  };
+  forGroups([&](size_t begin, size_t) {
+    const auto& q = copies[begin].corners;
+    for (int i = 0; i < 3; ++i) {
+      count[directed(q[i], q[(i + 1) % 3])] = 0;
+      count[directed(q[(i + 1) % 3], q[i])] = 0;
+    }
+  });
+  if (count.empty()) return 0;
+  for (uint32_t h = 0; h < corner_.size(); ++h) {
+    const auto it = count.find(directed(corner(h), corner(next(h))));
+    if (it != count.end()) ++it->second;
+  }
+  std::vector<uint8_t> drop(slotCount(), 0);
+  uint32_t dropped = 0;
+  forGroups([&](size_t begin, size_t end) {
+    size_t evenCopies = 0;
+    while (begin + evenCopies < end && copies[begin + evenCopies].even) ++evenCopies;
+    const size_t oddCopies = end - begin - evenCopies;
+    // The even winding's half-edges run q0 -> q1 -> q2; how much better than the odd one its
+    // neighbours outside the group agree with it.
+    const auto& q = copies[begin].corners;
+    int64_t agreement = 0;
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t from = q[i], to = q[(i + 1) % 3];
+      agreement += (int64_t{count[directed(to, from)]} - static_cast<int64_t>(oddCopies)) -
+                   (int64_t{count[directed(from, to)]} - static_cast<int64_t>(evenCopies));
+    }
+    const bool keepEven = evenCopies > 0 && (oddCopies == 0 || agreement >= 0);
+    const bool keepOdd = oddCopies > 0 && (evenCopies == 0 || agreement <= 0);
+    for (size_t i = begin; i < end; ++i) {
+      const bool first = i == begin || i == begin + evenCopies;
+      const bool kept = first && (copies[i].even ? keepEven : keepOdd);
+      if (!kept) {
+        drop[copies[i].slot] = 1;
+        ++dropped;
+      }
+    }
+  });
+  if (dropped == 0) return 0;
+  size_t at = 0;
+  for (uint32_t s = 0; s < slotCount(); ++s) {
+    if (drop[s]) continue;
+    for (int i = 0; i < 3; ++i) corner_[at++] = corner_[3 * s + i];
+  }
+  corner_.resize(at);
+  return dropped;
 }
 
 // Half-edges grouped by undirected edge: a counting sort on the smaller endpoint, then each bucket

@@ -2,7 +2,8 @@
 // the library). On the caller's vertex ids it counts every defect a level could add -- edges in more
 // than two triangles or in two with the same direction, vertices whose triangles form more than one
 // fan, duplicate triangles, zero-area triangles (exactly) -- and the invariants a level keeps:
-// Euler characteristic, boundary loops, components. A level passes when it has no more defects of
+// Euler characteristic, boundary loops, components. The invariants are those of the distinct
+// triangles: a further copy of a triangle adds no surface, so a level may keep it or leave it out. A level passes when it has no more defects of
 // any kind than the input, the same invariants, only input vertices, and every pin.
 import { orient } from './validator.js';
 
@@ -31,11 +32,12 @@ export function summarizeSurface(positions, indices) {
   }
   const s = { nonManifoldEdges: 0, nonManifoldVertices: 0, duplicateTriangles: 0, zeroAreaTriangles: 0 };
   const seen = new Set();
-  const edges = new Map(); // key -> [[triangle, forward]]
+  const edges = new Map(); // key -> [[triangle, forward, a further copy]]
   const used = new Uint8Array(n);
   triangles.forEach((q, t) => {
     const sorted = `${[...q].sort((x, y) => x - y)}`;
-    if (seen.has(sorted)) s.duplicateTriangles++;
+    const repeat = seen.has(sorted);
+    if (repeat) s.duplicateTriangles++;
     seen.add(sorted);
     if (collinear(positions, q[0], q[1], q[2])) s.zeroAreaTriangles++;
     for (let i = 0; i < 3; i++) {
@@ -44,7 +46,7 @@ export function summarizeSurface(positions, indices) {
       used[a] = 1;
       const key = edgeKey(a, b);
       if (!edges.has(key)) edges.set(key, []);
-      edges.get(key).push([t, a < b]);
+      edges.get(key).push([t, a < b, repeat]);
     }
   });
   // Corner 3t + i is triangle t at its vertex q[i]; manifold edges join the corners of a fan.
@@ -56,12 +58,13 @@ export function summarizeSurface(positions, indices) {
   for (const [key, uses] of edges) {
     const [a, b] = key.split(',').map(Number);
     parts[find(parts, a)] = find(parts, b);
-    if (uses.length === 1) {
+    if (uses.filter((use) => !use[2]).length === 1) {
       boundary[find(boundary, a)] = find(boundary, b);
       onBoundary[a] = onBoundary[b] = 1;
-    } else if (uses.length === 2 && uses[0][1] !== uses[1][1]) {
+    }
+    if (uses.length === 2 && uses[0][1] !== uses[1][1]) {
       for (const v of [a, b]) corners[find(corners, cornerOf(uses[0][0], v))] = find(corners, cornerOf(uses[1][0], v));
-    } else {
+    } else if (uses.length > 1) {
       s.nonManifoldEdges++;
     }
   }
@@ -86,7 +89,7 @@ export function summarizeSurface(positions, indices) {
     components.add(find(parts, v));
     if (onBoundary[v]) loops.add(find(boundary, v));
   }
-  s.euler = vertices - edges.size + triangles.length;
+  s.euler = vertices - edges.size + seen.size;
   s.boundaryLoops = loops.size;
   s.components = components.size;
   return s;

@@ -288,8 +288,11 @@ describe('messy meshes build by default and no level adds a defect', () => {
       expect(h.levelCount).toBeGreaterThan(2);
       expect(h.level(h.levelCount - 1).triangleCount).toBeLessThan(0.6 * (m.indices.length / 3));
       const repairs = h.stats.repairs;
-      if (before.nonManifoldEdges) expect(repairs.cutEdges).toBeGreaterThan(0);
-      if (before.nonManifoldVertices) expect(repairs.cutEdges + repairs.splitVertices).toBeGreaterThan(0);
+      // A repeated triangle is kept once, which can leave its edges clean.
+      if (before.nonManifoldEdges) expect(repairs.cutEdges + repairs.repeatedTriangles).toBeGreaterThan(0);
+      expect(repairs.repeatedTriangles).toBe(before.duplicateTriangles);
+      if (before.nonManifoldVertices)
+        expect(repairs.cutEdges + repairs.splitVertices + repairs.repeatedTriangles).toBeGreaterThan(0);
       if (before.zeroAreaTriangles) expect(repairs.zeroAreaTriangles).toBe(before.zeroAreaTriangles);
       const last = h.levelCount - 1;
       const measured = vertexToLevelDistance(m.positions, m.indices, h.level(last).indices);

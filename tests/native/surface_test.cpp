@@ -329,6 +329,7 @@ TEST(Surface, DefectsAreKeptNotAdded) {
   build(m, Options{}, h, s);
   ASSERT_TRUE(s.ok) << s.message;
   EXPECT_EQ(h.repairs().droppedTriangles, 1u);
+  EXPECT_EQ(h.repairs().repeatedTriangles, 1u);  // the flipped duplicate, kept once
   EXPECT_GT(h.repairs().cutEdges, 0u);
   EXPECT_GT(h.repairs().splitVertices, 0u);
   expectAllLevelsValid(m, h);

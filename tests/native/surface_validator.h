@@ -2,7 +2,8 @@
 // Triangulation): it counts, on the caller's vertex ids, every defect a level could add -- edges in
 // more than two triangles or in two with the same direction, vertices whose triangles form more
 // than one fan, duplicate and zero-area triangles -- and the invariants it must keep: Euler
-// characteristic, boundary loops, components. A level passes when it has no defect of any kind
+// characteristic, boundary loops, components, those of the distinct triangles (a further copy of a
+// triangle adds no surface, so a level may keep it or leave it out). A level passes when it has no defect of any kind
 // beyond the input's count of that kind, the same invariants, only input vertices, and every pin.
 #pragma once
 #include <algorithm>
@@ -57,19 +58,25 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
     if (a != b && b != c && a != c) triangles.push_back({a, b, c});
   }
   // Edges: per undirected edge, its directed uses.
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<std::pair<uint32_t, bool>>> edges;  // (triangle, a < b)
+  struct Use {
+    uint32_t triangle;
+    bool forward;  // a < b
+    bool repeat;   // a further copy of an earlier triangle
+  };
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<Use>> edges;
   std::set<std::array<uint32_t, 3>> seen;
   std::vector<uint8_t> used(n, 0);
   for (uint32_t t = 0; t < triangles.size(); ++t) {
     const auto& q = triangles[t];
     std::array<uint32_t, 3> sorted = q;
     std::sort(sorted.begin(), sorted.end());
-    if (!seen.insert(sorted).second) ++s.duplicateTriangles;
+    const bool repeat = !seen.insert(sorted).second;
+    if (repeat) ++s.duplicateTriangles;
     if (collinear(positions, q[0], q[1], q[2])) ++s.zeroAreaTriangles;
     for (int i = 0; i < 3; ++i) {
       const uint32_t a = q[i], b = q[(i + 1) % 3];
       used[a] = 1;
-      edges[{std::min(a, b), std::max(a, b)}].push_back({t, a < b});
+      edges[{std::min(a, b), std::max(a, b)}].push_back({t, a < b, repeat});
     }
   }
   // Manifold edges join the fans of their endpoints; boundary edges make the boundary graph.
@@ -84,12 +91,13 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
   for (const auto& [edge, uses] : edges) {
     const auto [a, b] = edge;
     parts.join(a, b);
-    if (uses.size() == 1) {
+    if (std::count_if(uses.begin(), uses.end(), [](const Use& u) { return !u.repeat; }) == 1) {
       boundary.join(a, b);
       onBoundary[a] = onBoundary[b] = 1;
-    } else if (uses.size() == 2 && uses[0].second != uses[1].second) {
-      for (uint32_t v : {a, b}) corners.join(cornerOf(uses[0].first, v), cornerOf(uses[1].first, v));
-    } else {
+    }
+    if (uses.size() == 2 && uses[0].forward != uses[1].forward) {
+      for (uint32_t v : {a, b}) corners.join(cornerOf(uses[0].triangle, v), cornerOf(uses[1].triangle, v));
+    } else if (uses.size() > 1) {
       ++s.nonManifoldEdges;
     }
   }
@@ -114,8 +122,7 @@ inline SurfaceSummary summarizeSurface(const std::vector<double>& positions, con
     components.insert(parts.find(v));
     if (onBoundary[v]) loops.insert(boundary.find(v));
   }
-  s.euler =
-      static_cast<int64_t>(vertices) - static_cast<int64_t>(edges.size()) + static_cast<int64_t>(triangles.size());
+  s.euler = static_cast<int64_t>(vertices) - static_cast<int64_t>(edges.size()) + static_cast<int64_t>(seen.size());
   s.boundaryLoops = loops.size();
   s.components = components.size();
   return s;
