@@ -4,7 +4,7 @@
 // sphere with spikes, a subdivided CAD box, 12 separate spheres, a bumpy sphere with 3% of its
 // triangles repeated with the opposite winding, a bent open sheet; flat-faced CAD parts turned off
 // the axes in float32 (tests/js/flat-meshes.js, and a gear: a prism over a toothed polygon with
-// fan caps); and the bunny cut into 27 open pieces.
+// fan caps); the bunny cut into 27 open pieces; a bumpy sphere with fins on 3% of its triangles.
 import fs from 'node:fs';
 import { fanCappedCylinder, jitteredBox, turned } from '../tests/js/flat-meshes.js';
 import { parseObj } from '../lib/obj.js';
@@ -270,4 +270,20 @@ writeBuffers('jitter-box', jitteredBox(12, 7));
     );
   }
   write('bunny-27', V, F);
+}
+// A bumpy sphere with fins: 3% of its triangles carry a thin triangle standing on one of their
+// edges, which makes that edge non-manifold and locks its ends (defects that are not repeats).
+{
+  const [V, F] = icosphere(5);
+  for (const v of V) {
+    const s = 1 + 0.1 * Math.sin(4 * v[0] + 2) * Math.sin(3 * v[1]);
+    for (let i = 0; i < 3; i++) v[i] *= s;
+  }
+  const G = F.slice();
+  for (const [a, b] of F) {
+    if (rnd() >= 0.03) continue;
+    const tip = [0, 1, 2].map((i) => (1.03 * (V[a][i] + V[b][i])) / 2);
+    G.push([a, b, V.push(tip) - 1]);
+  }
+  write('finned-sphere', V, G);
 }

@@ -281,7 +281,9 @@ export interface HierarchyOptions {
   minVertices?: number;
   /**
    * Stop when a round would remove less than this fraction (0..1) of its level. The depth also
-   * never exceeds 8 log2(n / (m + b)) + 8 levels (m pinned, b boundary vertices).
+   * never exceeds 8 log2(n / (m + b)) + 8 levels (m pinned, b boundary vertices). In surface mode
+   * this share and roundFraction's are of the level's vertices that may move (not pinned, not a
+   * defect's corner), and the depth may also reach 8 log2(M / 4) levels for the M of them.
    * @default 1 / 28
    */
   stopFraction?: number;
@@ -377,6 +379,12 @@ export interface WorkerStats {
 export interface SurfaceRepairs {
   /** Triangles naming a vertex twice, left out of every level after level 0. */
   droppedTriangles: number;
+  /**
+   * Further copies of a triangle on the same three corners, left out of every level after level 0:
+   * of each winding one copy stays, and of a pair wound both ways the one whose neighbours agree
+   * with its winding (both where they agree equally, as on a double-sided sheet).
+   */
+  repeatedTriangles: number;
   /** Triangles with exactly collinear corners (kept; their corners never move). */
   zeroAreaTriangles: number;
   /** Edges in more than two triangles, or in two with the same direction (kept; never change). */

@@ -27,7 +27,8 @@ Status runRounds(Triangulation& t, Rounds<Mode>& rounds, const BuildPolicy& poli
   rounds.allowIndex();  // nothing hands this instance's points over any more
   while (policy.mayContinue(assembler.levelCount(), callerVertexCount(t))) {
     const uint32_t vertices = t.vertexCount();
-    const uint32_t chosen = rounds.select(policy.roundFor(assembler.levelCount(), vertices));
+    const uint32_t chosen =
+        rounds.select(policy.roundFor(assembler.levelCount(), vertices), policy.shareBase(vertices));
     if (policy.tooFew(chosen, vertices)) break;
     RoundStats stats;
     rounds.contract(&recorder, stats.steps);

@@ -81,15 +81,15 @@ void Rounds<Mode>::beginRound(const Options& given, uint32_t levelVertexCount) {
 }
 
 template <typename Mode>
-uint32_t Rounds<Mode>::select(const Options& given) {
+uint32_t Rounds<Mode>::select(const Options& given, uint32_t shareBase) {
   beginRound(given, t_.vertexCount());
   const Options& options = cachedFor_;
   const uint32_t n = t_.vertexCount();
-  const uint32_t want = roundWant(options, n, byError_);
+  const uint32_t want = roundWant(options, n, shareBase, byError_);
   if (!byError_) return selectByIndex(want);
   // Past the fewest a round may remove, a mode that stops early takes nothing dearer than
   // mode.dearest().
-  const size_t fewest = roundFewest(options, n);
+  const size_t fewest = roundFewest(options, shareBase);
   lineUp(fewest);
   admitCheapest(mode_.dearest(options, n), fewest, want);
   return finishSelection();

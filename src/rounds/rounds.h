@@ -47,8 +47,10 @@ class Rounds : private StarListener {
 
   // Chooses the round's independent set without changing the triangulation; returns its size. The
   // round reads the options' maxDegree, maxSteps, keepBoundary, priority, roundFraction,
-  // stopFraction, minVertices and maxNormalTurn.
-  uint32_t select(const Options& options);
+  // stopFraction, minVertices and maxNormalTurn; its shares are of `shareBase` of the level's
+  // vertices (those that may move: BuildPolicy::shareBase), or of all of them.
+  uint32_t select(const Options& options, uint32_t shareBase);
+  uint32_t select(const Options& options) { return select(options, t_.vertexCount()); }
   // The vertices the last select() chose, in the order they will be contracted.
   const std::vector<ChosenVertex>& chosen() const { return chosen_; }
   // Carries out the chosen contractions (in surface mode those whose link condition still holds),

@@ -41,8 +41,8 @@ bool AsyncBuild::nextRound(RoundPlan& plan) const {
   const uint32_t callerVertices = vertices_ - static_cast<uint32_t>(copySources_.size());
   if (!policy_->mayContinue(assembler_->levelCount(), callerVertices)) return false;
   plan.options = policy_->roundFor(assembler_->levelCount(), vertices_);
-  plan.want = roundWant(plan.options, vertices_, byError_);
-  plan.fewest = roundFewest(plan.options, vertices_);
+  plan.want = roundWant(plan.options, vertices_, policy_->shareBase(vertices_), byError_);
+  plan.fewest = roundFewest(plan.options, policy_->shareBase(vertices_));
   // Surface rounds stop early before contractions dearer than kEarlyStop times the level's error,
   // unless the policy presses them for depth (SurfaceMode::dearest, for the whole level).
   plan.dearest = std::numeric_limits<double>::infinity();
