@@ -18,7 +18,7 @@ import { ErrorChart } from './error-chart.js';
 import { levelForError } from './error-levels.js';
 import { testHooks } from './test-hooks.js';
 import { surfaceLook, gltfMaterials } from './surface-look.js';
-import { setPanelMode, formatBound } from './surface-panel.js';
+import { setPanelMode, formatBound, showRepairs } from './surface-panel.js';
 import { TilesetMode } from './tileset-mode.js';
 import { tileDem, TILE_OPTIONS } from './tile-dem.js';
 import { showTilesetUi, renderTilesetStats } from './tileset-panel.js';
@@ -139,6 +139,7 @@ function onMessage(data, from) {
     if (!state.built) return;
     state.built.stats = data.stats;
     renderTheory(state.built.figures, data.stats);
+    showRepairs(state.surface ? data.stats.repairs : null);
     if (cutMode.mode === 'levels') showLevelError(state.level);
     const errors = data.stats.maxError ?? null;
     errorChart.set({ triangles: state.built.levels.triangleCounts, errors });

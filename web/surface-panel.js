@@ -41,6 +41,39 @@ export function setPanelMode(surface) {
   return text.chartTitle;
 }
 
+const count = (n, one, many) => `${n.toLocaleString('en-US')} ${n === 1 ? one : many}`;
+
+/**
+ * What the build worked round in a 3D model (stats.repairs), in a sentence, or '' for a clean one:
+ * repeated triangles are kept once, the other defects stay as they are and their vertices never move.
+ */
+export function repairsText(repairs) {
+  if (!repairs) return '';
+  const {
+    repeatedTriangles = 0,
+    droppedTriangles = 0,
+    cutEdges = 0,
+    splitVertices = 0,
+    zeroAreaTriangles = 0,
+  } = repairs;
+  const left = [];
+  if (repeatedTriangles) left.push(`${count(repeatedTriangles, 'repeated triangle', 'repeated triangles')} kept once`);
+  if (droppedTriangles) left.push(`${count(droppedTriangles, 'triangle', 'triangles')} naming a vertex twice left out`);
+  const kept = [];
+  if (cutEdges) kept.push(count(cutEdges, 'non-manifold edge', 'non-manifold edges'));
+  if (splitVertices) kept.push(count(splitVertices, 'non-manifold vertex', 'non-manifold vertices'));
+  if (zeroAreaTriangles) kept.push(count(zeroAreaTriangles, 'zero-area triangle', 'zero-area triangles'));
+  if (kept.length) left.push(`${kept.join(', ')} kept as they are (their vertices never move)`);
+  return left.length ? `Repaired for the levels after the input: ${left.join('; ')}.` : '';
+}
+
+/** Shows repairsText(repairs) under the surface note, or hides it. */
+export function showRepairs(repairs) {
+  const text = repairsText(repairs);
+  $('repairs-note').textContent = text;
+  $('repairs-note').hidden = !text;
+}
+
 /** A surface level's error bound: "0.0123 (0.52%)", the share of the bounding-box diagonal. */
 export function formatBound(e, diagonal) {
   if (!Number.isFinite(e)) return '-';

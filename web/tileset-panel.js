@@ -7,11 +7,13 @@ const MESH_ONLY = ['build-button', 'export-obj', 'export-glb', 'clear-pins', 'er
 
 export function showTilesetUi(on, info = '') {
   // The panel names the tileset only: the last mesh's line, its error chart and figures and the
-  // surface-mode note go, and the colour box works (web/tileset-look.js) whatever mesh was shown before.
+  // surface-mode and repairs notes go, and the colour box works (web/tileset-look.js) whatever mesh
+  // was shown before.
   for (const id of ['mesh-info', 'errors-section', 'theory-section']) $(id).hidden = on;
   if (on) {
     $('exaggeration-row').classList.add('off'); // the tiles keep their heights (a mesh sets it again)
     $('surface-note').hidden = true;
+    $('repairs-note').hidden = true;
     $('colour').disabled = false;
     $('colour-label').classList.remove('off');
   }

@@ -236,6 +236,26 @@ test('surface: a closed OBJ dropped on the page (not a height field) builds in s
   await shot('6-dropped-sphere-coarsest');
 });
 
+test('surface: an OBJ with flipped duplicate triangles names its repairs and coarsens as a clean one', async () => {
+  expect(await page.getByTestId('repairs-note').isHidden()).toBe(true); // the clean sphere before
+  const { text: clean } = sphereObj(4);
+  const faces = clean.split('\n').filter((line) => line.startsWith('f '));
+  // Every tenth face again with the opposite winding, as a scan's duplicates come.
+  const flipped = faces
+    .filter((_, i) => i % 10 === 0)
+    .map((line) => {
+      const [, a, b, c] = line.split(/\s+/);
+      return `f ${a} ${c} ${b}`;
+    });
+  await drop('flipped-duplicates.obj', `${clean}\n${flipped.join('\n')}\n`, 'text/plain');
+  await expect(page.getByTestId('repairs-note').textContent()).resolves.toBe(
+    `Repaired for the levels after the input: ${flipped.length} repeated triangles kept once.`,
+  );
+  const triangles = await hooks(() => window.__demo.levelTriangleCounts);
+  expect(triangles[0]).toBe(faces.length + flipped.length);
+  expect(triangles.at(-1)).toBeLessThan(faces.length / 4);
+});
+
 /** Drops a textured GLB of uvSphere(layout) and checks that the page draws it with the file's texture and UVs. */
 async function dropTexturedGlobe(layout) {
   const png = new PNG({ width: 8, height: 8 });
