@@ -8,7 +8,7 @@ namespace rlod {
 // What buildSurface() found and worked round in the input.
 struct SurfaceRepairs {
   uint32_t droppedTriangles = 0;   // triangles naming one vertex twice (left out of every level > 0)
-  uint32_t repeatedTriangles = 0;  // further copies of a triangle on the same corners (left out of every level > 0)
+  uint32_t repeatedTriangles = 0;  // further copies on a triangle's corners (left out of every level > 0)
   uint32_t zeroAreaTriangles = 0;  // exactly collinear corners (kept; their corners never move)
   uint32_t cutEdges = 0;           // non-manifold or inconsistently oriented edges (kept; never change)
   uint32_t splitVertices = 0;      // caller vertices with more than one fan (one id per fan)

@@ -1,11 +1,11 @@
 // Surface mode's construction: a corner table over a real mesh, defects and all (triangulation.h).
 //
 // Nothing is moved or dropped that a level could miss: the input's defects stay in every level as
-// they are, because every vertex they touch is locked. The one exception adds no surface: a triangle
-// repeated on the same three corners is kept once (or once each way, where neither winding agrees
-// with its neighbours better), so that its corners are not locked for a copy's sake. What the rounds then see is a
-// clean 2-manifold (with boundary) in the triangulation's own ids, in which a contraction that passes the link
-// condition on the caller's ids cannot add a defect.
+// they are, because every vertex they touch is locked. The one exception adds no surface: a
+// triangle repeated on the same three corners is kept once (or once each way, where neither winding
+// agrees with its neighbours better), so that its corners are not locked for a copy's sake. What
+// the rounds then see is a clean 2-manifold (with boundary) in the triangulation's own ids, in which
+// a contraction that passes the link condition on the caller's ids cannot add a defect.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -96,7 +96,8 @@ uint32_t Triangulation::storeSurfaceTriangles(const uint32_t* indices, uint32_t 
 // the one that agrees with the neighbours across its edges (each neighbour's half-edge running the
 // other way counts for it, one running the same way against it) -- both where they agree equally,
 // as a sheet modelled double-sided does. Only a triangle with a corner on a cut edge can be repeated
-// with anything left to gain. Returns the number of triangles dropped (corner_ is compacted in order).
+// with anything left to gain. Returns the number of triangles dropped (corner_ is compacted, in
+// order).
 uint32_t Triangulation::dropRepeatedTriangles() {
   struct Copy {
     std::array<uint32_t, 3> corners;  // sorted

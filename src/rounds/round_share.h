@@ -1,6 +1,7 @@
 // How many contractions a round wants, and (under an early stop) the fewest it takes, at a level
-// of `n` vertices, as shares of those that may move: the rounds ask it of their options, and the build's policy
-// (build/build_policy.h) and the coordinator of a build in workers plan rounds with it.
+// of `n` vertices, as shares of those that may move: the rounds ask it of their options, and the
+// build's policy (build/build_policy.h) and the coordinator of a build in workers plan rounds with
+// it.
 #pragma once
 #include <algorithm>
 #include <cmath>
