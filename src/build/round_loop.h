@@ -29,7 +29,7 @@ Status runRounds(Triangulation& t, Rounds<Mode>& rounds, const BuildPolicy& poli
     const uint32_t vertices = t.vertexCount();
     const uint32_t chosen =
         rounds.select(policy.roundFor(assembler.levelCount(), vertices), policy.shareBase(vertices));
-    if (policy.tooFew(chosen, vertices)) break;
+    if (policy.tooFew(chosen, vertices) && !rounds.mayStopShort()) break;
     RoundStats stats;
     rounds.contract(&recorder, stats.steps);
     if (assembler.logFull()) return Status::error("the hierarchy outgrew its 4 GiB log");

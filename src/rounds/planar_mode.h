@@ -65,6 +65,9 @@ class PlanarMode {
   double dearest(const Options& /*options*/, uint32_t /*vertexCount*/) {
     return std::numeric_limits<double>::infinity();
   }
+  // No planar price counts as free (rounds take their whole share anyway).
+  double freePrice() const { return -1; }
+  bool mayStopShort(bool /*onlyFree*/) const { return false; }
   size_t firstBatch(size_t /*fewest*/) const { return std::numeric_limits<size_t>::max(); }
 
   void beginContract() {}

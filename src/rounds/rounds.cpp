@@ -152,7 +152,12 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
   // price is still no more than the next in line's (else it goes back in line, into later_). The
   // line is order_ sorted a batch at a time (a round takes a fraction of it), merged with the heap
   // of those sent back. Once `fewest` are chosen, the first dearer than maxCost ends the call; it
-  // goes back in line, so that a later call with a higher bound goes on from there.
+  // goes back in line, so that a later call with a higher bound goes on from there. Free
+  // contractions come first: while only free ones are chosen, a dearer one ends the call even
+  // short of `fewest` where the mode allows it (coarse surface levels, Mode::mayStopShort), and
+  // the next round takes the free ones this one's choice blocked before any that costs something.
+  // Forced to its fewest, a 6 x 6 jittered box went from 20 triangles at float noise to 16 at 6%
+  // of its diagonal (95,000x meshoptimizer's distance), not to its 12 flat ones.
   const auto cheapestFirst = std::greater<uint64_t>();
   auto sendBack = [&](uint64_t entry) {
     later_.push_back(entry);
@@ -160,6 +165,7 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
   };
   if (chosen_.capacity() < std::min<size_t>(want, order_.size()))
     chosen_.reserve(std::min<size_t>(want, order_.size()));
+  if (chosen_.empty()) onlyFree_ = true;
   while (chosen_.size() < want) {
     if (next_ == batchEnd_ && next_ < order_.size()) {
       const size_t left = want - chosen_.size();
@@ -200,10 +206,12 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
       }
     }
     // Past the cap the rest of the line is dearer still (lineUp left every guess above it out).
-    if (cost_[v] > cap_ || (chosen_.size() >= fewest && cost_[v] > maxCost)) {
+    const bool mayStop = chosen_.size() >= fewest || mayStopShort();
+    if (cost_[v] > cap_ || (mayStop && cost_[v] > maxCost)) {
       sendBack(lineEntry(cost_[v], v));
       break;
     }
+    onlyFree_ = onlyFree_ && cost_[v] <= mode_.freePrice();
     admit(v, fresh);
   }
 }

@@ -51,6 +51,10 @@ class Rounds : private StarListener {
   // vertices (those that may move: BuildPolicy::shareBase), or of all of them.
   uint32_t select(const Options& options, uint32_t shareBase);
   uint32_t select(const Options& options) { return select(options, t_.vertexCount()); }
+  // Whether the round chosen so far may end short of its fewest: it holds only free contractions
+  // (Mode::freePrice) and the mode allows it (Mode::mayStopShort). After select(), such a round
+  // still makes progress for nothing: it is no build's end.
+  bool mayStopShort() const { return !chosen_.empty() && mode_.mayStopShort(onlyFree_); }
   // The vertices the last select() chose, in the order they will be contracted.
   const std::vector<ChosenVertex>& chosen() const { return chosen_; }
   // Carries out the chosen contractions (in surface mode those whose link condition still holds),
@@ -116,6 +120,7 @@ class Rounds : private StarListener {
   // batch is sized by), then admitCheapest() takes them in price order.
   void lineUp(size_t fewest);
   void admitCheapest(double maxCost, size_t fewest, uint32_t want);
+  bool onlyFree_ = false;  // every contraction admitted in this round is free
   template <typename Visit>
   void forEachAlive(Visit visit);
   void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,

@@ -23,7 +23,8 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
 Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
   Options options = given;
   exact_ = byError_ && vertexCount < kExactShare * inputVertices_;
-  if (byError_ && vertexCount < kCoarseVertices) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
+  coarse_ = byError_ && vertexCount < kCoarseVertices;
+  if (coarse_) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
   return options;
 }
 

@@ -68,6 +68,14 @@ class SurfaceMode {
   // float noise, inputNoise()), unless the builder has raised the fraction to keep within the
   // depth budget.
   double dearest(const Options& options, uint32_t vertexCount);
+  // Prices up to this move nothing that float input can tell (a free contraction's).
+  double freePrice() const { return noiseBound_; }
+  // Whether a round that chose only free contractions so far (`onlyFree`) may stop before its
+  // fewest, at one dearer than dearest(): on coarse levels, where a forced dear contraction is a
+  // jump (below them a round's fewest are many, and stopping short only added levels: the
+  // bunny's worst Hausdorff ratio went from 0.80 to 0.87). Stopping short at any price, not only
+  // after free ones, crawled: twice the levels on small meshes and no better distances.
+  bool mayStopShort(bool onlyFree) const { return coarse_ && onlyFree; }
   size_t firstBatch(size_t fewest) const { return 2 * fewest; }
 
   void beginContract() { levelError_ = -1; }
@@ -148,6 +156,7 @@ class SurfaceMode {
   const uint32_t inputVertices_;
   const double noiseBound_;         // inputNoise()
   bool exact_ = false;              // the current level prices by exact distances
+  bool coarse_ = false;             // the current level has fewer than kCoarseVertices
   mutable double levelError_ = -1;  // levelMaxError() of the current level, -1 until asked
   SurfacePlanner planner_;
   Star star_;

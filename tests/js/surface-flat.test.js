@@ -36,6 +36,21 @@ test('a box of jittered grid faces, turned off the axes, gets down to its 12 tri
   h.delete();
 });
 
+test('coarse jittered boxes (4 to 8 points a side) take their last free contractions before a dear one', () => {
+  // Their last free contractions are few and next to each other. A round forced to its fewest took
+  // a dear one beside them: of these 25 boxes, 6 reached 12 triangles at noise and the worst 24
+  // (then 6% of the diagonal at 16); free ones first, 17 reach 12 and the worst 18.
+  const fewest = [];
+  for (let n = 4; n <= 8; n++)
+    for (let seed = 1; seed <= 5; seed++) {
+      const h = build(jitteredBox(n, seed));
+      fewest.push(fewestAtNoise(h));
+      h.delete();
+    }
+  expect(fewest.filter((count) => count === 12).length).toBeGreaterThanOrEqual(15);
+  expect(Math.max(...fewest)).toBeLessThanOrEqual(18);
+});
+
 test("a cylinder's fan caps lose their centres (degree 48) at noise", () => {
   // 48 sides: 96 side triangles and 46 per cap once a cap's centre is gone (48 while it stays).
   const h = build(fanCappedCylinder(48, 12));
