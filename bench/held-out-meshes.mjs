@@ -3,8 +3,9 @@
 // (a run with --surface-dir only prints). Deterministic: a welded surface of revolution, a noisy
 // sphere with spikes, a subdivided CAD box, 12 separate spheres, a bumpy sphere with 3% of its
 // triangles repeated with the opposite winding, a bent open sheet; flat-faced CAD parts turned off
-// the axes in float32 (tests/js/flat-meshes.js, and a gear: a prism over a toothed polygon with
-// fan caps); the bunny cut into 27 open pieces; a bumpy sphere with fins on 3% of its triangles.
+// the axes in float32 (tests/js/flat-meshes.js, a coarse one too, a cone, and a gear: a prism
+// over a toothed polygon with fan caps); the bunny cut into 27 open pieces; a bumpy sphere with
+// fins on 3% of its triangles.
 import fs from 'node:fs';
 import { fanCappedCylinder, jitteredBox, turned } from '../tests/js/flat-meshes.js';
 import { parseObj } from '../lib/obj.js';
@@ -226,6 +227,28 @@ function writeBuffers(name, { positions, indices }) {
 writeBuffers('cylinder', fanCappedCylinder(48, 12));
 writeBuffers('cylinder-fine', fanCappedCylinder(96, 40));
 writeBuffers('jitter-box', jitteredBox(12, 7));
+writeBuffers('jitter-box-6', jitteredBox(6, 3));
+// A cone: 40 sides, 4 rings, its apex and base centre fans (degree 40).
+{
+  const V = [],
+    F = [];
+  const n = 40,
+    rings = 4,
+    id = (k, i) => k * n + (i % n);
+  for (let k = 0; k < rings; k++)
+    for (let i = 0; i < n; i++) {
+      const a = (2 * Math.PI * i) / n,
+        r = 1 - k / rings;
+      V.push([r * Math.cos(a), r * Math.sin(a), (1.5 * k) / rings]);
+    }
+  const apex = V.push([0, 0, 1.5]) - 1,
+    base = V.push([0, 0, 0]) - 1;
+  for (let k = 0; k + 1 < rings; k++)
+    for (let i = 0; i < n; i++)
+      F.push([id(k, i), id(k, i + 1), id(k + 1, i + 1)], [id(k, i), id(k + 1, i + 1), id(k + 1, i)]);
+  for (let i = 0; i < n; i++) F.push([id(rings - 1, i), id(rings - 1, i + 1), apex], [base, id(0, i + 1), id(0, i)]);
+  writeBuffers('cone', { positions: turned(V), indices: F.flat() });
+}
 // A gear: a prism over a polygon of 12 teeth (48 corners), its caps fans round a centre.
 {
   const V = [],
