@@ -11,8 +11,10 @@ namespace rlod {
 // The direction a star is seen along: its mean normal, unless a sector faces away from that (a
 // crumpled star, common at the coarse levels of noisy scans), when the sectors facing away are
 // given more say: their unit normals are added, a few times at most (a perceptron's steps, which
-// find a direction every sector faces whenever there is one and the steps suffice). Only a guide:
-// the projection's exact orientation test below decides.
+// find a direction every sector faces whenever there is one and the steps suffice). The sum is
+// normalised only at the end: normalised after every step, each step weighed as much as all before
+// it, and at a crease of two large side sectors and two small cap ones the view swung between side
+// and cap for good. Only a guide: the projection's exact orientation test below decides.
 Vec3 SurfacePlanner::viewDirection(Vec3 mean, int sectors) const {
   Vec3 d = mean;
   for (int step = 0; step < kViewSteps; ++step) {
@@ -27,11 +29,10 @@ Vec3 SurfacePlanner::viewDirection(Vec3 mean, int sectors) const {
     }
     if (!away) break;
     d = d + push;
-    const double l = length(d);
-    if (!(l > 0) || !std::isfinite(l)) return mean;
-    d = (1 / l) * d;
   }
-  return d;
+  const double l = length(d);
+  if (!(l > 0) || !std::isfinite(l)) return mean;
+  return (1 / l) * d;
 }
 
 bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNormalTurn) {
@@ -86,7 +87,7 @@ bool SurfacePlanner::load(const Triangulation& t, const Star& star, double maxNo
 bool SurfacePlanner::oneStepValid(const Triangulation& t, int target) {
   if (!planar_.isOneStepTarget(target) || (crumpled_ && !fanWindsOnce(target))) return false;
   ContractionPlanner::oneStepTriangles(*star_, target, fan_);
-  return geometryValid(t, fan_) && fanLinkConditionHolds(t, target);
+  return geometryValid(t, fan_, target) && fanLinkConditionHolds(t, target);
 }
 
 // linkConditionHolds() for the fan from `target`: its new edges all end at the target.
@@ -140,14 +141,14 @@ bool SurfacePlanner::valid(const Triangulation& t, const std::vector<int32_t>& t
 }
 
 // cos(angle) >= cosMaxTurn_, without square roots: compared squared, on the side the signs allow.
-bool SurfacePlanner::turnsWithinBound(Vec3 normal, Vec3 reference) const {
+bool SurfacePlanner::turnsWithinBound(Vec3 normal, Vec3 reference, double cosTurn) const {
   const double d = dot(normal, reference);
-  const double bound2 = cosMaxTurn_ * cosMaxTurn_ * dot(normal, normal) * dot(reference, reference);
-  if (cosMaxTurn_ >= 0) return d > 0 && d * d >= bound2;
+  const double bound2 = cosTurn * cosTurn * dot(normal, normal) * dot(reference, reference);
+  if (cosTurn >= 0) return d > 0 && d * d >= bound2;
   return d >= 0 || d * d <= bound2;
 }
 
-bool SurfacePlanner::geometryValid(const Triangulation&, const std::vector<int32_t>& triangles) const {
+bool SurfacePlanner::geometryValid(const Triangulation&, const std::vector<int32_t>& triangles, int fanTarget) const {
   const Star& star = *star_;
   const int L = star.size(), sectors = static_cast<int>(star.slots.size());
   for (size_t i = 0; i < triangles.size(); i += 3) {
@@ -166,9 +167,12 @@ bool SurfacePlanner::geometryValid(const Triangulation&, const std::vector<int32
       onLinkEdge = true;
       // A crumpled star's new triangles all face the view (they are counter-clockwise in it): a
       // sector that faces away is what the contraction smooths out, no reference to turn from.
-      if (!crumpled_ && !turnsWithinBound(normal, sectorNormals_[p])) return false;
+      const bool vanishing = fanTarget >= 0 && (p == fanTarget || r == fanTarget);
+      if (!crumpled_ && !turnsWithinBound(normal, sectorNormals_[p], vanishing ? kCosVanishingTurn : cosMaxTurn_))
+        return false;
     }
-    if ((crumpled_ || !onLinkEdge) && !turnsWithinBound(normal, crumpled_ ? view_ : meanNormal_)) return false;
+    if ((crumpled_ || !onLinkEdge) && !turnsWithinBound(normal, crumpled_ ? view_ : meanNormal_, cosMaxTurn_))
+      return false;
   }
   return true;
 }

@@ -14,7 +14,12 @@
 //     the same topology: Euler characteristic, boundary loops and components stay as they are;
 //   - no new triangle is zero-area, exactly (space_geometry.h);
 //   - no new triangle's normal turns by more than Options::maxNormalTurn against the triangle it
-//     replaces over the same link edge (the star's mean normal for one with no link edge).
+//     replaces over the same link edge (the star's mean normal for one with no link edge). In a
+//     1-step fan, the two sectors on the contracted edge vanish into it: over their link edges a
+//     turn up to kVanishingTurn is allowed, as long as the new triangle also lies on a link edge of
+//     its own (checked as above). An ear of a flat cap at a crease (three neighbours: two on the
+//     side, one chord of the cap) then goes into one side triangle; held to maxNormalTurn against
+//     the cap, no such ear ever moved.
 // The projection only guides the search; it decides nothing about validity. It must not fold,
 // though: a star whose sectors are not all strictly counter-clockwise in it has no plan.
 #pragma once
@@ -95,14 +100,19 @@ class SurfacePlanner {
  private:
   static constexpr int kViewSteps = 8;
   Vec3 viewDirection(Vec3 mean, int sectors) const;
-  bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles) const;
+  // `fanTarget`: the link position of a 1-step fan's target (its two sectors vanish), or -1.
+  bool geometryValid(const Triangulation& t, const std::vector<int32_t>& triangles, int fanTarget = -1) const;
   std::pair<double, double> heightAtCentre(int a, int b, int c) const;
   // A boundary star whose closing edge passes through or beyond the centre in projection.
   bool closingEdgeCutsCentre() const;
   // In a region of a build in workers (Triangulation::isRegion), whether every vertex of a
   // three-vertex link is locked: another region may make the same triangle.
   static bool allLockedInRegion(const Triangulation& t, const std::vector<uint32_t>& link);
-  bool turnsWithinBound(Vec3 normal, Vec3 reference) const;
+  bool turnsWithinBound(Vec3 normal, Vec3 reference, double cosTurn) const;
+  // cos(kVanishingTurn), 150 degrees: a cap's ear at any crease but a knife edge. Without a limit
+  // (180 degrees) the held-out meshes measured the same or worse (spiky-sphere RMS 1.58 against
+  // 1.52 times meshoptimizer's).
+  static constexpr double kCosVanishingTurn = -0.866;
   bool fanWindsOnce(int target) const;
   void markNeighbours(const Triangulation& t, uint32_t v);
   bool marked(const Triangulation& t, uint32_t v) const { return stamp_[t.callerId(v)] == mark_; }

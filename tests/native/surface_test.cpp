@@ -9,6 +9,8 @@
 #include <string>
 
 #include "build/build_hierarchy.h"
+#include "contraction/surface_planner.h"
+#include "mesh/triangulation.h"
 #include "obj_loader.h"
 #include "surface_validator.h"
 
@@ -243,6 +245,110 @@ TEST(Surface, CrumpledStarsContract) {
   ASSERT_TRUE(s.ok) << s.message;
   expectAllLevelsValid(m, h);
   EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), m.indices.size() / 3 / 50);
+}
+
+// A turned cone with fan caps: `sides` rim points, `rings` rings up to the apex; the base centre is
+// the last vertex. Once the free contractions have flattened its sides and cap, every rim vertex
+// is a crease vertex, many of them ears of the cap (three neighbours).
+ObjMesh cone(int sides, int rings) {
+  ObjMesh m;
+  for (int k = 0; k < rings; ++k)
+    for (int i = 0; i < sides; ++i) {
+      const double a = 2 * M_PI * i / sides, r = 1.0 - static_cast<double>(k) / rings;
+      m.positions.insert(m.positions.end(), {r * std::cos(a), r * std::sin(a), 1.5 * k / rings});
+    }
+  m.positions.insert(m.positions.end(), {0, 0, 1.5, 0, 0, 0});
+  const uint32_t apex = rings * sides, base = apex + 1;
+  auto id = [&](int k, int i) { return static_cast<uint32_t>(k * sides + i % sides); };
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int i = 0; i < sides; ++i)
+      m.indices.insert(m.indices.end(),
+                       {id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k, i), id(k + 1, i + 1), id(k + 1, i)});
+  for (int i = 0; i < sides; ++i)
+    m.indices.insert(m.indices.end(), {id(rings - 1, i), id(rings - 1, i + 1), apex, base, id(0, i + 1), id(0, i)});
+  return m;
+}
+
+// A crease vertex of a coarse cone: two large sectors on the side, two small ones on the cap, their
+// normals 124 degrees apart. A direction both face exists, and the view must find it: normalised
+// after every step, the steps swung between the side and the cap for good, the star counted as
+// folded, and no rim vertex next to such a cap fan ever moved (the cone ended at 15% of its
+// diagonal where meshoptimizer is at 1.6%).
+TEST(Surface, CreaseStarIsSeenFromADirectionEverySectorFaces) {
+  const std::vector<double> xyz = {3.9690680503845215, -2.056845188140869,  1.0519274473190308,   // centre
+                                   2.277550458908081,  -2.6663265228271484, 0.9203941822052002,   // apex
+                                   4.007164001464844,  -2.1582789421081543, 0.938423216342926,    // rim
+                                   4.030608177185059,  -2.325073480606079,  0.6747626662254333,   // rim
+                                   3.9144973754882812, -1.946624755859375,  1.1493791341781616};  // rim
+  const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 1};
+  std::vector<double> xy, z;
+  for (size_t i = 0; i < xyz.size(); i += 3) xy.insert(xy.end(), {xyz[i], xyz[i + 1]}), z.push_back(xyz[i + 2]);
+  Triangulation t;
+  SurfaceRepairs repairs;
+  ASSERT_TRUE(t.buildSurface(Coordinates::fromDoubles(xy, z), indices.data(), 4, repairs).ok);
+  Star star;
+  t.star(0, star);
+  ASSERT_TRUE(star.closed);
+  SurfacePlanner planner;
+  ASSERT_TRUE(planner.load(t, star, Options{}.maxNormalTurn));
+  EXPECT_FALSE(planner.crumpled());
+}
+
+// Rim vertices of a cone leave one by one at the price of the rim they cut off: an ear of the cap
+// goes with its two side triangles into one, though the cap triangle it replaces turns by more than
+// maxNormalTurn (it vanishes into the chord). Before, ears never moved, and the first level of at
+// most 24 triangles lay 0.84 from the input, 68 times the sagitta of one rim vertex (0.0123); now
+// about 4 times.
+TEST(Surface, ConeRimCoarsensAtTheRimsPrice) {
+  const ObjMesh m = cone(40, 4);
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, h);
+  int level = 0;
+  while (level + 1 < h.levelCount() && h.levelTriangleCount(level) > 24) ++level;
+  ASSERT_LE(h.levelTriangleCount(level), 24u);
+  EXPECT_LT(h.levelMaxErrors()[level], 0.1) << h.levelTriangleCount(level) << " triangles";
+}
+
+// A cylinder with fan caps (`segments` round, `rings` high; the caps' centres last).
+ObjMesh cappedCylinder(int segments, int rings) {
+  ObjMesh m;
+  for (int k = 0; k <= rings; ++k)
+    for (int i = 0; i < segments; ++i) {
+      const double a = 2 * M_PI * i / segments;
+      m.positions.insert(m.positions.end(), {std::cos(a), std::sin(a), 2.0 * k / rings});
+    }
+  m.positions.insert(m.positions.end(), {0, 0, 0, 0, 0, 2});
+  const uint32_t bottom = (rings + 1) * segments, top = bottom + 1;
+  auto id = [&](int k, int i) { return static_cast<uint32_t>(k * segments + i % segments); };
+  for (int k = 0; k < rings; ++k)
+    for (int i = 0; i < segments; ++i)
+      m.indices.insert(m.indices.end(),
+                       {id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k, i), id(k + 1, i + 1), id(k + 1, i)});
+  for (int i = 0; i < segments; ++i)
+    m.indices.insert(m.indices.end(), {bottom, id(0, i + 1), id(0, i), top, id(rings, i), id(rings, i + 1)});
+  return m;
+}
+
+// On a coarse level every candidate is priced afresh: a rim vertex priced while the cap's centre
+// was in its star kept that price (3.4 times its own) as a guess, and a round short of its fewest
+// took rim vertices next to removed ones (twice the sagitta) while lone ones waited. Before, the
+// first level of at most 120 triangles lay two sagittas (0.0171) from the input; half of the rim
+// can go at one sagitta (0.0086), as meshoptimizer's levels show.
+TEST(Surface, CylinderRimCoarsensAtOneSagitta) {
+  const ObjMesh m = cappedCylinder(48, 12);
+  Hierarchy h;
+  Status s;
+  build(m, Options{}, h, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, h);
+  const double sagitta = 1 - std::cos(2 * M_PI / 48);
+  int level = 0;
+  while (level + 1 < h.levelCount() && h.levelTriangleCount(level) > 120) ++level;
+  ASSERT_LE(h.levelTriangleCount(level), 120u);
+  EXPECT_LT(h.levelMaxErrors()[level], 1.5 * sagitta) << h.levelTriangleCount(level) << " triangles";
 }
 
 // A model made of open patches (the Utah teapot as published: its patches share positions, not
