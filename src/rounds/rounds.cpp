@@ -119,10 +119,11 @@ void Rounds<Mode>::lineUp(size_t fewest) {
   order_.clear();
   if (order_.capacity() > 2 * static_cast<size_t>(n)) order_.shrink_to_fit();
   order_.reserve(n);
+  const bool pricesAll = mode_.pricesEveryCandidate();
   forEachAlive([&](uint32_t v) {
     if (state_[v] == kRejected) return;
     if (state_[v] == kUnknown) {
-      if (cost_[v] >= 0) {
+      if (cost_[v] >= 0 && !pricesAll) {
         if (!mode_.guess(v, options)) {
           state_[v] = kRejected;
           return;

@@ -14,7 +14,9 @@
 //   kError  prices each candidate by the error its contraction would leave and admits the cheapest
 //           first, until Options::roundFraction of the level is removed (or, in a mode that stops
 //           early, before the dear ones). A changed vertex keeps its stale price as a guess and is
-//           priced again when it comes up; one found dearer goes back in line.
+//           priced again when it comes up; one found dearer goes back in line. Where the mode says
+//           so (Mode::pricesEveryCandidate: a surface's coarse levels) every candidate is priced
+//           afresh instead.
 // Without a carried error (planar mode without heights) kError rounds are kIndex rounds.
 #pragma once
 #include <cmath>
