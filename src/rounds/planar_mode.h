@@ -68,7 +68,7 @@ class PlanarMode {
   // No planar price counts as free (rounds take their whole share anyway).
   double freePrice() const { return -1; }
   bool mayStopShort(bool /*onlyFree*/) const { return false; }
-  bool pricesEveryCandidate() const { return false; }  // stale prices are guesses (rounds.h)
+  bool distrustsGuesses() const { return false; }  // rounds.h
   size_t firstBatch(size_t /*fewest*/) const { return std::numeric_limits<size_t>::max(); }
 
   void beginContract() {}

@@ -119,11 +119,10 @@ void Rounds<Mode>::lineUp(size_t fewest) {
   order_.clear();
   if (order_.capacity() > 2 * static_cast<size_t>(n)) order_.shrink_to_fit();
   order_.reserve(n);
-  const bool pricesAll = mode_.pricesEveryCandidate();
   forEachAlive([&](uint32_t v) {
     if (state_[v] == kRejected) return;
     if (state_[v] == kUnknown) {
-      if (cost_[v] >= 0 && !pricesAll) {
+      if (cost_[v] >= 0) {
         if (!mode_.guess(v, options)) {
           state_[v] = kRejected;
           return;
@@ -206,6 +205,14 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
         continue;
       }
     }
+    // A dear one is taken short of the round's fewest, or the round stops before it. Where the
+    // mode's guesses may be far above the truth (Mode::distrustsGuesses), every guess still in
+    // line is priced first.
+    if (cost_[v] > maxCost && cost_[v] <= cap_ && mode_.distrustsGuesses() && guessesInLine()) {
+      sendBack(lineEntry(cost_[v], v));
+      priceTheLine();
+      continue;
+    }
     // Past the cap the rest of the line is dearer still (lineUp left every guess above it out).
     const bool mayStop = chosen_.size() >= fewest || mayStopShort();
     if (cost_[v] > cap_ || (mayStop && cost_[v] > maxCost)) {
@@ -215,6 +222,25 @@ void Rounds<Mode>::admitCheapest(double maxCost, size_t fewest, uint32_t want) {
     onlyFree_ = onlyFree_ && cost_[v] <= mode_.freePrice();
     admit(v, fresh);
   }
+}
+
+template <typename Mode>
+void Rounds<Mode>::priceTheLine() {
+  for (size_t i = next_; i < order_.size(); ++i) {
+    const uint32_t v = vertexOf(order_[i]);
+    if (blocked_[v] == stamp_ || state_[v] == kRejected) continue;
+    if (state_[v] == kGuessed && !evaluate(v, true)) continue;
+    later_.push_back(lineEntry(cost_[v], v));
+  }
+  std::make_heap(later_.begin(), later_.end(), std::greater<uint64_t>());
+  next_ = batchEnd_ = order_.size();
+}
+
+template <typename Mode>
+bool Rounds<Mode>::guessesInLine() const {
+  for (size_t i = next_; i < order_.size(); ++i)
+    if (state_[vertexOf(order_[i])] == kGuessed) return true;
+  return false;
 }
 
 template <typename Mode>

@@ -14,9 +14,10 @@
 //   kError  prices each candidate by the error its contraction would leave and admits the cheapest
 //           first, until Options::roundFraction of the level is removed (or, in a mode that stops
 //           early, before the dear ones). A changed vertex keeps its stale price as a guess and is
-//           priced again when it comes up; one found dearer goes back in line. Where the mode says
-//           so (Mode::pricesEveryCandidate: a surface's coarse levels) every candidate is priced
-//           afresh instead.
+//           priced again when it comes up; one found dearer goes back in line. Where the mode
+//           distrusts its guesses (Mode::distrustsGuesses: a surface's coarse levels), a round
+//           prices every guess left in line before it takes a dear one short of its fewest, or
+//           stops before one.
 // Without a carried error (planar mode without heights) kError rounds are kIndex rounds.
 #pragma once
 #include <cmath>
@@ -122,6 +123,9 @@ class Rounds : private StarListener {
   // batch is sized by), then admitCheapest() takes them in price order.
   void lineUp(size_t fewest);
   void admitCheapest(double maxCost, size_t fewest, uint32_t want);
+  // Prices every guess left in line; the whole rest of the line then waits in the heap (later_).
+  void priceTheLine();
+  bool guessesInLine() const;
   bool onlyFree_ = false;  // every contraction admitted in this round is free
   template <typename Visit>
   void forEachAlive(Visit visit);

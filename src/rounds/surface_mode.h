@@ -76,12 +76,15 @@ class SurfaceMode {
   // bunny's worst Hausdorff ratio went from 0.80 to 0.87). Stopping short at any price, not only
   // after free ones, crawled: twice the levels on small meshes and no better distances.
   bool mayStopShort(bool onlyFree) const { return coarse_ && onlyFree; }
-  // Whether a round lines up exact prices only, no stale guesses: on coarse levels, where pricing
-  // all is cheap and a guess can be far off. A rim vertex of a capped cylinder, priced while the
-  // cap's centre was in its star, kept that price (3.4 times its own) as its guess; a round short
-  // of its fewest then took whichever guess it priced next, dear ones included, while vertices
-  // whose true price was a third of that waited behind their guesses.
-  bool pricesEveryCandidate() const { return coarse_; }
+  // Whether a round prices every guess left in line before it takes a dear contraction short of
+  // its fewest, or stops before one: on coarse levels, where guesses can be far off. A rim vertex
+  // of a capped cylinder, priced while the cap's centre was in its star, kept that price (3.4
+  // times its own) as its guess; a round short of its fewest then took whichever guess it priced
+  // next, dear ones included, while vertices whose true price was a third of that waited behind
+  // their guesses. Pricing every guess of those levels when lining up measured about the same and
+  // cost small meshes 11% more time; pricing them only before a forced dear contraction, not
+  // before a stop, left a 6 x 6 jittered box at 1.39 times meshoptimizer's RMS (1.00 now).
+  bool distrustsGuesses() const { return coarse_; }
   size_t firstBatch(size_t fewest) const { return 2 * fewest; }
 
   void beginContract() { levelError_ = -1; }

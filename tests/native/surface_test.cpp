@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "build/build_hierarchy.h"
 #include "contraction/surface_planner.h"
@@ -247,26 +249,36 @@ TEST(Surface, CrumpledStarsContract) {
   EXPECT_LT(h.levelTriangleCount(h.levelCount() - 1), m.indices.size() / 3 / 50);
 }
 
-// A turned cone with fan caps: `sides` rim points, `rings` rings up to the apex; the base centre is
-// the last vertex. Once the free contractions have flattened its sides and cap, every rim vertex
-// is a crease vertex, many of them ears of the cap (three neighbours).
-ObjMesh cone(int sides, int rings) {
+// A surface of revolution closed by two fans: rings of `sides` points, each at a (radius,
+// height), bottom first; a centre below the first ring at height zBottom and one above the last at
+// zTop (a cone's apex, or a cylinder's top cap), in that order after the rings.
+ObjMesh capped(int sides, const std::vector<std::pair<double, double>>& rings, double zBottom, double zTop) {
   ObjMesh m;
-  for (int k = 0; k < rings; ++k)
+  for (const auto& [r, z] : rings)
     for (int i = 0; i < sides; ++i) {
-      const double a = 2 * M_PI * i / sides, r = 1.0 - static_cast<double>(k) / rings;
-      m.positions.insert(m.positions.end(), {r * std::cos(a), r * std::sin(a), 1.5 * k / rings});
+      const double a = 2 * M_PI * i / sides;
+      m.positions.insert(m.positions.end(), {r * std::cos(a), r * std::sin(a), z});
     }
-  m.positions.insert(m.positions.end(), {0, 0, 1.5, 0, 0, 0});
-  const uint32_t apex = rings * sides, base = apex + 1;
+  m.positions.insert(m.positions.end(), {0, 0, zBottom, 0, 0, zTop});
+  const int last = static_cast<int>(rings.size()) - 1;
+  const uint32_t bottom = static_cast<uint32_t>(rings.size() * sides), top = bottom + 1;
   auto id = [&](int k, int i) { return static_cast<uint32_t>(k * sides + i % sides); };
-  for (int k = 0; k + 1 < rings; ++k)
+  for (int k = 0; k < last; ++k)
     for (int i = 0; i < sides; ++i)
       m.indices.insert(m.indices.end(),
                        {id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k, i), id(k + 1, i + 1), id(k + 1, i)});
   for (int i = 0; i < sides; ++i)
-    m.indices.insert(m.indices.end(), {id(rings - 1, i), id(rings - 1, i + 1), apex, base, id(0, i + 1), id(0, i)});
+    m.indices.insert(m.indices.end(), {bottom, id(0, i + 1), id(0, i), top, id(last, i), id(last, i + 1)});
   return m;
+}
+
+// A cone of 40 sides and 4 rings up to its apex. Once the free contractions have flattened its
+// side and cap, every rim vertex is a crease vertex, many of them ears of the cap (three
+// neighbours).
+ObjMesh cone() {
+  std::vector<std::pair<double, double>> rings;
+  for (int k = 0; k < 4; ++k) rings.emplace_back(1.0 - k / 4.0, 1.5 * k / 4);
+  return capped(40, rings, 0, 1.5);
 }
 
 // A crease vertex of a coarse cone: two large sectors on the side, two small ones on the cap, their
@@ -300,7 +312,7 @@ TEST(Surface, CreaseStarIsSeenFromADirectionEverySectorFaces) {
 // most 24 triangles lay 0.84 from the input, 68 times the sagitta of one rim vertex (0.0123); now
 // about 4 times.
 TEST(Surface, ConeRimCoarsensAtTheRimsPrice) {
-  const ObjMesh m = cone(40, 4);
+  const ObjMesh m = cone();
   Hierarchy h;
   Status s;
   build(m, Options{}, h, s);
@@ -312,33 +324,21 @@ TEST(Surface, ConeRimCoarsensAtTheRimsPrice) {
   EXPECT_LT(h.levelMaxErrors()[level], 0.1) << h.levelTriangleCount(level) << " triangles";
 }
 
-// A cylinder with fan caps (`segments` round, `rings` high; the caps' centres last).
-ObjMesh cappedCylinder(int segments, int rings) {
-  ObjMesh m;
-  for (int k = 0; k <= rings; ++k)
-    for (int i = 0; i < segments; ++i) {
-      const double a = 2 * M_PI * i / segments;
-      m.positions.insert(m.positions.end(), {std::cos(a), std::sin(a), 2.0 * k / rings});
-    }
-  m.positions.insert(m.positions.end(), {0, 0, 0, 0, 0, 2});
-  const uint32_t bottom = (rings + 1) * segments, top = bottom + 1;
-  auto id = [&](int k, int i) { return static_cast<uint32_t>(k * segments + i % segments); };
-  for (int k = 0; k < rings; ++k)
-    for (int i = 0; i < segments; ++i)
-      m.indices.insert(m.indices.end(),
-                       {id(k, i), id(k, i + 1), id(k + 1, i + 1), id(k, i), id(k + 1, i + 1), id(k + 1, i)});
-  for (int i = 0; i < segments; ++i)
-    m.indices.insert(m.indices.end(), {bottom, id(0, i + 1), id(0, i), top, id(rings, i), id(rings, i + 1)});
-  return m;
+// A cylinder of 48 sides and 12 rings with fan caps.
+ObjMesh cylinder() {
+  std::vector<std::pair<double, double>> rings;
+  for (int k = 0; k <= 12; ++k) rings.emplace_back(1.0, 2.0 * k / 12);
+  return capped(48, rings, 0, 2);
 }
 
-// On a coarse level every candidate is priced afresh: a rim vertex priced while the cap's centre
-// was in its star kept that price (3.4 times its own) as a guess, and a round short of its fewest
-// took rim vertices next to removed ones (twice the sagitta) while lone ones waited. Before, the
-// first level of at most 120 triangles lay two sagittas (0.0171) from the input; half of the rim
-// can go at one sagitta (0.0086), as meshoptimizer's levels show.
+// On a coarse level a round prices the guesses left in line before it takes a dear contraction: a
+// rim vertex priced while the cap's centre was in its star kept that price (3.4 times its own) as
+// a guess, and a round short of its fewest took rim vertices next to removed ones (twice the
+// sagitta) while lone ones waited.
+// Before, the first level of at most 120 triangles lay two sagittas (0.0171) from the input; half
+// of the rim can go at one sagitta (0.0086), as meshoptimizer's levels show.
 TEST(Surface, CylinderRimCoarsensAtOneSagitta) {
-  const ObjMesh m = cappedCylinder(48, 12);
+  const ObjMesh m = cylinder();
   Hierarchy h;
   Status s;
   build(m, Options{}, h, s);
