@@ -16,8 +16,8 @@
 //   - no new triangle's normal turns by more than Options::maxNormalTurn against the triangle it
 //     replaces over the same link edge (the star's mean normal for one with no link edge). In a
 //     1-step fan, the two sectors on the contracted edge vanish into it: over their link edges a
-//     turn up to kVanishingTurn is allowed, as long as the new triangle also lies on a link edge of
-//     its own (checked as above). An ear of a flat cap at a crease (three neighbours: two on the
+//     turn up to 150 degrees is allowed (kCosVanishingTurn), as long as the new triangle also lies
+//     on a link edge of its own (checked as above). An ear of a flat cap at a crease (three neighbours: two on the
 //     side, one chord of the cap) then goes into one side triangle; held to maxNormalTurn against
 //     the cap, no such ear ever moved.
 // The projection only guides the search; it decides nothing about validity. It must not fold,
