@@ -318,8 +318,7 @@ TEST(Surface, ConeRimCoarsensAtTheRimsPrice) {
   build(m, Options{}, h, s);
   ASSERT_TRUE(s.ok) << s.message;
   expectAllLevelsValid(m, h);
-  int level = 0;
-  while (level + 1 < h.levelCount() && h.levelTriangleCount(level) > 24) ++level;
+  const int level = h.levelForTriangles(24);
   ASSERT_LE(h.levelTriangleCount(level), 24u);
   EXPECT_LT(h.levelMaxErrors()[level], 0.1) << h.levelTriangleCount(level) << " triangles";
 }
@@ -345,8 +344,7 @@ TEST(Surface, CylinderRimCoarsensAtOneSagitta) {
   ASSERT_TRUE(s.ok) << s.message;
   expectAllLevelsValid(m, h);
   const double sagitta = 1 - std::cos(2 * M_PI / 48);
-  int level = 0;
-  while (level + 1 < h.levelCount() && h.levelTriangleCount(level) > 120) ++level;
+  const int level = h.levelForTriangles(120);
   ASSERT_LE(h.levelTriangleCount(level), 120u);
   EXPECT_LT(h.levelMaxErrors()[level], 1.5 * sagitta) << h.levelTriangleCount(level) << " triangles";
 }
