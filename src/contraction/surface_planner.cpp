@@ -388,6 +388,12 @@ double SurfacePlanner::largestHeight() const {
   return largest;
 }
 
+double SurfacePlanner::starArea() const {
+  double twice = 0;
+  for (size_t j = 0; j < star_->slots.size(); ++j) twice += length(sectorNormals_[j]);
+  return 0.5 * twice;
+}
+
 double SurfacePlanner::centreToClosingEdge() const {
   // In space, the segment from link[L - 1] to link[0].
   return distanceToSegment(centre_, points_[star_->size() - 1], points_[0]);

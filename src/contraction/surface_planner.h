@@ -96,6 +96,8 @@ class SurfacePlanner {
   // The largest height of a link point above or below the centre along the view: 0 for a flat star
   // (its points in one plane), up to rounding.
   double largestHeight() const;
+  // The loaded star's area in space.
+  double starArea() const;
 
  private:
   static constexpr int kViewSteps = 8;

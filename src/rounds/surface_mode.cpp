@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "rounds/rounds.h"
+
 namespace rlod {
 
 SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
@@ -12,6 +14,7 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
       fraction_(options.roundFraction),
       error_(t),
       inputVertices_(t.vertexCount()),
+      area_(surfaceArea(t)),
       noiseBound_(inputNoise(t)) {
   if (byError_) {  // read only when pricing
     deviation_.assign(t.inputVertexCount(), 0.0f);
@@ -24,6 +27,12 @@ Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
   Options options = given;
   exact_ = byError_ && vertexCount < kExactShare * inputVertices_;
   coarse_ = byError_ && vertexCount < kCoarseVertices;
+  // The mean of this instance's stars (a region of a build in workers has only some of the level).
+  meanStarArea_ = t_.vertexCount() > 0 ? 3 * area_ / t_.vertexCount() : 0;
+  priceCap_ = priceCap(options.maxError);
+  // Read now, while the level is whole: a plan made again while the round contracts is weighed too,
+  // and asked then, the error of a level half contracted would be kept as the level's.
+  discountBelow_ = byError_ ? kEarlyStop * levelMaxError() : 0;
   if (coarse_) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
   return options;
 }
@@ -79,6 +88,28 @@ bool SurfaceMode::nearlyFlat(uint32_t v) const {
     if (reach2 > 0) flat = dot(p, n) * dot(p, n) <= reach2;
   });
   return flat;  // also when the first sector has no area: the planner decides
+}
+
+double SurfaceMode::surfaceArea(const Triangulation& t) {
+  const Coordinates& xyz = t.coordinates();
+  double area = 0;
+  for (uint32_t slot = 0; slot < t.slotCount(); ++slot) {
+    if (!t.slotAlive(slot)) continue;
+    const Vec3 a = pointOf(xyz, t.corner(3 * slot)), b = pointOf(xyz, t.corner(3 * slot + 1)),
+               c = pointOf(xyz, t.corner(3 * slot + 2));
+    area += 0.5 * length(areaNormal(a, b, c));
+  }
+  return area;
+}
+
+float SurfaceMode::areaWeighed(double price) const {
+  const float exact = static_cast<float>(price);
+  if (!star_.closed || isFree(price) || !(meanStarArea_ > 0) || exact > priceCap_) return exact;
+  double factor = std::clamp(std::sqrt(planner_.starArea() / meanStarArea_), 1 / kAreaFactorRange, kAreaFactorRange);
+  if (price > discountBelow_) factor = std::max(factor, 1.0);
+  // Under Options::maxError the weighed price stays within the cap when the price is: the cap
+  // decides what may be taken, by distance alone.
+  return std::min(static_cast<float>(price * factor), priceCap_);
 }
 
 double SurfaceMode::inputNoise(const Triangulation& t) {
@@ -205,7 +236,10 @@ bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, flo
   if (!mayMove(v, options)) return false;
   if (byError) {
     if (priceOneStep(cost, target)) {
-      if (!overDegree_ || (isFree(cost) && !slivers_)) return true;
+      if (!overDegree_ || (isFree(cost) && !slivers_)) {
+        cost = areaWeighed(cost);
+        return true;
+      }
     }
     if (overDegree_) {
       oneStepTarget_ = -1;
@@ -228,7 +262,7 @@ bool SurfaceMode::evaluate(uint32_t v, const Options& options, bool byError, flo
   if (byError) {
     const double worst = error_.starWorst(star_), d = planner_.deviation(plan_.triangles);
     triangles_ = plan_.triangles;
-    cost = static_cast<float>(priceOf(worst, d, boundaryTerm(), std::numeric_limits<double>::infinity(), false));
+    cost = areaWeighed(priceOf(worst, d, boundaryTerm(), std::numeric_limits<double>::infinity(), false));
     deviation_[v] = static_cast<float>(d);
   }
   target = ChosenVertex::kReplan;

@@ -3,7 +3,8 @@
 //
 // docs/DESIGN.md ("Surface mode") explains the price: the star's worst point plus the largest
 // height difference between old and new star along the star's view direction, and for a boundary
-// star at least how far the centre lies from the new boundary edge. A round stops early, once it
+// star at least how far the centre lies from the new boundary edge; the line orders a closed star
+// by its price weighed by its area (kAreaFactorRange). A round stops early, once it
 // has removed stopFraction of the level, before a contraction dearer than kEarlyStop times the
 // level's error; levels of fewer than kCoarseVertices vertices allow degrees up to kCoarseDegree,
 // and free contractions (nothing moves) are taken up to kFreeDegree.
@@ -51,10 +52,23 @@ class SurfaceMode {
   // maxNormalTurn; held there, a mesh in 27 such pieces ended at 2.7% of its triangles at 4x
   // meshoptimizer's distance (docs/DESIGN.md, "Surface mode").
   static constexpr double kBoundaryTurn = 3.0;
+  // The order weighs a closed star's price by its area: the price times sqrt(A / mean), the factor
+  // held within [1 / kAreaFactorRange, kAreaFactorRange], where A is the star's area and mean the
+  // level's mean star area. A contraction's part in the squared distance summed over the surface
+  // (the RMS) grows as its height squared times its area, so of two equally high ones the smaller
+  // goes first, and large stars wait. A discount (factor below 1) is given only to prices within
+  // kEarlyStop times the level's error, contractions the round would take before its early stop:
+  // so a small spike does not jump the level's distance ahead of its turn (with discounts at any
+  // price a gear went to 2.16 times meshoptimizer's Hausdorff distance). Boundary stars keep their
+  // price: their slides are priced by how far the border moves, not by area (weighed too, a mesh
+  // in 27 pieces went to 1.58 times its Hausdorff distance). docs/DESIGN.md, "Surface mode".
+  static constexpr double kAreaFactorRange = 2.0;
 
   SurfaceMode(Triangulation& t, const Options& options);
   // kFreeUlps float32 rounding steps at the input's largest coordinate: no star's noise is more.
   static double inputNoise(const Triangulation& t);
+  // The sum of the live triangles' areas.
+  static double surfaceArea(const Triangulation& t);
 
   // The distance is carried under either priority: it bounds every level (stats.maxError).
   bool canCarryError() const { return true; }
@@ -129,6 +143,8 @@ class SurfaceMode {
 
  private:
   bool mayMove(uint32_t v, const Options& options);
+  // The loaded closed star's price weighed by its area (kAreaFactorRange): what orders the line.
+  float areaWeighed(double price) const;
   // The largest degree a candidate may have: above maxDegree only free contractions (under kError).
   int maxDegreeOf(const Options& options) const {
     return byError_ ? std::max(options.maxDegree, kFreeDegree) : options.maxDegree;
@@ -163,6 +179,10 @@ class SurfaceMode {
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   const uint32_t inputVertices_;
+  const double area_;               // the surface's area at the start (its triangles' sum)
+  double meanStarArea_ = 0;         // of the current level: 3 area_ / its vertices
+  float priceCap_ = 0;              // priceCap(Options::maxError) of the current round
+  double discountBelow_ = 0;        // kEarlyStop times the current level's error
   const double noiseBound_;         // inputNoise()
   bool exact_ = false;              // the current level prices by exact distances
   bool coarse_ = false;             // the current level has fewer than kCoarseVertices

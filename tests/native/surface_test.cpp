@@ -14,6 +14,8 @@
 #include "contraction/surface_planner.h"
 #include "mesh/triangulation.h"
 #include "obj_loader.h"
+#include "rounds/rounds.h"
+#include "rounds/surface_mode.h"
 #include "surface_validator.h"
 
 namespace rlod {
@@ -347,6 +349,73 @@ TEST(Surface, CylinderRimCoarsensAtOneSagitta) {
   const int level = h.levelForTriangles(120);
   ASSERT_LE(h.levelTriangleCount(level), 120u);
   EXPECT_LT(h.levelMaxErrors()[level], 1.5 * sagitta) << h.levelTriangleCount(level) << " triangles";
+}
+
+// A flat sheet in the plane z = 0 on a grid whose columns are 1 apart for x in [0, 10] and 0.2 apart
+// beyond, to x = 12 (rows 1 apart, y in [0, 10]), with two vertices raised by `height`: one in the
+// coarse part (its id in `coarse`) and one in the fine part (`fine`).
+ObjMesh sheetWithTwoBumps(double height, uint32_t& coarse, uint32_t& fine) {
+  std::vector<double> xs;
+  for (int i = 0; i <= 10; ++i) xs.push_back(i);
+  for (int i = 1; i <= 10; ++i) xs.push_back(10 + 0.2 * i);
+  const int columns = static_cast<int>(xs.size()), rows = 11;
+  auto id = [&](int r, int c) { return static_cast<uint32_t>(r * columns + c); };
+  coarse = id(5, 4), fine = id(5, 16);
+  ObjMesh m;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const bool raised = id(r, c) == coarse || id(r, c) == fine;
+      m.positions.insert(m.positions.end(), {xs[c], static_cast<double>(r), raised ? height : 0.0});
+    }
+  for (int r = 0; r + 1 < rows; ++r)
+    for (int c = 0; c + 1 < columns; ++c)
+      m.indices.insert(m.indices.end(),
+                       {id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r, c), id(r + 1, c + 1), id(r + 1, c)});
+  return m;
+}
+
+// The order weighs a closed star's price by its area (SurfaceMode::kAreaFactorRange): two bumps of
+// the same height cost the same distance, and the one whose star is larger waits in line. Its part
+// in the squared distance summed over the surface is the larger; ordered by distance alone the two
+// tied.
+TEST(Surface, LargerStarsOfTheSamePriceWait) {
+  const double height = 0.1;
+  uint32_t coarse, fine;
+  const ObjMesh m = sheetWithTwoBumps(height, coarse, fine);
+  Triangulation t;
+  SurfaceRepairs repairs;
+  const std::vector<uint32_t>& indices = m.indices;
+  ASSERT_TRUE(t.buildSurface(Coordinates::fromInterleaved(m.positions.data(), m.vertexCount(), 3), indices.data(),
+                             static_cast<uint32_t>(indices.size() / 3), repairs)
+                  .ok);
+  Options o;
+  o.mode = Mode::kSurface;
+  Rounds<SurfaceMode> rounds(t, o);
+  rounds.select(o);
+  // The fine bump's star is smaller than the mean (no discount on level 0, whose error is 0), the
+  // coarse one's larger: sqrt(3 / 1.56) times the distance.
+  EXPECT_FLOAT_EQ(rounds.price(fine), static_cast<float>(height));
+  EXPECT_GT(rounds.price(coarse), 1.3 * height);
+  EXPECT_LE(rounds.price(coarse), SurfaceMode::kAreaFactorRange * height);
+}
+
+// Under Options::maxError the weighed prices never let a contraction past the cap, and never keep
+// one below it out: every level is within the cap, and the build still gets near it.
+TEST(Surface, MaxErrorCapsWeighedPrices) {
+  const ObjMesh m = testing::readObj(fixture("stanford-bunny.obj"));
+  Options o;
+  o.mode = Mode::kSurface;
+  Hierarchy free;
+  Status s;
+  build(m, o, free, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  const double cap = free.levelMaxErrors()[free.levelCount() / 2];
+  o.maxError = cap;
+  Hierarchy capped;
+  build(m, o, capped, s);
+  ASSERT_TRUE(s.ok) << s.message;
+  for (double e : capped.levelMaxErrors()) EXPECT_LE(e, cap);
+  EXPECT_GT(capped.levelMaxErrors().back(), 0.5 * cap);
 }
 
 // A model made of open patches (the Utah teapot as published: its patches share positions, not
