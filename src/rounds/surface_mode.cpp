@@ -32,7 +32,7 @@ Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
   priceCap_ = priceCap(options.maxError);
   // Read now, while the level is whole: a plan made again while the round contracts is weighed too,
   // and asked then, the error of a level half contracted would be kept as the level's.
-  discountBelow_ = byError_ ? kEarlyStop * levelMaxError() : 0;
+  discountBelow_ = byError_ ? (exact_ ? kExactEarlyStop : kEarlyStop) * levelMaxError() : 0;
   if (coarse_) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
   return options;
 }

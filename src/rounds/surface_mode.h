@@ -57,11 +57,13 @@ class SurfaceMode {
   // level's mean star area. A contraction's part in the squared distance summed over the surface
   // (the RMS) grows as its height squared times its area, so of two equally high ones the smaller
   // goes first, and large stars wait. A discount (factor below 1) is given only to prices within
-  // kEarlyStop times the level's error, contractions the round would take before its early stop:
-  // so a small spike does not jump the level's distance ahead of its turn (with discounts at any
-  // price a gear went to 2.16 times meshoptimizer's Hausdorff distance). Boundary stars keep their
-  // price: their slides are priced by how far the border moves, not by area (weighed too, a mesh
-  // in 27 pieces went to 1.58 times its Hausdorff distance). docs/DESIGN.md, "Surface mode".
+  // the round's early stop (kEarlyStop, or kExactEarlyStop, times the level's error: 1.25 there
+  // left a spiky sphere at 1.44 times meshoptimizer's RMS distance, 1.38 now), contractions the
+  // round would take anyway: so a small spike does not jump the level's distance ahead of its turn
+  // (with discounts at any price a gear went to 2.16 times meshoptimizer's Hausdorff distance).
+  // Boundary stars keep their price: their slides are priced by how far the border moves, not by
+  // area (weighed too, a mesh in 27 pieces went to 1.58 times its Hausdorff distance).
+  // docs/DESIGN.md, "Surface mode".
   static constexpr double kAreaFactorRange = 2.0;
 
   SurfaceMode(Triangulation& t, const Options& options);
@@ -182,7 +184,7 @@ class SurfaceMode {
   const double area_;               // the surface's area at the start (its triangles' sum)
   double meanStarArea_ = 0;         // of the current level: 3 area_ / its vertices
   float priceCap_ = 0;              // priceCap(Options::maxError) of the current round
-  double discountBelow_ = 0;        // kEarlyStop times the current level's error
+  double discountBelow_ = 0;        // the current level's early stop (dearest(), unpressed)
   const double noiseBound_;         // inputNoise()
   bool exact_ = false;              // the current level prices by exact distances
   bool coarse_ = false;             // the current level has fewer than kCoarseVertices
