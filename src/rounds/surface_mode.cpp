@@ -32,13 +32,13 @@ Options SurfaceMode::adjust(const Options& given, uint32_t vertexCount) {
   priceCap_ = priceCap(options.maxError);
   // Read now, while the level is whole: a plan made again while the round contracts is weighed too,
   // and asked then, the error of a level half contracted would be kept as the level's.
-  discountBelow_ = byError_ ? (exact_ ? kExactEarlyStop : kEarlyStop) * levelMaxError() : 0;
+  discountBelow_ = byError_ ? earlyStop() * levelMaxError() : 0;
   if (coarse_) options.maxDegree = std::max(options.maxDegree, kCoarseDegree);
   return options;
 }
 
 double SurfaceMode::dearest(const Options& options, uint32_t /*vertexCount*/) {
-  const double stop = options.roundFraction > fraction_ ? kPressedStop : exact_ ? kExactEarlyStop : kEarlyStop;
+  const double stop = options.roundFraction > fraction_ ? kPressedStop : earlyStop();
   // Free contractions are never stopped: at float noise the level's error is noise too.
   return std::max(stop * levelMaxError(), noiseBound_);
 }

@@ -145,6 +145,8 @@ class SurfaceMode {
 
  private:
   bool mayMove(uint32_t v, const Options& options);
+  // The early stop's multiple of the level's error, for a round not pressed for depth.
+  double earlyStop() const { return exact_ ? kExactEarlyStop : kEarlyStop; }
   // The loaded closed star's price weighed by its area (kAreaFactorRange): what orders the line.
   float areaWeighed(double price) const;
   // The largest degree a candidate may have: above maxDegree only free contractions (under kError).
@@ -184,7 +186,7 @@ class SurfaceMode {
   const double area_;               // the surface's area at the start (its triangles' sum)
   double meanStarArea_ = 0;         // of the current level: 3 area_ / its vertices
   float priceCap_ = 0;              // priceCap(Options::maxError) of the current round
-  double discountBelow_ = 0;        // the current level's early stop (dearest(), unpressed)
+  double discountBelow_ = 0;        // earlyStop() times the current level's error
   const double noiseBound_;         // inputNoise()
   bool exact_ = false;              // the current level prices by exact distances
   bool coarse_ = false;             // the current level has fewer than kCoarseVertices

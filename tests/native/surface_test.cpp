@@ -414,6 +414,7 @@ TEST(Surface, MaxErrorCapsWeighedPrices) {
   Hierarchy capped;
   build(m, o, capped, s);
   ASSERT_TRUE(s.ok) << s.message;
+  expectAllLevelsValid(m, capped);
   for (double e : capped.levelMaxErrors()) EXPECT_LE(e, cap);
   EXPECT_GT(capped.levelMaxErrors().back(), 0.5 * cap);
 }
