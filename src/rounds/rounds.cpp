@@ -142,6 +142,7 @@ void Rounds<Mode>::lineUp(size_t fewest) {
     order_.push_back(lineEntry(cost_[v], v));
   });
   later_.clear();
+  lineExact_ = false;
   next_ = batchEnd_ = 0;
   batch_ = mode_.firstBatch(fewest);
 }
@@ -234,12 +235,17 @@ void Rounds<Mode>::priceTheLine() {
   }
   std::make_heap(later_.begin(), later_.end(), std::greater<uint64_t>());
   next_ = batchEnd_ = order_.size();
+  lineExact_ = true;
 }
 
 template <typename Mode>
-bool Rounds<Mode>::guessesInLine() const {
+bool Rounds<Mode>::guessesInLine() {
+  // No guess enters the line after lineUp() (those priced again go to later_), so once none is
+  // left, none is for the rest of the round.
+  if (lineExact_) return false;
   for (size_t i = next_; i < order_.size(); ++i)
     if (state_[vertexOf(order_[i])] == kGuessed) return true;
+  lineExact_ = true;
   return false;
 }
 

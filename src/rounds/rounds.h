@@ -125,8 +125,9 @@ class Rounds : private StarListener {
   void admitCheapest(double maxCost, size_t fewest, uint32_t want);
   // Prices every guess left in line; the whole rest of the line then waits in the heap (later_).
   void priceTheLine();
-  bool guessesInLine() const;
-  bool onlyFree_ = false;  // every contraction admitted in this round is free
+  bool guessesInLine();
+  bool lineExact_ = false;  // no guess is left in order_ (guessesInLine() found none, or priceTheLine())
+  bool onlyFree_ = false;   // every contraction admitted in this round is free
   template <typename Visit>
   void forEachAlive(Visit visit);
   void onStarReplaced(const Star& star, const std::vector<int32_t>& triangles,
