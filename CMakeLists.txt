@@ -22,6 +22,14 @@ if(RLOD_FUZZ AND NOT EMSCRIPTEN)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The wasm builds optimise across files at link time: the same output, about 2% faster surface
+# builds and 1-4% faster terrain builds (docs/benchmarks.md). Wasm SIMD (-msimd128) measured no
+# faster and is left off.
+if(EMSCRIPTEN)
+  add_compile_options(-flto)
+  add_link_options(-flto)
+endif()
+
 # src/ in folders by layer (docs/DESIGN.md "Where each part lives"); includes are src-relative.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 add_library(rlod_core STATIC ${CORE_SOURCES})
