@@ -286,7 +286,7 @@ SurfacePlanner::FanCentre SurfacePlanner::fanCentre(int target) const {
   return {cone, std::fabs(heightAtCentre(target, w(cone), w(cone + 1)).first)};
 }
 
-double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
+double SurfacePlanner::fanDeviation(int target, FanCentre centre, double base, double ceiling) const {
   // The spoke to w_k crosses exactly the chords (target, w_m) between the centre's triangle and
   // w_k (the fan is valid, so its chords are ordered round the target): no other pair is tried.
   const int L = star_->size();
@@ -312,6 +312,7 @@ double SurfacePlanner::fanDeviation(int target, FanCentre centre) const {
     }
     spokes_[spoke] = along;
     worst = std::max(worst, along);
+    if (base + worst >= ceiling) return worst;
   }
   return worst;
 }

@@ -52,6 +52,8 @@ class SurfacePlanner {
   // A 1-step contraction onto link position `target` (a fan from it): valid in projection and by
   // every check above. The link condition marks the target's neighbours; see linkConditionHolds().
   bool oneStepValid(const Triangulation& t, int target);
+  // Its first check alone: the fan is counter-clockwise in the projection (O(degree)).
+  bool fansOutInView(int target) { return planar_.isOneStepTarget(target); }
   // The smallest-k plan (k <= maxSteps) the projected planner finds, if it passes the checks above.
   bool plan(const Triangulation& t, int maxSteps, ContractionPlan& out);
   // The checks for any new triangulation of the loaded star's link polygon (link positions, three
@@ -85,7 +87,12 @@ class SurfacePlanner {
     double gap;
   };
   FanCentre fanCentre(int target) const;
-  double fanDeviation(int target, FanCentre centre) const;
+  // Given `base` and `ceiling`, it may stop early, once base plus the gap so far reaches the
+  // ceiling, and return that gap: a caller pricing the fan at base plus its deviation against a
+  // ceiling then knows all it asks (floating-point addition is monotonic), and sectorDeviation()
+  // is then unknown.
+  double fanDeviation(int target, FanCentre centre, double base = 0,
+                      double ceiling = std::numeric_limits<double>::infinity()) const;
   // After fanDeviation(): the largest gap over sector j alone. Both surfaces are linear between the
   // crossings on the sector's two spokes and agree on its link edge, so it is the larger of the
   // spokes' largest gaps.

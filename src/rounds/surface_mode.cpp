@@ -182,8 +182,9 @@ bool SurfaceMode::priceOneStep(float& cost, uint8_t& target) {
   } sliver = {std::numeric_limits<double>::infinity(), -1, 0};
   for (const auto& [least, q] : byPrice_) {
     if (least >= best) break;
+    if (fans && L > kFanPrecheckDegree && !planner_.fansOutInView(q)) continue;
     if (exact_ || !fans) ContractionPlanner::oneStepTriangles(star_, q, triangles_);
-    const double d = fans ? planner_.fanDeviation(q, fanCentres_[q]) : planner_.deviation(triangles_);
+    const double d = fans ? planner_.fanDeviation(q, fanCentres_[q], worst, best) : planner_.deviation(triangles_);
     // Validated before an exact price (the dearer of the two), after a bound.
     double price = std::max(boundary, worst + d);
     if (price >= best || (exact_ && !planner_.oneStepValid(t_, q))) continue;

@@ -65,6 +65,11 @@ class SurfaceMode {
   // area (weighed too, a mesh in 27 pieces went to 1.58 times its Hausdorff distance).
   // docs/DESIGN.md, "Surface mode".
   static constexpr double kAreaFactorRange = 2.0;
+  // A star above this degree asks whether a fan is counter-clockwise in its view (O(degree)) before
+  // measuring its deviation (O(degree^2)): the fans of a flat face's centre round a toothed or
+  // concave polygon mostly fold, and measuring all of them was a third of a gear's build. Below it
+  // the check costs more than it saves: nearly every fan of a smooth mesh's star is valid.
+  static constexpr int kFanPrecheckDegree = 8;
 
   SurfaceMode(Triangulation& t, const Options& options);
   // kFreeUlps float32 rounding steps at the input's largest coordinate: no star's noise is more.

@@ -308,6 +308,50 @@ TEST(Surface, CreaseStarIsSeenFromADirectionEverySectorFaces) {
   EXPECT_FALSE(planner.crumpled());
 }
 
+// A fan's deviation measured against a ceiling (as the rounds price targets) is the whole deviation
+// where base plus it stays below the ceiling, and otherwise some part of it that reaches the
+// ceiling: enough to pass the fan over, never a cheaper price than the whole one.
+TEST(Surface, FanDeviationStopsOnlyPastItsCeiling) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> height(-0.3, 0.3), jitter(-0.2, 0.2);
+  const int L = 12;
+  for (int round = 0; round < 20; ++round) {
+    std::vector<double> xy = {0, 0}, z = {height(random)};
+    std::vector<uint32_t> indices;
+    for (int i = 0; i < L; ++i) {
+      const double a = 2 * M_PI * (i + jitter(random)) / L;
+      xy.insert(xy.end(), {std::cos(a), std::sin(a)});
+      z.push_back(height(random));
+      indices.insert(indices.end(), {0u, static_cast<uint32_t>(1 + i), static_cast<uint32_t>(1 + (i + 1) % L)});
+    }
+    Triangulation t;
+    SurfaceRepairs repairs;
+    ASSERT_TRUE(t.buildSurface(Coordinates::fromDoubles(xy, z), indices.data(), L, repairs).ok);
+    Star star;
+    t.star(0, star);
+    SurfacePlanner planner;
+    ASSERT_TRUE(planner.load(t, star, Options{}.maxNormalTurn));
+    int measured = 0;
+    for (int q = 0; q < star.size(); ++q) {
+      if (!planner.fansOutInView(q)) continue;
+      const SurfacePlanner::FanCentre centre = planner.fanCentre(q);
+      const double whole = planner.fanDeviation(q, centre);
+      const double base = 0.05 * round;
+      for (double ceiling : {base + 0.5 * whole, base + whole, base + 2 * whole}) {
+        const double part = planner.fanDeviation(q, centre, base, ceiling);
+        if (base + whole < ceiling) {
+          EXPECT_EQ(part, whole);
+        } else {
+          EXPECT_GE(base + part, ceiling);
+          EXPECT_LE(part, whole);
+        }
+      }
+      ++measured;
+    }
+    EXPECT_GT(measured, 0);
+  }
+}
+
 // Rim vertices of a cone leave one by one at the price of the rim they cut off: an ear of the cap
 // goes with its two side triangles into one, though the cap triangle it replaces turns by more than
 // maxNormalTurn (it vanishes into the chord). Before, ears never moved, and the first level of at
