@@ -22,9 +22,8 @@ if(RLOD_FUZZ AND NOT EMSCRIPTEN)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# The wasm builds optimise across files at link time: the same output, about 2% faster surface
-# builds and 1-4% faster terrain builds (docs/benchmarks.md). Wasm SIMD (-msimd128) measured no
-# faster and is left off.
+# The wasm builds optimise across files at link time: the same output, a little faster. Wasm SIMD
+# (-msimd128) measured no faster and is left off.
 if(EMSCRIPTEN)
   add_compile_options(-flto)
   add_link_options(-flto)

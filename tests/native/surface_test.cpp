@@ -309,8 +309,8 @@ TEST(Surface, CreaseStarIsSeenFromADirectionEverySectorFaces) {
 }
 
 // A fan's deviation measured against a ceiling (as the rounds price targets) is the whole deviation
-// where base plus it stays below the ceiling, and otherwise some part of it that reaches the
-// ceiling: enough to pass the fan over, never a cheaper price than the whole one.
+// where base plus it stays below the ceiling, and otherwise a part of it, no more than the whole,
+// that already reaches the ceiling: enough to pass the fan over.
 TEST(Surface, FanDeviationStopsOnlyPastItsCeiling) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> height(-0.3, 0.3), jitter(-0.2, 0.2);
