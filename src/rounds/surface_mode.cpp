@@ -14,7 +14,7 @@ SurfaceMode::SurfaceMode(Triangulation& t, const Options& options)
       fraction_(options.roundFraction),
       error_(t),
       inputVertices_(t.vertexCount()),
-      area_(surfaceArea(t)),
+      area_(byError_ ? surfaceArea(t) : 0),  // read only when pricing
       noiseBound_(inputNoise(t)) {
   if (byError_) {  // read only when pricing
     deviation_.assign(t.inputVertexCount(), 0.0f);

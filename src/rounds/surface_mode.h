@@ -188,7 +188,7 @@ class SurfaceMode {
   std::vector<float> deviation_;  // per vertex under kError: its price's deviation, for the guesses
   float dealtWorst_ = 0;          // the largest distance the last contraction dealt
   const uint32_t inputVertices_;
-  const double area_;               // the surface's area at the start (its triangles' sum)
+  const double area_;               // the surface's area at the start (its triangles' sum; 0 under kIndex)
   double meanStarArea_ = 0;         // of the current level: 3 area_ / its vertices
   float priceCap_ = 0;              // priceCap(Options::maxError) of the current round
   double discountBelow_ = 0;        // earlyStop() times the current level's error
